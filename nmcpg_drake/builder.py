@@ -1,0 +1,191 @@
+"""Wires the controller LeafSystems and the MultibodyPlant biped into one Diagram.
+
+Signal flow (neuromodulated controller)::
+
+    plant.state ----------> HipFeedback ----------------------> cpg.feedback
+    plant.body_poses -----> InclineSensor -> NeuromodulatorDiffuser -> ReceptorSynapses
+                                                             -> cpg.external_weights
+    cpg.y ----------------> AntagonisticActuator -> plant.actuation
+
+The monolithic baseline replaces the diffuser by a zero concentration source (the synapses
+then pass w_d) and adds InclineFeedback to the hip feedback with Drake's Adder.
+
+The CPG is discrete by default (the fast path): it samples its inputs once per control
+period; the actuator's torques depend on the CPG state alone, so they are held between
+control updates (zero-order hold) and no Python runs at the plant steps in between.
+The plant's applied-spatial-force input is exported as the diagram's ``push`` input, so a
+trial applies a push by fixing that input, without any Python in the loop.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import (Adder, ConstantVectorSource, LogVectorOutput,
+                                        MatrixGain)
+
+from .actuator import AntagonisticActuator
+from .biped import PlantConfig, add_biped
+from .controller import ControllerParams, controller_params
+from .diffuser import NUM_NMS, NeuromodulatorDiffuser
+from .foot_contact import FootContactSensor
+from .genome import CONTROLLERS, Genome
+from .hip_feedback import HipFeedback
+from .incline_feedback import InclineFeedback
+from .incline_sensor import InclineSensor
+from .matsuoka import MatsuokaCpg
+from .network import HIP_L, HIP_R, NUM_NEURONS, ext, flex
+from .receptor_synapses import ReceptorSynapses
+from .terrain import Terrain, TerrainConfig
+
+
+@dataclasses.dataclass(kw_only=True)
+class ControllerConfig:
+    """The controller's numerics (typed config)."""
+
+    discrete: bool = True  # fixed-step discrete CPG (fast) or continuous (Drake integrator)
+    control_period: float = 0.004  # s, CPG / sensor sampling period (discrete), (0, 0.02]
+    cpg_substeps: int = 2  # RK4 steps per control period (discrete), >= 1
+    use_cocontraction: bool = False  # actuator co-contraction stiffness (per plant step)
+    cocontraction: float = 0.0  # N m/rad, co-contraction stiffness gain, >= 0
+    incline_body: str = "torso"  # body whose pitch the incline sensor reads
+    log_period: float = 0.01  # s, logger sampling period; <= 0 disables logging
+
+
+# Initial CPG state: the two legs' hip oscillators start in opposite phases.
+INITIAL_CPG_STATE = np.zeros(2 * NUM_NEURONS)
+INITIAL_CPG_STATE[[ext(HIP_L), flex(HIP_R)]] = 0.2
+
+
+class CpgBipedDiagram:
+    """A built diagram: the plant, every controller system by name, loggers.
+
+    Attributes:
+      diagram: the Drake Diagram.
+      biped: handles into the plant (``biped.Biped``).
+      systems: dict name -> LeafSystem of the controller (names as in the diagram).
+      loggers: dict name -> VectorLogSink (empty when logging is off).
+      push_port: the diagram input port for external spatial forces.
+    """
+
+    def __init__(self, *, controller: str = "neuromodulated",
+                 terrain: Terrain | TerrainConfig = TerrainConfig(),
+                 plant_config: PlantConfig = PlantConfig(),
+                 controller_config: ControllerConfig = ControllerConfig(),
+                 genome: Genome = Genome(), meshcat=None):
+        if controller not in CONTROLLERS:
+            raise ValueError(f"unknown controller {controller!r}; choose one of "
+                             f"{', '.join(CONTROLLERS)}")
+        if isinstance(terrain, TerrainConfig):
+            terrain = Terrain.from_config(terrain)
+        cc = controller_config
+        if cc.discrete and not 0 < cc.control_period <= 0.02:
+            raise ValueError(f"control_period must be in (0, 0.02] s, got {cc.control_period}")
+        self.controller = controller
+        self.terrain = terrain
+        self.plant_config = plant_config
+        self.controller_config = cc
+        builder = DiagramBuilder()
+        self.biped = biped = add_biped(builder, terrain=terrain, config=plant_config)
+        plant = biped.plant
+        params = self.params_for(genome)
+        add = builder.AddNamedSystem
+        cpg = add("cpg", MatsuokaCpg(
+            params=params.cpg, period=cc.control_period if cc.discrete else None,
+            substeps=cc.cpg_substeps, initial_state=INITIAL_CPG_STATE))
+        hip_feedback = add("hip_feedback", HipFeedback(
+            params=params.hip_feedback,
+            num_plant_states=plant.num_multibody_states(),
+            hip_position_indices=biped.joint_position_indices[[HIP_L, HIP_R]]))
+        incline = add("incline_sensor", InclineSensor(
+            body_index=int(plant.GetBodyByName(cc.incline_body).index())))
+        synapses = add("receptor_synapses", ReceptorSynapses(params=params.synapses))
+        actuator = add("actuator", AntagonisticActuator(
+            params=params.actuator, use_cocontraction=cc.use_cocontraction))
+        self.systems = dict(cpg=cpg, hip_feedback=hip_feedback, incline_sensor=incline,
+                            receptor_synapses=synapses, actuator=actuator)
+        connect = builder.Connect
+        connect(plant.get_state_output_port(), hip_feedback.get_plant_state_input_port())
+        connect(plant.get_body_poses_output_port(), incline.get_body_poses_input_port())
+        connect(synapses.get_weights_output_port(), cpg.get_external_weights_input_port())
+        if controller == "neuromodulated":
+            diffuser = add("diffuser", NeuromodulatorDiffuser(params=params.diffuser))
+            self.systems["diffuser"] = diffuser
+            connect(incline.get_incline_output_port(), diffuser.get_incline_input_port())
+            connect(diffuser.get_concentrations_output_port(),
+                    synapses.get_concentrations_input_port())
+            connect(hip_feedback.get_feedback_output_port(), cpg.get_feedback_input_port())
+        else:
+            no_nm = add("no_neuromodulators", ConstantVectorSource(np.zeros(NUM_NMS)))
+            incline_feedback = add("incline_feedback", InclineFeedback(
+                params=params.incline_feedback))
+            self.systems["incline_feedback"] = incline_feedback
+            feedback_sum = add("feedback_sum", Adder(2, NUM_NEURONS))
+            connect(no_nm.get_output_port(), synapses.get_concentrations_input_port())
+            connect(incline.get_incline_output_port(), incline_feedback.get_incline_input_port())
+            connect(hip_feedback.get_feedback_output_port(), feedback_sum.get_input_port(0))
+            connect(incline_feedback.get_feedback_output_port(), feedback_sum.get_input_port(1))
+            connect(feedback_sum.get_output_port(), cpg.get_feedback_input_port())
+        connect(cpg.get_y_output_port(), actuator.get_neuron_outputs_input_port())
+        if cc.use_cocontraction:
+            select = np.zeros((len(biped.joints), plant.num_multibody_states()))
+            select[np.arange(len(biped.joints)), biped.joint_position_indices] = 1.0
+            angles = add("joint_angles", MatrixGain(select))
+            connect(plant.get_state_output_port(), angles.get_input_port())
+            connect(angles.get_output_port(), actuator.get_joint_angles_input_port())
+        connect(actuator.get_torques_output_port(), plant.get_actuation_input_port())
+        self.push_port_index = builder.ExportInput(
+            plant.get_applied_spatial_force_input_port(), "push")
+        self.loggers = {}
+        if cc.log_period > 0:
+            feet = add("foot_contact", FootContactSensor(
+                foot_body_indices=[int(foot.index()) for foot in biped.feet]))
+            self.systems["foot_contact"] = feet
+            connect(plant.get_contact_results_output_port(), feet.get_contact_results_input_port())
+            sources = dict(plant_state=plant.get_state_output_port(),
+                           cpg_state=cpg.get_state_output_port(),
+                           neuron_outputs=cpg.get_y_output_port(),
+                           weights=synapses.get_weights_output_port(),
+                           incline=incline.get_incline_output_port(),
+                           torques=actuator.get_torques_output_port(),
+                           foot_forces=feet.get_forces_output_port())
+            if controller == "neuromodulated":
+                sources["concentrations"] = diffuser.get_concentrations_output_port()
+            for name, port in sources.items():
+                logger = LogVectorOutput(port, builder, cc.log_period)
+                logger.set_name(f"log_{name}")
+                self.loggers[name] = logger
+        self.meshcat = meshcat
+        self.visualizer = None
+        if meshcat is not None:
+            from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams
+            self.visualizer = MeshcatVisualizer.AddToBuilder(
+                builder, biped.scene_graph, meshcat, MeshcatVisualizerParams(publish_period=1 / 32))
+        self.diagram = builder.Build()
+        self.diagram.set_name("nmcpg_biped")
+
+    @property
+    def push_port(self):
+        return self.diagram.get_input_port(self.push_port_index)
+
+    def params_for(self, genome: Genome, *, knockout=()) -> ControllerParams:
+        cc = self.controller_config
+        cocontraction = (np.full(7, cc.cocontraction) if cc.use_cocontraction else None)
+        return controller_params(genome, knockout=knockout, cocontraction=cocontraction)
+
+    def set_genome(self, context, genome: Genome, *, knockout=()) -> None:
+        """Writes a genome's parameters into every system's context."""
+        params = self.params_for(genome, knockout=knockout)
+        for name, value in (("cpg", params.cpg), ("hip_feedback", params.hip_feedback),
+                            ("receptor_synapses", params.synapses),
+                            ("actuator", params.actuator), ("diffuser", params.diffuser),
+                            ("incline_feedback", params.incline_feedback)):
+            system = self.systems.get(name)
+            if system is not None:
+                system.set_params(system.GetMyMutableContextFromRoot(context), value)
+        self.biped.set_joint_impedance(context, stiffness=params.stiffness,
+                                       damping=[j.default_damping() for j in self.biped.joints])
+
+

@@ -1,0 +1,128 @@
+"""Fitness evaluation through one interface: a local process pool or a Dask cluster.
+
+A task is ``(genome dict, controller, stage)``; evaluating it runs the stage's trials and
+returns ``(fitness, details)``. Each worker process keeps one built diagram per
+(controller, terrain) and reuses it for every trial, so a diagram is built once per worker.
+Every trial is deterministic, so the results do not depend on the number of workers or on
+the engine. A trial whose simulation fails scores 0, with its reason in the details.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import dataclasses
+import multiprocessing
+import os
+
+from .genome import Genome
+from .terrain import TerrainConfig
+from .trial import TrialConfig, TrialRunner
+
+# Terrains of each stage's fitness: f1 = D_flat, f2 = D_up x D_down (SPEC section 6).
+STAGE_TERRAINS = {
+    1: (TerrainConfig(kind="flat"),),
+    2: (TerrainConfig(kind="slope", slope_deg=5.0), TerrainConfig(kind="slope", slope_deg=-5.0)),
+}
+STAGE_TERRAINS["monolithic"] = STAGE_TERRAINS[2]
+
+_RUNNERS: dict = {}  # per process: (controller, terrain key) -> TrialRunner
+
+
+def _runner(controller: str, terrain: TerrainConfig) -> TrialRunner:
+    from .builder import ControllerConfig, CpgBipedDiagram
+    key = (controller, terrain.kind, terrain.slope_deg)
+    if key not in _RUNNERS:
+        built = CpgBipedDiagram(controller=controller, terrain=terrain,
+                                controller_config=ControllerConfig(log_period=0.0))
+        _RUNNERS[key] = TrialRunner(built)
+    return _RUNNERS[key]
+
+
+def evaluate_task(task) -> tuple[float, dict]:
+    """Fitness of one individual: the product of its (non-negative) trial distances."""
+    genome_values, controller, stage, duration = task
+    genome = Genome(**genome_values)
+    fitness = 1.0
+    details = {"trials": []}
+    for terrain in STAGE_TERRAINS[stage]:
+        try:
+            result = _runner(controller, terrain).run(genome, TrialConfig(duration=duration))
+        except Exception as e:  # one bad individual never stops a run
+            details["trials"].append({"terrain": terrain.kind, "failed": True,
+                                      "failure_reason": f"{type(e).__name__}: {e}"})
+            return 0.0, details
+        summary = result.summary()
+        summary["terrain"] = f"{terrain.kind} {terrain.slope_deg:+g}"
+        details["trials"].append(summary)
+        fitness *= max(0.0, result.distance_m) if not result.failed else 0.0
+    return float(fitness), details
+
+
+class LocalEvaluator:
+    """A process pool of ``workers`` processes (default: one per core)."""
+
+    def __init__(self, workers: int | None = None):
+        self.workers = workers or os.cpu_count() or 1
+        self._pool = None
+
+    def _make_pool(self):
+        context = multiprocessing.get_context("spawn")
+        return concurrent.futures.ProcessPoolExecutor(self.workers, mp_context=context)
+
+    def map(self, tasks) -> list:
+        tasks = list(tasks)
+        results = [None] * len(tasks)
+        pending = list(range(len(tasks)))
+        for _attempt in range(3):
+            if self._pool is None:
+                self._pool = self._make_pool()
+            futures = {self._pool.submit(evaluate_task, tasks[i]): i for i in pending}
+            lost = []
+            for future in concurrent.futures.as_completed(futures):
+                i = futures[future]
+                try:
+                    results[i] = future.result()
+                except concurrent.futures.process.BrokenProcessPool:
+                    lost.append(i)
+            if not lost:
+                return results
+            # A worker died: its trials are rerun on a fresh pool.
+            self._pool.shutdown(cancel_futures=True)
+            self._pool = None
+            pending = sorted(lost)
+        for i in pending:
+            results[i] = (0.0, {"trials": [], "failure_reason": "worker lost three times"})
+        return results
+
+    def close(self):
+        if self._pool is not None:
+            self._pool.shutdown()
+            self._pool = None
+
+
+class DaskEvaluator:
+    """Evaluation on a Dask distributed cluster (``scheduler`` address or a Client)."""
+
+    def __init__(self, scheduler):
+        from distributed import Client
+        self._own = not isinstance(scheduler, Client)
+        self.client = Client(scheduler) if self._own else scheduler
+
+    def map(self, tasks) -> list:
+        futures = self.client.map(evaluate_task, list(tasks), pure=False, retries=2)
+        return self.client.gather(futures)
+
+    def close(self):
+        if self._own:
+            self.client.close()
+
+
+@dataclasses.dataclass
+class SerialEvaluator:
+    """In-process evaluation (tests, debugging)."""
+
+    def map(self, tasks) -> list:
+        return [evaluate_task(task) for task in tasks]
+
+    def close(self):
+        pass

@@ -1,0 +1,281 @@
+"""A binary genetic algorithm for the CPG genome, in two stages (SPEC section 6).
+
+Scheme (documented choices; the study gives only its rates):
+
+* Chromosome: the bits of the stage's genes (``genome.encode``, Gray code). Stage 1 evolves
+  the CPG circuit; stage 2 and the monolithic baseline start from stage 1's last
+  population, carry each individual's stage-1 bits unchanged and evolve only their own
+  genes (the NM genes, or signal / w_e / w_f).
+* Selection: the ``elite`` best individuals are copied unchanged; every other child comes
+  from two parents each picked by a tournament of ``tournament`` individuals drawn at
+  random (the fittest wins; ties go to the lower index).
+* Crossover: with probability ``crossover_rate`` per pair of parents, two-point crossover on
+  the evolved bits; otherwise the children copy their parents.
+* Mutation: every evolved gene of every child, with probability ``mutation_rate``, has one
+  of its bits (chosen at random) flipped.
+* One ``numpy.random.Generator`` seeded from ``seed`` drives all of it, so a seed fixes the
+  result. Fitness is cached by chromosome within a run (trials are deterministic).
+* After every generation an atomically written JSON checkpoint holds the population, its
+  fitness, the generator's state and the history; ``resume`` continues from it to exactly
+  the result of an uninterrupted run (``generations`` may be raised on resume, to extend a
+  finished run: the result equals a run started with the larger number).
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import io
+import json
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .genome import (BITS_PER_GENE, Genome, atomic_write_text, chromosome_length, decode,
+                     save_genome, stage_genes)
+
+STAGES = ("1", "2", "monolithic")
+CHECKPOINT_NAME = "checkpoint.json"
+HISTORY_NAME = "history.csv"
+CHAMPION_NAME = "champion.json"
+HISTORY_FIELDS = ("generation", "best", "mean", "std", "wall_time_s", "evaluations")
+
+
+@dataclasses.dataclass(kw_only=True)
+class EvolutionConfig:
+    """One evolution run (typed config)."""
+
+    stage: str = "1"  # one of STAGES
+    population: int = 100  # individuals, >= 4
+    generations: int = 200  # generations, >= 1
+    crossover_rate: float = 0.2  # per pair of parents, [0, 1]
+    mutation_rate: float = 0.1  # per evolved gene of a child, [0, 1]
+    elite: int = 2  # best individuals copied unchanged, [0, population)
+    tournament: int = 3  # tournament size, >= 1
+    seed: int = 0
+    bits: int = BITS_PER_GENE  # bits per gene
+    duration: float = 30.0  # s, trial length
+
+    def validate(self) -> None:
+        if self.stage not in STAGES:
+            raise ValueError(f"unknown stage {self.stage!r}; choose one of {', '.join(STAGES)}")
+        if self.population < 4:
+            raise ValueError(f"population must be >= 4, got {self.population}")
+        if self.generations < 1:
+            raise ValueError(f"generations must be >= 1, got {self.generations}")
+        for name in ("crossover_rate", "mutation_rate"):
+            if not 0 <= getattr(self, name) <= 1:
+                raise ValueError(f"{name} must be in [0, 1], got {getattr(self, name)}")
+        if not 0 <= self.elite < self.population:
+            raise ValueError(f"elite must be in [0, population), got {self.elite}")
+        if self.tournament < 1:
+            raise ValueError(f"tournament must be >= 1, got {self.tournament}")
+        if not self.duration > 0:
+            raise ValueError(f"duration must be > 0 s, got {self.duration}")
+
+    @property
+    def stage_key(self):
+        return 1 if self.stage == "1" else (2 if self.stage == "2" else "monolithic")
+
+    @property
+    def controller(self) -> str:
+        return "monolithic" if self.stage == "monolithic" else "neuromodulated"
+
+
+class Evolution:
+    """Runs (or resumes) one evolution into an output folder."""
+
+    def __init__(self, config: EvolutionConfig, *, out_dir, evaluator, from_dir=None,
+                 command: str = ""):
+        config.validate()
+        self.config = config
+        self.out_dir = Path(out_dir)
+        self.evaluator = evaluator
+        self.command = command
+        self.base_names = () if config.stage == "1" else stage_genes(1)
+        self.evolved_names = stage_genes(config.stage_key)
+        self.names = self.base_names + self.evolved_names
+        self.n_base = chromosome_length(self.base_names, config.bits)
+        self.length = chromosome_length(self.names, config.bits)
+        # Bit ranges of each evolved gene inside the chromosome (for mutation).
+        self.gene_slices = []
+        position = self.n_base
+        for name in self.evolved_names:
+            width = chromosome_length((name,), config.bits)
+            self.gene_slices.append((position, position + width))
+            position += width
+        self.from_dir = Path(from_dir) if from_dir is not None else None
+        if config.stage != "1" and self.from_dir is None:
+            raise ValueError(f"stage {config.stage} starts from a stage-1 run: give from_dir")
+        self._cache: dict[bytes, tuple[float, dict]] = {}
+
+    # ------------------------------------------------------------------ genomes
+    def genome(self, bits) -> Genome:
+        return decode(bits, self.names, base=Genome(), bits=self.config.bits)
+
+    def _initial_population(self, rng) -> np.ndarray:
+        n, cfg = self.config.population, self.config
+        evolved = rng.integers(0, 2, size=(n, self.length - self.n_base), dtype=np.uint8)
+        if cfg.stage == "1":
+            return evolved
+        checkpoint = read_checkpoint(self.from_dir)
+        if checkpoint["config"]["stage"] != "1":
+            raise ValueError(f"{self.from_dir} is not a stage-1 run")
+        if checkpoint["config"]["bits"] != cfg.bits:
+            raise ValueError("stage-1 run used a different number of bits per gene")
+        base = np.array([_str_to_bits(b) for b in checkpoint["population"]])
+        fitness = np.array(checkpoint["fitness"])
+        # Stage 1's last population, best first, recycled if this population is larger.
+        order = np.argsort(-fitness, kind="stable")
+        base = base[np.resize(order, n)]
+        return np.concatenate([base, evolved], axis=1)
+
+    # --------------------------------------------------------------- operators
+    def _tournament(self, rng, fitness) -> int:
+        picks = rng.integers(0, len(fitness), size=self.config.tournament)
+        return int(min(picks, key=lambda i: (-fitness[i], i)))
+
+    def _next_generation(self, rng, population, fitness) -> np.ndarray:
+        cfg = self.config
+        order = np.argsort(-fitness, kind="stable")
+        children = [population[i].copy() for i in order[:cfg.elite]]
+        while len(children) < cfg.population:
+            a = population[self._tournament(rng, fitness)].copy()
+            b = population[self._tournament(rng, fitness)].copy()
+            if rng.random() < cfg.crossover_rate:
+                lo, hi = sorted(rng.integers(self.n_base, self.length + 1, size=2))
+                a[lo:hi], b[lo:hi] = b[lo:hi].copy(), a[lo:hi].copy()
+            for child in (a, b):
+                for start, stop in self.gene_slices:
+                    if rng.random() < cfg.mutation_rate:
+                        child[rng.integers(start, stop)] ^= 1
+                if len(children) < cfg.population:
+                    children.append(child)
+        return np.array(children, dtype=np.uint8)
+
+    # -------------------------------------------------------------- evaluation
+    def _evaluate(self, population) -> tuple[np.ndarray, list]:
+        cfg = self.config
+        keys = [bytes(ind) for ind in population]
+        todo = {}
+        for key, ind in zip(keys, population):
+            if key not in self._cache and key not in todo:
+                todo[key] = (self.genome(ind).to_dict(), cfg.controller, cfg.stage_key,
+                             cfg.duration)
+        for key, result in zip(todo, self.evaluator.map(list(todo.values()))):
+            self._cache[key] = result
+        results = [self._cache[key] for key in keys]
+        return np.array([r[0] for r in results]), [r[1] for r in results], len(todo)
+
+    # --------------------------------------------------------------------- run
+    def run(self, *, resume: bool = False, progress: bool = True) -> dict:
+        cfg = self.config
+        self.out_dir.mkdir(parents=True, exist_ok=True)
+        checkpoint_file = self.out_dir / CHECKPOINT_NAME
+        if resume and checkpoint_file.exists():
+            state = read_checkpoint(self.out_dir)
+            saved = dict(state["config"], generations=cfg.generations)
+            if saved != dataclasses.asdict(cfg):
+                raise ValueError(f"--resume: {checkpoint_file} was written with another "
+                                 f"configuration ({saved})")
+            rng = np.random.default_rng()
+            rng.bit_generator.state = state["rng_state"]
+            population = np.array([_str_to_bits(b) for b in state["population"]])
+            fitness = np.array(state["fitness"])
+            history = state["history"]
+            best = state["best"]
+            generation = state["generation"]
+        else:
+            if not resume and checkpoint_file.exists():
+                raise ValueError(f"{self.out_dir} already holds a run; pass --resume to "
+                                 "continue it or choose another --out")
+            rng = np.random.default_rng(cfg.seed)
+            population = self._initial_population(rng)
+            history, best, generation = [], None, -1
+        bar = None
+        if progress:
+            from tqdm import tqdm
+            bar = tqdm(total=cfg.generations, initial=generation + 1, unit="gen",
+                       desc=f"stage {cfg.stage}", dynamic_ncols=True)
+        try:
+            while generation + 1 < cfg.generations:
+                generation += 1
+                if generation > 0:
+                    population = self._next_generation(rng, population, fitness)
+                start = time.perf_counter()
+                fitness, details, evaluations = self._evaluate(population)
+                wall = time.perf_counter() - start
+                i = int(np.argmax(fitness))
+                if best is None or fitness[i] > best["fitness"]:
+                    best = {"fitness": float(fitness[i]), "generation": generation,
+                            "bits": _bits_to_str(population[i]), "details": details[i]}
+                history.append({"generation": generation, "best": float(fitness.max()),
+                                "mean": float(fitness.mean()), "std": float(fitness.std()),
+                                "wall_time_s": round(wall, 3), "evaluations": evaluations})
+                self._write(generation, population, fitness, rng, history, best)
+                if bar is not None:
+                    bar.set_postfix(best=f"{fitness.max():.3g}", mean=f"{fitness.mean():.3g}",
+                                    evals_per_s=f"{evaluations / max(wall, 1e-9):.2f}")
+                    bar.update(1)
+        finally:
+            if bar is not None:
+                bar.close()
+        return {"best": best, "history": history}
+
+    def _write(self, generation, population, fitness, rng, history, best) -> None:
+        state = {"config": dataclasses.asdict(self.config), "generation": generation,
+                 "population": [_bits_to_str(ind) for ind in population],
+                 "fitness": [float(f) for f in fitness], "rng_state": rng.bit_generator.state,
+                 "history": history, "best": best,
+                 "from_dir": str(self.from_dir) if self.from_dir else None}
+        atomic_write_text(self.out_dir / CHECKPOINT_NAME, json.dumps(state))
+        buffer = io.StringIO()
+        writer = csv.DictWriter(buffer, fieldnames=HISTORY_FIELDS, lineterminator="\n")
+        writer.writeheader()
+        writer.writerows(history)
+        atomic_write_text(self.out_dir / HISTORY_NAME, buffer.getvalue())
+        cfg = self.config
+        metadata = {"command": self.command, "stage": cfg.stage, "seed": cfg.seed,
+                    "population": cfg.population, "generations": cfg.generations,
+                    "generations_done": generation + 1, "crossover_rate": cfg.crossover_rate,
+                    "mutation_rate": cfg.mutation_rate, "trial_duration_s": cfg.duration,
+                    "fitness": best["fitness"], "found_in_generation": best["generation"],
+                    "trials": best["details"].get("trials", []), "commit": _git_commit()}
+        save_genome(self.out_dir / CHAMPION_NAME, self.genome(_str_to_bits(best["bits"])),
+                    controller=cfg.controller, metadata=metadata)
+
+
+def read_checkpoint(run_dir) -> dict:
+    path = Path(run_dir) / CHECKPOINT_NAME
+    try:
+        return json.loads(path.read_text())
+    except FileNotFoundError:
+        raise ValueError(f"no checkpoint in {run_dir}") from None
+    except json.JSONDecodeError as e:
+        raise ValueError(f"corrupt checkpoint {path}: {e.msg}") from None
+
+
+def read_history(path) -> list[dict]:
+    with open(path, newline="") as f:
+        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+def _bits_to_str(bits) -> str:
+    return "".join("1" if b else "0" for b in bits)
+
+
+def _str_to_bits(text: str) -> np.ndarray:
+    return np.array([c == "1" for c in text], dtype=np.uint8)
+
+
+def _git_commit() -> str:
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
+                             cwd=Path(__file__).parent, timeout=5)
+        return out.stdout.strip() or "unknown"
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+

@@ -1,0 +1,75 @@
+"""The CPG circuit's layout as data: oscillators, neurons, connectivity, receptors.
+
+Seven oscillators, one per joint in ``biped.JOINTS`` order; oscillator j owns neuron 2j
+(extensor) and 2j+1 (flexor). The connectivity is a table of ``(target, source, gene)``:
+neuron ``source`` inhibits neuron ``target`` with the weight of the genome field ``gene``.
+Left/right symmetric genes: one gene serves both legs.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .biped import JOINT_GROUPS, JOINTS
+
+NUM_OSCILLATORS = len(JOINTS)
+NUM_NEURONS = 2 * NUM_OSCILLATORS
+TORSO, HIP_L, HIP_R, KNEE_L, KNEE_R, ANKLE_L, ANKLE_R = range(NUM_OSCILLATORS)
+HIPS = (HIP_L, HIP_R)
+LEGS = ((HIP_L, KNEE_L, ANKLE_L), (HIP_R, KNEE_R, ANKLE_R))
+NEURON_NAMES = tuple(f"{joint}_{kind}" for joint in JOINTS for kind in ("ext", "flex"))
+
+
+def ext(j: int) -> int:
+    return 2 * j
+
+
+def flex(j: int) -> int:
+    return 2 * j + 1
+
+
+def _connectivity():
+    table = []
+    # Within each oscillator: extensor and flexor inhibit each other.
+    for j, group in enumerate(JOINT_GROUPS):
+        table += [(ext(j), flex(j), f"w_{group}_mutual"), (flex(j), ext(j), f"w_{group}_mutual")]
+    # Left and right hips inhibit each other like for like: anti-phase legs.
+    for a, b in ((HIP_L, HIP_R), (HIP_R, HIP_L)):
+        table += [(ext(a), ext(b), "w_hip_hip"), (flex(a), flex(b), "w_hip_hip")]
+    # Each hip drives its own knee and ankle, and both hips the torso, through a
+    # "same" pair (ext->ext, flex->flex) and a "cross" pair (ext->flex, flex->ext).
+    targets = [(leg[0], leg[1], "knee") for leg in LEGS]
+    targets += [(leg[0], leg[2], "ankle") for leg in LEGS]
+    targets += [(hip, TORSO, "torso") for hip in HIPS]
+    for hip, joint, name in targets:
+        table += [(ext(joint), ext(hip), f"w_hip_{name}_same"),
+                  (flex(joint), flex(hip), f"w_hip_{name}_same"),
+                  (flex(joint), ext(hip), f"w_hip_{name}_cross"),
+                  (ext(joint), flex(hip), f"w_hip_{name}_cross")]
+    return tuple(table)
+
+
+CONNECTIVITY = _connectivity()
+
+# Receptors on the hips' external-input synapses (SPEC section 4): R1, R3 on the extensor's,
+# R2, R4 on the flexor's. RECEPTOR_MATRIX[i, k] = 1 where neuron i carries receptor k+1.
+RECEPTOR_MATRIX = np.zeros((NUM_NEURONS, 4))
+for _hip in HIPS:
+    RECEPTOR_MATRIX[ext(_hip), [0, 2]] = 1.0
+    RECEPTOR_MATRIX[flex(_hip), [1, 3]] = 1.0
+
+
+def weight_matrix(values: dict[str, float], connectivity=CONNECTIVITY) -> np.ndarray:
+    """The (N, N) inhibitory weight matrix from gene values by name."""
+    weights = np.zeros((NUM_NEURONS, NUM_NEURONS))
+    for target, source, gene in connectivity:
+        weights[target, source] = values[gene]
+    return weights
+
+
+def per_neuron(ext_values, flex_values) -> np.ndarray:
+    """Interleaves per-oscillator extensor / flexor values into neuron order."""
+    out = np.empty(NUM_NEURONS)
+    out[0::2] = ext_values
+    out[1::2] = flex_values
+    return out

@@ -1,0 +1,166 @@
+"""Trials: one genome walking one terrain for up to T seconds, on a reusable diagram."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+
+import numpy as np
+from pydrake.multibody.math import SpatialForce
+from pydrake.multibody.plant import ExternallyAppliedSpatialForce
+from pydrake.systems.analysis import Simulator
+
+from .biped import UPRIGHT_WAIST_HEIGHT_M
+from .builder import CpgBipedDiagram
+from .genome import Genome
+from .network import HIP_L, HIP_R, KNEE_L, KNEE_R, ANKLE_L, ANKLE_R
+
+
+@dataclasses.dataclass(kw_only=True)
+class PushConfig:
+    force: float = 0.0  # N, constant horizontal force on the waist, + forward
+    start: float = 4.05  # s, push start time, >= 0
+    end: float = 4.8  # s, push end time, > start
+
+
+@dataclasses.dataclass(kw_only=True)
+class TrialConfig:
+    """One trial (typed config). The initial state is the same for every genome."""
+
+    duration: float = 30.0  # s, simulated time, > 0
+    fall_height_ratio: float = 0.7  # 1, a fall: waist below this x its upright height
+    check_interval: float = 0.02  # s, fall checks between simulator advances
+    step_angle: float = 0.2  # rad, initial hip split: leading (left) thigh forward by this
+    knee_bend: float = 0.1  # rad, initial knee flexion of both legs
+    forward_velocity: float = 0.3  # m/s, initial forward speed of the whole robot
+    push: PushConfig | None = None
+    knockout: list[int] = dataclasses.field(default_factory=list)  # NMs (1-4) removed
+
+    def validate(self) -> None:
+        if not (math.isfinite(self.duration) and self.duration > 0):
+            raise ValueError(f"duration must be > 0 s, got {self.duration}")
+        if not 0 < self.fall_height_ratio < 1:
+            raise ValueError("fall_height_ratio must be in (0, 1)")
+        if self.push is not None and not 0 <= self.push.start < self.push.end:
+            raise ValueError(f"push window must satisfy 0 <= start < end, got "
+                             f"[{self.push.start}, {self.push.end}]")
+        for k in self.knockout:
+            if k not in (1, 2, 3, 4):
+                raise ValueError(f"knock-out takes NM numbers 1-4, got {k!r}")
+
+
+@dataclasses.dataclass
+class TrialResult:
+    distance_m: float  # along the course, from the start to the waist at the end / the fall
+    fell: bool
+    fall_time_s: float | None
+    min_waist_height_ratio: float
+    sim_time_s: float
+    wall_time_s: float
+    real_time_factor: float
+    failed: bool = False  # the simulation itself failed (solver, NaN); distance then 0
+    failure_reason: str | None = None
+    logs: dict = dataclasses.field(default_factory=dict, repr=False)
+
+    def summary(self) -> dict:
+        out = dataclasses.asdict(self)
+        out.pop("logs")
+        return out
+
+
+def initial_joint_angles(config: TrialConfig) -> np.ndarray:
+    """JOINTS-order angles: left thigh forward, right back, knees bent, feet flat."""
+    q = np.zeros(7)
+    q[HIP_L], q[HIP_R] = -config.step_angle, config.step_angle
+    q[KNEE_L] = q[KNEE_R] = -config.knee_bend
+    # Foot pitch = hip - knee + ankle (axes +y, -y, +y): zero keeps the soles level.
+    q[ANKLE_L] = q[KNEE_L] - q[HIP_L]
+    q[ANKLE_R] = q[KNEE_R] - q[HIP_R]
+    return q
+
+
+class TrialRunner:
+    """Runs trials on one built diagram, reusing its Simulator and Context."""
+
+    def __init__(self, built: CpgBipedDiagram):
+        self.built = built
+        self.simulator = Simulator(built.diagram)
+        self.context = self.simulator.get_mutable_context()
+        self._waist_index = built.biped.waist.index()
+
+    def _push_value(self, force: float):
+        if force == 0.0:
+            return []
+        push = ExternallyAppliedSpatialForce()
+        push.body_index = self._waist_index
+        push.p_BoBq_B = np.zeros(3)
+        push.F_Bq_W = SpatialForce(np.zeros(3), np.array([force, 0.0, 0.0]))
+        return [push]
+
+    def reset(self, genome: Genome, config: TrialConfig) -> None:
+        built, context = self.built, self.context
+        built.diagram.SetDefaultContext(context)
+        built.set_genome(context, genome, knockout=config.knockout)
+        built.biped.set_pose(context, joint_angles=initial_joint_angles(config),
+                             forward_velocity=config.forward_velocity)
+        built.push_port.FixValue(context, self._push_value(0.0))
+        context.SetTime(0.0)
+        for logger in built.loggers.values():
+            logger.FindMutableLog(context).Clear()
+
+    def run(self, genome: Genome, config: TrialConfig = TrialConfig()) -> TrialResult:
+        config.validate()
+        self.reset(genome, config)
+        built, context, simulator = self.built, self.context, self.simulator
+        plant = built.biped.plant
+        plant_context = plant.GetMyContextFromRoot(context)
+        terrain = built.terrain
+        biped = built.biped
+        # Times at which the simulator stops: fall checks and push edges.
+        stops = list(np.arange(config.check_interval, config.duration, config.check_interval))
+        stops.append(config.duration)
+        if config.push is not None:
+            stops += [t for t in (config.push.start, config.push.end) if t < config.duration]
+        stops = sorted(set(round(t, 9) for t in stops))
+        fell, fall_time, failed, reason = False, None, False, None
+        min_ratio = math.inf
+        start = time.perf_counter()
+        try:
+            simulator.Initialize()
+            for t in stops:
+                if config.push is not None:
+                    now = context.get_time()
+                    active = config.push.start <= now < config.push.end
+                    built.push_port.FixValue(
+                        context, self._push_value(config.push.force if active else 0.0))
+                simulator.AdvanceTo(t)
+                x, z = biped.base_xz(plant.GetPositions(plant_context))
+                ratio = (z - terrain.height(x)) / UPRIGHT_WAIST_HEIGHT_M
+                if not math.isfinite(ratio):
+                    failed, reason = True, f"non-finite state at t = {t:.3f} s"
+                    break
+                min_ratio = min(min_ratio, ratio)
+                if ratio < config.fall_height_ratio:
+                    fell, fall_time = True, float(t)
+                    break
+        except RuntimeError as e:
+            failed, reason = True, str(e).splitlines()[0]
+        wall = time.perf_counter() - start
+        sim_time = context.get_time()
+        if failed:
+            distance = 0.0
+        else:
+            x, _ = biped.base_xz(plant.GetPositions(plant_context))
+            distance = float(terrain.distance_along(x))
+        logs = {}
+        for name, logger in built.loggers.items():
+            log = logger.FindLog(context)
+            logs[name] = log.data().copy()
+            logs.setdefault("time", log.sample_times().copy())
+        return TrialResult(
+            distance_m=distance, fell=fell, fall_time_s=fall_time,
+            min_waist_height_ratio=float(min_ratio) if math.isfinite(min_ratio) else 0.0,
+            sim_time_s=sim_time, wall_time_s=wall,
+            real_time_factor=sim_time / wall if wall > 0 else math.inf,
+            failed=failed, failure_reason=reason, logs=logs)
