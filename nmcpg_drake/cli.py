@@ -94,10 +94,203 @@ def _evolve(args):
           f"{Path(args.out) / 'history.csv'}")
 
 
+# ----------------------------------------------------------------------- simulate
+def _add_simulate(sub):
+    p = sub.add_parser("simulate", help="walk one genome on one terrain",
+                       description="Simulate one genome walking one terrain.")
+    p.add_argument("genome", help="genome JSON file, or the name of a shipped genome "
+                                  "(stage1, stage2, monolithic, example)")
+    p.add_argument("--terrain", default="flat", help="flat, slope or compound")
+    p.add_argument("--slope-deg", type=float, default=5.0, help="slope angle, deg, uphill +")
+    p.add_argument("--duration", type=float, default=30.0, help="simulated time, s")
+    p.add_argument("--push-force", type=float, default=0.0, help="N, + forward")
+    p.add_argument("--push-start", type=float, default=4.05, help="s")
+    p.add_argument("--push-end", type=float, default=4.8, help="s")
+    p.add_argument("--knockout", type=int, nargs="+", default=[], metavar="NM",
+                   help="remove these neuromodulators (1-4)")
+    p.add_argument("--base", default="planar", help="planar (default) or floating")
+    p.add_argument("--log", metavar="OUT.npz", help="write the logged signals here")
+    p.add_argument("--meshcat-html", metavar="OUT.html", help="write a Meshcat replay here")
+    p.add_argument("--gait", action="store_true",
+                   help="also report gait metrics (steps, alternation, flight, slip)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(func=_simulate)
+
+
+def resolve_genome(name_or_path: str):
+    """A genome file path, or a shipped genome by name; returns the loaded GenomeFile."""
+    from .genome import GenomeError, load_genome
+    from .resources import models_dir
+    path = Path(name_or_path)
+    if not path.exists() and "/" not in name_or_path and not name_or_path.endswith(".json"):
+        path = models_dir() / "genomes" / f"{name_or_path}.json"
+    try:
+        return load_genome(path)
+    except GenomeError as e:
+        raise UsageError(str(e)) from None
+
+
+def _simulate(args):
+    from .biped import BASE_MOBILITIES, PlantConfig
+    from .builder import ControllerConfig, CpgBipedDiagram
+    from .terrain import TERRAIN_KINDS, TerrainConfig
+    from .trial import PushConfig, TrialConfig, TrialRunner
+    if args.terrain not in TERRAIN_KINDS:
+        raise UsageError(f"unknown terrain {args.terrain!r}; choose one of "
+                         f"{', '.join(TERRAIN_KINDS)}")
+    if args.base not in BASE_MOBILITIES:
+        raise UsageError(f"unknown base {args.base!r}; choose one of {', '.join(BASE_MOBILITIES)}")
+    if not abs(args.slope_deg) < 45:
+        raise UsageError(f"--slope-deg must be within (-45, 45), got {args.slope_deg}")
+    push = None
+    if args.push_force != 0.0:
+        push = PushConfig(force=args.push_force, start=args.push_start, end=args.push_end)
+    trial = TrialConfig(duration=args.duration, push=push, knockout=list(args.knockout))
+    try:
+        trial.validate()
+    except ValueError as e:
+        raise UsageError(str(e)) from None
+    genome_file = resolve_genome(args.genome)
+    meshcat = None
+    if args.meshcat_html:
+        from pydrake.geometry import Meshcat
+        meshcat = Meshcat()
+    built = CpgBipedDiagram(
+        controller=genome_file.controller,
+        terrain=TerrainConfig(kind=args.terrain, slope_deg=args.slope_deg),
+        plant_config=PlantConfig(base=args.base),
+        controller_config=ControllerConfig(log_period=0.01 if args.log or args.gait else 0.0),
+        genome=genome_file.genome, meshcat=meshcat)
+    runner = TrialRunner(built)
+    if built.visualizer is not None:
+        built.visualizer.StartRecording(False)
+    result = runner.run(genome_file.genome, trial)
+    outputs = []
+    if args.log:
+        import numpy as np
+        from .network import NEURON_NAMES
+        np.savez_compressed(args.log, neuron_names=np.array(NEURON_NAMES), **result.logs)
+        outputs.append(args.log)
+    if built.visualizer is not None:
+        built.visualizer.StopRecording()
+        built.visualizer.PublishRecording()
+        Path(args.meshcat_html).write_text(meshcat.StaticHtml())
+        outputs.append(args.meshcat_html)
+    summary = result.summary()
+    if args.gait:
+        from .gait import gait_metrics
+        summary["gait"] = gait_metrics(result.logs, built)
+    summary.update(genome=str(args.genome), controller=genome_file.controller,
+                   terrain=args.terrain, slope_deg=args.slope_deg if args.terrain == "slope"
+                   else None, knockout=list(args.knockout), outputs=outputs)
+    if args.json:
+        print(json.dumps(summary))
+    else:
+        status = (f"fell at {result.fall_time_s:.2f} s" if result.fell else
+                  f"failed: {result.failure_reason}" if result.failed else "did not fall")
+        print(f"{args.genome} on {args.terrain}: {result.distance_m:.2f} m in "
+              f"{result.sim_time_s:.1f} s, {status}; min waist height "
+              f"{result.min_waist_height_ratio:.2f} of upright; {result.wall_time_s:.2f} s wall "
+              f"({result.real_time_factor:.1f}x real time)")
+        if args.gait:
+            g = summary["gait"]
+            print(f"gait: {g['steps']} steps ({g.get('steps_left', 0)} left, "
+                  f"{g.get('steps_right', 0)} right), alternation {g.get('alternation', 0):.2f}, "
+                  f"flight {g.get('flight_fraction', 0):.2f}, speed {g.get('speed_mps', 0):.2f} m/s")
+        for path in outputs:
+            print(f"wrote {path}")
+    if result.failed:
+        raise UsageError(f"simulation failed: {result.failure_reason}")
+
+
+# --------------------------------------------------------------------------- demo
+DEMO_TERRAINS = (("flat", 0.0), ("slope", 5.0), ("slope", -5.0), ("compound", 0.0))
+
+
+def _add_demo(sub):
+    p = sub.add_parser("demo", help="the main job: the shipped evolved controller on every "
+                                    "terrain, with a replay, plots and the diagram",
+                       description="Walk the shipped evolved genome on flat ground, +5 and -5 "
+                                   "deg slopes and the compound course; write a summary, a "
+                                   "Meshcat replay, a plot and the diagram.")
+    p.add_argument("--genome", default="stage2", help="genome file or shipped name")
+    p.add_argument("--duration", type=_positive, default=30.0, help="s per terrain")
+    p.add_argument("--out", default="out/demo", help="output folder")
+    p.set_defaults(func=_demo)
+
+
+def _demo(args):
+    from .builder import ControllerConfig, CpgBipedDiagram
+    from .diagram_drawing import write_diagram
+    from .gait import gait_metrics
+    from .plots import plot_walk
+    from .terrain import TerrainConfig
+    from .trial import TrialConfig, TrialRunner
+    from pydrake.geometry import Meshcat
+    genome_file = resolve_genome(args.genome)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    rows = []
+    meshcat = Meshcat()
+    for kind, slope in DEMO_TERRAINS:
+        replay = kind == "compound"
+        built = CpgBipedDiagram(controller=genome_file.controller,
+                                terrain=TerrainConfig(kind=kind, slope_deg=slope),
+                                controller_config=ControllerConfig(log_period=0.01),
+                                genome=genome_file.genome, meshcat=meshcat if replay else None)
+        if replay:
+            built.visualizer.StartRecording(False)
+        result = TrialRunner(built).run(genome_file.genome, TrialConfig(duration=args.duration))
+        label = kind if kind != "slope" else f"slope {slope:+g} deg"
+        row = dict(terrain=label, **result.summary(), gait=gait_metrics(result.logs, built))
+        rows.append(row)
+        if replay:
+            built.visualizer.StopRecording()
+            built.visualizer.PublishRecording()
+            (out / "compound_replay.html").write_text(meshcat.StaticHtml())
+            plot_walk(result.logs, built, out / "compound_walk.png",
+                      title=f"{args.genome} on the compound course")
+            write_diagram(built.diagram, out / "diagram.svg")
+    summary = {"genome": str(args.genome), "controller": genome_file.controller,
+               "genome_metadata": genome_file.metadata, "duration_s": args.duration,
+               "trials": rows}
+    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    print(f"{'terrain':<16} {'distance m':>10} {'fell':>6} {'speed m/s':>9} {'steps':>6} "
+          f"{'RTF':>6}")
+    for row in rows:
+        print(f"{row['terrain']:<16} {row['distance_m']:>10.2f} {str(row['fell']):>6} "
+              f"{row['gait'].get('speed_mps', 0):>9.2f} {row['gait']['steps']:>6} "
+              f"{row['real_time_factor']:>6.1f}")
+    print(f"outputs in {out}/: summary.json, compound_replay.html (open in a browser), "
+          "compound_walk.png, diagram.svg")
+
+
+# ------------------------------------------------------------------------ diagram
+def _add_diagram(sub):
+    p = sub.add_parser("diagram", help="draw the wired diagram",
+                       description="Draw the Drake diagram (pydot + Graphviz).")
+    p.add_argument("--out", default="diagram.svg", help="output .svg (or .png, .dot)")
+    p.add_argument("--controller", choices=("neuromodulated", "monolithic"),
+                   default="neuromodulated")
+    p.add_argument("--with-loggers", action="store_true", help="draw the loggers too")
+    p.set_defaults(func=_diagram)
+
+
+def _diagram(args):
+    from .builder import ControllerConfig, CpgBipedDiagram
+    from .diagram_drawing import write_diagram
+    built = CpgBipedDiagram(controller=args.controller, controller_config=ControllerConfig(
+        log_period=0.01 if args.with_loggers else 0.0))
+    print(write_diagram(built.diagram, args.out))
+
+
 # --------------------------------------------------------------------------- main
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="nmcpg", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    _add_demo(sub)
+    _add_simulate(sub)
+    _add_diagram(sub)
     _add_evolve(sub)
     return parser
 

@@ -41,11 +41,11 @@ def _runner(controller: str, terrain: TerrainConfig) -> TrialRunner:
 def evaluate_task(task) -> tuple[float, dict]:
     """Fitness of one individual: the product of its (non-negative) trial distances."""
     genome_values, controller, stage, duration = task
-    genome = Genome(**genome_values)
     fitness = 1.0
     details = {"trials": []}
     for terrain in STAGE_TERRAINS[stage]:
         try:
+            genome = Genome(**genome_values)
             result = _runner(controller, terrain).run(genome, TrialConfig(duration=duration))
         except Exception as e:  # one bad individual never stops a run
             details["trials"].append({"terrain": terrain.kind, "failed": True,

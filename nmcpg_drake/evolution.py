@@ -187,6 +187,9 @@ class Evolution:
             history = state["history"]
             best = state["best"]
             generation = state["generation"]
+            # Fitness is deterministic: the last population's scores seed the cache.
+            for ind, value in zip(population, fitness):
+                self._cache.setdefault(bytes(ind), (float(value), {}))
         else:
             if not resume and checkpoint_file.exists():
                 raise ValueError(f"{self.out_dir} already holds a run; pass --resume to "

@@ -14,6 +14,7 @@ position x to the arc length of the profile from the start.
 from __future__ import annotations
 
 import dataclasses
+import logging
 import math
 
 import numpy as np
@@ -22,6 +23,18 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.plant import CoulombFriction, MultibodyPlant
 
 TERRAIN_KINDS = ("flat", "slope", "compound")
+
+
+
+class _NoDeformableHalfSpaceWarning(logging.Filter):
+    """Drops Drake's warning that half spaces take no part in deformable contact: this
+    project has no deformable bodies, and the warning would repeat on every build."""
+
+    def filter(self, record):
+        return "half spaces are not currently supported for deformable" not in record.getMessage()
+
+
+logging.getLogger("drake").addFilter(_NoDeformableHalfSpaceWarning())
 
 LEAD_M = 5.0  # m, ground behind the start, continuing the first stretch
 TAIL_M = 200.0  # m, ground past the last stretch, continuing it

@@ -1,0 +1,44 @@
+"""Figures shared by the CLI and the analysis scripts (matplotlib, Agg backend)."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .network import HIP_L, HIP_R, ext, flex  # noqa: E402
+
+
+def plot_walk(logs: dict, built, path, *, title: str = "") -> None:
+    """Hip angles, hip oscillator outputs, modulated hip weights and the ground's slope."""
+    t = logs["time"]
+    biped = built.biped
+    q = logs["plant_state"][biped.joint_position_indices]
+    x = logs["plant_state"][0]
+    fig, axes = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
+    axes[0].plot(t, -q[HIP_L], label="left hip flexion")
+    axes[0].plot(t, -q[HIP_R], label="right hip flexion")
+    axes[0].set_ylabel("rad")
+    y = logs["neuron_outputs"]
+    for j, side in ((HIP_L, "left"), (HIP_R, "right")):
+        axes[1].plot(t, y[ext(j)], label=f"{side} hip extensor")
+        axes[1].plot(t, y[flex(j)], "--", label=f"{side} hip flexor")
+    axes[1].set_ylabel("neuron output")
+    w = logs["weights"]
+    axes[2].plot(t, w[ext(HIP_L)], label="hip extensor w")
+    axes[2].plot(t, w[flex(HIP_L)], label="hip flexor w")
+    axes[2].set_ylabel("weight")
+    axes[3].plot(t, np.degrees(built.terrain.slope_at(x)), label="ground slope under waist")
+    axes[3].plot(t, np.degrees(logs["incline"][0]), label="incline sensor")
+    axes[3].set_ylabel("deg")
+    axes[3].set_xlabel("time (s)")
+    for ax in axes:
+        ax.legend(loc="upper right", fontsize=7)
+        ax.grid(alpha=0.3)
+    if title:
+        axes[0].set_title(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

@@ -1,0 +1,93 @@
+"""The nmcpg command end to end, in a subprocess, as a user runs it."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from nmcpg_drake.resources import genome_path
+
+KEYS = {"distance_m", "fell", "fall_time_s", "min_waist_height_ratio", "sim_time_s",
+        "wall_time_s", "real_time_factor"}
+
+
+def nmcpg(*args, cwd=None, env=None):
+    return subprocess.run([sys.executable, "-m", "nmcpg_drake.cli", *map(str, args)],
+                          capture_output=True, text=True, cwd=cwd, env=env, timeout=600)
+
+
+@pytest.mark.parametrize("terrain", [["--terrain", "flat"], ["--terrain", "slope", "--slope-deg", "-5"],
+                                     ["--terrain", "compound"]])
+def test_simulate_json(tmp_path, terrain):
+    # From another working directory: resources are found relative to the package.
+    out = nmcpg("simulate", genome_path("example"), *terrain, "--duration", "1.5", "--json",
+                cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    summary = json.loads(out.stdout)
+    assert KEYS <= set(summary)
+    assert summary["sim_time_s"] == pytest.approx(1.5) or summary["fell"]
+    assert summary["real_time_factor"] > 0
+
+
+def test_simulate_by_name_with_log_push_knockout_and_replay(tmp_path):
+    log = tmp_path / "run.npz"
+    html = tmp_path / "replay.html"
+    out = nmcpg("simulate", "example", "--duration", "1", "--push-force", "20",
+                "--push-start", "0.2", "--push-end", "0.5", "--knockout", "1", "3",
+                "--log", log, "--meshcat-html", html, "--gait", "--json", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    summary = json.loads(out.stdout)
+    assert summary["knockout"] == [1, 3] and "gait" in summary
+    import numpy as np
+    data = np.load(log)
+    assert data["plant_state"].shape[0] == 20 and len(data["time"]) == 101
+    text = html.read_text()
+    assert "<html" in text.lower() and len(text) > 10_000
+
+
+@pytest.mark.parametrize("args, message", [
+    (["simulate", "missing.json"], "genome file not found"),
+    (["simulate", "{bad}"], "malformed genome file"),
+    (["simulate", "EXAMPLE", "--terrain", "ice"], "unknown terrain 'ice'"),
+    (["simulate", "EXAMPLE", "--duration", "-1"], "duration must be > 0"),
+    (["simulate", "EXAMPLE", "--knockout", "7"], "knock-out takes NM numbers 1-4"),
+    (["simulate", "OUT_OF_RANGE"], "out of range"),
+    (["simulate", "EXAMPLE", "--slope-deg", "80", "--terrain", "slope"], "--slope-deg"),
+    (["evolve", "--stage", "2", "--out", "OUT", "--population", "4", "--generations", "1"],
+     "starts from a stage-1 run"),
+    (["evolve", "--stage", "1", "--out", "OUT", "--population", "2"], "population must be >= 4"),
+])
+def test_bad_input_exits_2_with_one_line(tmp_path, args, message):
+    bad = tmp_path / "bad.json"
+    bad.write_text("{bad")
+    document = json.loads(genome_path("example").read_text())
+    document["parameters"]["tau_r"] = 9.0
+    out_of_range = tmp_path / "range.json"
+    out_of_range.write_text(json.dumps(document))
+    replace = {"{bad}": bad, "EXAMPLE": genome_path("example"), "OUT_OF_RANGE": out_of_range,
+               "OUT": tmp_path / "run"}
+    out = nmcpg(*[replace.get(a, a) for a in args], cwd=tmp_path)
+    assert out.returncode == 2
+    assert message in out.stderr
+    assert "Traceback" not in out.stderr
+    assert len(out.stderr.strip().splitlines()) == 1, out.stderr
+
+
+def test_diagram_svg_names_every_leaf_system(tmp_path):
+    out = nmcpg("diagram", "--out", tmp_path / "d.svg")
+    assert out.returncode == 0, out.stderr
+    svg = (tmp_path / "d.svg").read_text()
+    for name in ("MatsuokaCpg", "HipFeedback", "InclineSensor", "NeuromodulatorDiffuser",
+                 "ReceptorSynapses", "AntagonisticActuator"):
+        assert name in svg
+
+
+def test_diagram_without_graphviz_writes_dot(tmp_path):
+    env = dict(os.environ, PATH=str(tmp_path))  # no `dot` on this PATH
+    out = nmcpg("diagram", "--out", tmp_path / "d.svg", env=env)
+    assert out.returncode == 0, out.stderr
+    assert "not found" in out.stdout
+    assert "MatsuokaCpg" in (tmp_path / "d.dot").read_text()

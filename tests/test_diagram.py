@@ -1,0 +1,123 @@
+"""The assembled diagram and the trial runner."""
+
+import numpy as np
+import pytest
+
+from nmcpg_drake.biped import PlantConfig
+from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
+from nmcpg_drake.genome import Genome
+from nmcpg_drake.terrain import TerrainConfig
+from nmcpg_drake.trial import PushConfig, TrialConfig, TrialRunner
+
+LEAF_SYSTEMS = ("MatsuokaCpg", "HipFeedback", "InclineSensor", "NeuromodulatorDiffuser",
+                "ReceptorSynapses", "AntagonisticActuator")
+
+
+@pytest.fixture(scope="module")
+def runner():
+    return TrialRunner(CpgBipedDiagram(controller_config=ControllerConfig(log_period=0.01)))
+
+
+def test_every_leaf_system_is_wired():
+    built = CpgBipedDiagram(controller_config=ControllerConfig(log_period=0.0))
+    dot = built.diagram.GetGraphvizString(max_depth=1)
+    for name in LEAF_SYSTEMS:
+        assert name in dot
+    mono = CpgBipedDiagram(controller="monolithic",
+                           controller_config=ControllerConfig(log_period=0.0))
+    dot = mono.diagram.GetGraphvizString(max_depth=1)
+    assert "InclineFeedback" in dot and "NeuromodulatorDiffuser" not in dot
+
+
+def test_trial_is_deterministic_and_diagram_reusable(runner, example_genome):
+    config = TrialConfig(duration=2.0)
+    first = runner.run(example_genome, config)
+    runner.run(Genome(bias=0.5, p_hip=3.0), config)  # something else in between
+    again = runner.run(example_genome, config)
+    fresh = TrialRunner(CpgBipedDiagram(controller_config=ControllerConfig(log_period=0.01)))
+    other = fresh.run(example_genome, config)
+    for result in (again, other):
+        assert result.distance_m == first.distance_m
+        np.testing.assert_array_equal(result.logs["plant_state"], first.logs["plant_state"])
+
+
+def test_logs(runner, example_genome):
+    result = runner.run(example_genome, TrialConfig(duration=1.0))
+    logs = result.logs
+    assert logs["time"][0] == 0.0 and logs["time"][-1] == pytest.approx(1.0)
+    n = len(logs["time"])
+    for name, rows in (("plant_state", 20), ("cpg_state", 28), ("neuron_outputs", 14),
+                       ("weights", 14), ("concentrations", 4), ("incline", 1), ("torques", 7),
+                       ("foot_forces", 2)):
+        assert logs[name].shape == (rows, n), name
+    # Neuron outputs are the positive part of the logged membrane potentials.
+    np.testing.assert_allclose(logs["neuron_outputs"],
+                               np.maximum(logs["cpg_state"][:14], 0.0))
+    # Standing on the ground, the feet together carry about the robot's weight (9 kg).
+    total = logs["foot_forces"].sum(axis=0)
+    assert 0.5 * 9 * 9.81 < np.median(total) < 2.0 * 9 * 9.81
+    # The torques are the actuator's: p (y_ext - y_flex), saturated.
+    y = logs["neuron_outputs"]
+    torque_hip = np.clip(example_genome.p_hip * (y[2] - y[3]), -40, 40)
+    np.testing.assert_allclose(logs["torques"][1], torque_hip, atol=1e-9)
+
+
+def test_limp_robot_falls_and_trial_stops(runner):
+    limp = Genome(p_torso=0, p_hip=0, p_knee=0, p_ankle=0, k_torso=0, k_hip=0, k_knee=0,
+                  k_ankle=0)
+    result = runner.run(limp, TrialConfig(duration=10.0))
+    assert result.fell and result.fall_time_s < 2.0
+    assert result.sim_time_s == pytest.approx(result.fall_time_s)
+    assert result.min_waist_height_ratio < 0.7
+    assert not result.failed
+
+
+def test_push_knocks_the_robot_over(runner, example_genome):
+    calm = runner.run(example_genome, TrialConfig(duration=3.0))
+    pushed = runner.run(example_genome, TrialConfig(
+        duration=3.0, push=PushConfig(force=150.0, start=0.5, end=1.25)))
+    assert not calm.fell
+    assert pushed.fell and 0.5 < pushed.fall_time_s < 3.0
+    # Pushed forwards, it travels further forwards before it falls.
+    assert pushed.distance_m > calm.distance_m
+
+
+def test_monolithic_and_floating_base_run(example_genome):
+    mono = TrialRunner(CpgBipedDiagram(controller="monolithic",
+                                       controller_config=ControllerConfig(log_period=0.01)))
+    result = mono.run(example_genome.replace(signal=1, w_e=5.0, w_f=5.0),
+                      TrialConfig(duration=1.0))
+    assert not result.failed and "concentrations" not in result.logs
+    floating = TrialRunner(CpgBipedDiagram(plant_config=PlantConfig(base="floating"),
+                                           controller_config=ControllerConfig(log_period=0.0)))
+    result = floating.run(example_genome, TrialConfig(duration=1.0))
+    assert not result.failed and result.sim_time_s == pytest.approx(1.0)
+
+
+def test_continuous_and_discrete_cpg_agree_at_first(example_genome):
+    results = []
+    for discrete in (True, False):
+        built = CpgBipedDiagram(controller_config=ControllerConfig(
+            discrete=discrete, control_period=0.001, cpg_substeps=1, log_period=0.01))
+        results.append(TrialRunner(built).run(example_genome, TrialConfig(duration=0.3)))
+    np.testing.assert_allclose(results[0].logs["cpg_state"], results[1].logs["cpg_state"],
+                               atol=0.05)
+
+
+def test_compound_course_distance_is_along_the_ground(example_genome):
+    built = CpgBipedDiagram(terrain=TerrainConfig(kind="compound"),
+                            controller_config=ControllerConfig(log_period=0.0))
+    result = TrialRunner(built).run(example_genome, TrialConfig(duration=1.0))
+    assert not result.failed
+    assert result.distance_m > 0  # starts with 0.3 m/s forward
+
+
+def test_bad_trial_config_raises(runner, example_genome):
+    with pytest.raises(ValueError, match="duration must be > 0"):
+        runner.run(example_genome, TrialConfig(duration=-1.0))
+    with pytest.raises(ValueError, match="push window"):
+        runner.run(example_genome, TrialConfig(push=PushConfig(force=1, start=2, end=1)))
+    with pytest.raises(ValueError, match="knock-out takes NM numbers 1-4"):
+        runner.run(example_genome, TrialConfig(knockout=[5]))
+    with pytest.raises(ValueError, match="unknown controller"):
+        CpgBipedDiagram(controller="pid")

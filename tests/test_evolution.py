@@ -1,0 +1,129 @@
+"""The GA: seeded determinism, resume, worker count and engine independence, stage 2."""
+
+import json
+
+import numpy as np
+import pytest
+
+from nmcpg_drake.evaluation import DaskEvaluator, LocalEvaluator, SerialEvaluator, evaluate_task
+from nmcpg_drake.evolution import Evolution, EvolutionConfig, read_checkpoint, read_history
+from nmcpg_drake.genome import Genome, load_genome
+
+SMALL = dict(population=8, generations=3, duration=3.0, seed=7)
+
+
+def run(tmp_path, name, evaluator, resume=False, **changes):
+    config = EvolutionConfig(**dict(SMALL, **changes))
+    evolution = Evolution(config, out_dir=tmp_path / name, evaluator=evaluator,
+                          from_dir=changes.get("from_dir") and None)
+    return evolution.run(resume=resume, progress=False)
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("ga")
+    result = run(tmp, "ref", SerialEvaluator())
+    return tmp, result
+
+
+def test_same_seed_same_history(tmp_path, reference):
+    _, first = reference
+    again = run(tmp_path, "again", SerialEvaluator())
+    assert [dict(h, wall_time_s=0) for h in again["history"]] == [
+        dict(h, wall_time_s=0) for h in first["history"]]
+    assert again["best"]["bits"] == first["best"]["bits"]
+    other = run(tmp_path, "other", SerialEvaluator(), seed=8)
+    assert other["best"]["bits"] != first["best"]["bits"]
+
+
+def test_outputs(reference):
+    tmp, result = reference
+    history = read_history(tmp / "ref" / "history.csv")
+    assert [row["generation"] for row in history] == [0, 1, 2]
+    assert all(row["best"] >= row["mean"] >= 0 for row in history)
+    # Elitism: the best never gets worse.
+    assert all(b["best"] >= a["best"] for a, b in zip(history, history[1:]))
+    champion = load_genome(tmp / "ref" / "champion.json")
+    assert champion.metadata["fitness"] == result["best"]["fitness"]
+    assert champion.metadata["population"] == 8 and champion.metadata["seed"] == 7
+    # The champion file reproduces its fitness.
+    fitness, _ = evaluate_task((champion.genome.to_dict(), "neuromodulated", 1, 3.0))
+    assert fitness == pytest.approx(result["best"]["fitness"], abs=0)
+
+
+def test_interrupted_and_resumed_equals_uninterrupted(tmp_path, reference):
+    _, full = reference
+    part = run(tmp_path, "split", SerialEvaluator(), generations=2)
+    assert len(part["history"]) == 2
+    resumed = run(tmp_path, "split", SerialEvaluator(), resume=True)
+    # Identical but for wall time and the count of fresh simulations (the fitness cache of
+    # earlier generations is not kept in the checkpoint).
+    strip = lambda r: [dict(h, wall_time_s=0, evaluations=0) for h in r["history"]]  # noqa
+    assert strip(resumed) == strip(full)
+    assert resumed["best"]["bits"] == full["best"]["bits"]
+    with pytest.raises(ValueError, match="already holds a run"):
+        run(tmp_path, "split", SerialEvaluator())
+    with pytest.raises(ValueError, match="another configuration"):
+        run(tmp_path, "split", SerialEvaluator(), resume=True, seed=99)
+
+
+def test_one_and_two_workers_equal(tmp_path, reference):
+    _, serial = reference
+    for workers in (1, 2):
+        evaluator = LocalEvaluator(workers)
+        try:
+            result = run(tmp_path, f"w{workers}", evaluator)
+        finally:
+            evaluator.close()
+        assert [h["best"] for h in result["history"]] == [h["best"] for h in serial["history"]]
+        assert result["best"]["bits"] == serial["best"]["bits"]
+
+
+def test_dask_local_cluster_equals_process_pool(tmp_path, reference):
+    distributed = pytest.importorskip("distributed")
+    _, serial = reference
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        evaluator = DaskEvaluator(cluster.scheduler_address)
+        try:
+            result = run(tmp_path, "dask", evaluator)
+        finally:
+            evaluator.close()
+    assert [h["best"] for h in result["history"]] == [h["best"] for h in serial["history"]]
+    assert result["best"]["bits"] == serial["best"]["bits"]
+
+
+def test_failed_trial_scores_zero_with_reason():
+    # A genome whose values are outside the ranges cannot even be built: scored 0, reason kept.
+    values = Genome().to_dict()
+    values["tau_r"] = -1.0
+    fitness, details = evaluate_task((values, "neuromodulated", 1, 1.0))
+    assert fitness == 0.0
+    assert "tau_r" in details["trials"][0]["failure_reason"]
+
+
+def test_stage2_and_monolithic_start_from_stage1(tmp_path, reference):
+    tmp, _ = reference
+    stage1 = read_checkpoint(tmp / "ref")
+    for stage in ("2", "monolithic"):
+        config = EvolutionConfig(stage=stage, population=4, generations=2, duration=1.0, seed=1)
+        evolution = Evolution(config, out_dir=tmp_path / stage, evaluator=SerialEvaluator(),
+                              from_dir=tmp / "ref")
+        evolution.run(progress=False)
+        state = read_checkpoint(tmp_path / stage)
+        n1 = len(stage1["population"][0])
+        # Only the stage's own genes evolve: every individual's stage-1 bits come from
+        # stage 1's last population.
+        assert {ind[:n1] for ind in state["population"]} <= set(stage1["population"])
+        champion = json.loads((tmp_path / stage / "champion.json").read_text())
+        assert champion["controller"] == (
+            "monolithic" if stage == "monolithic" else "neuromodulated")
+
+
+def test_bad_config_raises():
+    with pytest.raises(ValueError, match="population must be >= 4"):
+        EvolutionConfig(population=2).validate()
+    with pytest.raises(ValueError, match="crossover_rate must be in"):
+        EvolutionConfig(crossover_rate=1.5).validate()
+    with pytest.raises(ValueError, match="unknown stage"):
+        EvolutionConfig(stage="3").validate()
