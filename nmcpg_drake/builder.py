@@ -2,13 +2,15 @@
 
 Signal flow (neuromodulated controller)::
 
-    plant.state ----------> HipFeedback ----------------------> cpg.feedback
-    plant.body_poses -----> InclineSensor -> NeuromodulatorDiffuser -> ReceptorSynapses
-                                                             -> cpg.external_weights
-    cpg.y ----------------> AntagonisticActuator -> plant.actuation
+    plant.state ------> HipFeedback ---------------------------+
+    plant.body_poses -> InclineSensor -+-> InclineFeedback ----+-> Adder -> cpg.feedback
+                                       +-> NeuromodulatorDiffuser -> ReceptorSynapses
+                                                                  -> cpg.external_weights
+    cpg.y ------------> AntagonisticActuator -> plant.actuation
 
-The monolithic baseline replaces the diffuser by a zero concentration source (the synapses
-then pass w_d) and adds InclineFeedback to the hip feedback with Drake's Adder.
+InclineFeedback carries the torso posture reflex in both controllers and, in the monolithic
+baseline, the fixed incline feedback to the hips (eqs 9-10); the baseline replaces the
+diffuser by a zero concentration source, so its synapses pass w_d unchanged.
 
 The CPG is discrete by default (the fast path): it samples its inputs once per control
 period; the actuator's torques depend on the CPG state alone, so they are held between
@@ -110,24 +112,23 @@ class CpgBipedDiagram:
         connect(plant.get_state_output_port(), hip_feedback.get_plant_state_input_port())
         connect(plant.get_body_poses_output_port(), incline.get_body_poses_input_port())
         connect(synapses.get_weights_output_port(), cpg.get_external_weights_input_port())
+        incline_feedback = add("incline_feedback", InclineFeedback(
+            params=params.incline_feedback))
+        self.systems["incline_feedback"] = incline_feedback
+        feedback_sum = add("feedback_sum", Adder(2, NUM_NEURONS))
+        connect(incline.get_incline_output_port(), incline_feedback.get_incline_input_port())
+        connect(hip_feedback.get_feedback_output_port(), feedback_sum.get_input_port(0))
+        connect(incline_feedback.get_feedback_output_port(), feedback_sum.get_input_port(1))
+        connect(feedback_sum.get_output_port(), cpg.get_feedback_input_port())
         if controller == "neuromodulated":
             diffuser = add("diffuser", NeuromodulatorDiffuser(params=params.diffuser))
             self.systems["diffuser"] = diffuser
             connect(incline.get_incline_output_port(), diffuser.get_incline_input_port())
             connect(diffuser.get_concentrations_output_port(),
                     synapses.get_concentrations_input_port())
-            connect(hip_feedback.get_feedback_output_port(), cpg.get_feedback_input_port())
         else:
             no_nm = add("no_neuromodulators", ConstantVectorSource(np.zeros(NUM_NMS)))
-            incline_feedback = add("incline_feedback", InclineFeedback(
-                params=params.incline_feedback))
-            self.systems["incline_feedback"] = incline_feedback
-            feedback_sum = add("feedback_sum", Adder(2, NUM_NEURONS))
             connect(no_nm.get_output_port(), synapses.get_concentrations_input_port())
-            connect(incline.get_incline_output_port(), incline_feedback.get_incline_input_port())
-            connect(hip_feedback.get_feedback_output_port(), feedback_sum.get_input_port(0))
-            connect(incline_feedback.get_feedback_output_port(), feedback_sum.get_input_port(1))
-            connect(feedback_sum.get_output_port(), cpg.get_feedback_input_port())
         connect(cpg.get_y_output_port(), actuator.get_neuron_outputs_input_port())
         if cc.use_cocontraction:
             select = np.zeros((len(biped.joints), plant.num_multibody_states()))

@@ -284,6 +284,42 @@ def _diagram(args):
     print(write_diagram(built.diagram, args.out))
 
 
+# ------------------------------------------------------------------- plot-history
+def _add_plot_history(sub):
+    p = sub.add_parser("plot-history", help="draw fitness over generations",
+                       description="Draw fitness over generations from history.csv files "
+                                   "(or run folders). Several runs of one label are drawn "
+                                   "as their mean with a +-1 sd band.")
+    p.add_argument("runs", nargs="+", metavar="[LABEL=]RUN",
+                   help="history.csv or run folder; runs sharing a LABEL are averaged")
+    p.add_argument("--column", choices=("best", "mean"), default="best")
+    p.add_argument("--title", default="")
+    p.add_argument("--out", default="history.png")
+    p.set_defaults(func=_plot_history)
+
+
+def _plot_history(args):
+    from .evolution import HISTORY_NAME, read_history
+    from .plots import plot_histories
+    groups = {}
+    for spec in args.runs:
+        label, _, location = spec.rpartition("=")
+        path = Path(location)
+        if path.is_dir():
+            path = path / HISTORY_NAME
+        try:
+            history = read_history(path)
+        except FileNotFoundError:
+            raise UsageError(f"history not found: {path}") from None
+        except (ValueError, KeyError) as e:
+            raise UsageError(f"malformed history {path}: {e}") from None
+        if not history:
+            raise UsageError(f"empty history: {path}")
+        groups.setdefault(label or path.parent.name, []).append(history)
+    plot_histories(groups, args.out, title=args.title, column=args.column)
+    print(f"wrote {args.out}")
+
+
 # --------------------------------------------------------------------------- main
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="nmcpg", description=__doc__)
@@ -292,6 +328,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_simulate(sub)
     _add_diagram(sub)
     _add_evolve(sub)
+    _add_plot_history(sub)
     return parser
 
 

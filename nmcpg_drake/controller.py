@@ -56,5 +56,5 @@ def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
         actuator=ActuatorParams(gains=per_joint(genome, "p"), effort_limits=EFFORT_LIMITS,
                                 cocontraction=cocontraction),
         incline_feedback=InclineFeedbackParams(signal=genome.signal, w_e=genome.w_e,
-                                               w_f=genome.w_f),
+                                               w_f=genome.w_f, posture_gain=genome.posture_gain),
         stiffness=per_joint(genome, "k"))

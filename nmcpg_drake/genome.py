@@ -72,6 +72,7 @@ class Genome:
     wd_ankle_ext: float = _gene(1.0, 0.0, 2.0, "1", 1, "default external-input weight w_d")
     wd_ankle_flex: float = _gene(1.0, 0.0, 2.0, "1", 1, "default external-input weight w_d")
     feedback_gain: float = _gene(1.0, 0.0, 3.0, "1/rad", 1, "hip feedback gain k (eqs 4-5)")
+    posture_gain: float = _gene(0.0, 0.0, 5.0, "1/rad", 1, "incline -> torso posture reflex")
     p_torso: float = _gene(10.0, 0.0, 30.0, "N m", 1, "torque gain p")
     p_hip: float = _gene(10.0, 0.0, 30.0, "N m", 1, "torque gain p")
     p_knee: float = _gene(10.0, 0.0, 30.0, "N m", 1, "torque gain p")

@@ -1,4 +1,5 @@
-"""The monolithic baseline's fixed incline feedback to the hips (SPEC eqs 9-10)."""
+"""Fixed incline feedback: the monolithic baseline's to the hips (SPEC eqs 9-10), and a
+posture reflex to the torso oscillator (ours, in both controllers)."""
 
 from __future__ import annotations
 
@@ -8,7 +9,7 @@ import numpy as np
 from pydrake.systems.framework import LeafSystem
 
 from ._params import ParamsMixin
-from .network import HIPS, NUM_NEURONS, ext, flex
+from .network import HIPS, NUM_NEURONS, TORSO, ext, flex
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
@@ -16,19 +17,28 @@ class InclineFeedbackParams:
     signal: int  # 1, one of -1, 0, 1
     w_e: float  # 1/rad, extensor weight, >= 0; evolved in [0, 20]
     w_f: float  # 1/rad, flexor weight, >= 0; evolved in [0, 20]
+    posture_gain: float = 0.0  # 1/rad, torso posture reflex k_p, >= 0; evolved in [0, 5]
 
     def __post_init__(self):
         if self.signal not in (-1, 0, 1):
             raise ValueError(f"incline feedback signal must be -1, 0 or 1, got {self.signal}")
         if not (self.w_e >= 0 and self.w_f >= 0):
             raise ValueError("incline feedback weights w_e, w_f must be >= 0")
+        if not self.posture_gain >= 0:
+            raise ValueError(f"posture gain must be >= 0, got {self.posture_gain}")
 
 
 class InclineFeedback(ParamsMixin, LeafSystem):
-    """feed_Ie = +signal w_e incline (hip extensors), feed_If = -signal w_f incline (flexors).
+    """Feedback of the incline reading to the hip and torso oscillators.
 
-    The baseline's drop-in alternative to the diffuser and receptor synapses: its output is
-    added to the hip feedback.
+    Hips (the baseline, eqs 9-10): feed_Ie = +signal w_e incline to each hip extensor,
+    feed_If = -signal w_f incline to each flexor. In the baseline this is the drop-in
+    alternative to the diffuser and receptor synapses; the neuromodulated controller has
+    signal = 0.
+
+    Torso (our posture reflex; the study is silent): +k_p incline to the torso extensor,
+    -k_p incline to its flexor, so leaning forward drives the torso back (torso extension
+    leans it back). Its output is added to the hip feedback.
 
     .. pydrake_system::
 
@@ -42,7 +52,7 @@ class InclineFeedback(ParamsMixin, LeafSystem):
       incline (1): [0] incline reading (rad).
 
     Output ports:
-      feedback (14): feed per neuron (1); zero except the four hip neurons.
+      feedback (14): feed per neuron (1); zero except the hip and torso neurons.
     """
 
     def __init__(self, *, params: InclineFeedbackParams):
@@ -66,4 +76,6 @@ class InclineFeedback(ParamsMixin, LeafSystem):
         feed = np.zeros(NUM_NEURONS)
         feed[self._ext] = params.signal * params.w_e * incline
         feed[self._flex] = -params.signal * params.w_f * incline
+        feed[ext(TORSO)] = params.posture_gain * incline
+        feed[flex(TORSO)] = -params.posture_gain * incline
         output.SetFromVector(feed)

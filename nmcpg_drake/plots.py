@@ -42,3 +42,31 @@ def plot_walk(logs: dict, built, path, *, title: str = "") -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def plot_histories(groups: dict, path, *, title: str = "", column: str = "best") -> None:
+    """Fitness over generations: per group, the mean over its runs with a +-1 sd band
+    (the study's Figure 13 style); a group of one run is drawn as a line.
+
+    ``groups`` maps a label to a list of histories (lists of dicts from history.csv).
+    """
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for label, runs in groups.items():
+        length = min(len(run) for run in runs)
+        values = np.array([[row[column] for row in run[:length]] for run in runs])
+        generations = np.arange(length)
+        mean = values.mean(axis=0)
+        (line,) = ax.plot(generations, mean, label=f"{label} (n={len(runs)})")
+        if len(runs) > 1:
+            sd = values.std(axis=0)
+            ax.fill_between(generations, mean - sd, mean + sd, color=line.get_color(),
+                            alpha=0.25)
+    ax.set_xlabel("generation")
+    ax.set_ylabel(f"{column} fitness")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    if title:
+        ax.set_title(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

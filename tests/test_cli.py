@@ -91,3 +91,25 @@ def test_diagram_without_graphviz_writes_dot(tmp_path):
     assert out.returncode == 0, out.stderr
     assert "not found" in out.stdout
     assert "MatsuokaCpg" in (tmp_path / "d.dot").read_text()
+
+
+def test_evolve_resume_and_plot_history(tmp_path):
+    run = tmp_path / "run"
+    common = ["evolve", "--stage", "1", "--population", "4", "--seed", "3", "--duration", "1",
+              "--workers", "1", "--no-progress", "--out", run]
+    out = nmcpg(*common, "--generations", "1")
+    assert out.returncode == 0, out.stderr
+    assert {p.name for p in run.iterdir()} >= {"history.csv", "checkpoint.json", "champion.json"}
+    out = nmcpg(*common, "--generations", "2")  # the folder holds a run: refuse
+    assert out.returncode == 2 and "--resume" in out.stderr
+    out = nmcpg(*common, "--generations", "2", "--resume")
+    assert out.returncode == 0, out.stderr
+    assert len((run / "history.csv").read_text().splitlines()) == 3
+    champion = json.loads((run / "champion.json").read_text())
+    assert champion["metadata"]["command"].startswith("nmcpg evolve --stage 1")
+    png = tmp_path / "h.png"
+    out = nmcpg("plot-history", f"stage1={run}", f"stage1={run}", "--out", png)
+    assert out.returncode == 0, out.stderr
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    out = nmcpg("plot-history", tmp_path / "nothing", "--out", png)
+    assert out.returncode == 2 and "history not found" in out.stderr

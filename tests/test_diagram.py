@@ -27,6 +27,7 @@ def test_every_leaf_system_is_wired():
                            controller_config=ControllerConfig(log_period=0.0))
     dot = mono.diagram.GetGraphvizString(max_depth=1)
     assert "InclineFeedback" in dot and "NeuromodulatorDiffuser" not in dot
+    assert "InclineFeedback" in built.diagram.GetGraphvizString(max_depth=1)
 
 
 def test_trial_is_deterministic_and_diagram_reusable(runner, example_genome):

@@ -1,0 +1,168 @@
+"""The project's benchmark: where a trial's time goes, and what the GA's throughput is.
+
+Measured in one run (nothing here is a timed test):
+
+* bare plant: the same plant, contact model, time step and initial state driven by the
+  closed loop's recorded torques through Drake's C++ systems (a zero-order-hold
+  ``TrajectorySource``), no Python in the loop; microseconds per plant step;
+* full closed loop (every controller LeafSystem): microseconds per plant step, and the ratio;
+* a 30-s flat trial of the genome: wall time and real-time factor on one core;
+* the same trial at half the plant time step: distance and its relative difference;
+* one generation of early stage 1 (random genomes: many falls, early stops) with 1 and 2
+  workers: evaluations/s and parallel efficiency;
+* a per-system breakdown of one trial (cProfile of the Python callbacks; the rest is Drake's
+  C++: the plant's discrete step, contact, the framework).
+"""
+
+from __future__ import annotations
+
+import cProfile
+import dataclasses
+import os
+import pstats
+import time
+
+import numpy as np
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import TrajectorySource
+from pydrake.trajectories import PiecewisePolynomial
+
+from .biped import PlantConfig, add_biped
+from .builder import ControllerConfig, CpgBipedDiagram
+from .evaluation import LocalEvaluator
+from .evolution import Evolution, EvolutionConfig
+from .genome import Genome
+from .terrain import Terrain, TerrainConfig
+from .trial import TrialConfig, TrialRunner, initial_joint_angles
+
+CALLBACK_MODULES = {"matsuoka.py": "MatsuokaCpg", "hip_feedback.py": "HipFeedback",
+                    "incline_sensor.py": "InclineSensor", "diffuser.py": "NeuromodulatorDiffuser",
+                    "receptor_synapses.py": "ReceptorSynapses",
+                    "actuator.py": "AntagonisticActuator", "_params.py": "parameter look-ups"}
+
+
+@dataclasses.dataclass(kw_only=True)
+class BenchConfig:
+    duration: float = 30.0  # s, simulated time of the trials
+    generation_size: int = 100  # individuals in the throughput generation
+    workers: tuple = (1, 2)  # worker counts for the throughput generation
+    seed: int = 0
+
+
+def _closed_loop(genome, controller, *, duration, time_step, log_period):
+    built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
+                            plant_config=PlantConfig(time_step=time_step),
+                            controller_config=ControllerConfig(log_period=log_period))
+    runner = TrialRunner(built)
+    result = runner.run(genome, TrialConfig(duration=duration))
+    return built, runner, result
+
+
+def _bare_plant(result_logs, built, genome, *, duration, time_step) -> float:
+    """Seconds of wall time per plant step, the plant driven by recorded torques."""
+    control_period = built.controller_config.control_period
+    times = result_logs["time"]
+    torques = result_logs["torques"]
+    builder = DiagramBuilder()
+    biped = add_biped(builder, terrain=Terrain.from_config(TerrainConfig(kind="flat")),
+                      config=PlantConfig(time_step=time_step))
+    # Torques change only at control updates: a zero-order hold reproduces them exactly.
+    source = builder.AddSystem(TrajectorySource(PiecewisePolynomial.ZeroOrderHold(
+        np.append(times, times[-1] + control_period), np.hstack([torques, torques[:, -1:]]))))
+    builder.Connect(source.get_output_port(), biped.plant.get_actuation_input_port())
+    builder.ExportInput(biped.plant.get_applied_spatial_force_input_port(), "push")
+    diagram = builder.Build()
+    simulator = Simulator(diagram)
+    context = simulator.get_mutable_context()
+    diagram.get_input_port(0).FixValue(context, [])
+    biped.set_joint_impedance(context, stiffness=built.params_for(genome).stiffness,
+                              damping=[j.default_damping() for j in biped.joints])
+    biped.set_pose(context, joint_angles=initial_joint_angles(TrialConfig()),
+                   forward_velocity=TrialConfig().forward_velocity)
+    simulator.Initialize()
+    start = time.perf_counter()
+    simulator.AdvanceTo(duration)
+    return (time.perf_counter() - start) / (duration / time_step)
+
+
+def per_system_breakdown(runner, genome, duration) -> dict:
+    profile = cProfile.Profile()
+    start = time.perf_counter()
+    profile.enable()
+    runner.run(genome, TrialConfig(duration=duration))
+    profile.disable()
+    wall = time.perf_counter() - start
+    stats = pstats.Stats(profile)
+    seconds = {name: 0.0 for name in CALLBACK_MODULES.values()}
+    for (filename, _line, _func), (_cc, _nc, tottime, _ct, _callers) in stats.stats.items():
+        base = os.path.basename(filename)
+        if base in CALLBACK_MODULES and "nmcpg_drake" in filename:
+            seconds[CALLBACK_MODULES[base]] += tottime
+    python = sum(seconds.values())
+    seconds["Drake C++ (plant, contact, framework) and numpy"] = max(wall - python, 0.0)
+    return {"profiled_wall_s": wall,
+            "fraction": {name: value / wall for name, value in seconds.items()}}
+
+
+def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulated",
+        progress=print) -> dict:
+    out = {"genome_controller": controller, "duration_s": config.duration}
+    time_step = PlantConfig().time_step
+    progress("closed loop, logging torques ...")
+    built, _, logged = _closed_loop(genome, controller, duration=config.duration,
+                                    time_step=time_step,
+                                    log_period=ControllerConfig().control_period)
+    progress("closed loop, no logging ...")
+    _, runner, trial = _closed_loop(genome, controller, duration=config.duration,
+                                    time_step=time_step, log_period=0.0)
+    closed_us = trial.wall_time_s / (trial.sim_time_s / time_step) * 1e6
+    progress("bare plant ...")
+    bare_us = _bare_plant(logged.logs, built, genome, duration=logged.sim_time_s,
+                          time_step=time_step) * 1e6
+    out["plant_time_step_s"] = time_step
+    out["bare_plant_us_per_step"] = bare_us
+    out["closed_loop_us_per_step"] = closed_us
+    out["closed_over_bare"] = closed_us / bare_us
+    out["trial"] = {"distance_m": trial.distance_m, "fell": trial.fell,
+                    "sim_time_s": trial.sim_time_s, "wall_time_s": trial.wall_time_s,
+                    "real_time_factor": trial.real_time_factor}
+    progress("half time step ...")
+    _, _, half = _closed_loop(genome, controller, duration=config.duration,
+                              time_step=time_step / 2, log_period=0.0)
+    out["half_step"] = {"time_step_s": time_step / 2, "distance_m": half.distance_m,
+                        "fell": half.fell,
+                        "relative_difference": abs(half.distance_m - trial.distance_m)
+                        / max(abs(trial.distance_m), 1e-9)}
+    progress("per-system breakdown ...")
+    out["breakdown"] = per_system_breakdown(runner, genome, min(config.duration, 10.0))
+    throughput = {}
+    for workers in config.workers:
+        progress(f"one early stage-1 generation, {workers} worker(s) ...")
+        evaluator = LocalEvaluator(workers)
+        try:
+            evaluator.map([(Genome().to_dict(), "neuromodulated", 1, 0.1)] * workers)  # warm
+            evolution = Evolution(EvolutionConfig(population=config.generation_size,
+                                                  generations=1, seed=config.seed,
+                                                  duration=config.duration),
+                                  out_dir=_scratch_dir(workers), evaluator=evaluator)
+            start = time.perf_counter()
+            population = evolution._initial_population(np.random.default_rng(config.seed))
+            fitness, _, evaluations = evolution._evaluate(population)
+            wall = time.perf_counter() - start
+        finally:
+            evaluator.close()
+        throughput[workers] = {"evaluations": evaluations, "wall_s": wall,
+                               "evaluations_per_s": evaluations / wall,
+                               "mean_fitness": float(np.mean(fitness))}
+    out["generation"] = throughput
+    if 1 in throughput and len(throughput) > 1:
+        top = max(throughput)
+        out["parallel_efficiency"] = (throughput[top]["evaluations_per_s"]
+                                      / (top * throughput[1]["evaluations_per_s"]))
+    return out
+
+
+def _scratch_dir(workers):
+    import tempfile
+    return tempfile.mkdtemp(prefix=f"nmcpg_bench_{workers}_")
