@@ -59,8 +59,8 @@ def _closed_loop(genome, controller, *, duration, time_step, log_period):
     return built, runner, result
 
 
-def _bare_plant(result_logs, built, genome, *, duration, time_step) -> float:
-    """Seconds of wall time per plant step, the plant driven by recorded torques."""
+def _bare_plant(result_logs, built, genome, *, duration, time_step) -> tuple[float, float]:
+    """(wall seconds per plant step, final waist x) with the plant driven by recorded torques."""
     control_period = built.controller_config.control_period
     times = result_logs["time"]
     torques = result_logs["torques"]
@@ -68,8 +68,12 @@ def _bare_plant(result_logs, built, genome, *, duration, time_step) -> float:
     biped = add_biped(builder, terrain=Terrain.from_config(TerrainConfig(kind="flat")),
                       config=PlantConfig(time_step=time_step))
     # Torques change only at control updates: a zero-order hold reproduces them exactly.
+    # The logger samples at t_k = k P before that instant's update, so sample k holds the
+    # torque the plant used over (t_{k-1}, t_k]; the breaks sit half a period early.
+    breaks = np.concatenate([[0.0], times[1:] - control_period / 2,
+                             [times[-1] + control_period / 2]])
     source = builder.AddSystem(TrajectorySource(PiecewisePolynomial.ZeroOrderHold(
-        np.append(times, times[-1] + control_period), np.hstack([torques, torques[:, -1:]]))))
+        breaks, np.hstack([torques, torques[:, -1:]]))))
     builder.Connect(source.get_output_port(), biped.plant.get_actuation_input_port())
     builder.ExportInput(biped.plant.get_applied_spatial_force_input_port(), "push")
     diagram = builder.Build()
@@ -83,7 +87,9 @@ def _bare_plant(result_logs, built, genome, *, duration, time_step) -> float:
     simulator.Initialize()
     start = time.perf_counter()
     simulator.AdvanceTo(duration)
-    return (time.perf_counter() - start) / (duration / time_step)
+    wall = time.perf_counter() - start
+    q = biped.plant.GetPositions(biped.plant.GetMyContextFromRoot(context))
+    return wall / (duration / time_step), float(biped.base_xz(q)[0])
 
 
 def per_system_breakdown(runner, genome, duration) -> dict:
@@ -118,8 +124,12 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
                                     time_step=time_step, log_period=0.0)
     closed_us = trial.wall_time_s / (trial.sim_time_s / time_step) * 1e6
     progress("bare plant ...")
-    bare_us = _bare_plant(logged.logs, built, genome, duration=logged.sim_time_s,
-                          time_step=time_step) * 1e6
+    bare_s, bare_x = _bare_plant(logged.logs, built, genome, duration=logged.sim_time_s,
+                                 time_step=time_step)
+    bare_us = bare_s * 1e6
+    # The replay is the same simulation: it ends where the closed loop ended.
+    out["bare_plant_replay_x_m"] = bare_x
+    out["closed_loop_x_m"] = float(built.biped.base_xz(logged.logs["plant_state"][:, -1])[0])
     out["plant_time_step_s"] = time_step
     out["bare_plant_us_per_step"] = bare_us
     out["closed_loop_us_per_step"] = closed_us

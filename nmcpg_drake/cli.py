@@ -320,6 +320,61 @@ def _plot_history(args):
     print(f"wrote {args.out}")
 
 
+# -------------------------------------------------------------------------- bench
+def _add_bench(sub):
+    p = sub.add_parser("bench", help="measure where the time goes (see nmcpg_drake/bench.py)",
+                       description="The project's benchmark: bare plant vs closed loop per "
+                                   "plant step, a 30-s trial's real-time factor, the half-step "
+                                   "trial, a generation's throughput with 1 and 2 workers, a "
+                                   "per-system breakdown.")
+    p.add_argument("--genome", default="stage1", help="genome file or shipped name")
+    p.add_argument("--duration", type=_positive, default=30.0, help="trial length, s")
+    p.add_argument("--generation-size", type=int, default=100)
+    p.add_argument("--workers", type=int, nargs="+", default=[1, 2])
+    p.add_argument("--out", help="also write the JSON here")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(func=_bench)
+
+
+def _bench(args):
+    from .bench import BenchConfig, run
+    if args.generation_size < 4:
+        raise UsageError("--generation-size must be >= 4")
+    if any(w < 1 for w in args.workers):
+        raise UsageError("--workers must be >= 1")
+    genome_file = resolve_genome(args.genome)
+    quiet = args.json
+    result = run(config=BenchConfig(duration=args.duration,
+                                    generation_size=args.generation_size,
+                                    workers=tuple(args.workers)),
+                 genome=genome_file.genome, controller=genome_file.controller,
+                 progress=(lambda _: None) if quiet else
+                 (lambda message: print(message, file=sys.stderr)))
+    result["genome"] = str(args.genome)
+    text = json.dumps(result, indent=2)
+    if args.out:
+        from .genome import atomic_write_text
+        atomic_write_text(args.out, text + "\n")
+    if quiet:
+        print(text)
+        return
+    trial = result["trial"]
+    print(f"bare plant          {result['bare_plant_us_per_step']:8.1f} us/step")
+    print(f"closed loop         {result['closed_loop_us_per_step']:8.1f} us/step "
+          f"(x{result['closed_over_bare']:.2f})")
+    print(f"{args.duration:g}-s trial        {trial['wall_time_s']:8.2f} s wall, "
+          f"{trial['real_time_factor']:.1f}x real time, {trial['distance_m']:.2f} m")
+    half = result["half_step"]
+    print(f"half time step      {half['distance_m']:8.2f} m "
+          f"({100 * half['relative_difference']:.1f}% difference)")
+    for workers, row in result["generation"].items():
+        print(f"generation, {workers} worker(s) {row['evaluations_per_s']:6.2f} evaluations/s")
+    if "parallel_efficiency" in result:
+        print(f"parallel efficiency {100 * result['parallel_efficiency']:8.1f} %")
+    for name, fraction in result["breakdown"]["fraction"].items():
+        print(f"  {name:<48} {100 * fraction:5.1f} %")
+
+
 # --------------------------------------------------------------------------- main
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="nmcpg", description=__doc__)
@@ -329,6 +384,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_diagram(sub)
     _add_evolve(sub)
     _add_plot_history(sub)
+    _add_bench(sub)
     return parser
 
 
