@@ -195,7 +195,8 @@ def _simulate(args):
         if args.gait:
             g = summary["gait"]
             print(f"gait: {g['steps']} steps ({g.get('steps_left', 0)} left, "
-                  f"{g.get('steps_right', 0)} right), alternation {g.get('alternation', 0):.2f}, "
+                  f"{g.get('steps_right', 0)} right, {g.get('scuffs', 0)} scuffs), alternation "
+                  f"{g.get('alternation', 0):.2f}, "
                   f"flight {g.get('flight_fraction', 0):.2f}, speed {g.get('speed_mps', 0):.2f} m/s")
         for path in outputs:
             print(f"wrote {path}")

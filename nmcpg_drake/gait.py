@@ -1,7 +1,7 @@
 """Gait metrics from a trial's logs: steps, alternation, flight, slip, speed.
 
-A foot is in stance while its contact force exceeds ``contact_threshold`` (N). A touchdown is
-a swing-to-stance transition. The metrics tell a walk (alternating touchdowns, little
+A foot is in stance while its contact force exceeds ``contact_threshold`` (N); gaps shorter
+than ``min_swing_s`` are closed. A touchdown is a swing-to-stance transition. The metrics tell a walk (alternating touchdowns, little
 flight, stance feet that do not slide, waist high) from a hop, a slide or a crawl.
 """
 
@@ -13,8 +13,14 @@ from .biped import UPRIGHT_WAIST_HEIGHT_M
 
 
 def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
-                 settle_time: float = 1.0) -> dict:
-    """Metrics over the logged samples after ``settle_time`` (s)."""
+                 settle_time: float = 1.0, min_swing_s: float = 0.06,
+                 min_stance_s: float = 0.1) -> dict:
+    """Metrics over the logged samples after ``settle_time`` (s).
+
+    Gaps in a foot's contact shorter than ``min_swing_s`` are closed first, so contact
+    chatter within one stance (a bouncing heel) does not count as steps; a contact shorter
+    than ``min_stance_s`` is a scuff of the swinging foot, counted apart from the steps.
+    """
     t = logs["time"]
     keep = t >= settle_time
     if keep.sum() < 3:
@@ -36,9 +42,21 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
                                           plant.world_frame())
             sole_x[i, :, k] = p[0]
     touchdowns = []
+    scuffs = 0
+    bouts = np.array([_close_gaps(stance[i], t, min_swing_s) for i in range(2)])
     for i in range(2):
-        for k in np.nonzero(~stance[i, :-1] & stance[i, 1:])[0] + 1:
-            touchdowns.append((t[k], i))
+        starts = np.nonzero(~bouts[i, :-1] & bouts[i, 1:])[0] + 1
+        ends = np.nonzero(bouts[i, :-1] & ~bouts[i, 1:])[0] + 1
+        for k in starts:
+            later = ends[ends > k]
+            if not len(later):  # a stance cut short by the end of the log: a step if long
+                if t[-1] - t[k] >= min_stance_s:
+                    touchdowns.append((t[k], i))
+                continue
+            if t[later[0]] - t[k] < min_stance_s:
+                scuffs += 1  # a brief touch of a swinging foot, not a step
+            else:
+                touchdowns.append((t[k], i))
     touchdowns.sort()
     sides = [side for _, side in touchdowns]
     alternations = sum(a != b for a, b in zip(sides, sides[1:]))
@@ -56,6 +74,7 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
         "steps": len(touchdowns),
         "steps_left": sides.count(0),
         "steps_right": sides.count(1),
+        "scuffs": scuffs,
         "alternation": alternations / max(len(sides) - 1, 1),
         "flight_fraction": float(np.mean(~stance[0] & ~stance[1])),
         "double_support_fraction": float(np.mean(stance[0] & stance[1])),
@@ -64,3 +83,20 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
         "speed_mps": float(distance / duration) if duration > 0 else 0.0,
         "cadence_steps_per_s": len(touchdowns) / duration if duration > 0 else 0.0,
     }
+
+
+def _close_gaps(on: np.ndarray, t: np.ndarray, min_gap: float) -> np.ndarray:
+    """``on`` with its runs of False shorter than ``min_gap`` (s) between Trues set True."""
+    out = on.copy()
+    k = 0
+    n = len(on)
+    while k < n:
+        if not on[k]:
+            start = k
+            while k < n and not on[k]:
+                k += 1
+            if start > 0 and k < n and t[k] - t[start] < min_gap:
+                out[start:k] = True
+        else:
+            k += 1
+    return out

@@ -70,3 +70,54 @@ def plot_histories(groups: dict, path, *, title: str = "", column: str = "best")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def body_points(built, q) -> dict:
+    """World x-z of the stick figure's points for plant positions q."""
+    plant = built.biped.plant
+    context = plant.CreateDefaultContext()
+    plant.SetPositions(context, q)
+    world = plant.world_frame()
+
+    def at(body, offset):
+        p = plant.CalcPointsPositions(context, plant.GetBodyByName(body).body_frame(),
+                                      np.array(offset, float).reshape(3, 1), world)
+        return p[0, 0], p[2, 0]
+
+    points = {"head": at("torso", [0, 0, 0.56]), "neck": at("torso", [0, 0, 0])}
+    for side in ("left", "right"):
+        points[f"{side}_hip"] = at(f"{side}_thigh", [0, 0, 0])
+        points[f"{side}_knee"] = at(f"{side}_shank", [0, 0, 0])
+        points[f"{side}_ankle"] = at(f"{side}_foot", [0, 0, 0])
+        points[f"{side}_heel"] = at(f"{side}_foot", [-0.03, 0, -0.05])
+        points[f"{side}_toe"] = at(f"{side}_foot", [0.07, 0, -0.05])
+    return points
+
+
+def plot_stick_figures(logs: dict, built, path, *, times, title: str = "") -> None:
+    """Snapshots of the robot at the given times, drawn along the ground (Figure 5 style)."""
+    t = logs["time"]
+    nq = built.biped.plant.num_positions()
+    fig, ax = plt.subplots(figsize=(11, 3.2))
+    colors = {"left": "tab:green", "right": "tab:orange"}
+    xs = []
+    for k, when in enumerate(times):
+        i = int(np.argmin(np.abs(t - when)))
+        pts = body_points(built, logs["plant_state"][:nq, i])
+        shade = 0.3 + 0.7 * k / max(len(times) - 1, 1)
+        ax.plot(*zip(pts["neck"], pts["head"]), color=(0.2, 0.3, 0.7, shade), lw=3)
+        for side, color in colors.items():
+            chain = [pts[f"{side}_hip"], pts[f"{side}_knee"], pts[f"{side}_ankle"],
+                     pts[f"{side}_heel"], pts[f"{side}_toe"], pts[f"{side}_ankle"]]
+            ax.plot(*zip(*chain), color=color, alpha=shade, lw=2)
+        xs += [p[0] for p in pts.values()]
+    ground_x = np.linspace(min(xs) - 0.3, max(xs) + 0.3, 200)
+    ax.plot(ground_x, built.terrain.height(ground_x), "k-", lw=1)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("z (m)")
+    if title:
+        ax.set_title(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

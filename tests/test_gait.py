@@ -1,0 +1,58 @@
+"""Gait metrics on hand-made contact patterns."""
+
+import numpy as np
+import pytest
+
+from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
+from nmcpg_drake.gait import _close_gaps, gait_metrics
+
+
+@pytest.fixture(scope="module")
+def built():
+    return CpgBipedDiagram(controller_config=ControllerConfig(log_period=0.0))
+
+
+def logs_for(pattern: str, built, dt=0.01, speed=0.5):
+    """pattern: one character per sample: L, R, B (both) or . (none)."""
+    n = len(pattern)
+    t = np.arange(n) * dt
+    forces = np.zeros((2, n))
+    for k, c in enumerate(pattern):
+        forces[0, k] = 50.0 if c in "LB" else 0.0
+        forces[1, k] = 50.0 if c in "RB" else 0.0
+    plant = built.biped.plant
+    state = np.zeros((plant.num_multibody_states(), n))
+    state[0] = speed * t  # waist moving forward at `speed`
+    state[1] = -1.0  # waist 1 m up (the planar joint's y points down)
+    return {"time": t, "foot_forces": forces, "plant_state": state}
+
+
+def test_alternating_walk(built):
+    stride = "L" * 30 + "B" * 5 + "R" * 30 + "B" * 5
+    m = gait_metrics(logs_for(stride * 6, built), built, settle_time=0.0)
+    assert m["steps"] == 11  # every touchdown after the first stance
+    assert m["alternation"] == 1.0 and m["scuffs"] == 0
+    assert m["flight_fraction"] == 0.0
+    assert m["double_support_fraction"] == pytest.approx(10 / 70, abs=0.01)
+    assert m["speed_mps"] == pytest.approx(0.5)
+
+
+def test_chatter_is_closed_and_scuffs_are_not_steps(built):
+    # Left stance with a 20-ms gap (chatter); the right foot scuffs for 30 ms mid-swing.
+    stride = "L" * 10 + "." * 2 + "L" * 10 + "B" * 3 + "L" * 10 + "R" * 30 + "B" * 5
+    m = gait_metrics(logs_for(stride * 5, built), built, settle_time=0.0)
+    assert m["scuffs"] == 5
+    assert (m["steps_left"], m["steps_right"]) == (4, 5)
+    assert m["alternation"] == 1.0
+
+
+def test_hopping_has_flight(built):
+    hop = "B" * 20 + "." * 20
+    m = gait_metrics(logs_for(hop * 5, built), built, settle_time=0.0)
+    assert m["flight_fraction"] == pytest.approx(0.5, abs=0.03)
+
+
+def test_close_gaps():
+    t = np.arange(8) * 0.01
+    on = np.array([1, 0, 0, 1, 1, 0, 0, 0], bool)
+    np.testing.assert_array_equal(_close_gaps(on, t, 0.025), [1, 1, 1, 1, 1, 0, 0, 0])
