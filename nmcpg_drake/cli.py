@@ -376,6 +376,62 @@ def _bench(args):
         print(f"  {name:<48} {100 * fraction:5.1f} %")
 
 
+# ------------------------------------------------------------------------ analyze
+def _add_analyze(sub):
+    p = sub.add_parser("analyze", help="analyses of an evolved gait",
+                       description="Analyses of an evolved gait.")
+    kinds = p.add_subparsers(dest="analysis", required=True, parser_class=_Parser)
+    lc = kinds.add_parser("limit-cycle", help="Poincare return map, fixed point, Floquet "
+                                              "multipliers",
+                          description="Find the gait's periodic orbit (touchdown section) "
+                                      "and its Floquet multipliers.")
+    lc.add_argument("genome", help="genome file or shipped name")
+    lc.add_argument("--terrain", default="flat", help="flat (the only one with a cyclic "
+                                                      "forward position)")
+    lc.add_argument("--foot", choices=("left", "right"), default="left")
+    lc.add_argument("--settle-time", type=_positive, default=20.0, help="s walked first")
+    lc.add_argument("--iterations", type=int, default=20)
+    lc.add_argument("--newton-steps", type=int, default=2)
+    lc.add_argument("--eps", type=_positive, default=1e-4, help="relative difference step")
+    lc.add_argument("--figures", metavar="DIR", help="write the figures here")
+    lc.add_argument("--json", action="store_true")
+    lc.set_defaults(func=_analyze_limit_cycle)
+
+
+def _analyze_limit_cycle(args):
+    from .gait_cycle import analyze
+    from .limit_cycle import SectionNotReached
+    if args.terrain != "flat":
+        raise UsageError(f"limit-cycle analysis needs --terrain flat, got {args.terrain!r}")
+    genome_file = resolve_genome(args.genome)
+    try:
+        result = analyze(genome_file.genome, controller=genome_file.controller,
+                         foot=args.foot, settle_time=args.settle_time,
+                         iterations=args.iterations, newton_steps=args.newton_steps,
+                         eps=args.eps,
+                         progress=None if args.json else (lambda m: print(m, file=sys.stderr)))
+    except (ValueError, SectionNotReached) as e:
+        raise UsageError(str(e)) from None
+    if args.figures:
+        from .builder import ControllerConfig, CpgBipedDiagram
+        from .plots import plot_limit_cycle
+        from .trial import TrialConfig, TrialRunner
+        built = CpgBipedDiagram(controller=genome_file.controller,
+                                controller_config=ControllerConfig(log_period=0.005))
+        logs = TrialRunner(built).run(genome_file.genome,
+                                      TrialConfig(duration=args.settle_time)).logs
+        result["figures"] = [str(p) for p in plot_limit_cycle(result, logs, built, args.figures)]
+    result["genome"] = str(args.genome)
+    if args.json:
+        print(json.dumps(result))
+        return
+    print(f"period {result['period_s']:.3f} s, step {result['step_length_m']:.3f} m, speed "
+          f"{result['speed_mps']:.3f} m/s")
+    print(f"fixed-point residual {result['fixed_point_residual']:.2e} (relative to the "
+          f"state's scale); max |multiplier| {result['max_abs_multiplier']:.3g}: "
+          f"{'orbitally stable' if result['orbitally_stable'] else 'not stable'}")
+
+
 # --------------------------------------------------------------------------- main
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="nmcpg", description=__doc__)
@@ -386,6 +442,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_evolve(sub)
     _add_plot_history(sub)
     _add_bench(sub)
+    _add_analyze(sub)
     return parser
 
 
@@ -395,7 +452,7 @@ def main(argv=None) -> int:
     try:
         args.func(args)
     except UsageError as e:
-        print(f"nmcpg {args.command}: error: {e}", file=sys.stderr)
+        print(f"nmcpg {args.command}: error: {' '.join(str(e).split())}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print(f"nmcpg {args.command}: interrupted", file=sys.stderr)

@@ -67,9 +67,19 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
     planted = stance[:, :-1] & stance[:, 1:]
     slip = float(np.mean(foot_speed[planted])) if planted.any() else float("nan")
     duration = t[-1] - t[0]
+    # Mechanical cost of transport: positive and negative joint work alike, per weight and
+    # distance: sum |tau . qdot| dt / (m g d).
+    cost_of_transport = float("nan")
+    if "torques" in logs:
+        qdot = state[biped.joint_velocity_indices]
+        power = np.abs(logs["torques"][:, keep] * qdot).sum(axis=0)
+        work = float(np.sum(0.5 * (power[1:] + power[:-1]) * dt))
+        mass = plant.CalcTotalMass(context)
     terrain = built.terrain
     height_ratio = (waist[1] - terrain.height(waist[0])) / UPRIGHT_WAIST_HEIGHT_M
     distance = terrain.distance_along(waist[0][-1]) - terrain.distance_along(waist[0][0])
+    if "torques" in logs and distance > 0:
+        cost_of_transport = work / (mass * 9.81 * distance)
     return {
         "steps": len(touchdowns),
         "steps_left": sides.count(0),
@@ -78,6 +88,8 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
         "alternation": alternations / max(len(sides) - 1, 1),
         "flight_fraction": float(np.mean(~stance[0] & ~stance[1])),
         "double_support_fraction": float(np.mean(stance[0] & stance[1])),
+        "duty_factor": float(np.mean(bouts)),
+        "mechanical_cost_of_transport": cost_of_transport,
         "stance_foot_slip_mps": slip,
         "mean_waist_height_ratio": float(np.mean(height_ratio)),
         "speed_mps": float(distance / duration) if duration > 0 else 0.0,

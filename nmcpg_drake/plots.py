@@ -121,3 +121,50 @@ def plot_stick_figures(logs: dict, built, path, *, times, title: str = "") -> No
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def plot_limit_cycle(analysis: dict, logs: dict, built, out_dir) -> list:
+    """Hip phase portraits, the return map's convergence, multipliers on the unit circle."""
+    from pathlib import Path
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    paths = []
+    biped = built.biped
+    q = logs["plant_state"][biped.joint_position_indices]
+    v = logs["plant_state"][biped.joint_velocity_indices]
+    keep = logs["time"] > logs["time"][-1] / 2
+    fig, ax = plt.subplots(figsize=(5, 4))
+    for j, side in ((HIP_L, "left"), (HIP_R, "right")):
+        ax.plot(-q[j, keep], -v[j, keep], lw=0.8, label=f"{side} hip")
+    ax.set_xlabel("hip flexion (rad)")
+    ax.set_ylabel("hip flexion rate (rad/s)")
+    ax.legend()
+    ax.set_title("hip phase portraits (second half of the walk)")
+    fig.tight_layout()
+    paths.append(out_dir / "hip_phase_portraits.png")
+    fig.savefig(paths[-1], dpi=110)
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(5, 3.5))
+    ax.semilogy(analysis["convergence"], "o-")
+    ax.set_xlabel("return-map iteration (then Newton steps)")
+    ax.set_ylabel("|P(x) - x| / scale")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    paths.append(out_dir / "return_map_convergence.png")
+    fig.savefig(paths[-1], dpi=110)
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(4.5, 4.5))
+    circle = np.linspace(0, 2 * np.pi, 300)
+    ax.plot(np.cos(circle), np.sin(circle), "k-", lw=0.8)
+    m = np.array(analysis["floquet_multipliers"]).reshape(-1, 2)
+    ax.plot(m[:, 0], m[:, 1], "x", color="tab:red")
+    lim = max(1.2, float(np.max(np.abs(m))) * 1.1) if len(m) else 1.2
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(-lim, lim)
+    ax.set_aspect("equal")
+    ax.set_title(f"Floquet multipliers (max |m| = {analysis['max_abs_multiplier']:.3g})")
+    fig.tight_layout()
+    paths.append(out_dir / "floquet_multipliers.png")
+    fig.savefig(paths[-1], dpi=110)
+    plt.close(fig)
+    return paths

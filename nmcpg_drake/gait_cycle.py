@@ -1,0 +1,133 @@
+"""The evolved gait as a limit cycle: the biped's Poincare return map at a foot's touchdown.
+
+The analysed state is the whole diagram state but the forward position (a cyclic
+coordinate on flat ground): the plant's other positions and its velocities, and the CPG's
+membrane potentials and adaptation states (the diffuser and synapses have no state). The
+section is the chosen foot's touchdown ahead of the waist: the height of its lowest sole
+sphere above the ground falling through 0 while the foot is in front of the waist (a scuff
+of the swinging foot under or behind the body does not count), located between plant steps
+by interpolation
+(``limit_cycle.return_map``). The simulation itself detects it, every plant step.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .biped import SOLE_SPHERE_RADIUS_M
+from .builder import ControllerConfig, CpgBipedDiagram
+from .genome import Genome
+from .limit_cycle import DrakeFlow, find_limit_cycle
+from .terrain import TerrainConfig
+from .trial import TrialConfig, TrialRunner
+
+
+class BipedFlow(DrakeFlow):
+    """A DrakeFlow over a built biped diagram, for one genome."""
+
+    def __init__(self, built: CpgBipedDiagram, genome: Genome, *, foot: str = "left",
+                 min_return_time: float = 0.3):
+        if built.biped.base != "planar":
+            raise ValueError("the limit-cycle analysis needs the planar base")
+        if not built.terrain.is_uniform or built.terrain.segments[0][1] != 0.0:
+            raise ValueError("the limit-cycle analysis needs flat ground (forward position "
+                             "is then a cyclic coordinate)")
+        self.built = built
+        self.genome = genome
+        runner = TrialRunner(built)
+        self.runner = runner
+        plant = built.biped.plant
+        self._plant = plant
+        self._plant_context = plant.GetMyMutableContextFromRoot(runner.context)
+        cpg = built.systems["cpg"]
+        self._cpg = cpg
+        self._cpg_context = cpg.GetMyMutableContextFromRoot(runner.context)
+        self._nq = plant.num_positions()
+        self._foot = built.biped.feet[0 if foot == "left" else 1]
+        self._sole = built.biped.sole_points
+        self._query_context = plant.CreateDefaultContext()
+        trial = TrialConfig()
+        super().__init__(runner.simulator, dt=built.plant_config.time_step,
+                         get_state=self._get_state, set_state=self._set_state,
+                         section=self._foot_height, direction=-1,
+                         min_return_time=min_return_time,
+                         reset=lambda context: runner.reset(genome, trial))
+
+    @property
+    def size(self) -> int:
+        return self._nq - 1 + self._plant.num_velocities() + 2 * self._cpg.num_neurons
+
+    def forward_position(self) -> float:
+        return float(self._plant.GetPositions(self._plant_context)[0])
+
+    def _get_state(self, context):
+        q = self._plant.GetPositions(self._plant_context)
+        v = self._plant.GetVelocities(self._plant_context)
+        return np.concatenate([q[1:], v, self._cpg.get_state(self._cpg_context)])
+
+    def _set_state(self, context, x):
+        nq, nv = self._nq, self._plant.num_velocities()
+        self._plant.SetPositions(self._plant_context, np.concatenate([[0.0], x[:nq - 1]]))
+        self._plant.SetVelocities(self._plant_context, x[nq - 1:nq - 1 + nv])
+        self._cpg.set_state(self._cpg_context, x[nq - 1 + nv:])
+
+    def _foot_height(self, x) -> float:
+        q = np.concatenate([[0.0], x[:self._nq - 1]])
+        self._plant.SetPositions(self._query_context, q)
+        p = self._plant.CalcPointsPositions(self._query_context, self._foot.body_frame(),
+                                            self._sole, self._plant.world_frame())
+        # Only a touchdown ahead of the waist (x = 0 here) is the section: a swinging foot
+        # that scuffs the ground under or behind the body is not a heel strike.
+        if np.max(p[0]) <= 0.0:
+            return 1.0
+        return float(np.min(p[2]) - SOLE_SPHERE_RADIUS_M)  # flat ground at z = 0
+
+
+def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "left",
+            settle_time: float = 20.0, iterations: int = 20, newton_steps: int = 2,
+            eps: float = 1e-4, progress=None) -> dict:
+    """Limit-cycle analysis of a genome's flat-ground gait; a dict of the results."""
+    built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
+                            controller_config=ControllerConfig(log_period=0.0))
+    flow = BipedFlow(built, genome, foot=foot)
+    runner = flow.runner
+    # Walk from the standard start until the gait has settled, then start on the section.
+    result = runner.run(genome, TrialConfig(duration=settle_time))
+    if result.fell or result.failed:
+        raise ValueError(f"the gait falls within {settle_time} s: no limit cycle to analyse")
+    x0 = flow.state()
+    # Scale of each coordinate: its range over a few strides (floored).
+    samples = []
+    flow.start(x0)
+    for _ in range(int(2.0 / flow.dt)):
+        flow.advance()
+        samples.append(flow.state())
+    samples = np.array(samples)
+    scale = np.maximum(np.ptp(samples, axis=0), 1e-3)
+    # Land on the section first.
+    from .limit_cycle import return_map
+    x0, _ = return_map(flow, x0, max_time=5.0)
+    cycle = find_limit_cycle(flow, x0, scale=scale, max_time=5.0, iterations=iterations,
+                             newton_steps=newton_steps, eps=eps, progress=progress)
+    # Forward travel over one period from the fixed point.
+    flow.start(cycle.fixed_point)
+    while flow.context.get_time() < cycle.period - 1e-12:
+        flow.advance()
+    travel = flow.forward_position()
+    return {
+        "period_s": cycle.period,
+        "step_length_m": travel / 2,
+        "stride_length_m": travel,
+        "speed_mps": travel / cycle.period,
+        "fixed_point_residual": cycle.residual,
+        "floquet_multipliers": [[float(m.real), float(m.imag)] for m in cycle.multipliers],
+        "floquet_multipliers_check": [[float(m.real), float(m.imag)]
+                                      for m in cycle.multipliers_check],
+        "max_abs_multiplier": cycle.max_abs_multiplier,
+        "orbitally_stable": cycle.orbitally_stable,
+        "convergence": cycle.convergence,
+        "state_size": flow.size,
+        "difference_step": eps,
+    }
+
+

@@ -1,0 +1,195 @@
+"""Limit cycles of simulated systems: Poincare return map, fixed point, Floquet multipliers.
+
+The same code serves any system simulated by Drake, through a small :class:`Flow` adapter:
+
+* a Poincare *section* is a scalar function g(x) of the state; the section is crossed where g
+  changes sign in the chosen direction. The simulation advances in fixed increments ``dt``
+  and the crossing is located by linear interpolation of g between two samples, so the
+  return map P is continuous in its argument (no quantisation to the step).
+* P(x) is the state at the next crossing after leaving x. Coordinates that the dynamics
+  do not depend on (cyclic ones, like the biped's forward position) are not part of x.
+* The fixed point x* = P(x*) is found by iterating P (simulation converges onto a stable
+  orbit), then refined by Newton on P(x) - x with the finite-difference Jacobian.
+* The Jacobian J of P at x* is taken by central differences, step ``eps`` times each
+  coordinate's scale; it is recomputed at ``10 eps`` to check the step. A perturbation
+  along the flow maps to the same point (J f = 0), so one eigenvalue of J is ~0: the one
+  whose eigenvector is most parallel to the flow direction f is dropped; the others are the
+  Floquet multipliers. The orbit is stable when all lie inside the unit circle.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+
+class Flow:
+    """What the analysis needs of a simulation. Subclass and implement the four methods."""
+
+    dt: float  # s, the increment between section checks
+
+    def start(self, x: np.ndarray) -> None:
+        """Sets the state to x at time 0."""
+        raise NotImplementedError
+
+    def advance(self) -> None:
+        """Advances by ``dt``."""
+        raise NotImplementedError
+
+    def state(self) -> np.ndarray:
+        raise NotImplementedError
+
+    def section(self, x: np.ndarray) -> float:
+        """g(x); the section is g = 0, crossed in the direction of ``direction``."""
+        raise NotImplementedError
+
+    direction: int = +1  # +1: g rises through 0; -1: g falls through 0
+    min_return_time: float = 0.0  # s, crossings earlier than this after the start are ignored
+
+
+class SectionNotReached(RuntimeError):
+    pass
+
+
+def return_map(flow: Flow, x: np.ndarray, *, max_time: float) -> tuple[np.ndarray, float]:
+    """(P(x), return time) from state x."""
+    flow.start(np.asarray(x, dtype=float))
+    t = 0.0
+    previous = flow.state()
+    g_previous = flow.direction * flow.section(previous)
+    while t < max_time:
+        flow.advance()
+        t += flow.dt
+        current = flow.state()
+        if not np.all(np.isfinite(current)):
+            raise SectionNotReached(f"the state became non-finite at t = {t:.3f} s")
+        g = flow.direction * flow.section(current)
+        if t >= flow.min_return_time and g_previous < 0 <= g:
+            alpha = g_previous / (g_previous - g)
+            return previous + alpha * (current - previous), t - flow.dt + alpha * flow.dt
+        previous, g_previous = current, g
+    raise SectionNotReached(f"no section crossing within {max_time} s")
+
+
+@dataclasses.dataclass
+class LimitCycle:
+    fixed_point: np.ndarray
+    period: float
+    residual: float  # |P(x*) - x*| / scale, max over coordinates
+    multipliers: np.ndarray  # complex Floquet multipliers, largest modulus first
+    multipliers_check: np.ndarray  # the same at 10x the difference step
+    jacobian: np.ndarray
+    convergence: list  # residual after each iteration and Newton step
+
+    @property
+    def max_abs_multiplier(self) -> float:
+        return float(np.max(np.abs(self.multipliers))) if len(self.multipliers) else 0.0
+
+    @property
+    def orbitally_stable(self) -> bool:
+        return self.max_abs_multiplier < 1.0
+
+
+def jacobian(flow, x, scale, *, eps, max_time) -> np.ndarray:
+    n = len(x)
+    J = np.zeros((n, n))
+    for i in range(n):
+        h = eps * scale[i]
+        plus, minus = x.copy(), x.copy()
+        plus[i] += h
+        minus[i] -= h
+        J[:, i] = (return_map(flow, plus, max_time=max_time)[0]
+                   - return_map(flow, minus, max_time=max_time)[0]) / (2 * h)
+    return J
+
+
+def floquet_multipliers(J: np.ndarray, flow_direction: np.ndarray) -> np.ndarray:
+    """Eigenvalues of J without the one along the flow, largest modulus first."""
+    values, vectors = np.linalg.eig(J)
+    f = flow_direction / np.linalg.norm(flow_direction)
+    alignment = np.abs(f @ vectors) / np.linalg.norm(vectors, axis=0)
+    keep = np.ones(len(values), bool)
+    keep[int(np.argmax(alignment))] = False
+    values = values[keep]
+    return values[np.argsort(-np.abs(values))]
+
+
+def find_limit_cycle(flow: Flow, x0, *, scale=None, max_time: float = 10.0,
+                     iterations: int = 30, newton_steps: int = 3, eps: float = 1e-5,
+                     tolerance: float = 1e-9, progress=None) -> LimitCycle:
+    """Converges onto the orbit by iterating P, refines by Newton, linearises."""
+    x = np.asarray(x0, dtype=float)
+    scale = np.ones_like(x) if scale is None else np.asarray(scale, dtype=float)
+    convergence = []
+    for _ in range(iterations):
+        x_next, _ = return_map(flow, x, max_time=max_time)
+        residual = float(np.max(np.abs(x_next - x) / scale))
+        convergence.append(residual)
+        x = x_next
+        if progress:
+            progress(f"iterate: residual {residual:.2e}")
+        if residual < tolerance:
+            break
+    J = None
+    for _ in range(newton_steps):
+        P, _ = return_map(flow, x, max_time=max_time)
+        residual = float(np.max(np.abs(P - x) / scale))
+        if residual < tolerance:
+            break
+        J = jacobian(flow, x, scale, eps=eps, max_time=max_time)
+        step = np.linalg.lstsq(np.eye(len(x)) - J, P - x, rcond=None)[0]
+        candidate = x + step
+        P_candidate, _ = return_map(flow, candidate, max_time=max_time)
+        new_residual = float(np.max(np.abs(P_candidate - candidate) / scale))
+        if progress:
+            progress(f"newton: residual {new_residual:.2e}")
+        if new_residual >= residual:
+            break  # Newton does not help here (non-smooth map): keep the iterate
+        x = candidate
+        convergence.append(new_residual)
+    P, period = return_map(flow, x, max_time=max_time)
+    residual = float(np.max(np.abs(P - x) / scale))
+    J = jacobian(flow, x, scale, eps=eps, max_time=max_time)
+    J_check = jacobian(flow, x, scale, eps=10 * eps, max_time=max_time)
+    flow.start(x)
+    flow.advance()
+    direction = (flow.state() - x) / flow.dt
+    return LimitCycle(fixed_point=x, period=period, residual=residual,
+                      multipliers=floquet_multipliers(J, direction),
+                      multipliers_check=floquet_multipliers(J_check, direction),
+                      jacobian=J, convergence=convergence)
+
+
+class DrakeFlow(Flow):
+    """A Flow over a Drake Simulator: ``get_state`` / ``set_state`` map the analysed state
+    vector to and from the simulator's context."""
+
+    def __init__(self, simulator, *, dt, get_state, set_state, section, direction=+1,
+                 min_return_time=0.0, reset=None):
+        self.simulator = simulator
+        self.context = simulator.get_mutable_context()
+        self.dt = dt
+        self._get, self._set, self._section = get_state, set_state, section
+        self.direction = direction
+        self.min_return_time = min_return_time
+        self._reset = reset
+        self._n = 0
+
+    def start(self, x):
+        if self._reset is not None:
+            self._reset(self.context)
+        self.context.SetTime(0.0)
+        self._set(self.context, x)
+        self.simulator.Initialize()
+        self._n = 0
+
+    def advance(self):
+        self._n += 1
+        self.simulator.AdvanceTo(self._n * self.dt)
+
+    def state(self):
+        return np.array(self._get(self.context), dtype=float)
+
+    def section(self, x):
+        return self._section(x)
