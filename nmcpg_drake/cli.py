@@ -40,15 +40,18 @@ def _add_evolve(sub):
     p = sub.add_parser("evolve", help="evolve a genome (stage 1, 2 or the monolithic baseline)",
                        description="Evolve CPG genomes with the binary GA; writes "
                                    "DIR/history.csv, DIR/checkpoint.json, DIR/champion.json.")
-    p.add_argument("--stage", choices=("1", "2", "monolithic"), required=True)
-    p.add_argument("--population", type=int, default=100)
-    p.add_argument("--generations", type=int, default=200)
-    p.add_argument("--crossover-rate", type=float, default=0.2)
-    p.add_argument("--mutation-rate", type=float, default=0.1)
-    p.add_argument("--elite", type=int, default=2)
-    p.add_argument("--tournament", type=int, default=3)
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--duration", type=_positive, default=30.0, help="trial length, s")
+    p.add_argument("--config", metavar="FILE.yaml",
+                   help="an EvolutionConfig as YAML (Drake's yaml_load_typed); the flags "
+                        "below override its fields")
+    p.add_argument("--stage", choices=("1", "2", "monolithic"))
+    p.add_argument("--population", type=int, help="default 100")
+    p.add_argument("--generations", type=int, help="default 200")
+    p.add_argument("--crossover-rate", type=float, help="per pair, default 0.2")
+    p.add_argument("--mutation-rate", type=float, help="per gene, default 0.1")
+    p.add_argument("--elite", type=int, help="default 2")
+    p.add_argument("--tournament", type=int, help="default 3")
+    p.add_argument("--seed", type=int, help="default 0")
+    p.add_argument("--duration", type=_positive, help="trial length, s, default 30")
     engine = p.add_mutually_exclusive_group()
     engine.add_argument("--workers", type=int, default=None,
                         help="local worker processes (default: one per core)")
@@ -64,10 +67,22 @@ def _add_evolve(sub):
 def _evolve(args):
     from .evaluation import DaskEvaluator, LocalEvaluator
     from .evolution import Evolution, EvolutionConfig
-    config = EvolutionConfig(stage=args.stage, population=args.population,
-                             generations=args.generations, crossover_rate=args.crossover_rate,
-                             mutation_rate=args.mutation_rate, elite=args.elite,
-                             tournament=args.tournament, seed=args.seed, duration=args.duration)
+    import dataclasses
+    config = EvolutionConfig()
+    if args.config:
+        from pydrake.common.yaml import yaml_load_typed
+        try:
+            config = yaml_load_typed(schema=EvolutionConfig, filename=args.config)
+        except FileNotFoundError:
+            raise UsageError(f"config file not found: {args.config}") from None
+        except Exception as e:  # Drake's YAML reader raises several types
+            raise UsageError(f"bad config file {args.config}: {e}") from None
+    overrides = {field.name: getattr(args, field.name)
+                 for field in dataclasses.fields(EvolutionConfig)
+                 if getattr(args, field.name, None) is not None}
+    config = dataclasses.replace(config, **overrides)
+    if args.stage is None and not args.config:
+        raise UsageError("give --stage (1, 2 or monolithic) or --config")
     if args.workers is not None and args.workers < 1:
         raise UsageError(f"--workers must be >= 1, got {args.workers}")
     try:

@@ -21,7 +21,6 @@ Scheme (documented choices; the study gives only its rates):
   finished run: the result equals a run started with the larger number).
 """
 
-from __future__ import annotations
 
 import csv
 import dataclasses

@@ -1,6 +1,5 @@
 """Trials: one genome walking one terrain for up to T seconds, on a reusable diagram."""
 
-from __future__ import annotations
 
 import dataclasses
 import math

@@ -113,3 +113,49 @@ def test_evolve_resume_and_plot_history(tmp_path):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     out = nmcpg("plot-history", tmp_path / "nothing", "--out", png)
     assert out.returncode == 2 and "history not found" in out.stderr
+
+
+def test_analyze_limit_cycle_bad_input(tmp_path):
+    out = nmcpg("analyze", "limit-cycle", genome_path("example"), "--terrain", "slope")
+    assert out.returncode == 2 and "needs --terrain flat" in out.stderr
+    out = nmcpg("analyze", "limit-cycle", tmp_path / "none.json")
+    assert out.returncode == 2 and "genome file not found" in out.stderr
+
+
+@pytest.mark.skipif(not (genome_path("example").parent / "stage1.json").exists(),
+                    reason="no shipped stage-1 genome")
+def test_analyze_limit_cycle_json(tmp_path):
+    out = nmcpg("analyze", "limit-cycle", "stage1", "--settle-time", "6", "--iterations", "2",
+                "--newton-steps", "0", "--json", "--figures", tmp_path)
+    assert out.returncode == 0, out.stderr
+    result = json.loads(out.stdout)
+    for key in ("period_s", "step_length_m", "speed_mps", "fixed_point_residual",
+                "floquet_multipliers", "max_abs_multiplier", "orbitally_stable"):
+        assert key in result
+    assert 0.2 < result["period_s"] < 3.0
+    assert all(len(m) == 2 for m in result["floquet_multipliers"])
+    assert len(result["floquet_multipliers"]) == result["state_size"] - 1
+    assert len(result["figures"]) == 3 and all(Path(p).exists() for p in result["figures"])
+
+
+def test_evolve_from_yaml_config_with_override(tmp_path):
+    config = tmp_path / "evo.yaml"
+    config.write_text('stage: "1"\npopulation: 4\ngenerations: 1\nduration: 1.0\nseed: 5\n')
+    out = nmcpg("evolve", "--config", config, "--seed", "6", "--workers", "1", "--no-progress",
+                "--out", tmp_path / "run")
+    assert out.returncode == 0, out.stderr
+    saved = json.loads((tmp_path / "run" / "checkpoint.json").read_text())["config"]
+    assert saved["population"] == 4 and saved["seed"] == 6 and saved["duration"] == 1.0
+    config.write_text("population: [not a number]\n")
+    out = nmcpg("evolve", "--config", config, "--out", tmp_path / "bad")
+    assert out.returncode == 2 and "bad config file" in out.stderr
+    assert len(out.stderr.strip().splitlines()) == 1
+
+
+def test_shipped_study_config_loads():
+    from pydrake.common.yaml import yaml_load_typed
+    from nmcpg_drake.evolution import EvolutionConfig
+    path = Path(__file__).resolve().parent.parent / "configs" / "stage1_study.yaml"
+    config = yaml_load_typed(schema=EvolutionConfig, filename=str(path))
+    config.validate()
+    assert (config.population, config.generations) == (100, 200)

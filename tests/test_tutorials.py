@@ -11,7 +11,7 @@ TUTORIALS = sorted((Path(__file__).resolve().parent.parent / "tutorials").glob("
 
 
 def test_tutorials_are_there_and_stored_without_outputs():
-    assert len(TUTORIALS) >= 4
+    assert len(TUTORIALS) == 5
     for path in TUTORIALS:
         book = nbformat.read(path, as_version=4)
         assert book.cells[0].cell_type == "markdown" and "What this teaches" in book.cells[0].source
