@@ -61,8 +61,9 @@ def evaluate_task(task) -> tuple[float, dict]:
 class LocalEvaluator:
     """A process pool of ``workers`` processes (default: one per core)."""
 
-    def __init__(self, workers: int | None = None):
+    def __init__(self, workers: int | None = None, *, function=evaluate_task):
         self.workers = workers or os.cpu_count() or 1
+        self.function = function  # module-level, picklable: (task) -> (fitness, details)
         self._pool = None
 
     def _make_pool(self):
@@ -76,7 +77,7 @@ class LocalEvaluator:
         for _attempt in range(3):
             if self._pool is None:
                 self._pool = self._make_pool()
-            futures = {self._pool.submit(evaluate_task, tasks[i]): i for i in pending}
+            futures = {self._pool.submit(self.function, tasks[i]): i for i in pending}
             lost = []
             for future in concurrent.futures.as_completed(futures):
                 i = futures[future]

@@ -127,3 +127,15 @@ def test_bad_config_raises():
         EvolutionConfig(crossover_rate=1.5).validate()
     with pytest.raises(ValueError, match="unknown stage"):
         EvolutionConfig(stage="3").validate()
+
+
+def test_lost_worker_trials_are_rerun(tmp_path):
+    from tests._dying_worker import die_once
+    evaluator = LocalEvaluator(2, function=die_once)
+    try:
+        tasks = [(str(tmp_path / "marker"), v) for v in (1.0, 2.0, 3.0, 4.0)]
+        results = evaluator.map(tasks)
+    finally:
+        evaluator.close()
+    assert [r[0] for r in results] == [1.0, 2.0, 3.0, 4.0]
+    assert (tmp_path / "marker").read_text() == "died"
