@@ -1,8 +1,10 @@
 """Gait metrics from a trial's logs: steps, alternation, flight, slip, speed.
 
 A foot is in stance while its contact force exceeds ``contact_threshold`` (N); gaps shorter
-than ``min_swing_s`` are closed. A touchdown is a swing-to-stance transition. The metrics tell a walk (alternating touchdowns, little
-flight, stance feet that do not slide, waist high) from a hop, a slide or a crawl.
+than ``min_swing_s`` are closed. A touchdown is a swing-to-stance transition; a contact
+shorter than ``min_stance_s`` is a scuff of the swinging foot, not a step. The metrics tell
+a walk (alternating steps, little flight, stance feet that do not slide, waist high) from a
+hop, a slide or a crawl.
 """
 
 from __future__ import annotations
@@ -41,22 +43,8 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
             p = plant.CalcPointsPositions(context, foot.body_frame(), biped.sole_points,
                                           plant.world_frame())
             sole_x[i, :, k] = p[0]
-    touchdowns = []
-    scuffs = 0
+    touchdowns, scuffs = _touchdowns(stance, t, min_swing_s, min_stance_s)
     bouts = np.array([_close_gaps(stance[i], t, min_swing_s) for i in range(2)])
-    for i in range(2):
-        starts = np.nonzero(~bouts[i, :-1] & bouts[i, 1:])[0] + 1
-        ends = np.nonzero(bouts[i, :-1] & ~bouts[i, 1:])[0] + 1
-        for k in starts:
-            later = ends[ends > k]
-            if not len(later):  # a stance cut short by the end of the log: a step if long
-                if t[-1] - t[k] >= min_stance_s:
-                    touchdowns.append((t[k], i))
-                continue
-            if t[later[0]] - t[k] < min_stance_s:
-                scuffs += 1  # a brief touch of a swinging foot, not a step
-            else:
-                touchdowns.append((t[k], i))
     touchdowns.sort()
     sides = [side for _, side in touchdowns]
     alternations = sum(a != b for a, b in zip(sides, sides[1:]))
@@ -112,3 +100,31 @@ def _close_gaps(on: np.ndarray, t: np.ndarray, min_gap: float) -> np.ndarray:
         else:
             k += 1
     return out
+
+
+def _touchdowns(stance, t, min_swing_s, min_stance_s):
+    """([(time, foot)], scuffs): steps of each foot from its (closed) stance bouts."""
+    touchdowns, scuffs = [], 0
+    for i in range(2):
+        bouts = _close_gaps(stance[i], t, min_swing_s)
+        starts = np.nonzero(~bouts[:-1] & bouts[1:])[0] + 1
+        ends = np.nonzero(bouts[:-1] & ~bouts[1:])[0] + 1
+        for k in starts:
+            later = ends[ends > k]
+            if not len(later):  # a stance cut short by the end of the log: a step if long
+                if t[-1] - t[k] >= min_stance_s:
+                    touchdowns.append((t[k], i))
+                continue
+            if t[later[0]] - t[k] < min_stance_s:
+                scuffs += 1  # a brief touch of a swinging foot, not a step
+            else:
+                touchdowns.append((t[k], i))
+    return sorted(touchdowns), scuffs
+
+
+def touchdown_times(logs: dict, *, foot: int = 0, contact_threshold: float = 5.0,
+                    min_swing_s: float = 0.06, min_stance_s: float = 0.1) -> np.ndarray:
+    """Times (s) of one foot's steps (0 left, 1 right) over the whole log."""
+    stance = logs["foot_forces"] > contact_threshold
+    steps, _ = _touchdowns(stance, logs["time"], min_swing_s, min_stance_s)
+    return np.array([time for time, side in steps if side == foot])

@@ -1,0 +1,82 @@
+"""Shared pieces of the study's experiments (``analysis/`` scripts and ``nmcpg report``)."""
+
+import argparse
+import dataclasses
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from .builder import ControllerConfig, CpgBipedDiagram
+from .gait import gait_metrics
+from .genome import GenomeError, atomic_write_text, load_genome
+from .resources import models_dir
+from .terrain import TerrainConfig
+from .trial import PushConfig, TrialConfig, TrialRunner
+
+
+def shipped(name: str):
+    """A shipped genome file (``stage1``, ``stage2``, ``monolithic``, ``example``)."""
+    return load_genome(models_dir() / "genomes" / f"{name}.json")
+
+
+def load(name_or_path: str):
+    path = Path(name_or_path)
+    if path.exists() or path.suffix == ".json":
+        return load_genome(path)
+    return shipped(name_or_path)
+
+
+def walk(genome_file, *, terrain: TerrainConfig, duration: float, push: PushConfig = None,
+         knockout=(), log_period: float = 0.01, meshcat=None):
+    """(built diagram, TrialResult) of one logged walk."""
+    built = CpgBipedDiagram(controller=genome_file.controller, terrain=terrain,
+                            controller_config=ControllerConfig(log_period=log_period),
+                            genome=genome_file.genome, meshcat=meshcat)
+    if meshcat is not None:
+        built.visualizer.StartRecording(False)
+    result = TrialRunner(built).run(genome_file.genome, TrialConfig(
+        duration=duration, push=push, knockout=list(knockout)))
+    if meshcat is not None:
+        built.visualizer.StopRecording()
+        built.visualizer.PublishRecording()
+    return built, result
+
+
+def outcome(result, built=None) -> dict:
+    out = {"distance_m": result.distance_m, "fell": result.fell,
+           "fall_time_s": result.fall_time_s, "sim_time_s": result.sim_time_s}
+    if result.fell and built is not None:
+        x = result.logs["plant_state"][0, -1] if "plant_state" in result.logs else None
+        if x is not None:
+            out["fall_x_m"] = float(x)
+            out["fall_slope_deg"] = float(np.degrees(built.terrain.slope_at(x)))
+    if built is not None and "foot_forces" in result.logs:
+        out["gait"] = gait_metrics(result.logs, built)
+    return out
+
+
+def write_json(path, data) -> None:
+    atomic_write_text(path, json.dumps(data, indent=2, default=float) + "\n")
+
+
+def script_main(doc: str, config_type, run) -> None:
+    """argparse for an analysis script: its config's fields as flags, then ``run``."""
+    parser = argparse.ArgumentParser(description=doc)
+    for field in dataclasses.fields(config_type):
+        default = field.default if field.default is not dataclasses.MISSING else None
+        flag = f"--{field.name.replace('_', '-')}"
+        if isinstance(default, bool):
+            parser.add_argument(flag, action=argparse.BooleanOptionalAction, default=default)
+            continue
+        kind = type(default) if default is not None else str
+        parser.add_argument(flag, type=kind, default=default, help=f"default {default}")
+    args = parser.parse_args()
+    config = config_type(**{f.name: getattr(args, f.name) for f in dataclasses.fields(config_type)})
+    try:
+        summary = run(config=config)
+    except (GenomeError, ValueError, FileNotFoundError) as e:
+        print(f"{parser.prog}: error: {' '.join(str(e).split())}", file=sys.stderr)
+        sys.exit(2)
+    print(json.dumps(summary, indent=2, default=float))
