@@ -447,6 +447,27 @@ def _analyze_limit_cycle(args):
           f"{'orbitally stable' if result['orbitally_stable'] else 'not stable'}")
 
 
+# ------------------------------------------------------------------------- report
+def _add_report(sub):
+    p = sub.add_parser("report", help="the study's experiments as one HTML page",
+                       description="Run the study's experiments on the shipped genomes and "
+                                   "write one self-contained HTML page.")
+    p.add_argument("out_dir", help="output folder (index.html, figures, replays)")
+    p.add_argument("--quick", action="store_true", help="short runs (for tests)")
+    p.set_defaults(func=_report)
+
+
+def _report(args):
+    from .genome import GenomeError
+    from .report import build
+    try:
+        index = build(args.out_dir, quick=args.quick,
+                      progress=lambda m: print(m, file=sys.stderr))
+    except (GenomeError, FileNotFoundError) as e:
+        raise UsageError(str(e)) from None
+    print(f"wrote {index}")
+
+
 # --------------------------------------------------------------------------- main
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="nmcpg", description=__doc__)
@@ -458,6 +479,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_plot_history(sub)
     _add_bench(sub)
     _add_analyze(sub)
+    _add_report(sub)
     return parser
 
 

@@ -1,0 +1,150 @@
+"""``nmcpg report``: the study's experiments in one self-contained HTML page.
+
+Runs what is cheap (the ``analysis/`` scripts on the shipped genomes), reuses stored results
+of what is not (the neuromodulated-vs-monolithic comparison runs under
+``runs/comparison/``), and writes OUT/index.html with every figure inlined, the tables,
+links to the Meshcat replays and the genomes' metadata.
+"""
+
+import base64
+import html
+import importlib.util
+import json
+import time
+from pathlib import Path
+
+from .evolution import read_history
+from .plots import plot_histories
+from .resources import models_dir
+
+SCRIPTS = ("flat_gait", "slope_gait", "compound_course", "knockout", "push_recovery")
+
+
+def _analysis_module(name):
+    path = models_dir().parent / "analysis" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(f"nmcpg_analysis_{name}", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def comparison_groups(root=None) -> dict:
+    """Stored comparison histories: runs/comparison/{neuromodulated,monolithic}_*/history.csv."""
+    root = Path(root) if root else models_dir().parent / "runs" / "comparison"
+    groups = {}
+    for label in ("neuromodulated", "monolithic"):
+        runs = [read_history(p / "history.csv") for p in sorted(root.glob(f"{label}_*"))
+                if (p / "history.csv").exists()]
+        if runs:
+            groups[label] = runs
+    return groups
+
+
+def _img(path: Path) -> str:
+    data = base64.b64encode(path.read_bytes()).decode()
+    return f'<figure><img alt="{html.escape(path.name)}" src="data:image/png;base64,{data}">' \
+           f"<figcaption>{html.escape(path.name)}</figcaption></figure>"
+
+
+def _table(rows, columns) -> str:
+    head = "".join(f"<th>{html.escape(c)}</th>" for c in columns)
+    body = "".join("<tr>" + "".join(f"<td>{html.escape(_fmt(r.get(c)))}</td>" for c in columns)
+                   + "</tr>" for r in rows)
+    return f"<table><tr>{head}</tr>{body}</table>"
+
+
+def _fmt(value) -> str:
+    if isinstance(value, float):
+        return f"{value:.3g}"
+    return "" if value is None else str(value)
+
+
+def build(out_dir, *, quick: bool = False, progress=print) -> Path:
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    results, timings = {}, {}
+    for name in SCRIPTS:
+        module = _analysis_module(name)
+        config = module.Config(out=str(out))
+        if quick:  # the report's test: same code, short runs
+            for field, value in (("duration", 4.0), ("push_duration", 4.0), ("bisections", 1),
+                                 ("settle_time", 2.0), ("window", 4.0)):
+                if hasattr(config, field):
+                    setattr(config, field, value)
+        progress(f"report: {name} ...")
+        start = time.perf_counter()
+        results[name] = module.run(config=config)
+        timings[name] = time.perf_counter() - start
+    groups = comparison_groups()
+    if groups:
+        plot_histories(groups, out / "comparison.png", title="neuromodulated vs monolithic")
+    sections = [f"<h1>nmcpg_drake report</h1><p>Generated {time.strftime('%Y-%m-%d %H:%M')}"
+                f" by <code>nmcpg report</code>.</p>"]
+    distance_rows = []
+    for name in ("stage1", "stage2", "monolithic"):
+        path = models_dir() / "genomes" / f"{name}.json"
+        if path.exists():
+            distance_rows.append({"genome": name, **json.loads(path.read_text())["metadata"]})
+    sections.append("<h2>Shipped genomes</h2>" + _table(
+        distance_rows, ["genome", "stage", "population", "generations", "generations_done",
+                        "seed", "fitness", "commit", "command"]))
+    flat = results["flat_gait"]
+    sections.append("<h2>1. Stage-1 gait on flat ground</h2>"
+                    f"<p>{flat['distance_m']:.2f} m, fell: {flat['fell']}</p>"
+                    + "".join(_img(out / f) for f in flat["figures"]))
+    slope = results["slope_gait"]
+    sections.append("<h2>2. Stage-2 gait on slopes</h2>" + _table(
+        [{"slope": k, **v} for k, v in slope["slopes"].items()],
+        ["slope", "distance_m", "fell", "mean_extensor_weight", "mean_flexor_weight"])
+        + "".join(_img(out / f) for f in slope["figures"]))
+    course = results["compound_course"]
+    replay = (f'<p><a href="{course["replay"]}">Meshcat replay of the compound course</a></p>'
+              if course.get("replay") else "")
+    sections.append("<h2>3. Compound course</h2>"
+                    f"<p>{course['distance_m']:.2f} m of {course['course_length_m']:.0f} m; "
+                    f"fell: {course['fell']}"
+                    + (f" at {course.get('fall_x_m', 0):.2f} m, on "
+                       f"{course.get('fall_slope_deg', 0):+.0f} deg" if course["fell"] else "")
+                    + "</p>" + replay + "".join(_img(out / f) for f in course["figures"]))
+    push = results["push_recovery"]
+    sections.append("<h2>4. Push</h2>" + _table(
+        [{"genome": k, **v} for k, v in push["genomes"].items()],
+        ["genome", "forward_push_fell", "forward_recovery_time_s", "backward_push_fell",
+         "backward_recovery_time_s", "largest_forward_push_N", "largest_backward_push_N",
+         "note"]) + "".join(_img(out / f) for f in push["figures"]))
+    knock = results["knockout"]
+    sections.append("<h2>5. Knock-out</h2>" + _table(
+        [{"controller": r["controller"], "compound_m": r["compound"]["distance_m"],
+          "compound_fell": r["compound"]["fell"], "push_m": r["push"]["distance_m"],
+          "push_fell": r["push"]["fell"]} for r in knock["rows"]],
+        ["controller", "compound_m", "compound_fell", "push_m", "push_fell"])
+        + "".join(_img(out / f) for f in knock["figures"]))
+    if groups:
+        final = [{"controller": label, "runs": len(runs),
+                  "final_best_mean": sum(r[-1]["best"] for r in runs) / len(runs)}
+                 for label, runs in groups.items()]
+        sections.append("<h2>6. Neuromodulated vs monolithic</h2>"
+                        + _table(final, ["controller", "runs", "final_best_mean"])
+                        + _img(out / "comparison.png"))
+    else:
+        sections.append("<h2>6. Neuromodulated vs monolithic</h2><p>No stored comparison runs "
+                        "under runs/comparison/ yet.</p>")
+    sections.append("<h2>Timings</h2>" + _table(
+        [{"experiment": k, "wall_s": v} for k, v in timings.items()], ["experiment", "wall_s"]))
+    style = ("body{font-family:sans-serif;max-width:1100px;margin:auto}img{max-width:100%}"
+             "table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:2px 6px}")
+    # A self-check a browser runs: every image decoded, no script errors. Tests read it.
+    check = ("<div id='nmcpg-status' hidden></div><script>"
+             "var errs=[];window.addEventListener('error',function(e){errs.push(String(e.message||e));},true);"
+             "window.addEventListener('load',function(){var imgs=document.images,ok=0;"
+             "for(var i=0;i<imgs.length;i++){if(imgs[i].complete&&imgs[i].naturalWidth>0)ok++;}"
+             "document.getElementById('nmcpg-status').textContent=JSON.stringify("
+             "{images:imgs.length,loaded:ok,errors:errs});});</script>")
+    page = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>nmcpg_drake report"
+            f"</title><style>{style}</style></head><body>{''.join(sections)}{check}"
+            f"</body></html>")
+    index = out / "index.html"
+    index.write_text(page)
+    (out / "report.json").write_text(json.dumps({"results": results, "timings": timings},
+                                                indent=2, default=float))
+    return index

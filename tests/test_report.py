@@ -1,0 +1,47 @@
+"""nmcpg report end to end, checked in a real headless browser (Debian's chromium)."""
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from nmcpg_drake.resources import models_dir
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+SHIPPED = all((models_dir() / "genomes" / f"{n}.json").exists()
+              for n in ("stage1", "stage2", "monolithic"))
+
+
+@pytest.mark.skipif(not SHIPPED, reason="the evolved genomes are not shipped yet")
+def test_report_loads_in_a_browser(tmp_path):
+    if CHROMIUM is None:
+        if os.environ.get("CI"):
+            pytest.fail("CI must install chromium (.ci/run does)")
+        pytest.skip("chromium is not installed")
+    out = subprocess.run([sys.executable, "-m", "nmcpg_drake.cli", "report", str(tmp_path),
+                          "--quick"], capture_output=True, text=True, timeout=1200)
+    assert out.returncode == 0, out.stderr
+    index = tmp_path / "index.html"
+    page = index.read_text()
+    for heading in ("1. Stage-1 gait", "2. Stage-2 gait", "3. Compound course", "4. Push",
+                    "5. Knock-out", "6. Neuromodulated vs monolithic"):
+        assert heading in page
+    assert (tmp_path / "compound_replay.html").exists()
+    dom = subprocess.run(
+        [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+         "--no-first-run", "--disable-background-networking", "--disable-component-update",
+         "--disable-sync", f"--user-data-dir={tmp_path / 'profile'}",
+         "--virtual-time-budget=10000", "--dump-dom", index.as_uri()],
+        capture_output=True, text=True, timeout=120).stdout
+    match = re.search(r'<div id="nmcpg-status"[^>]*>([^<]*)</div>', dom)
+    assert match and match.group(1), "the page's self-check did not run"
+    status = json.loads(match.group(1))
+    assert status["errors"] == []
+    assert status["images"] >= 7 and status["loaded"] == status["images"]
+    report = json.loads((tmp_path / "report.json").read_text())
+    assert set(report["results"]) == {"flat_gait", "slope_gait", "compound_course",
+                                      "knockout", "push_recovery"}
