@@ -23,11 +23,11 @@ class Hopf(LeafSystem):
             [x * (self.mu - r2) - self.omega * y, y * (self.mu - r2) + self.omega * x])
 
 
-def hopf_flow(mu, omega, dt=1e-3):
+def hopf_flow(mu, omega, dt=2e-3):
     dut = Hopf(mu, omega)
     simulator = Simulator(dut)
     integrator = simulator.get_mutable_integrator()
-    integrator.set_target_accuracy(1e-12)
+    integrator.set_target_accuracy(1e-10)
     integrator.set_maximum_step_size(dt)
 
     def set_state(context, x):
@@ -60,3 +60,38 @@ def test_return_map_interpolates_the_crossing():
     x1, t = return_map(flow, [np.sqrt(0.5), 0.0], max_time=2.0)
     assert t == pytest.approx(1.0, abs=1e-4)  # one revolution, not quantised to dt
     assert abs(x1[1]) < 1e-3
+
+
+def test_matsuoka_orbit_against_solve_ivp():
+    """The isolated oscillator's orbit: period and crossing state as an independent
+    integration (scipy) gives them; the orbit is stable."""
+    from scipy.integrate import solve_ivp
+
+    from nmcpg_drake.matsuoka import MatsuokaCpg, MatsuokaParams, matsuoka_derivatives
+    params = MatsuokaParams(tau_r=0.05, tau_a=0.3, b=2.5, bias=1.0,
+                            weights=np.array([[0.0, 2.0], [2.0, 0.0]]))
+    h = 2.0 ** -10
+    dut = MatsuokaCpg(params=params, period=h, substeps=2)
+    simulator = Simulator(dut)
+    context = simulator.get_mutable_context()
+    dut.get_feedback_input_port().FixValue(context, np.zeros(2))
+    dut.get_external_weights_input_port().FixValue(context, np.ones(2))
+    flow = DrakeFlow(simulator, dt=h, get_state=dut.get_state,
+                     set_state=dut.set_state, section=lambda x: x[0] - x[1],
+                     direction=+1, min_return_time=0.3)
+    cycle = find_limit_cycle(flow, [0.1, 0.0, 0.0, 0.0], max_time=3.0, iterations=25,
+                             newton_steps=1, eps=1e-4)
+
+    def rhs(t, x):
+        du, df = matsuoka_derivatives(x[:2], x[2:], np.zeros(2), np.ones(2), params)
+        return np.concatenate([du, df])
+
+    def crossing(t, x):
+        return x[0] - x[1]
+    crossing.direction = 1
+    sol = solve_ivp(rhs, (0, 20), [0.1, 0, 0, 0], method="DOP853", rtol=1e-11, atol=1e-12,
+                    events=crossing, max_step=0.002)
+    times, states = sol.t_events[0], sol.y_events[0]
+    assert cycle.period == pytest.approx(np.diff(times[-4:]).mean(), rel=1e-3)
+    np.testing.assert_allclose(cycle.fixed_point, states[-1], atol=2e-3)
+    assert cycle.orbitally_stable and cycle.residual < 1e-6
