@@ -11,7 +11,10 @@ Measured in one run (nothing here is a timed test):
 * one generation of early stage 1 (random genomes: many falls, early stops) with 1 and 2
   workers: evaluations/s and parallel efficiency;
 * a per-system breakdown of one trial (cProfile of the Python callbacks; the rest is Drake's
-  C++: the plant's discrete step, contact, the framework).
+  C++: the plant's discrete step, contact, the framework);
+* the same trial with each discrete contact approximation (lagged, sap, similar, tamsi) at
+  1, 2 and 4 ms: cost per plant step and the distance walked (the gait was evolved with the
+  defaults, so the others show how much it depends on them).
 """
 
 from __future__ import annotations
@@ -50,9 +53,12 @@ class BenchConfig:
     seed: int = 0
 
 
-def _closed_loop(genome, controller, *, duration, time_step, log_period):
+def _closed_loop(genome, controller, *, duration, time_step, log_period,
+                 contact_approximation=PlantConfig().contact_approximation):
     built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
-                            plant_config=PlantConfig(time_step=time_step),
+                            plant_config=PlantConfig(
+                                time_step=time_step,
+                                contact_approximation=contact_approximation),
                             controller_config=ControllerConfig(log_period=log_period))
     runner = TrialRunner(built)
     result = runner.run(genome, TrialConfig(duration=duration))
@@ -144,6 +150,19 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
                         "fell": half.fell,
                         "relative_difference": abs(half.distance_m - trial.distance_m)
                         / max(abs(trial.distance_m), 1e-9)}
+    progress("contact approximations and time steps ...")
+    sweep = []
+    for approximation in ("lagged", "sap", "similar", "tamsi"):
+        for step in (0.001, 0.002, 0.004):
+            _, _, r = _closed_loop(genome, controller, duration=config.duration,
+                                   time_step=step, log_period=0.0,
+                                   contact_approximation=approximation)
+            sweep.append({"contact_approximation": approximation, "time_step_s": step,
+                          "distance_m": r.distance_m, "fell": r.fell, "failed": r.failed,
+                          "real_time_factor": r.real_time_factor,
+                          "us_per_plant_step": r.wall_time_s / (r.sim_time_s / step) * 1e6
+                          if r.sim_time_s > 0 else None})
+    out["numerics_sweep"] = sweep
     progress("per-system breakdown ...")
     out["breakdown"] = per_system_breakdown(runner, genome, min(config.duration, 10.0))
     throughput = {}

@@ -389,6 +389,10 @@ def _bench(args):
         print(f"parallel efficiency {100 * result['parallel_efficiency']:8.1f} %")
     for name, fraction in result["breakdown"]["fraction"].items():
         print(f"  {name:<48} {100 * fraction:5.1f} %")
+    for row in result["numerics_sweep"]:
+        print(f"  {row['contact_approximation']:>8} {1000 * row['time_step_s']:.0f} ms: "
+              f"{row['distance_m']:7.2f} m{' (fell)' if row['fell'] else ''}, "
+              f"{row['real_time_factor']:5.1f}x real time")
 
 
 # ------------------------------------------------------------------------ analyze
