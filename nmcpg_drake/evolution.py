@@ -109,6 +109,7 @@ class Evolution:
         if config.stage != "1" and self.from_dir is None:
             raise ValueError(f"stage {config.stage} starts from a stage-1 run: give from_dir")
         self._cache: dict[bytes, tuple[float, dict]] = {}
+        self._commits = [_git_commit()]  # the code a run started (and each resume) with
 
     # ------------------------------------------------------------------ genomes
     def genome(self, bits) -> Genome:
@@ -186,6 +187,7 @@ class Evolution:
             history = state["history"]
             best = state["best"]
             generation = state["generation"]
+            self._commits = state.get("commits", []) + self._commits
             # Fitness is deterministic: the last population's scores seed the cache.
             for ind, value in zip(population, fitness):
                 self._cache.setdefault(bytes(ind), (float(value), {}))
@@ -230,7 +232,7 @@ class Evolution:
         state = {"config": dataclasses.asdict(self.config), "generation": generation,
                  "population": [_bits_to_str(ind) for ind in population],
                  "fitness": [float(f) for f in fitness], "rng_state": rng.bit_generator.state,
-                 "history": history, "best": best,
+                 "history": history, "best": best, "commits": self._commits,
                  "from_dir": str(self.from_dir) if self.from_dir else None}
         atomic_write_text(self.out_dir / CHECKPOINT_NAME, json.dumps(state))
         buffer = io.StringIO()
@@ -244,7 +246,8 @@ class Evolution:
                     "generations_done": generation + 1, "crossover_rate": cfg.crossover_rate,
                     "mutation_rate": cfg.mutation_rate, "trial_duration_s": cfg.duration,
                     "fitness": best["fitness"], "found_in_generation": best["generation"],
-                    "trials": best["details"].get("trials", []), "commit": _git_commit()}
+                    "trials": best["details"].get("trials", []), "commit": self._commits[0],
+                    "resumed_at_commits": self._commits[1:]}
         save_genome(self.out_dir / CHAMPION_NAME, self.genome(_str_to_bits(best["bits"])),
                     controller=cfg.controller, metadata=metadata)
 
