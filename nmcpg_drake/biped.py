@@ -94,7 +94,8 @@ class Biped:
     def set_pose(self, context, *, joint_angles, pitch=0.0, forward_velocity=0.0,
                  clearance=0.0005) -> None:
         """Places the robot at x = 0 with the given joint angles (rad, JOINTS order), base
-        pitch (rad) and forward velocity (m/s), the lowest sole sphere just above the ground.
+        pitch (rad) and speed (m/s) along the ground under x = 0, the lowest sole sphere
+        just above the ground.
         """
         plant = self.plant
         plant_context = plant.GetMyMutableContextFromRoot(context)
@@ -114,12 +115,14 @@ class Biped:
                                           world)
             lift = max(lift, np.max(self.terrain.height(p[0]) + SOLE_SPHERE_RADIUS_M - p[2]))
         lift += clearance
+        slope = float(self.terrain.slope_at(0.0))
+        vx, vz = forward_velocity * np.cos(slope), forward_velocity * np.sin(slope)
         if self.base == "planar":
             q[1] = -lift
-            v[0] = forward_velocity
+            v[0], v[1] = vx, -vz
         else:
             q[6] = lift
-            v[3] = forward_velocity
+            v[3], v[5] = vx, vz
         plant.SetPositions(plant_context, q)
         plant.SetVelocities(plant_context, v)
 

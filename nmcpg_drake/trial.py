@@ -32,7 +32,7 @@ class TrialConfig:
     check_interval: float = 0.02  # s, fall checks between simulator advances
     step_angle: float = 0.2  # rad, initial hip split: leading (left) thigh forward by this
     knee_bend: float = 0.1  # rad, initial knee flexion of both legs
-    forward_velocity: float = 0.3  # m/s, initial forward speed of the whole robot
+    forward_velocity: float = 0.3  # m/s, initial speed of the whole robot along the ground
     push: PushConfig | None = None
     knockout: list[int] = dataclasses.field(default_factory=list)  # NMs (1-4) removed
 
@@ -68,14 +68,16 @@ class TrialResult:
         return out
 
 
-def initial_joint_angles(config: TrialConfig) -> np.ndarray:
-    """JOINTS-order angles: left thigh forward, right back, knees bent, feet flat."""
+def initial_joint_angles(config: TrialConfig, slope: float = 0.0) -> np.ndarray:
+    """JOINTS-order angles: left thigh forward, right back, knees bent, the body upright and
+    the soles parallel to ground of angle ``slope`` (rad, uphill +)."""
     q = np.zeros(7)
     q[HIP_L], q[HIP_R] = -config.step_angle, config.step_angle
     q[KNEE_L] = q[KNEE_R] = -config.knee_bend
-    # Foot pitch = hip - knee + ankle (axes +y, -y, +y): zero keeps the soles level.
-    q[ANKLE_L] = q[KNEE_L] - q[HIP_L]
-    q[ANKLE_R] = q[KNEE_R] - q[HIP_R]
+    # Foot pitch (toes down +) = hip - knee + ankle (axes +y, -y, +y); parallel to the ground
+    # is a pitch of -slope.
+    q[ANKLE_L] = q[KNEE_L] - q[HIP_L] - slope
+    q[ANKLE_R] = q[KNEE_R] - q[HIP_R] - slope
     return q
 
 
@@ -101,7 +103,8 @@ class TrialRunner:
         built, context = self.built, self.context
         built.diagram.SetDefaultContext(context)
         built.set_genome(context, genome, knockout=config.knockout)
-        built.biped.set_pose(context, joint_angles=initial_joint_angles(config),
+        slope = float(built.terrain.slope_at(0.0))
+        built.biped.set_pose(context, joint_angles=initial_joint_angles(config, slope),
                              forward_velocity=config.forward_velocity)
         built.push_port.FixValue(context, self._push_value(0.0))
         context.SetTime(0.0)
