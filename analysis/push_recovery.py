@@ -5,7 +5,8 @@ the end of the push until every later stride (left touchdown to left touchdown) 
 period within ``period_tolerance`` and a mean speed within ``speed_tolerance`` of the
 unpushed gait's (measured over the same span, after ``settle_time``). The largest force
 survived (no fall within ``duration``), forward and backward, is found by bisection for each
-genome. Writes OUT/push_recovery.png and OUT/push_recovery.json.
+genome. Writes OUT/push_recovery.png, OUT/push_replay.html (the first genome's forward
+push, in Meshcat) and OUT/push_recovery.json.
 """
 
 import dataclasses
@@ -35,6 +36,7 @@ class Config:
     speed_tolerance: float = 0.15  # relative
     max_force: float = 200.0  # N, bisection upper bound
     bisections: int = 7  # bisection steps per direction
+    replay: bool = True  # a Meshcat replay of the first genome's forward push
     out: str = "out/analysis"
 
 
@@ -102,10 +104,17 @@ def run(*, config: Config) -> dict:
                          float(np.median(reference_rows[:, 2])))
             row["reference_period_s"], row["reference_speed_mps"] = reference
             for label, sign in (("forward", 1.0), ("backward", -1.0)):
+                meshcat = None
+                if config.replay and label == "forward" and not summary.get("replay"):
+                    from pydrake.geometry import Meshcat
+                    meshcat = Meshcat()
                 _, pushed = walk(genome_file, terrain=TerrainConfig(kind="flat"),
                                  duration=config.duration,
                                  push=PushConfig(force=sign * config.force, start=config.start,
-                                                 end=config.end))
+                                                 end=config.end), meshcat=meshcat)
+                if meshcat is not None:
+                    (out / "push_replay.html").write_text(meshcat.StaticHtml())
+                    summary["replay"] = "push_replay.html"
                 row[f"{label}_push_fell"] = pushed.fell
                 row[f"{label}_recovery_time_s"] = (None if pushed.fell else
                                                    recovery_time(pushed.logs, reference, config))

@@ -107,7 +107,9 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
                        f"{course.get('fall_slope_deg', 0):+.0f} deg" if course["fell"] else "")
                     + "</p>" + replay + "".join(_img(out / f) for f in course["figures"]))
     push = results["push_recovery"]
-    sections.append("<h2>4. Push</h2>" + _table(
+    push_replay = (f'<p><a href="{push["replay"]}">Meshcat replay of the forward push</a></p>'
+                   if push.get("replay") else "")
+    sections.append("<h2>4. Push</h2>" + push_replay + _table(
         [{"genome": k, **v} for k, v in push["genomes"].items()],
         ["genome", "forward_push_fell", "forward_recovery_time_s", "backward_push_fell",
          "backward_recovery_time_s", "largest_forward_push_N", "largest_backward_push_N",

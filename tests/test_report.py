@@ -31,6 +31,7 @@ def test_report_loads_in_a_browser(tmp_path):
                     "5. Knock-out", "6. Neuromodulated vs monolithic"):
         assert heading in page
     assert (tmp_path / "compound_replay.html").exists()
+    assert (tmp_path / "push_replay.html").exists()
     dom = subprocess.run(
         [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
          "--no-first-run", "--disable-background-networking", "--disable-component-update",
