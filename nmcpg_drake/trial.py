@@ -15,6 +15,8 @@ from .builder import CpgBipedDiagram
 from .genome import Genome
 from .network import HIP_L, HIP_R, KNEE_L, KNEE_R, ANKLE_L, ANKLE_R
 
+DIVERGED_M = 1e4  # a position (m or rad) beyond this means the simulation blew up
+
 
 @dataclasses.dataclass(kw_only=True)
 class PushConfig:
@@ -137,10 +139,11 @@ class TrialRunner:
                     built.push_port.FixValue(
                         context, self._push_value(config.push.force if active else 0.0))
                 simulator.AdvanceTo(t)
-                x, z = biped.base_xz(plant.GetPositions(plant_context))
+                q = plant.GetPositions(plant_context)
+                x, z = biped.base_xz(q)
                 ratio = (z - terrain.height(x)) / UPRIGHT_WAIST_HEIGHT_M
-                if not math.isfinite(ratio):
-                    failed, reason = True, f"non-finite state at t = {t:.3f} s"
+                if not math.isfinite(ratio) or np.max(np.abs(q)) > DIVERGED_M:
+                    failed, reason = True, f"the simulation diverged at t = {t:.3f} s"
                     break
                 min_ratio = min(min_ratio, ratio)
                 if ratio < config.fall_height_ratio:

@@ -122,3 +122,17 @@ def test_bad_trial_config_raises(runner, example_genome):
         runner.run(example_genome, TrialConfig(knockout=[5]))
     with pytest.raises(ValueError, match="unknown controller"):
         CpgBipedDiagram(controller="pid")
+
+
+def test_diverging_simulation_is_a_failure_not_a_distance():
+    # TAMSI at a 4-ms step is unstable for the stage-1 gait: the state blows up within a
+    # second; the trial must report a failure, not an absurd distance.
+    from nmcpg_drake.genome import load_genome
+    from nmcpg_drake.resources import genome_path
+    genome = load_genome(genome_path("stage1")).genome
+    built = CpgBipedDiagram(plant_config=PlantConfig(time_step=0.004,
+                                                     contact_approximation="tamsi"),
+                            controller_config=ControllerConfig(log_period=0.0))
+    result = TrialRunner(built).run(genome, TrialConfig(duration=5.0))
+    assert result.failed and "diverged" in result.failure_reason
+    assert result.distance_m == 0.0 and result.sim_time_s < 5.0
