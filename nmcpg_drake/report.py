@@ -40,6 +40,23 @@ def comparison_groups(root=None) -> dict:
     return groups
 
 
+def distance_table(*, duration: float) -> list:
+    """Each shipped genome on flat ground, +5 and -5 deg and the compound course."""
+    from .experiments import shipped, walk
+    from .terrain import TerrainConfig
+    rows = []
+    for name in ("stage1", "stage2", "monolithic"):
+        genome_file = shipped(name)
+        for label, terrain in (("flat", TerrainConfig(kind="flat")),
+                               ("+5 deg", TerrainConfig(kind="slope", slope_deg=5.0)),
+                               ("-5 deg", TerrainConfig(kind="slope", slope_deg=-5.0)),
+                               ("compound", TerrainConfig(kind="compound"))):
+            _, result = walk(genome_file, terrain=terrain, duration=duration, log_period=0.0)
+            rows.append({"genome": name, "terrain": label, "distance_m": result.distance_m,
+                         "fell": result.fell, "fall_time_s": result.fall_time_s})
+    return rows
+
+
 def _img(path: Path) -> str:
     data = base64.b64encode(path.read_bytes()).decode()
     return f'<figure><img alt="{html.escape(path.name)}" src="data:image/png;base64,{data}">' \
@@ -75,6 +92,10 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
         start = time.perf_counter()
         results[name] = module.run(config=config)
         timings[name] = time.perf_counter() - start
+    progress("report: distance table ...")
+    start = time.perf_counter()
+    distances = distance_table(duration=4.0 if quick else 30.0)
+    timings["distance_table"] = time.perf_counter() - start
     groups = comparison_groups()
     if groups:
         plot_histories(groups, out / "comparison.png", title="neuromodulated vs monolithic")
@@ -88,6 +109,8 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
     sections.append("<h2>Shipped genomes</h2>" + _table(
         distance_rows, ["genome", "stage", "population", "generations", "generations_done",
                         "seed", "fitness", "commit", "command"]))
+    sections.append("<h2>Distance walked in 30 s</h2>" + _table(
+        distances, ["genome", "terrain", "distance_m", "fell", "fall_time_s"]))
     flat = results["flat_gait"]
     sections.append("<h2>1. Stage-1 gait on flat ground</h2>"
                     f"<p>{flat['distance_m']:.2f} m, fell: {flat['fell']}</p>"
@@ -122,11 +145,17 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
         ["controller", "compound_m", "compound_fell", "push_m", "push_fell"])
         + "".join(_img(out / f) for f in knock["figures"]))
     if groups:
-        final = [{"controller": label, "runs": len(runs),
-                  "final_best_mean": sum(r[-1]["best"] for r in runs) / len(runs)}
-                 for label, runs in groups.items()]
+        final = []
+        for label, runs in groups.items():
+            values = [r[-1]["best"] for r in runs]
+            mean = sum(values) / len(values)
+            sd = (sum((v - mean) ** 2 for v in values) / len(values)) ** 0.5
+            final.append({"controller": label, "runs": len(runs), "generations": len(runs[0]),
+                          "final_best_mean": mean, "final_best_sd": sd})
+        results["comparison"] = final
         sections.append("<h2>6. Neuromodulated vs monolithic</h2>"
-                        + _table(final, ["controller", "runs", "final_best_mean"])
+                        + _table(final, ["controller", "runs", "generations", "final_best_mean",
+                                         "final_best_sd"])
                         + _img(out / "comparison.png"))
     else:
         sections.append("<h2>6. Neuromodulated vs monolithic</h2><p>No stored comparison runs "
@@ -147,6 +176,7 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
             f"</body></html>")
     index = out / "index.html"
     index.write_text(page)
-    (out / "report.json").write_text(json.dumps({"results": results, "timings": timings},
-                                                indent=2, default=float))
+    (out / "report.json").write_text(json.dumps(
+        {"results": results, "distances": distances, "timings": timings}, indent=2,
+        default=float))
     return index
