@@ -97,30 +97,34 @@ def run(*, config: Config) -> dict:
         reference_rows = strides(calm.logs)
         reference_rows = reference_rows[reference_rows[:, 0] >= config.settle_time]
         row = {"unpushed_fell": calm.fell}
+        reference = None
         if calm.fell or not len(reference_rows):
             row["note"] = "the unpushed gait falls or has no strides: no recovery measured"
         else:
             reference = (float(np.median(reference_rows[:, 1])),
                          float(np.median(reference_rows[:, 2])))
             row["reference_period_s"], row["reference_speed_mps"] = reference
-            for label, sign in (("forward", 1.0), ("backward", -1.0)):
-                meshcat = None
-                if config.replay and label == "forward" and not summary.get("replay"):
-                    from pydrake.geometry import Meshcat
-                    meshcat = Meshcat()
-                _, pushed = walk(genome_file, terrain=TerrainConfig(kind="flat"),
-                                 duration=config.duration,
-                                 push=PushConfig(force=sign * config.force, start=config.start,
-                                                 end=config.end), meshcat=meshcat)
-                if meshcat is not None:
-                    (out / "push_replay.html").write_text(meshcat.StaticHtml())
-                    summary["replay"] = "push_replay.html"
-                row[f"{label}_push_fell"] = pushed.fell
+        for label, sign in (("forward", 1.0), ("backward", -1.0)):
+            meshcat = None
+            if config.replay and label == "forward" and not summary.get("replay"):
+                from pydrake.geometry import Meshcat
+                meshcat = Meshcat()
+            _, pushed = walk(genome_file, terrain=TerrainConfig(kind="flat"),
+                             duration=config.duration,
+                             push=PushConfig(force=sign * config.force, start=config.start,
+                                             end=config.end), meshcat=meshcat)
+            if meshcat is not None:
+                (out / "push_replay.html").write_text(meshcat.StaticHtml())
+                summary["replay"] = "push_replay.html"
+            row[f"{label}_push_fell"] = pushed.fell
+            if reference is not None:
                 row[f"{label}_recovery_time_s"] = (None if pushed.fell else
                                                    recovery_time(pushed.logs, reference, config))
                 if label == "forward":
                     rows = strides(pushed.logs)
-                    ax.plot(rows[:, 0], rows[:, 2], "o-", ms=3, label=f"{name}, +{config.force:g} N")
+                    ax.plot(rows[:, 0], rows[:, 2], "o-", ms=3,
+                            label=f"{name}, +{config.force:g} N")
+        if reference is not None:
             row["largest_forward_push_N"] = largest_push(genome_file, 1.0, config)
             row["largest_backward_push_N"] = largest_push(genome_file, -1.0, config)
         summary["genomes"][name] = row

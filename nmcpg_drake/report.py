@@ -84,7 +84,7 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
         module = _analysis_module(name)
         config = module.Config(out=str(out))
         if quick:  # the report's test: same code, short runs
-            for field, value in (("duration", 4.0), ("push_duration", 4.0), ("bisections", 1),
+            for field, value in (("duration", 8.0), ("push_duration", 8.0), ("bisections", 1),
                                  ("settle_time", 2.0), ("window", 4.0)):
                 if hasattr(config, field):
                     setattr(config, field, value)

@@ -44,5 +44,6 @@ def test_report_loads_in_a_browser(tmp_path):
     assert status["errors"] == []
     assert status["images"] >= 7 and status["loaded"] == status["images"]
     report = json.loads((tmp_path / "report.json").read_text())
-    assert set(report["results"]) == {"flat_gait", "slope_gait", "compound_course",
-                                      "knockout", "push_recovery"}
+    assert {"flat_gait", "slope_gait", "compound_course", "knockout",
+            "push_recovery"} <= set(report["results"])
+    assert len(report["distances"]) == 12  # 3 genomes x 4 terrains
