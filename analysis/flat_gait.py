@@ -13,6 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from nmcpg_drake.plots import save_figure  # noqa: E402
 from nmcpg_drake.experiments import load, outcome, script_main, walk, write_json  # noqa: E402
 from nmcpg_drake.network import ANKLE_R, HIP_R, KNEE_R  # noqa: E402
 from nmcpg_drake.plots import plot_stick_figures  # noqa: E402
@@ -47,9 +48,7 @@ def run(*, config: Config) -> dict:
     ax.set_ylabel("deg")
     ax.legend()
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(out / "flat_gait_angles.png", dpi=110)
-    plt.close(fig)
+    save_figure(fig, out / "flat_gait_angles.png")
     summary = {"genome": config.genome, **outcome(result, built),
                "figures": ["flat_gait_snapshots.png", "flat_gait_angles.png"]}
     write_json(out / "flat_gait.json", summary)

@@ -14,6 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from nmcpg_drake.plots import save_figure  # noqa: E402
 from nmcpg_drake.experiments import load, outcome, script_main, walk, write_json  # noqa: E402
 from nmcpg_drake.terrain import TerrainConfig  # noqa: E402
 from nmcpg_drake.trial import PushConfig  # noqa: E402
@@ -52,9 +53,7 @@ def run(*, config: Config) -> dict:
         ax.set_xticks(np.arange(len(rows)), labels)
         ax.set_ylabel("distance (m)")
         ax.set_title(f"{title} (red: fell)")
-    fig.tight_layout()
-    fig.savefig(out / "knockout.png", dpi=110)
-    plt.close(fig)
+    save_figure(fig, out / "knockout.png")
     summary = {"genome": config.genome, "rows": rows, "figures": ["knockout.png"]}
     write_json(out / "knockout.json", summary)
     return summary

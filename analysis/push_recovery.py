@@ -18,6 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from nmcpg_drake.plots import save_figure  # noqa: E402
 from nmcpg_drake.experiments import load, script_main, walk, write_json  # noqa: E402
 from nmcpg_drake.gait import touchdown_times  # noqa: E402
 from nmcpg_drake.terrain import TerrainConfig  # noqa: E402
@@ -133,9 +134,7 @@ def run(*, config: Config) -> dict:
     ax.set_ylabel("stride speed (m/s)")
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(out / "push_recovery.png", dpi=110)
-    plt.close(fig)
+    save_figure(fig, out / "push_recovery.png")
     summary["figures"] = ["push_recovery.png"]
     write_json(out / "push_recovery.json", summary)
     return summary

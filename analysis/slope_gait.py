@@ -12,6 +12,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from nmcpg_drake.plots import save_figure  # noqa: E402
 from nmcpg_drake.experiments import load, outcome, script_main, walk, write_json  # noqa: E402
 from nmcpg_drake.network import HIP_R, ext, flex  # noqa: E402
 from nmcpg_drake.terrain import TerrainConfig  # noqa: E402
@@ -52,9 +53,7 @@ def run(*, config: Config) -> dict:
             "mean_flexor_weight": float(w[flex(HIP_R)].mean())}
     axes[0, 0].set_ylabel("neuron output")
     axes[1, 0].set_ylabel("external-input weight")
-    fig.tight_layout()
-    fig.savefig(out / "slope_gait.png", dpi=110)
-    plt.close(fig)
+    save_figure(fig, out / "slope_gait.png")
     summary["figures"] = ["slope_gait.png"]
     write_json(out / "slope_gait.json", summary)
     return summary

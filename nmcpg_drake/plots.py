@@ -11,6 +11,13 @@ import numpy as np  # noqa: E402
 from .network import HIP_L, HIP_R, ext, flex  # noqa: E402
 
 
+def save_figure(fig, path, *, dpi: int = 110) -> None:
+    """Lays out, writes and closes a figure."""
+    fig.tight_layout()
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+
+
 def plot_walk(logs: dict, built, path, *, title: str = "") -> None:
     """Hip angles, hip oscillator outputs, modulated hip weights and the ground's slope."""
     t = logs["time"]
@@ -39,9 +46,7 @@ def plot_walk(logs: dict, built, path, *, title: str = "") -> None:
         ax.grid(alpha=0.3)
     if title:
         axes[0].set_title(title)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 def plot_histories(groups: dict, path, *, title: str = "", column: str = "best") -> None:
@@ -67,9 +72,7 @@ def plot_histories(groups: dict, path, *, title: str = "", column: str = "best")
     ax.legend()
     if title:
         ax.set_title(title)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 def body_points(built, q) -> dict:
@@ -118,9 +121,7 @@ def plot_stick_figures(logs: dict, built, path, *, times, title: str = "") -> No
     ax.set_ylabel("z (m)")
     if title:
         ax.set_title(title)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 def plot_limit_cycle(analysis: dict, logs: dict, built, out_dir) -> list:
@@ -140,19 +141,15 @@ def plot_limit_cycle(analysis: dict, logs: dict, built, out_dir) -> list:
     ax.set_ylabel("hip flexion rate (rad/s)")
     ax.legend()
     ax.set_title("hip phase portraits (second half of the walk)")
-    fig.tight_layout()
     paths.append(out_dir / "hip_phase_portraits.png")
-    fig.savefig(paths[-1], dpi=110)
-    plt.close(fig)
+    save_figure(fig, paths[-1])
     fig, ax = plt.subplots(figsize=(5, 3.5))
     ax.semilogy(analysis["convergence"], "o-")
     ax.set_xlabel("return-map iteration (then Newton steps)")
     ax.set_ylabel("|P(x) - x| / scale")
     ax.grid(alpha=0.3)
-    fig.tight_layout()
     paths.append(out_dir / "return_map_convergence.png")
-    fig.savefig(paths[-1], dpi=110)
-    plt.close(fig)
+    save_figure(fig, paths[-1])
     fig, ax = plt.subplots(figsize=(4.5, 4.5))
     circle = np.linspace(0, 2 * np.pi, 300)
     ax.plot(np.cos(circle), np.sin(circle), "k-", lw=0.8)
@@ -163,8 +160,6 @@ def plot_limit_cycle(analysis: dict, logs: dict, built, out_dir) -> list:
     ax.set_ylim(-lim, lim)
     ax.set_aspect("equal")
     ax.set_title(f"Floquet multipliers (max |m| = {analysis['max_abs_multiplier']:.3g})")
-    fig.tight_layout()
     paths.append(out_dir / "floquet_multipliers.png")
-    fig.savefig(paths[-1], dpi=110)
-    plt.close(fig)
+    save_figure(fig, paths[-1])
     return paths
