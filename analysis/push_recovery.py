@@ -128,6 +128,8 @@ def run(*, config: Config) -> dict:
         if reference is not None:
             row["largest_forward_push_N"] = largest_push(genome_file, 1.0, config)
             row["largest_backward_push_N"] = largest_push(genome_file, -1.0, config)
+        else:  # it falls without a push: no push is survived
+            row["largest_forward_push_N"] = row["largest_backward_push_N"] = None
         summary["genomes"][name] = row
     ax.axvspan(config.start, config.end, color="0.85", label="push")
     ax.set_xlabel("stride start (s)")
