@@ -1,0 +1,40 @@
+"""The analysis scripts end to end (short runs), and their bad-input handling."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ANALYSIS = Path(__file__).resolve().parent.parent / "analysis"
+SHIPPED = (ANALYSIS.parent / "models" / "genomes" / "stage1.json").exists()
+
+
+def script(name, *args):
+    return subprocess.run([sys.executable, str(ANALYSIS / f"{name}.py"), *map(str, args)],
+                          capture_output=True, text=True, timeout=600)
+
+
+@pytest.mark.skipif(not SHIPPED, reason="no shipped genomes")
+def test_robustness_maps_short(tmp_path):
+    out = script("robustness_maps", "--genomes", "stage1", "--slope-min", "0", "--slope-max",
+                 "1", "--duration", "3", "--phases", "2", "--bisections", "1",
+                 "--push-duration", "6", "--settle-time", "2", "--out", tmp_path)
+    assert out.returncode == 0, out.stderr
+    data = json.loads((tmp_path / "robustness_maps.json").read_text())
+    assert [r["slope_deg"] for r in data["slopes"]["stage1"]] == [0.0, 1.0]
+    rows = data["push_phase"]["rows"]
+    assert [r["phase"] for r in rows] == [0.0, 0.5]
+    assert all(r["largest_push_N"] in (0.0, 100.0, 200.0) for r in rows)  # one bisection
+    assert (tmp_path / "robustness_slopes.png").exists()
+
+
+@pytest.mark.parametrize("name", ["flat_gait", "slope_gait", "compound_course", "knockout",
+                                  "push_recovery", "robustness_maps"])
+def test_bad_genome_exits_2(tmp_path, name):
+    flag = "--genomes" if name in ("push_recovery", "robustness_maps") else "--genome"
+    out = script(name, flag, tmp_path / "missing.json", "--out", tmp_path)
+    assert out.returncode == 2
+    assert "not found" in out.stderr and "Traceback" not in out.stderr
+    assert len(out.stderr.strip().splitlines()) == 1
