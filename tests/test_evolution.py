@@ -2,7 +2,6 @@
 
 import json
 
-import numpy as np
 import pytest
 
 from nmcpg_drake.evaluation import DaskEvaluator, LocalEvaluator, SerialEvaluator, evaluate_task

@@ -37,8 +37,6 @@ def test_compound_profile():
                                     TerrainConfig(kind="compound")])
 def test_geometry_matches_profile(config):
     """A sole sphere placed on the profile touches the collision geometry, just there."""
-    from pydrake.systems.analysis import Simulator
-    import numpy as np
     terrain = Terrain.from_config(config)
     builder = DiagramBuilder()
     biped = add_biped(builder, terrain=terrain, config=PlantConfig())

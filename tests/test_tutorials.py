@@ -1,6 +1,5 @@
 """Every tutorial notebook runs top to bottom, headless; a failing cell fails the test."""
 
-import os
 from pathlib import Path
 
 import nbformat
