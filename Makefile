@@ -17,9 +17,11 @@ $(STAMP): pyproject.toml | $(BIN)/python
 	touch $(STAMP)
 
 demo: $(STAMP)
+	bash scripts/system-deps.sh graphviz
 	$(BIN)/nmcpg demo --out out/demo
 
 test: $(STAMP)
+	bash scripts/system-deps.sh graphviz chromium
 	$(BIN)/python -m pytest -q -n 2 --timeout 1800
 
 bench: $(STAMP)

@@ -2,6 +2,7 @@
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -76,6 +77,8 @@ def test_bad_input_exits_2_with_one_line(tmp_path, args, message):
     assert len(out.stderr.strip().splitlines()) == 1, out.stderr
 
 
+@pytest.mark.skipif(shutil.which("dot") is None and not os.environ.get("CI"),
+                    reason="Graphviz is not installed (make test installs it where it can)")
 def test_diagram_svg_names_every_leaf_system(tmp_path):
     out = nmcpg("diagram", "--out", tmp_path / "d.svg")
     assert out.returncode == 0, out.stderr
