@@ -12,6 +12,11 @@ import sys
 from pathlib import Path
 
 
+# TrialConfig's initial speed (m/s), repeated here so that `--help` needs no pydrake import;
+# a test keeps the two equal.
+DEFAULT_INITIAL_SPEED = 0.3
+
+
 class UsageError(Exception):
     """Bad input: printed as one line, exit status 2."""
 
@@ -118,6 +123,8 @@ def _add_simulate(sub):
     p.add_argument("--terrain", default="flat", help="flat, slope or compound")
     p.add_argument("--slope-deg", type=float, default=5.0, help="slope angle, deg, uphill +")
     p.add_argument("--duration", type=float, default=30.0, help="simulated time, s")
+    p.add_argument("--initial-speed", type=float, default=DEFAULT_INITIAL_SPEED,
+                   help="initial speed along the ground, m/s (the evolution's: %(default)s)")
     p.add_argument("--push-force", type=float, default=0.0, help="N, + forward")
     p.add_argument("--push-start", type=float, default=4.05, help="s")
     p.add_argument("--push-end", type=float, default=4.8, help="s")
@@ -160,7 +167,8 @@ def _simulate(args):
     push = None
     if args.push_force != 0.0:
         push = PushConfig(force=args.push_force, start=args.push_start, end=args.push_end)
-    trial = TrialConfig(duration=args.duration, push=push, knockout=list(args.knockout))
+    trial = TrialConfig(duration=args.duration, push=push, knockout=list(args.knockout),
+                        forward_velocity=args.initial_speed)
     try:
         trial.validate()
     except ValueError as e:

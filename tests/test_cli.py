@@ -162,3 +162,9 @@ def test_shipped_study_config_loads():
     config = yaml_load_typed(schema=EvolutionConfig, filename=str(path))
     config.validate()
     assert (config.population, config.generations) == (100, 200)
+
+
+def test_initial_speed_default_is_the_trials():
+    from nmcpg_drake.cli import DEFAULT_INITIAL_SPEED
+    from nmcpg_drake.trial import TrialConfig
+    assert DEFAULT_INITIAL_SPEED == TrialConfig().forward_velocity
