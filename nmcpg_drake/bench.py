@@ -23,6 +23,7 @@ import cProfile
 import dataclasses
 import os
 import pstats
+import tempfile
 import time
 
 import numpy as np
@@ -169,18 +170,20 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
     for workers in config.workers:
         progress(f"one early stage-1 generation, {workers} worker(s) ...")
         evaluator = LocalEvaluator(workers)
+        scratch = tempfile.TemporaryDirectory(prefix=f"nmcpg_bench_{workers}_")
         try:
             evaluator.map([(Genome().to_dict(), "neuromodulated", 1, 0.1)] * workers)  # warm
             evolution = Evolution(EvolutionConfig(population=config.generation_size,
                                                   generations=1, seed=config.seed,
                                                   duration=config.duration),
-                                  out_dir=_scratch_dir(workers), evaluator=evaluator)
+                                  out_dir=scratch.name, evaluator=evaluator)
             start = time.perf_counter()
             population = evolution._initial_population(np.random.default_rng(config.seed))
             fitness, _, evaluations = evolution._evaluate(population)
             wall = time.perf_counter() - start
         finally:
             evaluator.close()
+            scratch.cleanup()
         throughput[workers] = {"evaluations": evaluations, "wall_s": wall,
                                "evaluations_per_s": evaluations / wall,
                                "mean_fitness": float(np.mean(fitness))}
@@ -191,7 +194,3 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
                                       / (top * throughput[1]["evaluations_per_s"]))
     return out
 
-
-def _scratch_dir(workers):
-    import tempfile
-    return tempfile.mkdtemp(prefix=f"nmcpg_bench_{workers}_")

@@ -141,13 +141,9 @@ def _add_simulate(sub):
 
 def resolve_genome(name_or_path: str):
     """A genome file path, or a shipped genome by name; returns the loaded GenomeFile."""
-    from .genome import GenomeError, load_genome
-    from .resources import models_dir
-    path = Path(name_or_path)
-    if not path.exists() and "/" not in name_or_path and not name_or_path.endswith(".json"):
-        path = models_dir() / "genomes" / f"{name_or_path}.json"
+    from .genome import GenomeError, load_genome_named
     try:
-        return load_genome(path)
+        return load_genome_named(name_or_path)
     except GenomeError as e:
         raise UsageError(str(e)) from None
 

@@ -156,7 +156,8 @@ class Evolution:
         return np.array(children, dtype=np.uint8)
 
     # -------------------------------------------------------------- evaluation
-    def _evaluate(self, population) -> tuple[np.ndarray, list]:
+    def _evaluate(self, population) -> tuple[np.ndarray, list, int]:
+        """(fitness, details, fresh simulations) of a population."""
         cfg = self.config
         keys = [bytes(ind) for ind in population]
         todo = {}

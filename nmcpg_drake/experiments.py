@@ -4,13 +4,12 @@ import argparse
 import dataclasses
 import json
 import sys
-from pathlib import Path
 
 import numpy as np
 
 from .builder import ControllerConfig, CpgBipedDiagram
 from .gait import gait_metrics
-from .genome import GenomeError, atomic_write_text, load_genome
+from .genome import GenomeError, atomic_write_text, load_genome, load_genome_named
 from .resources import models_dir
 from .terrain import TerrainConfig
 from .trial import PushConfig, TrialConfig, TrialRunner
@@ -22,10 +21,7 @@ def shipped(name: str):
 
 
 def load(name_or_path: str):
-    path = Path(name_or_path)
-    if path.exists() or path.suffix == ".json":
-        return load_genome(path)
-    return shipped(name_or_path)
+    return load_genome_named(name_or_path)
 
 
 def walk(genome_file, *, terrain: TerrainConfig, duration: float, push: PushConfig = None,

@@ -17,7 +17,7 @@ import numpy as np
 from .biped import SOLE_SPHERE_RADIUS_M
 from .builder import ControllerConfig, CpgBipedDiagram
 from .genome import Genome
-from .limit_cycle import DrakeFlow, find_limit_cycle
+from .limit_cycle import DrakeFlow, find_limit_cycle, return_map
 from .terrain import TerrainConfig
 from .trial import TrialConfig, TrialRunner
 
@@ -105,7 +105,6 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
     samples = np.array(samples)
     scale = np.maximum(np.ptp(samples, axis=0), 1e-3)
     # Land on the section first.
-    from .limit_cycle import return_map
     x0, _ = return_map(flow, x0, max_time=5.0)
     cycle = find_limit_cycle(flow, x0, scale=scale, max_time=5.0, iterations=iterations,
                              newton_steps=newton_steps, eps=eps, progress=progress)

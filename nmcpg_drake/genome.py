@@ -198,6 +198,16 @@ def load_genome(path) -> GenomeFile:
         raise GenomeError(f"{path}: {e}") from None
 
 
+def load_genome_named(name_or_path) -> GenomeFile:
+    """A genome file by path, or a shipped genome by name (``stage1``, ``example``, ...)."""
+    from .resources import models_dir
+    path = Path(name_or_path)
+    text = str(name_or_path)
+    if not path.exists() and "/" not in text and not text.endswith(".json"):
+        path = models_dir() / "genomes" / f"{text}.json"
+    return load_genome(path)
+
+
 def atomic_write_text(path, text: str) -> None:
     """Writes a file atomically: a temporary file in the same folder, then a rename."""
     path = Path(path)
