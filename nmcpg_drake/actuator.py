@@ -85,9 +85,15 @@ class AntagonisticActuator(ParamsMixin, LeafSystem):
         return self._torques_output
 
     def _calc_torques(self, context, output):
-        params = self.get_params(context)
-        y = self._y_input.Eval(context)
-        torque = params.gains * (y[0::2] - y[1::2])
-        if self._angles_input is not None:
-            torque -= params.cocontraction * (y[0::2] + y[1::2]) * self._angles_input.Eval(context)
-        output.SetFromVector(np.clip(torque, -params.effort_limits, params.effort_limits))
+        angles = None if self._angles_input is None else self._angles_input.Eval(context)
+        output.SetFromVector(antagonistic_torques(self._y_input.Eval(context),
+                                                  self.get_params(context), angles))
+
+
+def antagonistic_torques(y, params: ActuatorParams, joint_angles=None) -> np.ndarray:
+    """Joint torques T (7, N m) from the neuron outputs y (14); co-contraction when
+    ``joint_angles`` (7, rad) are given."""
+    torque = params.gains * (y[0::2] - y[1::2])
+    if joint_angles is not None:
+        torque -= params.cocontraction * (y[0::2] + y[1::2]) * joint_angles
+    return np.clip(torque, -params.effort_limits, params.effort_limits)

@@ -5,7 +5,8 @@ Measured in one run (nothing here is a timed test):
 * bare plant: the same plant, contact model, time step and initial state driven by the
   closed loop's recorded torques through Drake's C++ systems (a zero-order-hold
   ``TrajectorySource``), no Python in the loop; microseconds per plant step;
-* full closed loop (every controller LeafSystem): microseconds per plant step, and the ratio;
+* full closed loop, as trials run it (the fused ``CpgController``): microseconds per plant
+  step, and the ratio; the same with one LeafSystem per part, for comparison;
 * a 30-s flat trial of the genome: wall time and real-time factor on one core;
 * the same trial at half the plant time step: distance and its relative difference;
 * one generation of early stage 1 (random genomes: many falls, early stops) with 1 and 2
@@ -40,7 +41,8 @@ from .genome import Genome
 from .terrain import Terrain, TerrainConfig
 from .trial import TrialConfig, TrialRunner, initial_joint_angles
 
-CALLBACK_MODULES = {"matsuoka.py": "MatsuokaCpg", "hip_feedback.py": "HipFeedback",
+CALLBACK_MODULES = {"cpg_controller.py": "CpgController (fused: its own code)",
+                    "matsuoka.py": "MatsuokaCpg", "hip_feedback.py": "HipFeedback",
                     "incline_sensor.py": "InclineSensor", "diffuser.py": "NeuromodulatorDiffuser",
                     "receptor_synapses.py": "ReceptorSynapses",
                     "actuator.py": "AntagonisticActuator", "_params.py": "parameter look-ups"}
@@ -55,12 +57,13 @@ class BenchConfig:
 
 
 def _closed_loop(genome, controller, *, duration, time_step, log_period,
-                 contact_approximation=PlantConfig().contact_approximation):
+                 contact_approximation=PlantConfig().contact_approximation, fused=True):
     built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
                             plant_config=PlantConfig(
                                 time_step=time_step,
                                 contact_approximation=contact_approximation),
-                            controller_config=ControllerConfig(log_period=log_period))
+                            controller_config=ControllerConfig(log_period=log_period,
+                                                               fused=fused))
     runner = TrialRunner(built)
     result = runner.run(genome, TrialConfig(duration=duration))
     return built, runner, result
@@ -130,6 +133,10 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
     _, runner, trial = _closed_loop(genome, controller, duration=config.duration,
                                     time_step=time_step, log_period=0.0)
     closed_us = trial.wall_time_s / (trial.sim_time_s / time_step) * 1e6
+    progress("closed loop, one system per part, no logging ...")
+    _, _, parts = _closed_loop(genome, controller, duration=config.duration,
+                               time_step=time_step, log_period=0.0, fused=False)
+    parts_us = parts.wall_time_s / (parts.sim_time_s / time_step) * 1e6
     progress("bare plant ...")
     bare_s, bare_x = _bare_plant(logged.logs, built, genome, duration=logged.sim_time_s,
                                  time_step=time_step)
@@ -141,6 +148,9 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
     out["bare_plant_us_per_step"] = bare_us
     out["closed_loop_us_per_step"] = closed_us
     out["closed_over_bare"] = closed_us / bare_us
+    out["closed_loop_parts_us_per_step"] = parts_us
+    out["closed_parts_over_bare"] = parts_us / bare_us
+    out["parts_trial_distance_m"] = parts.distance_m  # bit-identical to the fused trial
     out["trial"] = {"distance_m": trial.distance_m, "fell": trial.fell,
                     "sim_time_s": trial.sim_time_s, "wall_time_s": trial.wall_time_s,
                     "real_time_factor": trial.real_time_factor}

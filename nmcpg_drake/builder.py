@@ -17,6 +17,12 @@ period; the actuator's torques depend on the CPG state alone, so they are held b
 control updates (zero-order hold) and no Python runs at the plant steps in between.
 The plant's applied-spatial-force input is exported as the diagram's ``push`` input, so a
 trial applies a push by fixing that input, without any Python in the loop.
+
+With ``ControllerConfig(fused=True)`` the controller is one system instead
+(``cpg_controller.CpgController``: the same functions on the same samples, bit-identical
+trajectories, about half the cost per plant step); evolution, the benchmark and the
+limit-cycle analysis run on it. The diagram of parts is the default: it is the one to read,
+draw and probe system by system.
 """
 
 from __future__ import annotations
@@ -31,6 +37,7 @@ from pydrake.systems.primitives import (Adder, ConstantVectorSource, LogVectorOu
 from .actuator import AntagonisticActuator
 from .biped import PlantConfig, add_biped
 from .controller import ControllerParams, controller_params
+from .cpg_controller import CpgController
 from .diffuser import NUM_NMS, NeuromodulatorDiffuser
 from .foot_contact import FootContactSensor
 from .genome import CONTROLLERS, Genome
@@ -54,6 +61,7 @@ class ControllerConfig:
     cocontraction: float = 0.0  # N m/rad, co-contraction stiffness gain, >= 0
     incline_body: str = "torso"  # body whose pitch the incline sensor reads
     log_period: float = 0.01  # s, logger sampling period; <= 0 disables logging
+    fused: bool = False  # one CpgController system instead of one system per part
 
 
 # Initial CPG state: the two legs' hip oscillators start in opposite phases.
@@ -68,6 +76,8 @@ class CpgBipedDiagram:
       diagram: the Drake Diagram.
       biped: handles into the plant (``biped.Biped``).
       systems: dict name -> LeafSystem of the controller (names as in the diagram).
+      cpg: the system holding the CPG state (``systems["cpg"]``, or the fused
+        ``systems["controller"]``): ``get_state`` / ``set_state`` / ``num_neurons``.
       loggers: dict name -> VectorLogSink (empty when logging is off).
       push_port: the diagram input port for external spatial forces.
     """
@@ -93,6 +103,40 @@ class CpgBipedDiagram:
         self.biped = biped = add_biped(builder, terrain=terrain, config=plant_config)
         plant = biped.plant
         params = self.params_for(genome)
+        if cc.fused:
+            if not cc.discrete or cc.use_cocontraction:
+                raise ValueError("the fused controller is discrete and has no co-contraction")
+            sources = self._add_fused(builder, params)
+        else:
+            sources = self._add_parts(builder, params)
+        self.push_port_index = builder.ExportInput(
+            plant.get_applied_spatial_force_input_port(), "push")
+        self.loggers = {}
+        if cc.log_period > 0:
+            feet = builder.AddNamedSystem("foot_contact", FootContactSensor(
+                foot_body_indices=[int(foot.index()) for foot in biped.feet]))
+            self.systems["foot_contact"] = feet
+            builder.Connect(plant.get_contact_results_output_port(),
+                            feet.get_contact_results_input_port())
+            sources = dict(plant_state=plant.get_state_output_port(), **sources,
+                           foot_forces=feet.get_forces_output_port())
+            for name, port in sources.items():
+                logger = LogVectorOutput(port, builder, cc.log_period)
+                logger.set_name(f"log_{name}")
+                self.loggers[name] = logger
+        self.meshcat = meshcat
+        self.visualizer = None
+        if meshcat is not None:
+            from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams
+            self.visualizer = MeshcatVisualizer.AddToBuilder(
+                builder, biped.scene_graph, meshcat, MeshcatVisualizerParams(publish_period=1 / 32))
+        self.diagram = builder.Build()
+        self.diagram.set_name("nmcpg_biped")
+
+    def _add_parts(self, builder, params) -> dict:
+        """One LeafSystem per part; returns the ports to log by name."""
+        cc, biped = self.controller_config, self.biped
+        plant = biped.plant
         add = builder.AddNamedSystem
         cpg = add("cpg", MatsuokaCpg(
             params=params.cpg, period=cc.control_period if cc.discrete else None,
@@ -120,7 +164,7 @@ class CpgBipedDiagram:
         connect(hip_feedback.get_feedback_output_port(), feedback_sum.get_input_port(0))
         connect(incline_feedback.get_feedback_output_port(), feedback_sum.get_input_port(1))
         connect(feedback_sum.get_output_port(), cpg.get_feedback_input_port())
-        if controller == "neuromodulated":
+        if self.controller == "neuromodulated":
             diffuser = add("diffuser", NeuromodulatorDiffuser(params=params.diffuser))
             self.systems["diffuser"] = diffuser
             connect(incline.get_incline_output_port(), diffuser.get_incline_input_port())
@@ -137,35 +181,40 @@ class CpgBipedDiagram:
             connect(plant.get_state_output_port(), angles.get_input_port())
             connect(angles.get_output_port(), actuator.get_joint_angles_input_port())
         connect(actuator.get_torques_output_port(), plant.get_actuation_input_port())
-        self.push_port_index = builder.ExportInput(
-            plant.get_applied_spatial_force_input_port(), "push")
-        self.loggers = {}
-        if cc.log_period > 0:
-            feet = add("foot_contact", FootContactSensor(
-                foot_body_indices=[int(foot.index()) for foot in biped.feet]))
-            self.systems["foot_contact"] = feet
-            connect(plant.get_contact_results_output_port(), feet.get_contact_results_input_port())
-            sources = dict(plant_state=plant.get_state_output_port(),
-                           cpg_state=cpg.get_state_output_port(),
-                           neuron_outputs=cpg.get_y_output_port(),
-                           weights=synapses.get_weights_output_port(),
-                           incline=incline.get_incline_output_port(),
-                           torques=actuator.get_torques_output_port(),
-                           foot_forces=feet.get_forces_output_port())
-            if controller == "neuromodulated":
-                sources["concentrations"] = diffuser.get_concentrations_output_port()
-            for name, port in sources.items():
-                logger = LogVectorOutput(port, builder, cc.log_period)
-                logger.set_name(f"log_{name}")
-                self.loggers[name] = logger
-        self.meshcat = meshcat
-        self.visualizer = None
-        if meshcat is not None:
-            from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams
-            self.visualizer = MeshcatVisualizer.AddToBuilder(
-                builder, biped.scene_graph, meshcat, MeshcatVisualizerParams(publish_period=1 / 32))
-        self.diagram = builder.Build()
-        self.diagram.set_name("nmcpg_biped")
+        self.cpg = cpg
+        sources = dict(cpg_state=cpg.get_state_output_port(),
+                       neuron_outputs=cpg.get_y_output_port(),
+                       weights=synapses.get_weights_output_port(),
+                       incline=incline.get_incline_output_port(),
+                       torques=actuator.get_torques_output_port())
+        if self.controller == "neuromodulated":
+            sources["concentrations"] = diffuser.get_concentrations_output_port()
+        return sources
+
+    def _add_fused(self, builder, params) -> dict:
+        """The controller as one CpgController; returns the ports to log by name."""
+        cc, biped = self.controller_config, self.biped
+        plant = biped.plant
+        controller = builder.AddNamedSystem("controller", CpgController(
+            params=params, neuromodulated=self.controller == "neuromodulated",
+            period=cc.control_period, substeps=cc.cpg_substeps,
+            initial_state=INITIAL_CPG_STATE, num_plant_states=plant.num_multibody_states(),
+            hip_position_indices=biped.joint_position_indices[[HIP_L, HIP_R]],
+            incline_body_index=int(plant.GetBodyByName(cc.incline_body).index())))
+        builder.Connect(plant.get_state_output_port(), controller.get_plant_state_input_port())
+        builder.Connect(plant.get_body_poses_output_port(),
+                        controller.get_body_poses_input_port())
+        builder.Connect(controller.get_torques_output_port(), plant.get_actuation_input_port())
+        self.systems = dict(controller=controller)
+        self.cpg = controller
+        sources = dict(cpg_state=controller.get_state_output_port(),
+                       neuron_outputs=controller.get_y_output_port(),
+                       weights=controller.get_weights_output_port(),
+                       incline=controller.get_incline_output_port(),
+                       torques=controller.get_torques_output_port())
+        if self.controller == "neuromodulated":
+            sources["concentrations"] = controller.get_concentrations_output_port()
+        return sources
 
     @property
     def push_port(self):
@@ -179,6 +228,9 @@ class CpgBipedDiagram:
     def set_genome(self, context, genome: Genome, *, knockout=()) -> None:
         """Writes a genome's parameters into every system's context."""
         params = self.params_for(genome, knockout=knockout)
+        if self.controller_config.fused:
+            controller = self.systems["controller"]
+            controller.set_params(controller.GetMyMutableContextFromRoot(context), params)
         for name, value in (("cpg", params.cpg), ("hip_feedback", params.hip_feedback),
                             ("receptor_synapses", params.synapses),
                             ("actuator", params.actuator), ("diffuser", params.diffuser),

@@ -21,14 +21,23 @@ class UsageError(Exception):
     """Bad input: printed as one line, exit status 2."""
 
 
-def _positive(value: str) -> float:
+def _number(value: str, *, allow_zero: bool) -> float:
     try:
         number = float(value)
     except ValueError:
         raise argparse.ArgumentTypeError(f"not a number: {value!r}") from None
-    if not number > 0:
-        raise argparse.ArgumentTypeError(f"must be > 0, got {value}")
+    if not (number >= 0 if allow_zero else number > 0) or number == float("inf"):
+        raise argparse.ArgumentTypeError(f"must be {'>=' if allow_zero else '>'} 0, "
+                                         f"got {value}")
     return number
+
+
+def _positive(value: str) -> float:
+    return _number(value, allow_zero=False)
+
+
+def _non_negative(value: str) -> float:
+    return _number(value, allow_zero=True)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -382,6 +391,8 @@ def _bench(args):
     print(f"bare plant          {result['bare_plant_us_per_step']:8.1f} us/step")
     print(f"closed loop         {result['closed_loop_us_per_step']:8.1f} us/step "
           f"(x{result['closed_over_bare']:.2f})")
+    print(f"  one system a part {result['closed_loop_parts_us_per_step']:8.1f} us/step "
+          f"(x{result['closed_parts_over_bare']:.2f})")
     print(f"{args.duration:g}-s trial        {trial['wall_time_s']:8.2f} s wall, "
           f"{trial['real_time_factor']:.1f}x real time, {trial['distance_m']:.2f} m")
     half = result["half_step"]
@@ -412,9 +423,12 @@ def _add_analyze(sub):
     lc.add_argument("--terrain", default="flat", help="flat (the only one with a cyclic "
                                                       "forward position)")
     lc.add_argument("--foot", choices=("left", "right"), default="left")
+    lc.add_argument("--clearance", type=_non_negative, default=0.005,
+                    help="m, the section: the foot's sole this high above the ground, "
+                         "descending (just before touchdown)")
     lc.add_argument("--settle-time", type=_positive, default=20.0, help="s walked first")
     lc.add_argument("--iterations", type=int, default=20)
-    lc.add_argument("--newton-steps", type=int, default=2)
+    lc.add_argument("--newton-steps", type=int, default=6)
     lc.add_argument("--eps", type=_positive, default=1e-4, help="relative difference step")
     lc.add_argument("--figures", metavar="DIR", help="write the figures here")
     lc.add_argument("--json", action="store_true")
@@ -429,7 +443,8 @@ def _analyze_limit_cycle(args):
     genome_file = resolve_genome(args.genome)
     try:
         result = analyze(genome_file.genome, controller=genome_file.controller,
-                         foot=args.foot, settle_time=args.settle_time,
+                         foot=args.foot, clearance=args.clearance,
+                         settle_time=args.settle_time,
                          iterations=args.iterations, newton_steps=args.newton_steps,
                          eps=args.eps,
                          progress=None if args.json else (lambda m: print(m, file=sys.stderr)))

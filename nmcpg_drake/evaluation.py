@@ -33,7 +33,7 @@ def _runner(controller: str, terrain: TerrainConfig) -> TrialRunner:
     key = (controller, terrain.kind, terrain.slope_deg)
     if key not in _RUNNERS:
         built = CpgBipedDiagram(controller=controller, terrain=terrain,
-                                controller_config=ControllerConfig(log_period=0.0))
+                                controller_config=ControllerConfig(log_period=0.0, fused=True))
         _RUNNERS[key] = TrialRunner(built)
     return _RUNNERS[key]
 

@@ -3,11 +3,18 @@
 The analysed state is the whole diagram state but the forward position (a cyclic
 coordinate on flat ground): the plant's other positions and its velocities, and the CPG's
 membrane potentials and adaptation states (the diffuser and synapses have no state). The
-section is the chosen foot's touchdown ahead of the waist: the height of its lowest sole
-sphere above the ground falling through 0 while the foot is in front of the waist (a scuff
-of the swinging foot under or behind the body does not count), located between plant steps
-by interpolation
+section is the chosen foot's touchdown ahead of the waist, taken just before contact: the
+height of its lowest sole sphere above the ground falling through ``clearance`` (default
+5 mm) while the foot is in front of the waist (a scuff of the swinging foot under or behind
+the body does not count), located between plant steps by interpolation
 (``limit_cycle.return_map``). The simulation itself detects it, every plant step.
+
+Why not at zero height: velocities jump within the plant step in which a foot lands, so a
+section through that step interpolates between pre- and post-impact states, and the
+crossing fraction then moves the state by the whole jump. Measured on the stage-1 gaits,
+that made the return map's Jacobian meaningless (multipliers in the thousands, and quite
+others at 10x the difference step). Floquet multipliers do not depend on where the
+section cuts the orbit, so a section a few millimetres before contact loses nothing.
 """
 
 from __future__ import annotations
@@ -17,6 +24,7 @@ import numpy as np
 from .biped import SOLE_SPHERE_RADIUS_M
 from .builder import ControllerConfig, CpgBipedDiagram
 from .genome import Genome
+from .network import HIP_L, HIP_R
 from .limit_cycle import DrakeFlow, find_limit_cycle, return_map
 from .terrain import TerrainConfig
 from .trial import TrialConfig, TrialRunner
@@ -26,20 +34,23 @@ class BipedFlow(DrakeFlow):
     """A DrakeFlow over a built biped diagram, for one genome."""
 
     def __init__(self, built: CpgBipedDiagram, genome: Genome, *, foot: str = "left",
-                 min_return_time: float = 0.3):
+                 clearance: float = 0.005, min_return_time: float = 0.3):
         if built.biped.base != "planar":
             raise ValueError("the limit-cycle analysis needs the planar base")
         if not built.terrain.is_uniform or built.terrain.segments[0][1] != 0.0:
             raise ValueError("the limit-cycle analysis needs flat ground (forward position "
                              "is then a cyclic coordinate)")
+        if not clearance >= 0:
+            raise ValueError(f"section clearance must be >= 0 m, got {clearance}")
         self.built = built
         self.genome = genome
+        self._clearance = clearance
         runner = TrialRunner(built)
         self.runner = runner
         plant = built.biped.plant
         self._plant = plant
         self._plant_context = plant.GetMyMutableContextFromRoot(runner.context)
-        cpg = built.systems["cpg"]
+        cpg = built.cpg
         self._cpg = cpg
         self._cpg_context = cpg.GetMyMutableContextFromRoot(runner.context)
         self._nq = plant.num_positions()
@@ -80,30 +91,45 @@ class BipedFlow(DrakeFlow):
         # that scuffs the ground under or behind the body is not a heel strike.
         if np.max(p[0]) <= 0.0:
             return 1.0
-        return float(np.min(p[2]) - SOLE_SPHERE_RADIUS_M)  # flat ground at z = 0
+        return float(np.min(p[2]) - SOLE_SPHERE_RADIUS_M - self._clearance)  # ground z = 0
+
+
+def oscillation_period(signal, dt: float) -> float:
+    """Mean period (s) between upward crossings of a sampled signal's mean."""
+    signal = np.asarray(signal, dtype=float)
+    mean = np.mean(signal)
+    k = np.nonzero((signal[:-1] < mean) & (signal[1:] >= mean))[0]
+    if len(k) < 2:
+        raise ValueError("the hips do not oscillate: no gait cycle to analyse")
+    crossings = k + (mean - signal[k]) / (signal[k + 1] - signal[k])
+    return float(np.mean(np.diff(crossings)) * dt)
 
 
 def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "left",
-            settle_time: float = 20.0, iterations: int = 20, newton_steps: int = 2,
-            eps: float = 1e-4, progress=None) -> dict:
+            clearance: float = 0.005, settle_time: float = 20.0, iterations: int = 20,
+            newton_steps: int = 6, eps: float = 1e-4, progress=None) -> dict:
     """Limit-cycle analysis of a genome's flat-ground gait; a dict of the results."""
     built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
-                            controller_config=ControllerConfig(log_period=0.0))
-    flow = BipedFlow(built, genome, foot=foot)
+                            controller_config=ControllerConfig(log_period=0.0, fused=True))
+    flow = BipedFlow(built, genome, foot=foot, clearance=clearance)
     runner = flow.runner
     # Walk from the standard start until the gait has settled, then start on the section.
     result = runner.run(genome, TrialConfig(duration=settle_time))
     if result.fell or result.failed:
         raise ValueError(f"the gait falls within {settle_time} s: no limit cycle to analyse")
     x0 = flow.state()
-    # Scale of each coordinate: its range over a few strides (floored).
+    # Scale of each coordinate: its range over a few strides (floored); the stride period.
     samples = []
     flow.start(x0)
-    for _ in range(int(2.0 / flow.dt)):
+    for _ in range(int(5.0 / flow.dt)):
         flow.advance()
         samples.append(flow.state())
     samples = np.array(samples)
     scale = np.maximum(np.ptp(samples, axis=0), 1e-3)
+    # A foot rocking from heel to sole after it lands crosses the section again: a return
+    # counts only after 0.6 of a stride (the hip oscillation's period).
+    hip = int(built.biped.joint_position_indices[HIP_L if foot == "left" else HIP_R]) - 1
+    flow.min_return_time = 0.6 * oscillation_period(samples[:, hip], flow.dt)
     # Land on the section first.
     x0, _ = return_map(flow, x0, max_time=5.0)
     cycle = find_limit_cycle(flow, x0, scale=scale, max_time=5.0, iterations=iterations,
@@ -126,6 +152,8 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
         "orbitally_stable": cycle.orbitally_stable,
         "convergence": cycle.convergence,
         "state_size": flow.size,
+        "section_clearance_m": clearance,
+        "min_return_time_s": flow.min_return_time,
         "difference_step": eps,
     }
 

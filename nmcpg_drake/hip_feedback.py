@@ -53,8 +53,6 @@ class HipFeedback(ParamsMixin, LeafSystem):
         self._state_input = self.DeclareVectorInputPort("plant_state", num_plant_states)
         self._feedback_output = self.DeclareVectorOutputPort(
             "feedback", NUM_NEURONS, self._calc_feedback)
-        self._ext = np.array([ext(j) for j in HIPS])
-        self._flex = np.array([flex(j) for j in HIPS])
 
     def get_plant_state_input_port(self):
         return self._state_input
@@ -63,9 +61,18 @@ class HipFeedback(ParamsMixin, LeafSystem):
         return self._feedback_output
 
     def _calc_feedback(self, context, output):
-        theta = -self._state_input.Eval(context)[self._hip_q]
-        k = self.get_params(context).gain
-        feed = np.zeros(NUM_NEURONS)
-        feed[self._ext] = k * theta
-        feed[self._flex] = -k * theta
-        output.SetFromVector(feed)
+        output.SetFromVector(hip_feedback(self._state_input.Eval(context)[self._hip_q],
+                                          self.get_params(context)))
+
+
+_HIP_EXT = np.array([ext(j) for j in HIPS])
+_HIP_FLEX = np.array([flex(j) for j in HIPS])
+
+
+def hip_feedback(hip_joint_angles, params: HipFeedbackParams) -> np.ndarray:
+    """feed (14) from the plant's (extension-positive) left and right hip angles (rad)."""
+    theta = -hip_joint_angles  # flexion angles
+    feed = np.zeros(NUM_NEURONS)
+    feed[_HIP_EXT] = params.gain * theta
+    feed[_HIP_FLEX] = -params.gain * theta
+    return feed

@@ -61,8 +61,6 @@ class InclineFeedback(ParamsMixin, LeafSystem):
         self._incline_input = self.DeclareVectorInputPort("incline", 1)
         self._feedback_output = self.DeclareVectorOutputPort(
             "feedback", NUM_NEURONS, self._calc_feedback)
-        self._ext = np.array([ext(j) for j in HIPS])
-        self._flex = np.array([flex(j) for j in HIPS])
 
     def get_incline_input_port(self):
         return self._incline_input
@@ -71,11 +69,19 @@ class InclineFeedback(ParamsMixin, LeafSystem):
         return self._feedback_output
 
     def _calc_feedback(self, context, output):
-        params = self.get_params(context)
-        incline = self._incline_input.Eval(context)[0]
-        feed = np.zeros(NUM_NEURONS)
-        feed[self._ext] = params.signal * params.w_e * incline
-        feed[self._flex] = -params.signal * params.w_f * incline
-        feed[ext(TORSO)] = params.posture_gain * incline
-        feed[flex(TORSO)] = -params.posture_gain * incline
-        output.SetFromVector(feed)
+        output.SetFromVector(incline_feedback(self._incline_input.Eval(context)[0],
+                                              self.get_params(context)))
+
+
+_HIP_EXT = np.array([ext(j) for j in HIPS])
+_HIP_FLEX = np.array([flex(j) for j in HIPS])
+
+
+def incline_feedback(incline: float, params: InclineFeedbackParams) -> np.ndarray:
+    """feed (14) to the hip and torso neurons from the incline reading (rad)."""
+    feed = np.zeros(NUM_NEURONS)
+    feed[_HIP_EXT] = params.signal * params.w_e * incline
+    feed[_HIP_FLEX] = -params.signal * params.w_f * incline
+    feed[ext(TORSO)] = params.posture_gain * incline
+    feed[flex(TORSO)] = -params.posture_gain * incline
+    return feed

@@ -45,5 +45,10 @@ class InclineSensor(LeafSystem):
         return self._incline_output
 
     def _calc_incline(self, context, output):
-        rotation = self._poses_input.Eval(context)[self._body_index].rotation().matrix()
-        output.SetAtIndex(0, math.atan2(rotation[0, 2], rotation[2, 2]))
+        output.SetAtIndex(0, pitch(self._poses_input.Eval(context)[self._body_index]))
+
+
+def pitch(X_WB: RigidTransform) -> float:
+    """A body's pitch (rad) from its pose in the world, positive leaning forward."""
+    rotation = X_WB.rotation().matrix()
+    return math.atan2(rotation[0, 2], rotation[2, 2])

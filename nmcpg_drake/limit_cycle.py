@@ -9,7 +9,8 @@ The same code serves any system simulated by Drake, through a small :class:`Flow
 * P(x) is the state at the next crossing after leaving x. Coordinates that the dynamics
   do not depend on (cyclic ones, like the biped's forward position) are not part of x.
 * The fixed point x* = P(x*) is found by iterating P (simulation converges onto a stable
-  orbit), then refined by Newton on P(x) - x with the finite-difference Jacobian.
+  orbit), then refined by damped Newton on P(x) - x with the finite-difference Jacobian,
+  from the closest return; Newton also finds an unstable orbit, which iteration cannot.
 * The Jacobian J of P at x* is taken by central differences, step ``eps`` times each
   coordinate's scale; it is recomputed at ``10 eps`` to check the step. A perturbation
   along the flow maps to the same point (J f = 0), so one eigenvalue of J is ~0: the one
@@ -118,38 +119,60 @@ def floquet_multipliers(J: np.ndarray, flow_direction: np.ndarray) -> np.ndarray
 def find_limit_cycle(flow: Flow, x0, *, scale=None, max_time: float = 10.0,
                      iterations: int = 30, newton_steps: int = 3, eps: float = 1e-5,
                      tolerance: float = 1e-9, progress=None) -> LimitCycle:
-    """Converges onto the orbit by iterating P, refines by Newton, linearises."""
+    """Converges onto the orbit by iterating P, refines by Newton, linearises.
+
+    Iterating P converges onto a stable orbit. An unstable one (inside an irregular,
+    aperiodic walk, for instance) is never reached that way, so Newton starts from the
+    iterate that came back closest to itself; each Newton step is damped (full, half, quarter
+    step) to the first that lowers the residual. The residual reported is that of the point
+    returned, whatever the outcome, so a failed search is visible.
+    """
     x = np.asarray(x0, dtype=float)
     scale = np.ones_like(x) if scale is None else np.asarray(scale, dtype=float)
+
+    def residual_of(point, image):
+        return float(np.max(np.abs(image - point) / scale))
+
     convergence = []
+    best_x, best_residual = x, np.inf
     for _ in range(iterations):
         x_next, _ = return_map(flow, x, max_time=max_time)
-        residual = float(np.max(np.abs(x_next - x) / scale))
+        residual = residual_of(x, x_next)
         convergence.append(residual)
+        if residual < best_residual:
+            best_x, best_residual = x, residual
         x = x_next
         if progress:
             progress(f"iterate: residual {residual:.2e}")
         if residual < tolerance:
             break
-    J = None
+    x = best_x
+    P, _ = return_map(flow, x, max_time=max_time)
+    residual = residual_of(x, P)
     for _ in range(newton_steps):
-        P, _ = return_map(flow, x, max_time=max_time)
-        residual = float(np.max(np.abs(P - x) / scale))
         if residual < tolerance:
             break
         J = jacobian(flow, x, scale, eps=eps, max_time=max_time)
         step = np.linalg.lstsq(np.eye(len(x)) - J, P - x, rcond=None)[0]
-        candidate = x + step
-        P_candidate, _ = return_map(flow, candidate, max_time=max_time)
-        new_residual = float(np.max(np.abs(P_candidate - candidate) / scale))
+        for damping in (1.0, 0.5, 0.25):
+            candidate = x + damping * step
+            try:
+                P_candidate, _ = return_map(flow, candidate, max_time=max_time)
+            except SectionNotReached:
+                continue
+            new_residual = residual_of(candidate, P_candidate)
+            if new_residual < residual:
+                break
+        else:
+            if progress:
+                progress("newton: no damped step lowers the residual; stopping")
+            break  # Newton does not help here (non-smooth map): keep the point
+        x, P, residual = candidate, P_candidate, new_residual
+        convergence.append(residual)
         if progress:
-            progress(f"newton: residual {new_residual:.2e}")
-        if new_residual >= residual:
-            break  # Newton does not help here (non-smooth map): keep the iterate
-        x = candidate
-        convergence.append(new_residual)
+            progress(f"newton (step x{damping:g}): residual {residual:.2e}")
     P, period = return_map(flow, x, max_time=max_time)
-    residual = float(np.max(np.abs(P - x) / scale))
+    residual = residual_of(x, P)
     J = jacobian(flow, x, scale, eps=eps, max_time=max_time)
     J_check = jacobian(flow, x, scale, eps=10 * eps, max_time=max_time)
     flow.start(x)

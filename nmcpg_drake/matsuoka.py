@@ -76,6 +76,13 @@ def matsuoka_rk4_step(x, feed, w_ext, params: MatsuokaParams, h: float):
     return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
 
 
+def matsuoka_advance(x, feed, w_ext, params: MatsuokaParams, h: float, substeps: int):
+    """``substeps`` RK4 steps of size h (s), inputs held: one control period."""
+    for _ in range(substeps):
+        x = matsuoka_rk4_step(x, feed, w_ext, params, h)
+    return x
+
+
 class MatsuokaCpg(ParamsMixin, LeafSystem):
     """A network of N Matsuoka neurons (eqs 1-3).
 
@@ -187,10 +194,8 @@ class MatsuokaCpg(ParamsMixin, LeafSystem):
         x = context.get_discrete_state(self._state_index).value()
         feed = self._feedback_input.Eval(context)
         w_ext = self._weights_input.Eval(context)
-        params = self.get_params(context)
-        for _ in range(self._substeps):
-            x = matsuoka_rk4_step(x, feed, w_ext, params, self._h)
-        discrete_state.set_value(self._state_index, x)
+        discrete_state.set_value(self._state_index, matsuoka_advance(
+            x, feed, w_ext, self.get_params(context), self._h, self._substeps))
 
     def _calc_state_continuous(self, context, output):
         output.SetFromVector(context.get_continuous_state_vector().CopyToVector())

@@ -62,7 +62,13 @@ class ReceptorSynapses(ParamsMixin, LeafSystem):
         return self._weights_output
 
     def _calc_weights(self, context, output):
-        c = self._concentrations_input.Eval(context)
-        output.SetFromVector(self.get_params(context).default_weights + self._receptors @ c)
+        output.SetFromVector(synapse_weights(self._concentrations_input.Eval(context),
+                                             self.get_params(context), self._receptors))
+
+
+def synapse_weights(concentrations, params: ReceptorParams,
+                    receptors=RECEPTOR_MATRIX) -> np.ndarray:
+    """w (14) = w_d + receptors @ c (eq 6), from the NM concentrations c (4)."""
+    return params.default_weights + receptors @ concentrations
 
 

@@ -168,3 +168,21 @@ def test_initial_speed_default_is_the_trials():
     from nmcpg_drake.cli import DEFAULT_INITIAL_SPEED
     from nmcpg_drake.trial import TrialConfig
     assert DEFAULT_INITIAL_SPEED == TrialConfig().forward_velocity
+
+
+def test_bench_json(tmp_path):
+    out = nmcpg("bench", "--genome", "example", "--duration", "0.5", "--generation-size", "4",
+                "--workers", "1", "2", "--json", "--out", tmp_path / "bench.json")
+    assert out.returncode == 0, out.stderr
+    result = json.loads(out.stdout)
+    assert json.loads((tmp_path / "bench.json").read_text()) == result
+    # The bare plant replays the closed loop's torques: the same simulation, the same end.
+    assert result["bare_plant_replay_x_m"] == pytest.approx(result["closed_loop_x_m"], abs=1e-6)
+    # The fused controller and the diagram of parts walk the same trial, bit for bit.
+    assert result["parts_trial_distance_m"] == result["trial"]["distance_m"]
+    for key in ("bare_plant_us_per_step", "closed_loop_us_per_step",
+                "closed_loop_parts_us_per_step"):
+        assert result[key] > 0
+    assert set(result["generation"]) == {"1", "2"} and 0 < result["parallel_efficiency"]
+    assert len(result["numerics_sweep"]) == 12
+    assert abs(sum(result["breakdown"]["fraction"].values()) - 1.0) < 0.05
