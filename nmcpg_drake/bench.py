@@ -54,10 +54,14 @@ class BenchConfig:
     generation_size: int = 100  # individuals in the throughput generation
     workers: tuple = (1, 2)  # worker counts for the throughput generation
     seed: int = 0
+    repeats: int = 3  # timings of the per-step costs repeated, the fastest kept, >= 1
 
 
 def _closed_loop(genome, controller, *, duration, time_step, log_period,
-                 contact_approximation=PlantConfig().contact_approximation, fused=True):
+                 contact_approximation=PlantConfig().contact_approximation, fused=True,
+                 repeats=1):
+    """(built, runner, result) of one trial; with ``repeats`` > 1 the trial is run that many
+    times and the result with the least wall time is kept (the others are identical)."""
     built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
                             plant_config=PlantConfig(
                                 time_step=time_step,
@@ -65,11 +69,13 @@ def _closed_loop(genome, controller, *, duration, time_step, log_period,
                             controller_config=ControllerConfig(log_period=log_period,
                                                                fused=fused))
     runner = TrialRunner(built)
-    result = runner.run(genome, TrialConfig(duration=duration))
+    result = min((runner.run(genome, TrialConfig(duration=duration)) for _ in range(repeats)),
+                 key=lambda r: r.wall_time_s)
     return built, runner, result
 
 
-def _bare_plant(result_logs, built, genome, *, duration, time_step) -> tuple[float, float]:
+def _bare_plant(result_logs, built, genome, *, duration, time_step,
+                repeats=1) -> tuple[float, float]:
     """(wall seconds per plant step, final waist x) with the plant driven by recorded torques."""
     control_period = built.controller_config.control_period
     times = result_logs["time"]
@@ -89,15 +95,19 @@ def _bare_plant(result_logs, built, genome, *, duration, time_step) -> tuple[flo
     diagram = builder.Build()
     simulator = Simulator(diagram)
     context = simulator.get_mutable_context()
-    diagram.get_input_port(0).FixValue(context, [])
-    biped.set_joint_impedance(context, stiffness=built.params_for(genome).stiffness,
-                              damping=[j.default_damping() for j in biped.joints])
-    biped.set_pose(context, joint_angles=initial_joint_angles(TrialConfig()),
-                   forward_velocity=TrialConfig().forward_velocity)
-    simulator.Initialize()
-    start = time.perf_counter()
-    simulator.AdvanceTo(duration)
-    wall = time.perf_counter() - start
+    wall = np.inf
+    for _ in range(repeats):
+        diagram.SetDefaultContext(context)
+        context.SetTime(0.0)
+        diagram.get_input_port(0).FixValue(context, [])
+        biped.set_joint_impedance(context, stiffness=built.params_for(genome).stiffness,
+                                  damping=[j.default_damping() for j in biped.joints])
+        biped.set_pose(context, joint_angles=initial_joint_angles(TrialConfig()),
+                       forward_velocity=TrialConfig().forward_velocity)
+        simulator.Initialize()
+        start = time.perf_counter()
+        simulator.AdvanceTo(duration)
+        wall = min(wall, time.perf_counter() - start)
     q = biped.plant.GetPositions(biped.plant.GetMyContextFromRoot(context))
     return wall / (duration / time_step), float(biped.base_xz(q)[0])
 
@@ -123,7 +133,8 @@ def per_system_breakdown(runner, genome, duration) -> dict:
 
 def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulated",
         progress=print) -> dict:
-    out = {"genome_controller": controller, "duration_s": config.duration}
+    out = {"genome_controller": controller, "duration_s": config.duration,
+           "repeats": config.repeats}
     time_step = PlantConfig().time_step
     progress("closed loop, logging torques ...")
     built, _, logged = _closed_loop(genome, controller, duration=config.duration,
@@ -131,15 +142,17 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
                                     log_period=ControllerConfig().control_period)
     progress("closed loop, no logging ...")
     _, runner, trial = _closed_loop(genome, controller, duration=config.duration,
-                                    time_step=time_step, log_period=0.0)
+                                    time_step=time_step, log_period=0.0,
+                                    repeats=config.repeats)
     closed_us = trial.wall_time_s / (trial.sim_time_s / time_step) * 1e6
     progress("closed loop, one system per part, no logging ...")
     _, _, parts = _closed_loop(genome, controller, duration=config.duration,
-                               time_step=time_step, log_period=0.0, fused=False)
+                               time_step=time_step, log_period=0.0, fused=False,
+                               repeats=config.repeats)
     parts_us = parts.wall_time_s / (parts.sim_time_s / time_step) * 1e6
     progress("bare plant ...")
     bare_s, bare_x = _bare_plant(logged.logs, built, genome, duration=logged.sim_time_s,
-                                 time_step=time_step)
+                                 time_step=time_step, repeats=config.repeats)
     bare_us = bare_s * 1e6
     # The replay is the same simulation: it ends where the closed loop ended.
     out["bare_plant_replay_x_m"] = bare_x
@@ -182,7 +195,7 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
         evaluator = LocalEvaluator(workers)
         scratch = tempfile.TemporaryDirectory(prefix=f"nmcpg_bench_{workers}_")
         try:
-            evaluator.map([(Genome().to_dict(), "neuromodulated", 1, 0.1)] * workers)  # warm
+            evaluator.map([(Genome().to_dict(), "neuromodulated", 1, 0.1, 0.0)] * workers)  # warm
             evolution = Evolution(EvolutionConfig(population=config.generation_size,
                                                   generations=1, seed=config.seed,
                                                   duration=config.duration),

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import shlex
 import sys
 from pathlib import Path
@@ -66,6 +67,9 @@ def _add_evolve(sub):
     p.add_argument("--tournament", type=int, help="default 3")
     p.add_argument("--seed", type=int, help="default 0")
     p.add_argument("--duration", type=_positive, help="trial length, s, default 30")
+    p.add_argument("--fall-pitch-deg", type=float,
+                   help="also a fall: the torso beyond this from the vertical, deg; "
+                        "default 0: off (the study's fall, waist height, only)")
     engine = p.add_mutually_exclusive_group()
     engine.add_argument("--workers", type=int, default=None,
                         help="local worker processes (default: one per core)")
@@ -134,6 +138,9 @@ def _add_simulate(sub):
     p.add_argument("--duration", type=float, default=30.0, help="simulated time, s")
     p.add_argument("--initial-speed", type=float, default=DEFAULT_INITIAL_SPEED,
                    help="initial speed along the ground, m/s (the evolution's: %(default)s)")
+    p.add_argument("--fall-pitch-deg", type=float, default=0.0,
+                   help="also a fall: the torso beyond this from the vertical, deg; "
+                        "0 (default): the waist-height fall only")
     p.add_argument("--push-force", type=float, default=0.0, help="N, + forward")
     p.add_argument("--push-start", type=float, default=4.05, help="s")
     p.add_argument("--push-end", type=float, default=4.8, help="s")
@@ -173,7 +180,8 @@ def _simulate(args):
     if args.push_force != 0.0:
         push = PushConfig(force=args.push_force, start=args.push_start, end=args.push_end)
     trial = TrialConfig(duration=args.duration, push=push, knockout=list(args.knockout),
-                        forward_velocity=args.initial_speed)
+                        forward_velocity=args.initial_speed,
+                        fall_pitch=math.radians(args.fall_pitch_deg))
     try:
         trial.validate()
     except ValueError as e:
@@ -360,6 +368,8 @@ def _add_bench(sub):
     p.add_argument("--duration", type=_positive, default=30.0, help="trial length, s")
     p.add_argument("--generation-size", type=int, default=100)
     p.add_argument("--workers", type=int, nargs="+", default=[1, 2])
+    p.add_argument("--repeats", type=int, default=3,
+                   help="per-step timings repeated, the fastest kept (default 3)")
     p.add_argument("--out", help="also write the JSON here")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=_bench)
@@ -371,11 +381,13 @@ def _bench(args):
         raise UsageError("--generation-size must be >= 4")
     if any(w < 1 for w in args.workers):
         raise UsageError("--workers must be >= 1")
+    if args.repeats < 1:
+        raise UsageError("--repeats must be >= 1")
     genome_file = resolve_genome(args.genome)
     quiet = args.json
     result = run(config=BenchConfig(duration=args.duration,
                                     generation_size=args.generation_size,
-                                    workers=tuple(args.workers)),
+                                    workers=tuple(args.workers), repeats=args.repeats),
                  genome=genome_file.genome, controller=genome_file.controller,
                  progress=(lambda _: None) if quiet else
                  (lambda message: print(message, file=sys.stderr)))

@@ -1,6 +1,7 @@
 """Fitness evaluation through one interface: a local process pool or a Dask cluster.
 
-A task is ``(genome dict, controller, stage)``; evaluating it runs the stage's trials and
+A task is ``(genome dict, controller, stage, duration, fall_pitch)`` (s, rad; 0: the waist
+criterion only); evaluating it runs the stage's trials and
 returns ``(fitness, details)``. Each worker process keeps one built diagram per
 (controller, terrain) and reuses it for every trial, so a diagram is built once per worker.
 Every trial is deterministic, so the results do not depend on the number of workers or on
@@ -13,6 +14,8 @@ import concurrent.futures
 import dataclasses
 import multiprocessing
 import os
+import threading
+import time
 
 from .genome import Genome
 from .terrain import TerrainConfig
@@ -40,13 +43,14 @@ def _runner(controller: str, terrain: TerrainConfig) -> TrialRunner:
 
 def evaluate_task(task) -> tuple[float, dict]:
     """Fitness of one individual: the product of its (non-negative) trial distances."""
-    genome_values, controller, stage, duration = task
+    genome_values, controller, stage, duration, fall_pitch = task
     fitness = 1.0
     details = {"trials": []}
     for terrain in STAGE_TERRAINS[stage]:
         try:
             genome = Genome(**genome_values)
-            result = _runner(controller, terrain).run(genome, TrialConfig(duration=duration))
+            result = _runner(controller, terrain).run(
+                genome, TrialConfig(duration=duration, fall_pitch=fall_pitch))
         except Exception as e:  # one bad individual never stops a run
             details["trials"].append({"terrain": terrain.kind, "failed": True,
                                       "failure_reason": f"{type(e).__name__}: {e}"})
@@ -56,6 +60,19 @@ def evaluate_task(task) -> tuple[float, dict]:
         details["trials"].append(summary)
         fitness *= max(0.0, result.distance_m) if not result.failed else 0.0
     return float(fitness), details
+
+
+def _exit_with_parent() -> None:
+    """Pool-worker initializer: a worker whose parent has gone (a killed run) exits instead
+    of finishing the trials already queued to it."""
+    parent = os.getppid()
+
+    def watch():
+        while os.getppid() == parent:
+            time.sleep(1.0)
+        os._exit(1)
+
+    threading.Thread(target=watch, daemon=True).start()
 
 
 class LocalEvaluator:
@@ -68,7 +85,8 @@ class LocalEvaluator:
 
     def _make_pool(self):
         context = multiprocessing.get_context("spawn")
-        return concurrent.futures.ProcessPoolExecutor(self.workers, mp_context=context)
+        return concurrent.futures.ProcessPoolExecutor(self.workers, mp_context=context,
+                                                      initializer=_exit_with_parent)
 
     def map(self, tasks) -> list:
         tasks = list(tasks)

@@ -26,6 +26,7 @@ import csv
 import dataclasses
 import io
 import json
+import math
 import subprocess
 import time
 from pathlib import Path
@@ -56,6 +57,8 @@ class EvolutionConfig:
     seed: int = 0
     bits: int = BITS_PER_GENE  # bits per gene
     duration: float = 30.0  # s, trial length
+    fall_pitch_deg: float = 0.0  # deg, also a fall: the torso beyond this from the vertical,
+    #                              [0, 90]; 0: off, the study's fall (waist height) only
 
     def validate(self) -> None:
         if self.stage not in STAGES:
@@ -73,6 +76,8 @@ class EvolutionConfig:
             raise ValueError(f"tournament must be >= 1, got {self.tournament}")
         if not self.duration > 0:
             raise ValueError(f"duration must be > 0 s, got {self.duration}")
+        if not 0 <= self.fall_pitch_deg <= 90:
+            raise ValueError(f"fall_pitch_deg must be in [0, 90], got {self.fall_pitch_deg}")
 
     @property
     def stage_key(self):
@@ -164,7 +169,7 @@ class Evolution:
         for key, ind in zip(keys, population):
             if key not in self._cache and key not in todo:
                 todo[key] = (self.genome(ind).to_dict(), cfg.controller, cfg.stage_key,
-                             cfg.duration)
+                             cfg.duration, math.radians(cfg.fall_pitch_deg))
         for key, result in zip(todo, self.evaluator.map(list(todo.values()))):
             self._cache[key] = result
         results = [self._cache[key] for key in keys]

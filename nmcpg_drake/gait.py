@@ -54,6 +54,11 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
     foot_speed = np.min(np.abs(np.diff(sole_x, axis=2)), axis=1) / dt
     planted = stance[:, :-1] & stance[:, 1:]
     slip = float(np.mean(foot_speed[planted])) if planted.any() else float("nan")
+    # Sliding under load: how far feet carrying at least half the robot's weight slid, as a
+    # fraction of the distance walked (0 for a walk, near 1 for a skate).
+    mass = plant.CalcTotalMass(context)
+    force = 0.5 * (logs["foot_forces"][:, keep][:, 1:] + logs["foot_forces"][:, keep][:, :-1])
+    slid = float(np.sum(foot_speed * dt * (force > 0.5 * mass * 9.81)))
     duration = t[-1] - t[0]
     # Mechanical cost of transport: positive and negative joint work alike, per weight and
     # distance: sum |tau . qdot| dt / (m g d).
@@ -62,7 +67,6 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
         qdot = state[biped.joint_velocity_indices]
         power = np.abs(logs["torques"][:, keep] * qdot).sum(axis=0)
         work = float(np.sum(0.5 * (power[1:] + power[:-1]) * dt))
-        mass = plant.CalcTotalMass(context)
     terrain = built.terrain
     height_ratio = (waist[1] - terrain.height(waist[0])) / UPRIGHT_WAIST_HEIGHT_M
     distance = terrain.distance_along(waist[0][-1]) - terrain.distance_along(waist[0][0])
@@ -79,6 +83,7 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
         "duty_factor": float(np.mean(bouts)),
         "mechanical_cost_of_transport": cost_of_transport,
         "stance_foot_slip_mps": slip,
+        "loaded_slide_fraction": slid / distance if distance > 0 else float("nan"),
         "mean_waist_height_ratio": float(np.mean(height_ratio)),
         "speed_mps": float(distance / duration) if duration > 0 else 0.0,
         "cadence_steps_per_s": len(touchdowns) / duration if duration > 0 else 0.0,

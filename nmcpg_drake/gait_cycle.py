@@ -35,6 +35,8 @@ class BipedFlow(DrakeFlow):
 
     def __init__(self, built: CpgBipedDiagram, genome: Genome, *, foot: str = "left",
                  clearance: float = 0.005, min_return_time: float = 0.3):
+        if foot not in ("left", "right"):
+            raise ValueError(f"foot must be 'left' or 'right', got {foot!r}")
         if built.biped.base != "planar":
             raise ValueError("the limit-cycle analysis needs the planar base")
         if not built.terrain.is_uniform or built.terrain.segments[0][1] != 0.0:
@@ -55,6 +57,7 @@ class BipedFlow(DrakeFlow):
         self._cpg_context = cpg.GetMyMutableContextFromRoot(runner.context)
         self._nq = plant.num_positions()
         self._foot = built.biped.feet[0 if foot == "left" else 1]
+        self._hip = HIP_L if foot == "left" else HIP_R
         self._sole = built.biped.sole_points
         self._query_context = plant.CreateDefaultContext()
         trial = TrialConfig()
@@ -67,6 +70,26 @@ class BipedFlow(DrakeFlow):
     @property
     def size(self) -> int:
         return self._nq - 1 + self._plant.num_velocities() + 2 * self._cpg.num_neurons
+
+    def settle(self, duration: float, *, window: float = 5.0):
+        """Walks the genome from the standard start for ``duration`` s, then ``window`` s
+        more to measure: sets ``min_return_time`` to 0.6 of the hip oscillation's period (a
+        foot rocking from heel to sole after it lands crosses the section again) and
+        returns (the state after ``duration``, each coordinate's range over the window,
+        floored at 1e-3: the scale of the residuals)."""
+        result = self.runner.run(self.genome, TrialConfig(duration=duration))
+        if result.fell or result.failed:
+            raise ValueError(f"the gait falls within {duration} s: no limit cycle to analyse")
+        x0 = self.state()
+        self.start(x0)
+        samples = []
+        for _ in range(int(window / self.dt)):
+            self.advance()
+            samples.append(self.state())
+        samples = np.array(samples)
+        hip = int(self.built.biped.joint_position_indices[self._hip]) - 1
+        self.min_return_time = 0.6 * oscillation_period(samples[:, hip], self.dt)
+        return x0, np.maximum(np.ptp(samples, axis=0), 1e-3)
 
     def forward_position(self) -> float:
         return float(self._plant.GetPositions(self._plant_context)[0])
@@ -112,24 +135,7 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
     built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
                             controller_config=ControllerConfig(log_period=0.0, fused=True))
     flow = BipedFlow(built, genome, foot=foot, clearance=clearance)
-    runner = flow.runner
-    # Walk from the standard start until the gait has settled, then start on the section.
-    result = runner.run(genome, TrialConfig(duration=settle_time))
-    if result.fell or result.failed:
-        raise ValueError(f"the gait falls within {settle_time} s: no limit cycle to analyse")
-    x0 = flow.state()
-    # Scale of each coordinate: its range over a few strides (floored); the stride period.
-    samples = []
-    flow.start(x0)
-    for _ in range(int(5.0 / flow.dt)):
-        flow.advance()
-        samples.append(flow.state())
-    samples = np.array(samples)
-    scale = np.maximum(np.ptp(samples, axis=0), 1e-3)
-    # A foot rocking from heel to sole after it lands crosses the section again: a return
-    # counts only after 0.6 of a stride (the hip oscillation's period).
-    hip = int(built.biped.joint_position_indices[HIP_L if foot == "left" else HIP_R]) - 1
-    flow.min_return_time = 0.6 * oscillation_period(samples[:, hip], flow.dt)
+    x0, scale = flow.settle(settle_time)
     # Land on the section first.
     x0, _ = return_map(flow, x0, max_time=5.0)
     cycle = find_limit_cycle(flow, x0, scale=scale, max_time=5.0, iterations=iterations,

@@ -13,6 +13,7 @@ from pydrake.systems.analysis import Simulator
 from .biped import UPRIGHT_WAIST_HEIGHT_M
 from .builder import CpgBipedDiagram
 from .genome import Genome
+from .incline_sensor import pitch
 from .network import HIP_L, HIP_R, KNEE_L, KNEE_R, ANKLE_L, ANKLE_R
 
 DIVERGED_M = 1e4  # a position (m or rad) beyond this means the simulation blew up
@@ -31,6 +32,8 @@ class TrialConfig:
 
     duration: float = 30.0  # s, simulated time, > 0
     fall_height_ratio: float = 0.7  # 1, a fall: waist below this x its upright height
+    fall_pitch: float = 0.0  # rad, also a fall: the torso pitched beyond this from the
+    #                          vertical, either way, (0, pi/2]; 0: off (the study's fall)
     check_interval: float = 0.02  # s, fall checks between simulator advances
     step_angle: float = 0.2  # rad, initial hip split: leading (left) thigh forward by this
     knee_bend: float = 0.1  # rad, initial knee flexion of both legs
@@ -43,6 +46,8 @@ class TrialConfig:
             raise ValueError(f"duration must be > 0 s, got {self.duration}")
         if not 0 < self.fall_height_ratio < 1:
             raise ValueError("fall_height_ratio must be in (0, 1)")
+        if not 0 <= self.fall_pitch <= math.pi / 2:
+            raise ValueError(f"fall_pitch must be in [0, pi/2] rad, got {self.fall_pitch}")
         if self.push is not None and not 0 <= self.push.start < self.push.end:
             raise ValueError(f"push window must satisfy 0 <= start < end, got "
                              f"[{self.push.start}, {self.push.end}]")
@@ -91,6 +96,7 @@ class TrialRunner:
         self.simulator = Simulator(built.diagram)
         self.context = self.simulator.get_mutable_context()
         self._waist_index = built.biped.waist.index()
+        self._torso = built.biped.plant.GetBodyByName("torso")
 
     def _push_value(self, force: float):
         if force == 0.0:
@@ -146,7 +152,9 @@ class TrialRunner:
                     failed, reason = True, f"the simulation diverged at t = {t:.3f} s"
                     break
                 min_ratio = min(min_ratio, ratio)
-                if ratio < config.fall_height_ratio:
+                if ratio < config.fall_height_ratio or (
+                        config.fall_pitch > 0 and abs(pitch(plant.EvalBodyPoseInWorld(
+                            plant_context, self._torso))) > config.fall_pitch):
                     fell, fall_time = True, float(t)
                     break
         except RuntimeError as e:

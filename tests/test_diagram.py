@@ -83,6 +83,18 @@ def test_push_knocks_the_robot_over(runner, example_genome):
     assert pushed.distance_m > calm.distance_m
 
 
+def test_torso_pitch_fall(runner, example_genome):
+    calm = runner.run(example_genome, TrialConfig(duration=3.0))
+    lenient = runner.run(example_genome, TrialConfig(duration=3.0, fall_pitch=np.pi / 2))
+    strict = runner.run(example_genome, TrialConfig(duration=3.0, fall_pitch=0.02))
+    assert not calm.fell and not lenient.fell and lenient.distance_m == calm.distance_m
+    # The torso sways more than 0.02 rad: a fall by pitch, the waist still high.
+    incline = np.abs(calm.logs["incline"][0])
+    first_over = calm.logs["time"][np.argmax(incline > 0.02)]
+    assert strict.fell and strict.min_waist_height_ratio > 0.7
+    assert first_over <= strict.fall_time_s <= first_over + 0.03
+
+
 def test_monolithic_and_floating_base_run(example_genome):
     mono = TrialRunner(CpgBipedDiagram(controller="monolithic",
                                        controller_config=ControllerConfig(log_period=0.01)))
@@ -120,19 +132,28 @@ def test_bad_trial_config_raises(runner, example_genome):
         runner.run(example_genome, TrialConfig(push=PushConfig(force=1, start=2, end=1)))
     with pytest.raises(ValueError, match="knock-out takes NM numbers 1-4"):
         runner.run(example_genome, TrialConfig(knockout=[5]))
+    with pytest.raises(ValueError, match="fall_pitch must be in"):
+        runner.run(example_genome, TrialConfig(fall_pitch=-0.1))
     with pytest.raises(ValueError, match="unknown controller"):
         CpgBipedDiagram(controller="pid")
 
 
-def test_diverging_simulation_is_a_failure_not_a_distance():
-    # TAMSI at a 4-ms step is unstable for the stage-1 gait: the state blows up within a
-    # second; the trial must report a failure, not an absurd distance.
-    from nmcpg_drake.genome import load_genome
-    from nmcpg_drake.resources import genome_path
-    genome = load_genome(genome_path("stage1")).genome
+@pytest.mark.parametrize("genome_file, reason", [
+    # A stage-1 champion of an earlier run: under TAMSI at a 4-ms step its state blows up
+    # within a second.
+    ("tests/data/diverges_with_tamsi_4ms.json", "diverged"),
+    # The example genome: TAMSI's solver gives up.
+    ("example", "failed to converge"),
+])
+def test_failed_simulation_is_a_failure_not_a_distance(genome_file, reason):
+    from pathlib import Path
+    from nmcpg_drake.genome import load_genome_named
+    root = Path(__file__).resolve().parent.parent
+    path = root / genome_file
+    genome = load_genome_named(str(path) if path.exists() else genome_file).genome
     built = CpgBipedDiagram(plant_config=PlantConfig(time_step=0.004,
                                                      contact_approximation="tamsi"),
                             controller_config=ControllerConfig(log_period=0.0))
     result = TrialRunner(built).run(genome, TrialConfig(duration=5.0))
-    assert result.failed and "diverged" in result.failure_reason
+    assert result.failed and reason in result.failure_reason
     assert result.distance_m == 0.0 and result.sim_time_s < 5.0

@@ -1,6 +1,7 @@
 """The GA: seeded determinism, resume, worker count and engine independence, stage 2."""
 
 import json
+from pathlib import Path
 
 import pytest
 
@@ -46,7 +47,7 @@ def test_outputs(reference):
     assert champion.metadata["fitness"] == result["best"]["fitness"]
     assert champion.metadata["population"] == 8 and champion.metadata["seed"] == 7
     # The champion file reproduces its fitness.
-    fitness, _ = evaluate_task((champion.genome.to_dict(), "neuromodulated", 1, 3.0))
+    fitness, _ = evaluate_task((champion.genome.to_dict(), "neuromodulated", 1, 3.0, 0.0))
     assert fitness == pytest.approx(result["best"]["fitness"], abs=0)
 
 
@@ -96,7 +97,7 @@ def test_failed_trial_scores_zero_with_reason():
     # A genome whose values are outside the ranges cannot even be built: scored 0, reason kept.
     values = Genome().to_dict()
     values["tau_r"] = -1.0
-    fitness, details = evaluate_task((values, "neuromodulated", 1, 1.0))
+    fitness, details = evaluate_task((values, "neuromodulated", 1, 1.0, 0.0))
     assert fitness == 0.0
     assert "tau_r" in details["trials"][0]["failure_reason"]
 
@@ -126,6 +127,8 @@ def test_bad_config_raises():
         EvolutionConfig(crossover_rate=1.5).validate()
     with pytest.raises(ValueError, match="unknown stage"):
         EvolutionConfig(stage="3").validate()
+    with pytest.raises(ValueError, match="fall_pitch_deg must be in"):
+        EvolutionConfig(fall_pitch_deg=120).validate()
 
 
 def test_lost_worker_trials_are_rerun(tmp_path):
@@ -138,3 +141,36 @@ def test_lost_worker_trials_are_rerun(tmp_path):
         evaluator.close()
     assert [r[0] for r in results] == [1.0, 2.0, 3.0, 4.0]
     assert (tmp_path / "marker").read_text() == "died"
+
+
+def test_workers_exit_when_the_run_is_killed(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+    pid_file = tmp_path / "worker.pid"
+    code = ("from nmcpg_drake.evaluation import LocalEvaluator\n"
+            "from tests._dying_worker import report_pid_and_sleep\n"
+            f"LocalEvaluator(1, function=report_pid_and_sleep).map([{str(pid_file)!r}])\n")
+    run = subprocess.Popen([sys.executable, "-c", code],
+                           cwd=Path(__file__).resolve().parent.parent)
+    try:
+        deadline = time.monotonic() + 60
+        while not pid_file.exists() or not pid_file.read_text():
+            assert time.monotonic() < deadline, "the worker never started"
+            time.sleep(0.1)
+        worker = int(pid_file.read_text())
+        run.send_signal(signal.SIGKILL)  # the run dies mid-trial
+        run.wait()
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline:
+            try:
+                os.kill(worker, 0)
+            except ProcessLookupError:
+                return  # the orphaned worker has exited
+            time.sleep(0.2)
+        os.kill(worker, signal.SIGKILL)
+        raise AssertionError("the worker outlived its killed run by 10 s")
+    finally:
+        run.kill()

@@ -56,3 +56,16 @@ def test_close_gaps():
     t = np.arange(8) * 0.01
     on = np.array([1, 0, 0, 1, 1, 0, 0, 0], bool)
     np.testing.assert_array_equal(_close_gaps(on, t, 0.025), [1, 1, 1, 1, 1, 0, 0, 0])
+
+
+def test_loaded_feet_that_move_with_the_waist_slide(built):
+    # These logs have the legs rigid: every foot moves with the waist. Both feet loaded
+    # with more than half the weight (50 N each of 88 N) all along: each slid the whole way.
+    logs = logs_for("B" * 100, built)
+    m = gait_metrics(logs, built, settle_time=0.0)
+    assert m["loaded_slide_fraction"] == pytest.approx(2.0, rel=0.02)
+    assert m["stance_foot_slip_mps"] == pytest.approx(0.5)
+    # Lightly loaded feet (30 N each) are not counted as sliding under load.
+    logs["foot_forces"][:] = 30.0
+    m = gait_metrics(logs, built, settle_time=0.0)
+    assert m["loaded_slide_fraction"] == 0.0
