@@ -182,14 +182,9 @@ class CpgBipedDiagram:
             connect(angles.get_output_port(), actuator.get_joint_angles_input_port())
         connect(actuator.get_torques_output_port(), plant.get_actuation_input_port())
         self.cpg = cpg
-        sources = dict(cpg_state=cpg.get_state_output_port(),
-                       neuron_outputs=cpg.get_y_output_port(),
-                       weights=synapses.get_weights_output_port(),
-                       incline=incline.get_incline_output_port(),
-                       torques=actuator.get_torques_output_port())
-        if self.controller == "neuromodulated":
-            sources["concentrations"] = diffuser.get_concentrations_output_port()
-        return sources
+        return self._log_sources(
+            cpg, weights=synapses, incline=incline, torques=actuator,
+            concentrations=diffuser if self.controller == "neuromodulated" else None)
 
     def _add_fused(self, builder, params) -> dict:
         """The controller as one CpgController; returns the ports to log by name."""
@@ -207,13 +202,20 @@ class CpgBipedDiagram:
         builder.Connect(controller.get_torques_output_port(), plant.get_actuation_input_port())
         self.systems = dict(controller=controller)
         self.cpg = controller
-        sources = dict(cpg_state=controller.get_state_output_port(),
-                       neuron_outputs=controller.get_y_output_port(),
-                       weights=controller.get_weights_output_port(),
-                       incline=controller.get_incline_output_port(),
-                       torques=controller.get_torques_output_port())
-        if self.controller == "neuromodulated":
-            sources["concentrations"] = controller.get_concentrations_output_port()
+        return self._log_sources(
+            controller, weights=controller, incline=controller, torques=controller,
+            concentrations=controller if self.controller == "neuromodulated" else None)
+
+    @staticmethod
+    def _log_sources(cpg, *, weights, incline, torques, concentrations) -> dict:
+        """The controller's ports to log by name, from the systems that own them."""
+        sources = dict(cpg_state=cpg.get_state_output_port(),
+                       neuron_outputs=cpg.get_y_output_port(),
+                       weights=weights.get_weights_output_port(),
+                       incline=incline.get_incline_output_port(),
+                       torques=torques.get_torques_output_port())
+        if concentrations is not None:
+            sources["concentrations"] = concentrations.get_concentrations_output_port()
         return sources
 
     @property
