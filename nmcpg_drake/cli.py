@@ -195,7 +195,8 @@ def _simulate(args):
         controller=genome_file.controller,
         terrain=TerrainConfig(kind=args.terrain, slope_deg=args.slope_deg),
         plant_config=PlantConfig(base=args.base),
-        controller_config=ControllerConfig(log_period=0.01 if args.log or args.gait else 0.0),
+        controller_config=ControllerConfig(log_period=0.01 if args.log or args.gait else 0.0,
+                                           fused=True),
         genome=genome_file.genome, meshcat=meshcat)
     runner = TrialRunner(built)
     if built.visualizer is not None:
@@ -273,7 +274,7 @@ def _demo(args):
         replay = kind == "compound"
         built = CpgBipedDiagram(controller=genome_file.controller,
                                 terrain=TerrainConfig(kind=kind, slope_deg=slope),
-                                controller_config=ControllerConfig(log_period=0.01),
+                                controller_config=ControllerConfig(log_period=0.01, fused=True),
                                 genome=genome_file.genome, meshcat=meshcat if replay else None)
         if replay:
             built.visualizer.StartRecording(False)
@@ -467,7 +468,7 @@ def _analyze_limit_cycle(args):
         from .plots import plot_limit_cycle
         from .trial import TrialConfig, TrialRunner
         built = CpgBipedDiagram(controller=genome_file.controller,
-                                controller_config=ControllerConfig(log_period=0.005))
+                                controller_config=ControllerConfig(log_period=0.005, fused=True))
         logs = TrialRunner(built).run(genome_file.genome,
                                       TrialConfig(duration=args.settle_time)).logs
         result["figures"] = [str(p) for p in plot_limit_cycle(result, logs, built, args.figures)]

@@ -28,7 +28,7 @@ def walk(genome_file, *, terrain: TerrainConfig, duration: float, push: PushConf
          knockout=(), log_period: float = 0.01, meshcat=None):
     """(built diagram, TrialResult) of one logged walk."""
     built = CpgBipedDiagram(controller=genome_file.controller, terrain=terrain,
-                            controller_config=ControllerConfig(log_period=log_period),
+                            controller_config=ControllerConfig(log_period=log_period, fused=True),
                             genome=genome_file.genome, meshcat=meshcat)
     if meshcat is not None:
         built.visualizer.StartRecording(False)

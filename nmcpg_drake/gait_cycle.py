@@ -21,13 +21,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from .biped import SOLE_SPHERE_RADIUS_M
+from .biped import SOLE_SPHERE_RADIUS_M, UPRIGHT_WAIST_HEIGHT_M
 from .builder import ControllerConfig, CpgBipedDiagram
 from .genome import Genome
 from .network import HIP_L, HIP_R
 from .limit_cycle import DrakeFlow, find_limit_cycle, return_map
 from .terrain import TerrainConfig
 from .trial import TrialConfig, TrialRunner
+
+
+MIN_WALK_SPEED = 0.05  # m/s, an orbit slower than this is not the walk
 
 
 class BipedFlow(DrakeFlow):
@@ -91,6 +94,11 @@ class BipedFlow(DrakeFlow):
         self.min_return_time = 0.6 * oscillation_period(samples[:, hip], self.dt)
         return x0, np.maximum(np.ptp(samples, axis=0), 1e-3)
 
+    def upright(self, x) -> bool:
+        """Whether the waist is above the trials' fall height (flat ground at z = 0)."""
+        z = self.built.biped.base_xz(np.concatenate([[0.0], x[:self._nq - 1]]))[1]
+        return z / UPRIGHT_WAIST_HEIGHT_M > TrialConfig().fall_height_ratio
+
     def forward_position(self) -> float:
         return float(self._plant.GetPositions(self._plant_context)[0])
 
@@ -139,12 +147,16 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
     # Land on the section first.
     x0, _ = return_map(flow, x0, max_time=5.0)
     cycle = find_limit_cycle(flow, x0, scale=scale, max_time=5.0, iterations=iterations,
-                             newton_steps=newton_steps, eps=eps, progress=progress)
+                             newton_steps=newton_steps, eps=eps, valid=flow.upright,
+                             progress=progress)
     # Forward travel over one period from the fixed point.
     flow.start(cycle.fixed_point)
     while flow.context.get_time() < cycle.period - 1e-12:
         flow.advance()
     travel = flow.forward_position()
+    # An orbit found must be the walk: forward progress, the waist up (a robot that fell
+    # while the map was iterated can sit on a "stable orbit" of its own).
+    walking = bool(flow.upright(cycle.fixed_point) and travel / cycle.period > MIN_WALK_SPEED)
     return {
         "period_s": cycle.period,
         "step_length_m": travel / 2,
@@ -155,7 +167,8 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
         "floquet_multipliers_check": [[float(m.real), float(m.imag)]
                                       for m in cycle.multipliers_check],
         "max_abs_multiplier": cycle.max_abs_multiplier,
-        "orbitally_stable": cycle.orbitally_stable,
+        "orbit_is_the_walk": walking,
+        "orbitally_stable": bool(cycle.orbitally_stable and walking),
         "convergence": cycle.convergence,
         "state_size": flow.size,
         "section_clearance_m": clearance,

@@ -118,14 +118,16 @@ def floquet_multipliers(J: np.ndarray, flow_direction: np.ndarray) -> np.ndarray
 
 def find_limit_cycle(flow: Flow, x0, *, scale=None, max_time: float = 10.0,
                      iterations: int = 30, newton_steps: int = 3, eps: float = 1e-5,
-                     tolerance: float = 1e-9, progress=None) -> LimitCycle:
+                     tolerance: float = 1e-9, valid=None, progress=None) -> LimitCycle:
     """Converges onto the orbit by iterating P, refines by Newton, linearises.
 
     Iterating P converges onto a stable orbit. An unstable one (inside an irregular,
     aperiodic walk, for instance) is never reached that way, so Newton starts from the
     iterate that came back closest to itself; each Newton step is damped (full, half, quarter
     step) to the first that lowers the residual. The residual reported is that of the point
-    returned, whatever the outcome, so a failed search is visible.
+    returned, whatever the outcome, so a failed search is visible. ``valid(x)``, if given,
+    says whether a state still belongs to the motion analysed (a biped that has fallen does
+    not): iteration stops at the first invalid image, and Newton keeps to valid points.
     """
     x = np.asarray(x0, dtype=float)
     scale = np.ones_like(x) if scale is None else np.asarray(scale, dtype=float)
@@ -135,10 +137,17 @@ def find_limit_cycle(flow: Flow, x0, *, scale=None, max_time: float = 10.0,
 
     convergence = []
     best_x, best_residual = x, np.inf
+    def ok(point):
+        return valid is None or valid(point)
+
     for _ in range(iterations):
         x_next, _ = return_map(flow, x, max_time=max_time)
         residual = residual_of(x, x_next)
         convergence.append(residual)
+        if not ok(x_next):
+            if progress:
+                progress("iterate: the motion left the analysed set; stopping")
+            break
         if residual < best_residual:
             best_x, best_residual = x, residual
         x = x_next
@@ -161,7 +170,7 @@ def find_limit_cycle(flow: Flow, x0, *, scale=None, max_time: float = 10.0,
             except SectionNotReached:
                 continue
             new_residual = residual_of(candidate, P_candidate)
-            if new_residual < residual:
+            if new_residual < residual and ok(candidate) and ok(P_candidate):
                 break
         else:
             if progress:

@@ -9,22 +9,23 @@ from nmcpg_drake.limit_cycle import DrakeFlow, find_limit_cycle, return_map
 
 
 class Hopf(LeafSystem):
-    """r' = r (mu - r^2), theta' = omega, in Cartesian coordinates."""
+    """r' = sign r (mu - r^2), theta' = omega, in Cartesian coordinates; sign = -1 makes the
+    circle r = sqrt(mu) unstable, with the multiplier exp(+2 mu 2 pi / omega)."""
 
-    def __init__(self, mu, omega):
+    def __init__(self, mu, omega, sign=1.0):
         super().__init__()
-        self.mu, self.omega = mu, omega
+        self.mu, self.omega, self.sign = mu, omega, sign
         self.DeclareContinuousState(2)
 
     def DoCalcTimeDerivatives(self, context, derivatives):
         x, y = context.get_continuous_state_vector().CopyToVector()
-        r2 = x * x + y * y
+        g = self.sign * (self.mu - (x * x + y * y))
         derivatives.get_mutable_vector().SetFromVector(
-            [x * (self.mu - r2) - self.omega * y, y * (self.mu - r2) + self.omega * x])
+            [x * g - self.omega * y, y * g + self.omega * x])
 
 
-def hopf_flow(mu, omega, dt=2e-3):
-    dut = Hopf(mu, omega)
+def hopf_flow(mu, omega, dt=2e-3, sign=1.0):
+    dut = Hopf(mu, omega, sign)
     simulator = Simulator(dut)
     integrator = simulator.get_mutable_integrator()
     integrator.set_target_accuracy(1e-10)
@@ -53,6 +54,38 @@ def test_hopf_multiplier(mu, omega):
     assert cycle.residual < 1e-6 and cycle.orbitally_stable
     np.testing.assert_allclose(np.abs(cycle.multipliers_check), np.abs(cycle.multipliers),
                                rtol=1e-3)
+
+
+def test_unstable_orbit_found_by_newton():
+    # Iterating the map runs away from an unstable orbit; Newton from the closest return
+    # finds it, and its multiplier, outside the unit circle.
+    mu, omega = 0.2, 4.0
+    flow = hopf_flow(mu, omega, sign=-1.0)
+    cycle = find_limit_cycle(flow, [1.02 * np.sqrt(mu), 0.0], max_time=3 * 2 * np.pi / omega,
+                             iterations=3, newton_steps=5, eps=1e-4)
+    np.testing.assert_allclose(cycle.fixed_point, [np.sqrt(mu), 0.0], atol=1e-5)
+    assert cycle.residual < 1e-6
+    assert abs(cycle.multipliers[0]) == pytest.approx(np.exp(2 * mu * 2 * np.pi / omega),
+                                                      rel=1e-3)
+    assert not cycle.orbitally_stable
+
+
+def test_search_keeps_to_the_valid_set():
+    # Only states inside r < 0.6 sqrt(mu) are valid: iteration from r = 0.5 sqrt(mu) leaves
+    # that set at once; the search keeps to valid points and reports a residual that says it
+    # found no orbit there.
+    mu, omega = 0.5, 2 * np.pi
+    flow = hopf_flow(mu, omega)
+    inside = lambda x: np.hypot(*x) < 0.6 * np.sqrt(mu)  # noqa: E731
+    cycle = find_limit_cycle(flow, [0.5 * np.sqrt(mu), 0.0], max_time=2.0, iterations=5,
+                             newton_steps=2, eps=1e-4, valid=inside)
+    assert inside(cycle.fixed_point)
+    assert cycle.residual > 1e-3
+    # The same start without the restriction converges onto the orbit.
+    free = find_limit_cycle(flow, [0.5 * np.sqrt(mu), 0.0], max_time=2.0, iterations=12,
+                            newton_steps=2, eps=1e-4)
+    assert free.residual < 1e-6
+    np.testing.assert_allclose(free.fixed_point, [np.sqrt(mu), 0.0], atol=1e-4)
 
 
 def test_return_map_interpolates_the_crossing():
