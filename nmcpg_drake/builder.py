@@ -20,7 +20,7 @@ trial applies a push by fixing that input, without any Python in the loop.
 
 With ``ControllerConfig(fused=True)`` the controller is one system instead
 (``cpg_controller.CpgController``: the same functions on the same samples, bit-identical
-trajectories, about half the cost per plant step); evolution, the benchmark and the
+trajectories, 7 % cheaper per plant step as measured); evolution, the benchmark and the
 limit-cycle analysis run on it. The diagram of parts is the default: it is the one to read,
 draw and probe system by system.
 """

@@ -6,7 +6,9 @@ NeuromodulatorDiffuser, ReceptorSynapses, MatsuokaCpg, AntagonisticActuator), co
 the same functions of those modules, in the same order, on the same samples: the two give
 bit-identical trajectories (``tests/test_cpg_controller.py``). What it saves is the
 framework's work between the parts: one Python callback per control period instead of
-seven, plus one for the torques it then holds.
+seven, plus one for the torques it then holds. Measured (``nmcpg bench``), that is 7 % of a
+plant step: most of the closed loop's extra cost is elsewhere (the RK4 sub-steps, the
+plant's outputs evaluated for the controller).
 """
 
 from __future__ import annotations
