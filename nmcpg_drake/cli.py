@@ -479,8 +479,16 @@ def _analyze_limit_cycle(args):
     print(f"period {result['period_s']:.3f} s, step {result['step_length_m']:.3f} m, speed "
           f"{result['speed_mps']:.3f} m/s")
     print(f"fixed-point residual {result['fixed_point_residual']:.2e} (relative to the "
-          f"state's scale); max |multiplier| {result['max_abs_multiplier']:.3g}: "
-          f"{'orbitally stable' if result['orbitally_stable'] else 'not stable'}")
+          f"state's scale); max |multiplier| {result['max_abs_multiplier']:.3g}")
+    if not result["orbit_is_the_walk"]:
+        print("the orbit found is not the walk (the robot fell or stopped while the map was "
+              "iterated): not stable")
+    elif not result["periodic_orbit_found"]:
+        print("no periodic orbit: the residual is above 1e-3, so the multipliers are those "
+              "of the return map's Jacobian near the walk, not Floquet multipliers")
+    else:
+        print("orbitally stable" if result["orbitally_stable"] else "not stable: a multiplier "
+              "lies outside the unit circle")
 
 
 # ------------------------------------------------------------------------- report

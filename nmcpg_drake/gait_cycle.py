@@ -31,6 +31,7 @@ from .trial import TrialConfig, TrialRunner
 
 
 MIN_WALK_SPEED = 0.05  # m/s, an orbit slower than this is not the walk
+FIXED_POINT_TOLERANCE = 1e-3  # 1, residual (relative to the state's scale) of a fixed point
 
 
 class BipedFlow(DrakeFlow):
@@ -167,8 +168,10 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
         "floquet_multipliers_check": [[float(m.real), float(m.imag)]
                                       for m in cycle.multipliers_check],
         "max_abs_multiplier": cycle.max_abs_multiplier,
+        "periodic_orbit_found": bool(cycle.residual < FIXED_POINT_TOLERANCE),
         "orbit_is_the_walk": walking,
-        "orbitally_stable": bool(cycle.orbitally_stable and walking),
+        "orbitally_stable": bool(cycle.orbitally_stable and walking
+                                 and cycle.residual < FIXED_POINT_TOLERANCE),
         "convergence": cycle.convergence,
         "state_size": flow.size,
         "section_clearance_m": clearance,

@@ -133,8 +133,12 @@ def test_analyze_limit_cycle_json(tmp_path):
     assert out.returncode == 0, out.stderr
     result = json.loads(out.stdout)
     for key in ("period_s", "step_length_m", "speed_mps", "fixed_point_residual",
-                "floquet_multipliers", "max_abs_multiplier", "orbitally_stable"):
+                "floquet_multipliers", "max_abs_multiplier", "orbitally_stable",
+                "periodic_orbit_found", "orbit_is_the_walk"):
         assert key in result
+    # Two iterations and no Newton find no fixed point: the verdict must not be "stable".
+    assert result["fixed_point_residual"] > 1e-3
+    assert not result["periodic_orbit_found"] and not result["orbitally_stable"]
     assert 0.2 < result["period_s"] < 3.0
     assert all(len(m) == 2 for m in result["floquet_multipliers"])
     assert len(result["floquet_multipliers"]) == result["state_size"] - 1
