@@ -30,8 +30,24 @@ def test_robustness_maps_short(tmp_path):
     assert (tmp_path / "robustness_slopes.png").exists()
 
 
+@pytest.mark.skipif(not SHIPPED, reason="no shipped genomes")
+def test_incline_reading_short(tmp_path):
+    out = script("incline_reading", "--genome", "stage1", "--slopes", "0,5", "--duration", "2",
+                 "--skip", "0.5", "--out", tmp_path)
+    assert out.returncode == 0, out.stderr
+    data = json.loads((tmp_path / "incline_reading.json").read_text())
+    flat, up = data["slopes"]
+    assert (flat["slope_deg"], up["slope_deg"]) == (0.0, 5.0)
+    assert not flat["fell"] and -1.5 < flat["p5_rad"] <= flat["mean_rad"] <= flat["p95_rad"] < 1.5
+    assert flat["samples"] == 151  # 0.5 to 2.0 s, both ends, at the 10-ms log
+    assert len(data["nm_thresholds_rad"]) == 4
+    assert (tmp_path / "incline_reading.png").exists()
+    out = script("incline_reading", "--slopes", "up", "--out", tmp_path)
+    assert out.returncode == 2 and "comma-separated" in out.stderr
+
+
 @pytest.mark.parametrize("name", ["flat_gait", "slope_gait", "compound_course", "knockout",
-                                  "push_recovery", "robustness_maps"])
+                                  "push_recovery", "robustness_maps", "incline_reading"])
 def test_bad_genome_exits_2(tmp_path, name):
     flag = "--genomes" if name in ("push_recovery", "robustness_maps") else "--genome"
     out = script(name, flag, tmp_path / "missing.json", "--out", tmp_path)
