@@ -39,6 +39,13 @@ FEET = ("left_foot", "right_foot")
 BASE_MOBILITIES = ("planar", "floating")
 SOLE_SPHERE_RADIUS_M = 0.01
 UPRIGHT_WAIST_HEIGHT_M = 1.01  # m, waist centre above the sole when standing straight
+
+
+def waist_height_ratio(x, z, terrain):
+    """The waist's height above the ground under it, as a fraction of its upright height,
+    from the waist's forward position x and height z (m; scalars or arrays alike)."""
+    return (z - terrain.height(x)) / UPRIGHT_WAIST_HEIGHT_M
+
 # PlanarJoint frame on the world: x forward, y down, z along the world's +y (pitch axis).
 _X_WF = RigidTransform(RollPitchYaw(-np.pi / 2, 0.0, 0.0), [0.0, 0.0, 0.0])
 

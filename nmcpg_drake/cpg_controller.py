@@ -158,13 +158,16 @@ class CpgController(ParamsMixin, LeafSystem):
         discrete_state.set_value(self._state_index, matsuoka_advance(
             x, feed, w_ext, params.cpg, self._h, self._substeps))
 
+    def _y(self, context) -> np.ndarray:
+        return np.maximum(context.get_discrete_state(self._state_index).value()[:NUM_NEURONS],
+                          0.0)
+
     def _calc_torques(self, context, output):
-        y = np.maximum(context.get_discrete_state(self._state_index).value()[:NUM_NEURONS], 0.0)
-        output.SetFromVector(antagonistic_torques(y, self.get_params(context).actuator))
+        output.SetFromVector(antagonistic_torques(self._y(context),
+                                                  self.get_params(context).actuator))
 
     def _calc_y(self, context, output):
-        u = context.get_discrete_state(self._state_index).value()[:NUM_NEURONS]
-        output.SetFromVector(np.maximum(u, 0.0))
+        output.SetFromVector(self._y(context))
 
     def _calc_incline(self, context, output):
         output.SetAtIndex(0, self._incline(context))

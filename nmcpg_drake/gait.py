@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .biped import UPRIGHT_WAIST_HEIGHT_M
+from .biped import waist_height_ratio
 
 
 def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
@@ -28,7 +28,8 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
     if keep.sum() < 3:
         return {"steps": 0}
     t = t[keep]
-    stance = logs["foot_forces"][:, keep] > contact_threshold
+    forces = logs["foot_forces"][:, keep]
+    stance = forces > contact_threshold
     state = logs["plant_state"][:, keep]
     biped = built.biped
     plant = biped.plant
@@ -57,8 +58,8 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
     # Sliding under load: how far feet carrying at least half the robot's weight slid, as a
     # fraction of the distance walked (0 for a walk, near 1 for a skate).
     mass = plant.CalcTotalMass(context)
-    force = 0.5 * (logs["foot_forces"][:, keep][:, 1:] + logs["foot_forces"][:, keep][:, :-1])
-    slid = float(np.sum(foot_speed * dt * (force > 0.5 * mass * 9.81)))
+    loaded = 0.5 * (forces[:, 1:] + forces[:, :-1]) > 0.5 * mass * 9.81
+    slid = float(np.sum(foot_speed * dt * loaded))
     duration = t[-1] - t[0]
     # Mechanical cost of transport: positive and negative joint work alike, per weight and
     # distance: sum |tau . qdot| dt / (m g d).
@@ -68,7 +69,7 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
         power = np.abs(logs["torques"][:, keep] * qdot).sum(axis=0)
         work = float(np.sum(0.5 * (power[1:] + power[:-1]) * dt))
     terrain = built.terrain
-    height_ratio = (waist[1] - terrain.height(waist[0])) / UPRIGHT_WAIST_HEIGHT_M
+    height_ratio = waist_height_ratio(waist[0], waist[1], terrain)
     distance = terrain.distance_along(waist[0][-1]) - terrain.distance_along(waist[0][0])
     if "torques" in logs and distance > 0:
         cost_of_transport = work / (mass * 9.81 * distance)

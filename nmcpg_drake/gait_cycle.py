@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .biped import SOLE_SPHERE_RADIUS_M, UPRIGHT_WAIST_HEIGHT_M
+from .biped import SOLE_SPHERE_RADIUS_M, waist_height_ratio
 from .builder import ControllerConfig, CpgBipedDiagram
 from .genome import Genome
 from .network import HIP_L, HIP_R
@@ -96,9 +96,9 @@ class BipedFlow(DrakeFlow):
         return x0, np.maximum(np.ptp(samples, axis=0), 1e-3)
 
     def upright(self, x) -> bool:
-        """Whether the waist is above the trials' fall height (flat ground at z = 0)."""
-        z = self.built.biped.base_xz(np.concatenate([[0.0], x[:self._nq - 1]]))[1]
-        return z / UPRIGHT_WAIST_HEIGHT_M > TrialConfig().fall_height_ratio
+        """Whether the waist is above the trials' fall height."""
+        waist = self.built.biped.base_xz(np.concatenate([[0.0], x[:self._nq - 1]]))
+        return waist_height_ratio(*waist, self.built.terrain) > TrialConfig().fall_height_ratio
 
     def forward_position(self) -> float:
         return float(self._plant.GetPositions(self._plant_context)[0])

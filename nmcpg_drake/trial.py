@@ -10,7 +10,7 @@ from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.systems.analysis import Simulator
 
-from .biped import UPRIGHT_WAIST_HEIGHT_M
+from .biped import waist_height_ratio
 from .builder import CpgBipedDiagram
 from .genome import Genome
 from .incline_sensor import pitch
@@ -146,8 +146,7 @@ class TrialRunner:
                         context, self._push_value(config.push.force if active else 0.0))
                 simulator.AdvanceTo(t)
                 q = plant.GetPositions(plant_context)
-                x, z = biped.base_xz(q)
-                ratio = (z - terrain.height(x)) / UPRIGHT_WAIST_HEIGHT_M
+                ratio = waist_height_ratio(*biped.base_xz(q), terrain)
                 if not math.isfinite(ratio) or np.max(np.abs(q)) > DIVERGED_M:
                     failed, reason = True, f"the simulation diverged at t = {t:.3f} s"
                     break
