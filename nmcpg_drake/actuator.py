@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 
+import numba
 import numpy as np
 from pydrake.systems.framework import LeafSystem
 
@@ -93,7 +94,23 @@ class AntagonisticActuator(ParamsMixin, LeafSystem):
 def antagonistic_torques(y, params: ActuatorParams, joint_angles=None) -> np.ndarray:
     """Joint torques T (7, N m) from the neuron outputs y (14); co-contraction when
     ``joint_angles`` (7, rad) are given."""
-    torque = params.gains * (y[0::2] - y[1::2])
-    if joint_angles is not None:
-        torque -= params.cocontraction * (y[0::2] + y[1::2]) * joint_angles
-    return np.clip(torque, -params.effort_limits, params.effort_limits)
+    use_angles = joint_angles is not None
+    return _antagonistic_torques(
+        np.asarray(y, dtype=float), params.gains, params.effort_limits, params.cocontraction,
+        np.asarray(joint_angles, dtype=float) if use_angles else _NO_ANGLES, use_angles)
+
+
+_NO_ANGLES = np.zeros(NUM_OSCILLATORS)
+
+
+@numba.njit(cache=True)
+def _antagonistic_torques(y, gains, effort_limits, cocontraction, joint_angles, use_angles):
+    """T_j (compiled), the docstring's formula; co-contraction only with ``use_angles``."""
+    torque = np.empty(gains.shape[0])
+    for j in range(gains.shape[0]):
+        extensor, flexor = y[2 * j], y[2 * j + 1]
+        t = gains[j] * (extensor - flexor)
+        if use_angles:
+            t -= cocontraction[j] * (extensor + flexor) * joint_angles[j]
+        torque[j] = min(max(t, -effort_limits[j]), effort_limits[j])
+    return torque

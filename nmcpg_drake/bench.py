@@ -6,7 +6,9 @@ Measured in one run (nothing here is a timed test):
   closed loop's recorded torques through Drake's C++ systems (a zero-order-hold
   ``TrajectorySource``), no Python in the loop; microseconds per plant step;
 * full closed loop, as trials run it (the fused ``CpgController``): microseconds per plant
-  step, and the ratio; the same with one LeafSystem per part, for comparison;
+  step, and the ratio; the same with one LeafSystem per part, for comparison. The three
+  simulations advance side by side, 0.1 s at a time in turn (``paired_step_costs``), so
+  that the machine's drifting speed does not fall on one of them only;
 * a 30-s flat trial of the genome: wall time and real-time factor on one core;
 * the same trial at half the plant time step: distance and its relative difference;
 * one generation of early stage 1 (random genomes: many falls, early stops) with 1 and 2
@@ -74,9 +76,9 @@ def _closed_loop(genome, controller, *, duration, time_step, log_period,
     return built, runner, result
 
 
-def _bare_plant(result_logs, built, genome, *, duration, time_step,
-                repeats=1) -> tuple[float, float]:
-    """(wall seconds per plant step, final waist x) with the plant driven by recorded torques."""
+def _bare_plant(result_logs, built, genome, *, time_step):
+    """(simulator, reset, waist_x) of the plant alone driven by a trial's recorded torques:
+    ``reset()`` puts it at the trial's initial state, ``waist_x()`` reads where it is."""
     control_period = built.controller_config.control_period
     times = result_logs["time"]
     torques = result_logs["torques"]
@@ -85,9 +87,12 @@ def _bare_plant(result_logs, built, genome, *, duration, time_step,
                       config=PlantConfig(time_step=time_step))
     # Torques change only at control updates: a zero-order hold reproduces them exactly.
     # The logger samples at t_k = k P before that instant's update, so sample k holds the
-    # torque the plant used over (t_{k-1}, t_k]; the breaks sit half a period early.
-    breaks = np.concatenate([[0.0], times[1:] - control_period / 2,
-                             [times[-1] + control_period / 2]])
+    # torque the plant used at its steps in (t_{k-1}, t_k]. Each break sits half a plant
+    # step after t_{k-1}, between two plant steps: a break on a step's time would leave
+    # the segment that step reads to rounding (it did, and the replay left the closed loop
+    # after 2 s).
+    breaks = np.concatenate([[0.0], times[1:] - control_period + time_step / 2,
+                             [times[-1] + time_step / 2]])
     source = builder.AddSystem(TrajectorySource(PiecewisePolynomial.ZeroOrderHold(
         breaks, np.hstack([torques, torques[:, -1:]]))))
     builder.Connect(source.get_output_port(), biped.plant.get_actuation_input_port())
@@ -95,8 +100,8 @@ def _bare_plant(result_logs, built, genome, *, duration, time_step,
     diagram = builder.Build()
     simulator = Simulator(diagram)
     context = simulator.get_mutable_context()
-    wall = np.inf
-    for _ in range(repeats):
+
+    def reset():
         diagram.SetDefaultContext(context)
         context.SetTime(0.0)
         diagram.get_input_port(0).FixValue(context, [])
@@ -105,11 +110,41 @@ def _bare_plant(result_logs, built, genome, *, duration, time_step,
         biped.set_pose(context, joint_angles=initial_joint_angles(TrialConfig()),
                        forward_velocity=TrialConfig().forward_velocity)
         simulator.Initialize()
-        start = time.perf_counter()
-        simulator.AdvanceTo(duration)
-        wall = min(wall, time.perf_counter() - start)
-    q = biped.plant.GetPositions(biped.plant.GetMyContextFromRoot(context))
-    return wall / (duration / time_step), float(biped.base_xz(q)[0])
+
+    def waist_x():
+        q = biped.plant.GetPositions(biped.plant.GetMyContextFromRoot(context))
+        return float(biped.base_xz(q)[0])
+
+    return simulator, reset, waist_x
+
+
+def paired_step_costs(simulations: dict, *, duration, time_step, chunk=0.1,
+                      repeats=1) -> dict:
+    """Microseconds per plant step of each simulation, timed side by side.
+
+    ``simulations`` maps a name to ``(simulator, reset)``. All of them advance together,
+    ``chunk`` seconds of simulated time at a time, in turn, so a change in the machine's
+    speed (this one's drifts by up to 1.5x within minutes) falls on all alike and their
+    ratios stay meaningful. Each total is the least over ``repeats`` runs.
+    """
+    best = {name: np.inf for name in simulations}
+    stops = np.append(np.arange(chunk, duration, chunk), duration)
+    for _ in range(repeats):
+        total = dict.fromkeys(simulations, 0.0)
+        for _, reset in simulations.values():
+            reset()
+        for i, t in enumerate(stops):
+            names = list(simulations)
+            names = names[i % len(names):] + names[:i % len(names)]
+            for name in names:
+                simulator = simulations[name][0]
+                start = time.perf_counter()
+                simulator.AdvanceTo(t)
+                total[name] += time.perf_counter() - start
+        for name in simulations:
+            best[name] = min(best[name], total[name])
+    steps = duration / time_step
+    return {name: wall / steps * 1e6 for name, wall in best.items()}
 
 
 def per_system_breakdown(runner, genome, duration) -> dict:
@@ -144,18 +179,27 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
     _, runner, trial = _closed_loop(genome, controller, duration=config.duration,
                                     time_step=time_step, log_period=0.0,
                                     repeats=config.repeats)
-    closed_us = trial.wall_time_s / (trial.sim_time_s / time_step) * 1e6
-    progress("closed loop, one system per part, no logging ...")
-    _, _, parts = _closed_loop(genome, controller, duration=config.duration,
-                               time_step=time_step, log_period=0.0, fused=False,
-                               repeats=config.repeats)
-    parts_us = parts.wall_time_s / (parts.sim_time_s / time_step) * 1e6
-    progress("bare plant ...")
-    bare_s, bare_x = _bare_plant(logged.logs, built, genome, duration=logged.sim_time_s,
-                                 time_step=time_step, repeats=config.repeats)
-    bare_us = bare_s * 1e6
+    _, parts_runner, parts = _closed_loop(genome, controller, duration=config.duration,
+                                          time_step=time_step, log_period=0.0, fused=False)
+    progress("closed loop (fused and parts) against the bare plant, side by side ...")
+    bare_simulator, bare_reset, bare_x = _bare_plant(logged.logs, built, genome,
+                                                     time_step=time_step)
+
+    def closed(trial_runner):
+        def reset():
+            trial_runner.reset(genome, TrialConfig(duration=config.duration))
+            trial_runner.simulator.Initialize()
+        return trial_runner.simulator, reset
+
+    # The log's last sample holds the last torque known for the whole of its period.
+    replay_duration = float(logged.logs["time"][-1])
+    costs = paired_step_costs({"bare": (bare_simulator, bare_reset), "fused": closed(runner),
+                               "parts": closed(parts_runner)},
+                              duration=replay_duration, time_step=time_step,
+                              repeats=config.repeats)
+    bare_us, closed_us, parts_us = costs["bare"], costs["fused"], costs["parts"]
     # The replay is the same simulation: it ends where the closed loop ended.
-    out["bare_plant_replay_x_m"] = bare_x
+    out["bare_plant_replay_x_m"] = bare_x()
     out["closed_loop_x_m"] = float(built.biped.base_xz(logged.logs["plant_state"][:, -1])[0])
     out["plant_time_step_s"] = time_step
     out["bare_plant_us_per_step"] = bare_us

@@ -3,7 +3,7 @@
 Signal flow (neuromodulated controller)::
 
     plant.state ------> HipFeedback ---------------------------+
-    plant.body_poses -> InclineSensor -+-> InclineFeedback ----+-> Adder -> cpg.feedback
+    plant.state ------> InclineSensor -+-> InclineFeedback ----+-> Adder -> cpg.feedback
                                        +-> NeuromodulatorDiffuser -> ReceptorSynapses
                                                                   -> cpg.external_weights
     cpg.y ------------> AntagonisticActuator -> plant.actuation
@@ -18,10 +18,14 @@ control updates (zero-order hold) and no Python runs at the plant steps in betwe
 The plant's applied-spatial-force input is exported as the diagram's ``push`` input, so a
 trial applies a push by fixing that input, without any Python in the loop.
 
+The incline sensor reads the torso's pitch from the plant state (the sum of the joint angles
+from the world to the torso, exact for the planar base); with the floating base it reads
+the torso's pose (``plant.body_poses``) instead.
+
 With ``ControllerConfig(fused=True)`` the controller is one system instead
-(``cpg_controller.CpgController``: the same functions on the same samples, bit-identical
-trajectories, 7 % cheaper per plant step as measured); evolution, the benchmark and the
-limit-cycle analysis run on it. The diagram of parts is the default: it is the one to read,
+(``cpg_controller.CpgController``: the same compiled functions on the same samples,
+bit-identical trajectories, much cheaper per plant step, see ``nmcpg bench``); evolution,
+the benchmark and the limit-cycle analysis run on it. The diagram of parts is the default: it is the one to read,
 draw and probe system by system.
 """
 
@@ -43,7 +47,7 @@ from .foot_contact import FootContactSensor
 from .genome import CONTROLLERS, Genome
 from .hip_feedback import HipFeedback
 from .incline_feedback import InclineFeedback
-from .incline_sensor import InclineSensor
+from .incline_sensor import InclineSensor, planar_pitch_map
 from .matsuoka import MatsuokaCpg
 from .network import HIP_L, HIP_R, NUM_NEURONS, ext, flex
 from .receptor_synapses import ReceptorSynapses
@@ -55,8 +59,8 @@ class ControllerConfig:
     """The controller's numerics (typed config)."""
 
     discrete: bool = True  # fixed-step discrete CPG (fast) or continuous (Drake integrator)
-    control_period: float = 0.004  # s, CPG / sensor sampling period (discrete), (0, 0.02]
-    cpg_substeps: int = 2  # RK4 steps per control period (discrete), >= 1
+    control_period: float = 0.008  # s, CPG / sensor sampling period (discrete), (0, 0.02]
+    cpg_substeps: int = 4  # RK4 steps per control period (discrete), >= 1
     use_cocontraction: bool = False  # actuator co-contraction stiffness (per plant step)
     cocontraction: float = 0.0  # N m/rad, co-contraction stiffness gain, >= 0
     incline_body: str = "torso"  # body whose pitch the incline sensor reads
@@ -146,7 +150,8 @@ class CpgBipedDiagram:
             num_plant_states=plant.num_multibody_states(),
             hip_position_indices=biped.joint_position_indices[[HIP_L, HIP_R]]))
         incline = add("incline_sensor", InclineSensor(
-            body_index=int(plant.GetBodyByName(cc.incline_body).index())))
+            body_index=int(plant.GetBodyByName(cc.incline_body).index()),
+            pitch_map=self._pitch_map()))
         synapses = add("receptor_synapses", ReceptorSynapses(params=params.synapses))
         actuator = add("actuator", AntagonisticActuator(
             params=params.actuator, use_cocontraction=cc.use_cocontraction))
@@ -154,7 +159,10 @@ class CpgBipedDiagram:
                             receptor_synapses=synapses, actuator=actuator)
         connect = builder.Connect
         connect(plant.get_state_output_port(), hip_feedback.get_plant_state_input_port())
-        connect(plant.get_body_poses_output_port(), incline.get_body_poses_input_port())
+        if incline.get_body_poses_input_port() is not None:
+            connect(plant.get_body_poses_output_port(), incline.get_body_poses_input_port())
+        else:
+            connect(plant.get_state_output_port(), incline.get_plant_state_input_port())
         connect(synapses.get_weights_output_port(), cpg.get_external_weights_input_port())
         incline_feedback = add("incline_feedback", InclineFeedback(
             params=params.incline_feedback))
@@ -195,16 +203,24 @@ class CpgBipedDiagram:
             period=cc.control_period, substeps=cc.cpg_substeps,
             initial_state=INITIAL_CPG_STATE, num_plant_states=plant.num_multibody_states(),
             hip_position_indices=biped.joint_position_indices[[HIP_L, HIP_R]],
-            incline_body_index=int(plant.GetBodyByName(cc.incline_body).index())))
+            incline_body_index=int(plant.GetBodyByName(cc.incline_body).index()),
+            pitch_map=self._pitch_map()))
         builder.Connect(plant.get_state_output_port(), controller.get_plant_state_input_port())
-        builder.Connect(plant.get_body_poses_output_port(),
-                        controller.get_body_poses_input_port())
+        if controller.get_body_poses_input_port() is not None:
+            builder.Connect(plant.get_body_poses_output_port(),
+                            controller.get_body_poses_input_port())
         builder.Connect(controller.get_torques_output_port(), plant.get_actuation_input_port())
         self.systems = dict(controller=controller)
         self.cpg = controller
         return self._log_sources(
             controller, weights=controller, incline=controller, torques=controller,
             concentrations=controller if self.controller == "neuromodulated" else None)
+
+    def _pitch_map(self):
+        """The incline read from the plant state where the base allows (planar), else None
+        (the incline sensor then reads the body's pose)."""
+        plant = self.biped.plant
+        return planar_pitch_map(plant, plant.GetBodyByName(self.controller_config.incline_body))
 
     @staticmethod
     def _log_sources(cpg, *, weights, incline, torques, concentrations) -> dict:

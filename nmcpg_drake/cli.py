@@ -70,6 +70,9 @@ def _add_evolve(sub):
     p.add_argument("--fall-pitch-deg", type=float,
                    help="also a fall: the torso beyond this from the vertical, deg; "
                         "default 0: off (the study's fall, waist height, only)")
+    p.add_argument("--evolve-base", action="store_const", const=True,
+                   help="stage 2 / monolithic: evolve the stage-1 genes too (our option; "
+                        "the study evolves only the stage's own genes)")
     engine = p.add_mutually_exclusive_group()
     engine.add_argument("--workers", type=int, default=None,
                         help="local worker processes (default: one per core)")

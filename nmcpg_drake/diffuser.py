@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 
+import numba
 import numpy as np
 from pydrake.systems.framework import LeafSystem
 
@@ -33,6 +34,14 @@ class DiffuserParams:
         for k, c in enumerate(self.concentrations):
             if not lo <= c <= hi:
                 raise ValueError(f"c_NM{k + 1} must be in [{lo}, {hi}], got {c}")
+        object.__setattr__(self, "_kernel_args", (
+            np.array(self.thresholds, dtype=float), np.array(self.concentrations, dtype=float),
+            np.array(self.knockout, dtype=bool)))
+
+    @property
+    def kernel_args(self) -> tuple:
+        """(thresholds, concentrations, knockout) arrays, as the compiled kernel takes them."""
+        return self._kernel_args
 
 
 class NeuromodulatorDiffuser(ParamsMixin, LeafSystem):
@@ -76,8 +85,20 @@ class NeuromodulatorDiffuser(ParamsMixin, LeafSystem):
             self._incline_input.Eval(context)[0], self.get_params(context)))
 
 
+@numba.njit(cache=True)
+def _diffused_concentrations(y, thresholds, concentrations, knockout):
+    """c_NM1..4(t) (compiled): NM1, NM2 above their positive thresholds, NM3, NM4 below
+    their negative ones, strict inequalities; knocked-out NMs are 0."""
+    c = np.zeros(NUM_NMS)
+    for k in range(NUM_NMS):
+        if k < 2:
+            active = y > 0.0 and y > thresholds[k]
+        else:
+            active = y < 0.0 and y < thresholds[k]
+        if active and not knockout[k]:
+            c[k] = concentrations[k]
+    return c
+
+
 def diffused_concentrations(y: float, params: DiffuserParams) -> np.ndarray:
-    t = params.thresholds
-    active = (y > 0 and y > t[0], y > 0 and y > t[1], y < 0 and y < t[2], y < 0 and y < t[3])
-    return np.array([c if on and not out else 0.0
-                     for c, on, out in zip(params.concentrations, active, params.knockout)])
+    return _diffused_concentrations(float(y), *params.kernel_args)

@@ -5,7 +5,9 @@ Scheme (documented choices; the study gives only its rates):
 * Chromosome: the bits of the stage's genes (``genome.encode``, Gray code). Stage 1 evolves
   the CPG circuit; stage 2 and the monolithic baseline start from stage 1's last
   population, carry each individual's stage-1 bits unchanged and evolve only their own
-  genes (the NM genes, or signal / w_e / w_f).
+  genes (the NM genes, or signal / w_e / w_f). With ``evolve_base`` (our option, not the
+  study's) they evolve the stage-1 genes too, so the gait itself can change with the
+  slope fitness.
 * Selection: the ``elite`` best individuals are copied unchanged; every other child comes
   from two parents each picked by a tournament of ``tournament`` individuals drawn at
   random (the fittest wins; ties go to the lower index).
@@ -59,6 +61,8 @@ class EvolutionConfig:
     duration: float = 30.0  # s, trial length
     fall_pitch_deg: float = 0.0  # deg, also a fall: the torso beyond this from the vertical,
     #                              [0, 90]; 0: off, the study's fall (waist height) only
+    evolve_base: bool = False  # stage 2 / monolithic: also evolve the stage-1 genes (ours;
+    #                            the study evolves only the stage's own genes)
 
     def validate(self) -> None:
         if self.stage not in STAGES:
@@ -78,6 +82,8 @@ class EvolutionConfig:
             raise ValueError(f"duration must be > 0 s, got {self.duration}")
         if not 0 <= self.fall_pitch_deg <= 90:
             raise ValueError(f"fall_pitch_deg must be in [0, 90], got {self.fall_pitch_deg}")
+        if self.evolve_base and self.stage == "1":
+            raise ValueError("evolve_base applies to stage 2 and monolithic runs only")
 
     @property
     def stage_key(self):
@@ -103,10 +109,12 @@ class Evolution:
         self.names = self.base_names + self.evolved_names
         self.n_base = chromosome_length(self.base_names, config.bits)
         self.length = chromosome_length(self.names, config.bits)
-        # Bit ranges of each evolved gene inside the chromosome (for mutation).
+        # The bits that crossover and mutation change: the stage's own genes, or all of
+        # them with evolve_base. Bit ranges of each such gene (for mutation).
+        self.mutable_start = 0 if config.evolve_base else self.n_base
         self.gene_slices = []
-        position = self.n_base
-        for name in self.evolved_names:
+        position = self.mutable_start
+        for name in self.names if config.evolve_base else self.evolved_names:
             width = chromosome_length((name,), config.bits)
             self.gene_slices.append((position, position + width))
             position += width
@@ -150,7 +158,7 @@ class Evolution:
             a = population[self._tournament(rng, fitness)].copy()
             b = population[self._tournament(rng, fitness)].copy()
             if rng.random() < cfg.crossover_rate:
-                lo, hi = sorted(rng.integers(self.n_base, self.length + 1, size=2))
+                lo, hi = sorted(rng.integers(self.mutable_start, self.length + 1, size=2))
                 a[lo:hi], b[lo:hi] = b[lo:hi].copy(), a[lo:hi].copy()
             for child in (a, b):
                 for start, stop in self.gene_slices:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 
+import numba
 import numpy as np
 from pydrake.systems.framework import LeafSystem
 
@@ -69,10 +70,17 @@ _HIP_EXT = np.array([ext(j) for j in HIPS])
 _HIP_FLEX = np.array([flex(j) for j in HIPS])
 
 
+@numba.njit(cache=True)
+def _hip_feedback(hip_joint_angles, gain):
+    """Eqs 4-5 (compiled): feed (14) from the left and right hip joint angles (rad)."""
+    feed = np.zeros(NUM_NEURONS)
+    for k in range(_HIP_EXT.shape[0]):
+        theta = -hip_joint_angles[k]  # flexion angle
+        feed[_HIP_EXT[k]] = gain * theta
+        feed[_HIP_FLEX[k]] = -gain * theta
+    return feed
+
+
 def hip_feedback(hip_joint_angles, params: HipFeedbackParams) -> np.ndarray:
     """feed (14) from the plant's (extension-positive) left and right hip angles (rad)."""
-    theta = -hip_joint_angles  # flexion angles
-    feed = np.zeros(NUM_NEURONS)
-    feed[_HIP_EXT] = params.gain * theta
-    feed[_HIP_FLEX] = -params.gain * theta
-    return feed
+    return _hip_feedback(np.asarray(hip_joint_angles, dtype=float), float(params.gain))

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import dataclasses
 
+import numba
 import numpy as np
 from pydrake.systems.framework import LeafSystem
 
@@ -26,6 +27,12 @@ class InclineFeedbackParams:
             raise ValueError("incline feedback weights w_e, w_f must be >= 0")
         if not self.posture_gain >= 0:
             raise ValueError(f"posture gain must be >= 0, got {self.posture_gain}")
+
+    @property
+    def kernel_args(self) -> tuple:
+        """(signal, w_e, w_f, posture_gain) as the compiled kernel takes them."""
+        return (float(self.signal), float(self.w_e), float(self.w_f),
+                float(self.posture_gain))
 
 
 class InclineFeedback(ParamsMixin, LeafSystem):
@@ -77,11 +84,21 @@ _HIP_EXT = np.array([ext(j) for j in HIPS])
 _HIP_FLEX = np.array([flex(j) for j in HIPS])
 
 
+_TORSO_EXT, _TORSO_FLEX = ext(TORSO), flex(TORSO)
+
+
+@numba.njit(cache=True)
+def _incline_feedback(incline, signal, w_e, w_f, posture_gain):
+    """Eqs 9-10 and the posture reflex (compiled): feed (14) from the incline (rad)."""
+    feed = np.zeros(NUM_NEURONS)
+    for k in range(_HIP_EXT.shape[0]):
+        feed[_HIP_EXT[k]] = signal * w_e * incline
+        feed[_HIP_FLEX[k]] = -signal * w_f * incline
+    feed[_TORSO_EXT] = posture_gain * incline
+    feed[_TORSO_FLEX] = -posture_gain * incline
+    return feed
+
+
 def incline_feedback(incline: float, params: InclineFeedbackParams) -> np.ndarray:
     """feed (14) to the hip and torso neurons from the incline reading (rad)."""
-    feed = np.zeros(NUM_NEURONS)
-    feed[_HIP_EXT] = params.signal * params.w_e * incline
-    feed[_HIP_FLEX] = -params.signal * params.w_f * incline
-    feed[ext(TORSO)] = params.posture_gain * incline
-    feed[flex(TORSO)] = -params.posture_gain * incline
-    return feed
+    return _incline_feedback(float(incline), *params.kernel_args)

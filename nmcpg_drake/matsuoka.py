@@ -9,14 +9,17 @@ For neuron i of N::
 with the tonic input s_i = bias * w_ext_i: the constant output ``bias`` of a bias neuron
 through neuron i's external-input synapse, whose weight w_ext_i arrives on an input port
 (so that receptors can modulate it). The equations are written once, in
-:func:`matsuoka_derivatives`; the continuous form hands them to Drake's integrators and the
-discrete form advances them with fixed-step RK4 at a fixed control period.
+:func:`_rates`, compiled by numba (the GA spends most of a control update here: the RK4
+steps cost about 100 us in numpy and 1-2 us compiled); the continuous form hands them to
+Drake's integrators and the discrete form advances them with fixed-step RK4 at a fixed
+control period.
 """
 
 from __future__ import annotations
 
 import dataclasses
 
+import numba
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
@@ -53,34 +56,64 @@ class MatsuokaParams:
         return self.weights.shape[0]
 
 
+@numba.njit(cache=True)
+def _rates(u, f, feed, w_ext, weights, b, bias, tau_r, tau_a, du, df):
+    """Eqs 1-2, the only place they are written: fills du/dt and df/dt (compiled)."""
+    n = u.shape[0]
+    for i in range(n):
+        inhibition = 0.0
+        for j in range(n):
+            inhibition += weights[i, j] * max(u[j], 0.0)
+        du[i] = (-u[i] - inhibition + feed[i] - b * f[i] + bias * w_ext[i]) / tau_r
+        df[i] = (max(u[i], 0.0) - f[i]) / tau_a
+
+
+@numba.njit(cache=True)
+def _rk4_advance(x, feed, w_ext, weights, b, bias, tau_r, tau_a, h, substeps):
+    """``substeps`` classical RK4 steps of size h on x = [u; f] (compiled)."""
+    n = weights.shape[0]
+    x = x.copy()
+    z = np.empty_like(x)
+    k1, k2, k3, k4 = np.empty_like(x), np.empty_like(x), np.empty_like(x), np.empty_like(x)
+    for _ in range(substeps):
+        _rates(x[:n], x[n:], feed, w_ext, weights, b, bias, tau_r, tau_a, k1[:n], k1[n:])
+        z[:] = x + 0.5 * h * k1
+        _rates(z[:n], z[n:], feed, w_ext, weights, b, bias, tau_r, tau_a, k2[:n], k2[n:])
+        z[:] = x + 0.5 * h * k2
+        _rates(z[:n], z[n:], feed, w_ext, weights, b, bias, tau_r, tau_a, k3[:n], k3[n:])
+        z[:] = x + h * k3
+        _rates(z[:n], z[n:], feed, w_ext, weights, b, bias, tau_r, tau_a, k4[:n], k4[n:])
+        x = x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+    return x
+
+
+def _as_vector(value, n):
+    vector = np.asarray(value, dtype=float)
+    return vector if vector.shape == (n,) else np.full(n, vector, dtype=float)
+
+
 def matsuoka_derivatives(u, f, feed, w_ext, params: MatsuokaParams):
     """(du/dt, df/dt) of eqs 1-2 for membrane potentials u and adaptation states f."""
-    y = np.maximum(u, 0.0)
-    du = (-u - params.weights @ y + feed - params.b * f + params.bias * w_ext) / params.tau_r
-    df = (y - f) / params.tau_a
+    n = params.num_neurons
+    du, df = np.empty(n), np.empty(n)
+    _rates(np.asarray(u, dtype=float), np.asarray(f, dtype=float), _as_vector(feed, n),
+           _as_vector(w_ext, n), params.weights, params.b, params.bias, params.tau_r,
+           params.tau_a, du, df)
     return du, df
+
+
+def matsuoka_advance(x, feed, w_ext, params: MatsuokaParams, h: float, substeps: int):
+    """``substeps`` RK4 steps of size h (s) on the stacked state x = [u; f], inputs held:
+    one control period."""
+    n = params.num_neurons
+    return _rk4_advance(np.asarray(x, dtype=float), _as_vector(feed, n), _as_vector(w_ext, n),
+                        params.weights, params.b, params.bias, params.tau_r, params.tau_a,
+                        float(h), int(substeps))
 
 
 def matsuoka_rk4_step(x, feed, w_ext, params: MatsuokaParams, h: float):
     """One classical RK4 step of size h (s) on the stacked state x = [u; f]."""
-    n = params.num_neurons
-
-    def rate(z):
-        du, df = matsuoka_derivatives(z[:n], z[n:], feed, w_ext, params)
-        return np.concatenate([du, df])
-
-    k1 = rate(x)
-    k2 = rate(x + 0.5 * h * k1)
-    k3 = rate(x + 0.5 * h * k2)
-    k4 = rate(x + h * k3)
-    return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
-
-
-def matsuoka_advance(x, feed, w_ext, params: MatsuokaParams, h: float, substeps: int):
-    """``substeps`` RK4 steps of size h (s), inputs held: one control period."""
-    for _ in range(substeps):
-        x = matsuoka_rk4_step(x, feed, w_ext, params, h)
-    return x
+    return matsuoka_advance(x, feed, w_ext, params, h, 1)
 
 
 class MatsuokaCpg(ParamsMixin, LeafSystem):

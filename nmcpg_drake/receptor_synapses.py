@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 
+import numba
 import numpy as np
 from pydrake.systems.framework import LeafSystem
 
@@ -69,6 +70,19 @@ class ReceptorSynapses(ParamsMixin, LeafSystem):
 def synapse_weights(concentrations, params: ReceptorParams,
                     receptors=RECEPTOR_MATRIX) -> np.ndarray:
     """w (14) = w_d + receptors @ c (eq 6), from the NM concentrations c (4)."""
-    return params.default_weights + receptors @ concentrations
+    return _synapse_weights(np.asarray(concentrations, dtype=float), params.default_weights,
+                            np.asarray(receptors, dtype=float))
+
+
+@numba.njit(cache=True)
+def _synapse_weights(concentrations, default_weights, receptors):
+    """Eq 6 (compiled): w_i = w_d,i + sum_k receptors[i, k] c_k."""
+    w = np.empty(default_weights.shape[0])
+    for i in range(w.shape[0]):
+        modulation = 0.0
+        for k in range(receptors.shape[1]):
+            modulation += receptors[i, k] * concentrations[k]
+        w[i] = default_weights[i] + modulation
+    return w
 
 

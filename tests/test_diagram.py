@@ -73,9 +73,9 @@ def test_limp_robot_falls_and_trial_stops(runner):
     assert not result.failed
 
 
-def test_push_knocks_the_robot_over(runner, example_genome):
-    calm = runner.run(example_genome, TrialConfig(duration=3.0))
-    pushed = runner.run(example_genome, TrialConfig(
+def test_push_knocks_the_robot_over(runner, stage1_genome):
+    calm = runner.run(stage1_genome, TrialConfig(duration=3.0))
+    pushed = runner.run(stage1_genome, TrialConfig(
         duration=3.0, push=PushConfig(force=150.0, start=0.5, end=1.25)))
     assert not calm.fell
     assert pushed.fell and 0.5 < pushed.fall_time_s < 3.0
@@ -83,10 +83,10 @@ def test_push_knocks_the_robot_over(runner, example_genome):
     assert pushed.distance_m > calm.distance_m
 
 
-def test_torso_pitch_fall(runner, example_genome):
-    calm = runner.run(example_genome, TrialConfig(duration=3.0))
-    lenient = runner.run(example_genome, TrialConfig(duration=3.0, fall_pitch=np.pi / 2))
-    strict = runner.run(example_genome, TrialConfig(duration=3.0, fall_pitch=0.02))
+def test_torso_pitch_fall(runner, stage1_genome):
+    calm = runner.run(stage1_genome, TrialConfig(duration=3.0))
+    lenient = runner.run(stage1_genome, TrialConfig(duration=3.0, fall_pitch=np.pi / 2))
+    strict = runner.run(stage1_genome, TrialConfig(duration=3.0, fall_pitch=0.02))
     assert not calm.fell and not lenient.fell and lenient.distance_m == calm.distance_m
     # The torso sways more than 0.02 rad: a fall by pitch, the waist still high.
     incline = np.abs(calm.logs["incline"][0])
@@ -139,8 +139,8 @@ def test_bad_trial_config_raises(runner, example_genome):
 
 
 @pytest.mark.parametrize("genome_file, reason", [
-    # A stage-1 champion of an earlier run: under TAMSI at a 4-ms step its state blows up
-    # within a second.
+    # An earlier stage-2 champion: under TAMSI at a 4-ms step its state blows up within a
+    # second.
     ("tests/data/diverges_with_tamsi_4ms.json", "diverged"),
     # The example genome: TAMSI's solver gives up.
     ("example", "failed to converge"),
