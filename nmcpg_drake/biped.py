@@ -85,6 +85,12 @@ class Biped:
         nq = self.plant.num_positions()
         return nq + np.array([j.velocity_start() for j in self.joints])
 
+    @property
+    def shape_position_indices(self) -> np.ndarray:
+        """Every position but the forward one (cyclic in a walk): height, attitude, joints."""
+        forward = 0 if self.base == "planar" else 4
+        return np.delete(np.arange(self.plant.num_positions()), forward)
+
     def base_xz(self, q: np.ndarray) -> tuple[float, float]:
         """Waist position (x forward, z up) from the plant positions q."""
         if self.base == "planar":

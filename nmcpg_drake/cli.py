@@ -79,7 +79,12 @@ def _add_evolve(sub):
     engine.add_argument("--dask-scheduler", metavar="ADDRESS",
                         help="evaluate on this Dask distributed scheduler instead")
     p.add_argument("--out", required=True, help="output folder")
-    p.add_argument("--from", dest="from_dir", help="stage-1 run folder (stages 2, monolithic)")
+    p.add_argument("--from", dest="from_dir",
+                   help="stage-1 run folder: its last population starts stage 2 and the "
+                        "monolithic baseline (required), or another stage-1 run (optional)")
+    p.add_argument("--recurrence-scale", type=float,
+                   help="> 0: each trial's distance divided by 1 + P / this, P the walk's "
+                        "recurrence error (0: periodic; ours); default 0: off")
     p.add_argument("--resume", action="store_true", help="continue the run in --out")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_evolve)

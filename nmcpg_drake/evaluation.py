@@ -1,7 +1,7 @@
 """Fitness evaluation through one interface: a local process pool or a Dask cluster.
 
-A task is ``(genome dict, controller, stage, duration, fall_pitch)`` (s, rad; 0: the waist
-criterion only); evaluating it runs the stage's trials and
+A task is ``(genome dict, controller, stage, duration, fall_pitch[, recurrence_scale])``
+(s, rad; 0: the waist criterion only; 1, 0 or absent: distance only); evaluating it runs the stage's trials and
 returns ``(fitness, details)``. Each worker process keeps one built diagram per
 (controller, terrain) and reuses it for every trial, so a diagram is built once per worker.
 Every trial is deterministic, so the results do not depend on the number of workers or on
@@ -42,8 +42,11 @@ def _runner(controller: str, terrain: TerrainConfig) -> TrialRunner:
 
 
 def evaluate_task(task) -> tuple[float, dict]:
-    """Fitness of one individual: the product of its (non-negative) trial distances."""
-    genome_values, controller, stage, duration, fall_pitch = task
+    """Fitness of one individual: the product of its (non-negative) trial distances, each
+    times 1 / (1 + P / recurrence_scale) when the task gives a recurrence_scale > 0 (P the
+    trial's ``recurrence``: 0 for a periodic walk, 1 for a fall)."""
+    genome_values, controller, stage, duration, fall_pitch, *more = task
+    recurrence_scale = more[0] if more else 0.0
     fitness = 1.0
     details = {"trials": []}
     for terrain in STAGE_TERRAINS[stage]:
@@ -59,6 +62,8 @@ def evaluate_task(task) -> tuple[float, dict]:
         summary["terrain"] = f"{terrain.kind} {terrain.slope_deg:+g}"
         details["trials"].append(summary)
         fitness *= max(0.0, result.distance_m) if not result.failed else 0.0
+        if recurrence_scale > 0:
+            fitness /= 1.0 + result.recurrence / recurrence_scale
     return float(fitness), details
 
 

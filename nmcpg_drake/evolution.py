@@ -3,7 +3,8 @@
 Scheme (documented choices; the study gives only its rates):
 
 * Chromosome: the bits of the stage's genes (``genome.encode``, Gray code). Stage 1 evolves
-  the CPG circuit; stage 2 and the monolithic baseline start from stage 1's last
+  the CPG circuit, from random bits or, given ``from_dir``, from another stage-1 run's last
+  population (to go on under a changed fitness); stage 2 and the monolithic baseline start from stage 1's last
   population, carry each individual's stage-1 bits unchanged and evolve only their own
   genes (the NM genes, or signal / w_e / w_f). With ``evolve_base`` (our option, not the
   study's) they evolve the stage-1 genes too, so the gait itself can change with the
@@ -63,6 +64,9 @@ class EvolutionConfig:
     #                              [0, 90]; 0: off, the study's fall (waist height) only
     evolve_base: bool = False  # stage 2 / monolithic: also evolve the stage-1 genes (ours;
     #                            the study evolves only the stage's own genes)
+    recurrence_scale: float = 0.0  # 1, >= 0; > 0: each trial's distance is divided by
+    #                 1 + P / recurrence_scale, P its gait's recurrence error (0: periodic;
+    #                 ours, for a walk that is a limit cycle); 0: off, the study's fitness
 
     def validate(self) -> None:
         if self.stage not in STAGES:
@@ -84,6 +88,8 @@ class EvolutionConfig:
             raise ValueError(f"fall_pitch_deg must be in [0, 90], got {self.fall_pitch_deg}")
         if self.evolve_base and self.stage == "1":
             raise ValueError("evolve_base applies to stage 2 and monolithic runs only")
+        if not self.recurrence_scale >= 0:
+            raise ValueError(f"recurrence_scale must be >= 0, got {self.recurrence_scale}")
 
     @property
     def stage_key(self):
@@ -131,7 +137,7 @@ class Evolution:
     def _initial_population(self, rng) -> np.ndarray:
         n, cfg = self.config.population, self.config
         evolved = rng.integers(0, 2, size=(n, self.length - self.n_base), dtype=np.uint8)
-        if cfg.stage == "1":
+        if cfg.stage == "1" and self.from_dir is None:
             return evolved
         checkpoint = read_checkpoint(self.from_dir)
         if checkpoint["config"]["stage"] != "1":
@@ -143,6 +149,8 @@ class Evolution:
         # Stage 1's last population, best first, recycled if this population is larger.
         order = np.argsort(-fitness, kind="stable")
         base = base[np.resize(order, n)]
+        if cfg.stage == "1":  # a stage-1 run seeded with another's last population
+            return base
         return np.concatenate([base, evolved], axis=1)
 
     # --------------------------------------------------------------- operators
@@ -177,7 +185,8 @@ class Evolution:
         for key, ind in zip(keys, population):
             if key not in self._cache and key not in todo:
                 todo[key] = (self.genome(ind).to_dict(), cfg.controller, cfg.stage_key,
-                             cfg.duration, math.radians(cfg.fall_pitch_deg))
+                             cfg.duration, math.radians(cfg.fall_pitch_deg),
+                             cfg.recurrence_scale)
         for key, result in zip(todo, self.evaluator.map(list(todo.values()))):
             self._cache[key] = result
         results = [self._cache[key] for key in keys]
@@ -190,7 +199,9 @@ class Evolution:
         checkpoint_file = self.out_dir / CHECKPOINT_NAME
         if resume and checkpoint_file.exists():
             state = read_checkpoint(self.out_dir)
-            saved = dict(state["config"], generations=cfg.generations)
+            # A field added since the checkpoint was written reads as its default.
+            saved = dict(dataclasses.asdict(EvolutionConfig()))
+            saved.update(state["config"], generations=cfg.generations)
             if saved != dataclasses.asdict(cfg):
                 raise ValueError(f"--resume: {checkpoint_file} was written with another "
                                  f"configuration ({saved})")

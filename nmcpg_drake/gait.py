@@ -10,6 +10,7 @@ hop, a slide or a crawl.
 from __future__ import annotations
 
 import numpy as np
+from scipy.interpolate import CubicSpline
 
 from .biped import waist_height_ratio
 
@@ -134,3 +135,41 @@ def touchdown_times(logs: dict, *, foot: int = 0, contact_threshold: float = 5.0
     stance = logs["foot_forces"] > contact_threshold
     steps, _ = _touchdowns(stance, logs["time"], min_swing_s, min_stance_s)
     return np.array([time for time, side in steps if side == foot])
+
+
+def recurrence(t: np.ndarray, q: np.ndarray, *, window: float = 10.0,
+               lags: tuple = (0.3, 3.0)) -> tuple[float, float]:
+    """(P, T): how far a trajectory is from periodic over its last ``window`` seconds.
+
+    ``q`` (coordinates x samples at times ``t``) holds the shape coordinates of a walk
+    (every position but the cyclic forward one). P is the least, over lags T in ``lags``
+    (s), of the RMS difference between q(t) and q(t - T) over the window, divided by the
+    RMS spread of q there: 0 for a periodic walk (period T, or a multiple of it), near 1
+    for one that does not repeat. q(t - T) is interpolated by a cubic spline (a floor of
+    about 1e-5 under P for smooth signals sampled 0.02 s apart; the kinks of contact raise
+    it). Returns (1.0, nan) when the record is too short for the window and the longest
+    lag.
+    """
+    t = np.asarray(t, dtype=float)
+    q = np.atleast_2d(np.asarray(q, dtype=float))
+    if len(t) < 3 or t[-1] - t[0] < window + lags[1]:
+        return 1.0, float("nan")
+    keep = t >= t[-1] - window
+    now = q[:, keep]
+    scale = np.sqrt(np.mean(np.var(now, axis=1)))
+    if not scale > 0:
+        return 1.0, float("nan")
+
+    spline = CubicSpline(t, q, axis=1)
+
+    def error(lag):
+        return np.sqrt(np.mean((spline(t[keep] - lag) - now) ** 2)) / scale
+
+    # The sampling interval first, then 20 finer lags around the best of those.
+    dt = float(np.median(np.diff(t)))
+    coarse = np.arange(lags[0], lags[1] + dt / 2, dt)
+    best = coarse[int(np.argmin([error(lag) for lag in coarse]))]
+    fine = np.linspace(best - dt, best + dt, 21)
+    errors = [error(lag) for lag in fine]
+    i = int(np.argmin(errors))
+    return float(errors[i]), float(fine[i])

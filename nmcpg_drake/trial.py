@@ -11,6 +11,7 @@ from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.systems.analysis import Simulator
 
 from .biped import waist_height_ratio
+from .gait import recurrence
 from .builder import CpgBipedDiagram
 from .genome import Genome
 from .incline_sensor import pitch
@@ -67,6 +68,9 @@ class TrialResult:
     real_time_factor: float
     failed: bool = False  # the simulation itself failed (solver, NaN); distance then 0
     failure_reason: str | None = None
+    recurrence: float = 1.0  # 1, gait.recurrence over the last 10 s (0: periodic); 1 after
+    #                          a fall or a failure, or for a trial shorter than 13 s
+    recurrence_period_s: float | None = None  # s, the lag that gave it
     logs: dict = dataclasses.field(default_factory=dict, repr=False)
 
     def summary(self) -> dict:
@@ -135,6 +139,8 @@ class TrialRunner:
         stops = sorted(set(round(t, 9) for t in stops))
         fell, fall_time, failed, reason = False, None, False, None
         min_ratio = math.inf
+        shape_index = biped.shape_position_indices
+        samples_t, samples_q = [], []
         start = time.perf_counter()
         try:
             simulator.Initialize()
@@ -151,6 +157,8 @@ class TrialRunner:
                     failed, reason = True, f"the simulation diverged at t = {t:.3f} s"
                     break
                 min_ratio = min(min_ratio, ratio)
+                samples_t.append(t)
+                samples_q.append(q[shape_index])
                 if ratio < config.fall_height_ratio or (
                         config.fall_pitch > 0 and abs(pitch(plant.EvalBodyPoseInWorld(
                             plant_context, self._torso))) > config.fall_pitch):
@@ -165,6 +173,10 @@ class TrialRunner:
         else:
             x, _ = biped.base_xz(plant.GetPositions(plant_context))
             distance = float(terrain.distance_along(x))
+        periodicity, period = 1.0, None
+        if not (fell or failed) and samples_t:
+            periodicity, period = recurrence(np.array(samples_t), np.array(samples_q).T)
+            period = None if math.isnan(period) else period
         logs = {}
         for name, logger in built.loggers.items():
             log = logger.FindLog(context)
@@ -175,4 +187,5 @@ class TrialRunner:
             min_waist_height_ratio=float(min_ratio) if math.isfinite(min_ratio) else 0.0,
             sim_time_s=sim_time, wall_time_s=wall,
             real_time_factor=sim_time / wall if wall > 0 else math.inf,
-            failed=failed, failure_reason=reason, logs=logs)
+            failed=failed, failure_reason=reason, recurrence=periodicity,
+            recurrence_period_s=period, logs=logs)

@@ -101,6 +101,44 @@ def test_torques_and_outputs_by_hand():
     np.testing.assert_allclose(dut.get_torques_output_port().Eval(context), expected)
 
 
+def test_torques_are_set_at_initialization():
+    """The torque state follows the CPG state and parameters once the Simulator is
+    initialized, whatever it held before (a context reset to its defaults)."""
+    genome = Genome(p_torso=1.0, p_hip=5.0, p_knee=5.0, p_ankle=2.0)
+    dut = make_dut(genome)
+    simulator = Simulator(dut)
+    context = simulator.get_mutable_context()
+    fix_inputs(dut, context, hips=(0.0, 0.0), lean=0.0)
+    np.testing.assert_array_equal(dut.get_torques_output_port().Eval(context), np.zeros(7))
+    simulator.Initialize()
+    y = np.maximum(INITIAL_CPG_STATE[:NUM_NEURONS], 0)
+    expected = np.clip([1.0, 5.0, 5.0, 5.0, 5.0, 2.0, 2.0] * (y[0::2] - y[1::2]), -40, 40)
+    np.testing.assert_allclose(dut.get_torques_output_port().Eval(context), expected)
+
+
+def test_incline_from_a_pitch_map():
+    """With a pitch map the controller reads the incline from the plant state: the same
+    period as the pose-reading controller, on the same lean."""
+    genome = Genome(**ACTIVE_NM, posture_gain=2.0, feedback_gain=1.5)
+    pitch_map = np.zeros(NUM_STATES)
+    pitch_map[[2, 3]] = (1.0, -1.0)
+    dut = CpgController(params=controller_params(genome), neuromodulated=True, period=PERIOD,
+                        substeps=2, initial_state=INITIAL_CPG_STATE,
+                        num_plant_states=NUM_STATES, hip_position_indices=HIP_INDICES,
+                        incline_body_index=1, pitch_map=pitch_map)
+    assert dut.get_body_poses_input_port() is None
+    simulator = Simulator(dut)
+    context = simulator.get_mutable_context()
+    state = np.zeros(NUM_STATES)
+    state[list(HIP_INDICES)] = (0.2, -0.1)
+    state[[2, 3]] = (0.3, 0.2)  # base pitch 0.3, torso extended 0.2: a lean of 0.1 rad
+    dut.get_plant_state_input_port().FixValue(context, state)
+    simulator.AdvanceTo(PERIOD / 2)
+    assert dut.get_incline_output_port().Eval(context)[0] == pytest.approx(0.1, abs=1e-12)
+    expected = oracle_step(genome, INITIAL_CPG_STATE, hips=(0.2, -0.1), lean=0.1)
+    np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
+
+
 def test_bad_parameters():
     with pytest.raises(ValueError, match="period must be > 0"):
         CpgController(params=controller_params(Genome()), neuromodulated=True, period=0.0,

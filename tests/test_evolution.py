@@ -120,6 +120,52 @@ def test_stage2_and_monolithic_start_from_stage1(tmp_path, reference):
             "monolithic" if stage == "monolithic" else "neuromodulated")
 
 
+def test_evolve_base_changes_the_stage1_genes_too(tmp_path, reference):
+    tmp, _ = reference
+    stage1 = read_checkpoint(tmp / "ref")
+    n1 = len(stage1["population"][0])
+    config = EvolutionConfig(stage="2", population=8, generations=3, duration=0.5, seed=2,
+                             mutation_rate=1.0, evolve_base=True)
+    Evolution(config, out_dir=tmp_path / "base", evaluator=SerialEvaluator(),
+              from_dir=tmp / "ref").run(progress=False)
+    state = read_checkpoint(tmp_path / "base")
+    # With every gene mutated in every child, stage-1 bits no stage-1 individual had.
+    assert not {ind[:n1] for ind in state["population"]} <= set(stage1["population"])
+    assert state["config"]["evolve_base"] is True
+
+
+def test_stage1_seeded_from_another_run_with_recurrence_fitness(tmp_path, reference):
+    tmp, _ = reference
+    stage1 = read_checkpoint(tmp / "ref")
+    config = EvolutionConfig(population=8, generations=1, duration=1.0, seed=4,
+                             recurrence_scale=0.01)
+    Evolution(config, out_dir=tmp_path / "seeded", evaluator=SerialEvaluator(),
+              from_dir=tmp / "ref").run(progress=False)
+    state = read_checkpoint(tmp_path / "seeded")
+    # Generation 0 is the other run's last population (best first), the elite kept.
+    best_first = [b for _, b in sorted(zip(stage1["fitness"], stage1["population"]),
+                                       key=lambda z: -z[0])]
+    assert set(state["population"][:2]) <= set(best_first)
+    # 1-s trials are too short for a recurrence: P = 1, so each distance is divided by 101.
+    plain = evaluate_task((Genome().to_dict(), "neuromodulated", 1, 1.0, 0.0))[0]
+    scaled = evaluate_task((Genome().to_dict(), "neuromodulated", 1, 1.0, 0.0, 0.01))[0]
+    assert scaled == pytest.approx(plain / 101.0)
+
+
+def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference):
+    tmp, first = reference
+    import shutil
+    shutil.copytree(tmp / "ref", tmp_path / "old")
+    state = json.loads((tmp_path / "old" / "checkpoint.json").read_text())
+    for field in ("evolve_base", "recurrence_scale"):
+        state["config"].pop(field)
+    (tmp_path / "old" / "checkpoint.json").write_text(json.dumps(state))
+    config = EvolutionConfig(**dict(SMALL, generations=4))
+    result = Evolution(config, out_dir=tmp_path / "old", evaluator=SerialEvaluator()).run(
+        resume=True, progress=False)
+    assert len(read_history(tmp_path / "old" / "history.csv")) == 4
+
+
 def test_bad_config_raises():
     with pytest.raises(ValueError, match="population must be >= 4"):
         EvolutionConfig(population=2).validate()
@@ -129,6 +175,10 @@ def test_bad_config_raises():
         EvolutionConfig(stage="3").validate()
     with pytest.raises(ValueError, match="fall_pitch_deg must be in"):
         EvolutionConfig(fall_pitch_deg=120).validate()
+    with pytest.raises(ValueError, match="evolve_base applies to stage 2"):
+        EvolutionConfig(stage="1", evolve_base=True).validate()
+    with pytest.raises(ValueError, match="recurrence_scale must be >= 0"):
+        EvolutionConfig(recurrence_scale=-1.0).validate()
 
 
 def test_lost_worker_trials_are_rerun(tmp_path):

@@ -69,3 +69,18 @@ def test_loaded_feet_that_move_with_the_waist_slide(built):
     logs["foot_forces"][:] = 30.0
     m = gait_metrics(logs, built, settle_time=0.0)
     assert m["loaded_slide_fraction"] == 0.0
+
+
+def test_recurrence_of_periodic_and_aperiodic_signals():
+    from nmcpg_drake.gait import recurrence
+    t = np.arange(0.0, 30.0, 0.02)
+    period = 1.234
+    q = np.vstack([np.sin(2 * np.pi * t / period), np.cos(4 * np.pi * t / period) + 0.3])
+    p, lag = recurrence(t, q)
+    assert p < 1e-4 and lag == pytest.approx(period, abs=1e-3)
+    # Incommensurate frequencies never repeat within 3 s.
+    q2 = np.vstack([np.sin(2 * np.pi * t / period), np.sin(2 * np.pi * t * np.sqrt(2) / 0.77)])
+    assert recurrence(t, q2)[0] > 0.1
+    # Too short a record: no verdict.
+    p, lag = recurrence(t[:500], q[:, :500])
+    assert p == 1.0 and np.isnan(lag)
