@@ -82,6 +82,9 @@ def _add_evolve(sub):
     p.add_argument("--from", dest="from_dir",
                    help="stage-1 run folder: its last population starts stage 2 and the "
                         "monolithic baseline (required), or another stage-1 run (optional)")
+    p.add_argument("--survival-exponent", type=float,
+                   help="> 0: each trial's distance times (time before the fall / duration) "
+                        "** this (ours); default 0: off")
     p.add_argument("--recurrence-scale", type=float,
                    help="> 0: each trial's distance divided by 1 + P / this, P the walk's "
                         "recurrence error (0: periodic; ours); default 0: off")

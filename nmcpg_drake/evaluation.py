@@ -1,7 +1,7 @@
 """Fitness evaluation through one interface: a local process pool or a Dask cluster.
 
-A task is ``(genome dict, controller, stage, duration, fall_pitch[, recurrence_scale])``
-(s, rad; 0: the waist criterion only; 1, 0 or absent: distance only); evaluating it runs the stage's trials and
+A task is ``(genome dict, controller, stage, duration, fall_pitch[, recurrence_scale[,
+survival_exponent]])`` (s, rad, 1, 1; 0 or absent: the study's fitness); evaluating it runs the stage's trials and
 returns ``(fitness, details)``. Each worker process keeps one built diagram per
 (controller, terrain) and reuses it for every trial, so a diagram is built once per worker.
 Every trial is deterministic, so the results do not depend on the number of workers or on
@@ -44,9 +44,11 @@ def _runner(controller: str, terrain: TerrainConfig) -> TrialRunner:
 def evaluate_task(task) -> tuple[float, dict]:
     """Fitness of one individual: the product of its (non-negative) trial distances, each
     times 1 / (1 + P / recurrence_scale) when the task gives a recurrence_scale > 0 (P the
-    trial's ``recurrence``: 0 for a periodic walk, 1 for a fall)."""
+    trial's ``recurrence``: 0 for a periodic walk, 1 for a fall), and times
+    (time walked / duration) ** survival_exponent when that is > 0."""
     genome_values, controller, stage, duration, fall_pitch, *more = task
     recurrence_scale = more[0] if more else 0.0
+    survival_exponent = more[1] if len(more) > 1 else 0.0
     fitness = 1.0
     details = {"trials": []}
     for terrain in STAGE_TERRAINS[stage]:
@@ -64,6 +66,8 @@ def evaluate_task(task) -> tuple[float, dict]:
         fitness *= max(0.0, result.distance_m) if not result.failed else 0.0
         if recurrence_scale > 0:
             fitness /= 1.0 + result.recurrence / recurrence_scale
+        if survival_exponent > 0:
+            fitness *= min(1.0, result.sim_time_s / duration) ** survival_exponent
     return float(fitness), details
 
 

@@ -4,7 +4,8 @@ Scheme (documented choices; the study gives only its rates):
 
 * Chromosome: the bits of the stage's genes (``genome.encode``, Gray code). Stage 1 evolves
   the CPG circuit, from random bits or, given ``from_dir``, from another stage-1 run's last
-  population (to go on under a changed fitness); stage 2 and the monolithic baseline start from stage 1's last
+  population (to go on under a changed fitness; any stage may be seeded so from a run of
+  its own stage); stage 2 and the monolithic baseline start from stage 1's last
   population, carry each individual's stage-1 bits unchanged and evolve only their own
   genes (the NM genes, or signal / w_e / w_f). With ``evolve_base`` (our option, not the
   study's) they evolve the stage-1 genes too, so the gait itself can change with the
@@ -67,6 +68,9 @@ class EvolutionConfig:
     recurrence_scale: float = 0.0  # 1, >= 0; > 0: each trial's distance is divided by
     #                 1 + P / recurrence_scale, P its gait's recurrence error (0: periodic;
     #                 ours, for a walk that is a limit cycle); 0: off, the study's fitness
+    survival_exponent: float = 0.0  # 1, >= 0; > 0: each trial's distance is multiplied by
+    #                 (time before the fall / duration) ** survival_exponent (ours: a fast
+    #                 fall scores less than a walk); 0: off, the study's fitness
 
     def validate(self) -> None:
         if self.stage not in STAGES:
@@ -90,6 +94,8 @@ class EvolutionConfig:
             raise ValueError("evolve_base applies to stage 2 and monolithic runs only")
         if not self.recurrence_scale >= 0:
             raise ValueError(f"recurrence_scale must be >= 0, got {self.recurrence_scale}")
+        if not self.survival_exponent >= 0:
+            raise ValueError(f"survival_exponent must be >= 0, got {self.survival_exponent}")
 
     @property
     def stage_key(self):
@@ -140,16 +146,18 @@ class Evolution:
         if cfg.stage == "1" and self.from_dir is None:
             return evolved
         checkpoint = read_checkpoint(self.from_dir)
-        if checkpoint["config"]["stage"] != "1":
-            raise ValueError(f"{self.from_dir} is not a stage-1 run")
+        seed_stage = checkpoint["config"]["stage"]
+        if seed_stage not in ("1", cfg.stage):
+            raise ValueError(f"{self.from_dir} is neither a stage-1 run nor a stage-"
+                             f"{cfg.stage} one")
         if checkpoint["config"]["bits"] != cfg.bits:
-            raise ValueError("stage-1 run used a different number of bits per gene")
+            raise ValueError(f"{self.from_dir} used a different number of bits per gene")
         base = np.array([_str_to_bits(b) for b in checkpoint["population"]])
         fitness = np.array(checkpoint["fitness"])
-        # Stage 1's last population, best first, recycled if this population is larger.
+        # Its last population, best first, recycled if this population is larger.
         order = np.argsort(-fitness, kind="stable")
         base = base[np.resize(order, n)]
-        if cfg.stage == "1":  # a stage-1 run seeded with another's last population
+        if seed_stage == cfg.stage:  # a run of this stage seeded with another's population
             return base
         return np.concatenate([base, evolved], axis=1)
 
@@ -186,7 +194,7 @@ class Evolution:
             if key not in self._cache and key not in todo:
                 todo[key] = (self.genome(ind).to_dict(), cfg.controller, cfg.stage_key,
                              cfg.duration, math.radians(cfg.fall_pitch_deg),
-                             cfg.recurrence_scale)
+                             cfg.recurrence_scale, cfg.survival_exponent)
         for key, result in zip(todo, self.evaluator.map(list(todo.values()))):
             self._cache[key] = result
         results = [self._cache[key] for key in keys]

@@ -152,12 +152,23 @@ def test_stage1_seeded_from_another_run_with_recurrence_fitness(tmp_path, refere
     assert scaled == pytest.approx(plain / 101.0)
 
 
+def test_survival_exponent_weighs_distance_by_time_walked():
+    # An earlier stage-2 champion: on flat ground it covers ground, then falls.
+    faller = load_genome(Path(__file__).parent / "data" / "diverges_with_tamsi_4ms.json")
+    task = (faller.genome.to_dict(), "neuromodulated", 1, 3.0, 0.0)
+    plain, details = evaluate_task(task)
+    trial = details["trials"][0]
+    assert trial["fell"] and plain > 0  # it falls before 3 s, having moved
+    weighted = evaluate_task(task + (0.0, 2.0))[0]
+    assert weighted == pytest.approx(plain * (trial["sim_time_s"] / 3.0) ** 2)
+
+
 def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference):
     tmp, first = reference
     import shutil
     shutil.copytree(tmp / "ref", tmp_path / "old")
     state = json.loads((tmp_path / "old" / "checkpoint.json").read_text())
-    for field in ("evolve_base", "recurrence_scale"):
+    for field in ("evolve_base", "recurrence_scale", "survival_exponent"):
         state["config"].pop(field)
     (tmp_path / "old" / "checkpoint.json").write_text(json.dumps(state))
     config = EvolutionConfig(**dict(SMALL, generations=4))
@@ -179,6 +190,8 @@ def test_bad_config_raises():
         EvolutionConfig(stage="1", evolve_base=True).validate()
     with pytest.raises(ValueError, match="recurrence_scale must be >= 0"):
         EvolutionConfig(recurrence_scale=-1.0).validate()
+    with pytest.raises(ValueError, match="survival_exponent must be >= 0"):
+        EvolutionConfig(survival_exponent=-1.0).validate()
 
 
 def test_lost_worker_trials_are_rerun(tmp_path):
