@@ -82,6 +82,8 @@ def _add_evolve(sub):
     p.add_argument("--from", dest="from_dir",
                    help="stage-1 run folder: its last population starts stage 2 and the "
                         "monolithic baseline (required), or another stage-1 run (optional)")
+    p.add_argument("--slope-deg", type=float,
+                   help="stage 2 / monolithic: walk +- this slope, deg (default 5, the study's)")
     p.add_argument("--survival-exponent", type=float,
                    help="> 0: each trial's distance times (time before the fall / duration) "
                         "** this (ours); default 0: off")

@@ -1,7 +1,8 @@
 """Fitness evaluation through one interface: a local process pool or a Dask cluster.
 
 A task is ``(genome dict, controller, stage, duration, fall_pitch[, recurrence_scale[,
-survival_exponent]])`` (s, rad, 1, 1; 0 or absent: the study's fitness); evaluating it runs the stage's trials and
+survival_exponent[, slope_deg]]])`` (s, rad, 1, 1, deg; 0, 0, 5 or absent: the study's
+fitness); evaluating it runs the stage's trials and
 returns ``(fitness, details)``. Each worker process keeps one built diagram per
 (controller, terrain) and reuses it for every trial, so a diagram is built once per worker.
 Every trial is deterministic, so the results do not depend on the number of workers or on
@@ -27,6 +28,15 @@ STAGE_TERRAINS = {
     2: (TerrainConfig(kind="slope", slope_deg=5.0), TerrainConfig(kind="slope", slope_deg=-5.0)),
 }
 STAGE_TERRAINS["monolithic"] = STAGE_TERRAINS[2]
+STAGE_SLOPE_DEG = 5.0  # deg, the study's slopes
+
+
+def stage_terrains(stage, slope_deg: float = STAGE_SLOPE_DEG) -> tuple:
+    """The terrains of a stage's fitness; stages 2 and monolithic on +-slope_deg."""
+    if stage == 1 or slope_deg == STAGE_SLOPE_DEG:
+        return STAGE_TERRAINS[stage]
+    return (TerrainConfig(kind="slope", slope_deg=slope_deg),
+            TerrainConfig(kind="slope", slope_deg=-slope_deg))
 
 _RUNNERS: dict = {}  # per process: (controller, terrain key) -> TrialRunner
 
@@ -49,9 +59,10 @@ def evaluate_task(task) -> tuple[float, dict]:
     genome_values, controller, stage, duration, fall_pitch, *more = task
     recurrence_scale = more[0] if more else 0.0
     survival_exponent = more[1] if len(more) > 1 else 0.0
+    slope_deg = more[2] if len(more) > 2 else STAGE_SLOPE_DEG
     fitness = 1.0
     details = {"trials": []}
-    for terrain in STAGE_TERRAINS[stage]:
+    for terrain in stage_terrains(stage, slope_deg):
         try:
             genome = Genome(**genome_values)
             result = _runner(controller, terrain).run(

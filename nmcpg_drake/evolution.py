@@ -68,6 +68,8 @@ class EvolutionConfig:
     recurrence_scale: float = 0.0  # 1, >= 0; > 0: each trial's distance is divided by
     #                 1 + P / recurrence_scale, P its gait's recurrence error (0: periodic;
     #                 ours, for a walk that is a limit cycle); 0: off, the study's fitness
+    slope_deg: float = 5.0  # deg, (0, 30]: stage 2 and monolithic walk +- this (the study:
+    #                         5; a gentler one is ours, a step of a curriculum)
     survival_exponent: float = 0.0  # 1, >= 0; > 0: each trial's distance is multiplied by
     #                 (time before the fall / duration) ** survival_exponent (ours: a fast
     #                 fall scores less than a walk); 0: off, the study's fitness
@@ -94,6 +96,8 @@ class EvolutionConfig:
             raise ValueError("evolve_base applies to stage 2 and monolithic runs only")
         if not self.recurrence_scale >= 0:
             raise ValueError(f"recurrence_scale must be >= 0, got {self.recurrence_scale}")
+        if not 0 < self.slope_deg <= 30:
+            raise ValueError(f"slope_deg must be in (0, 30], got {self.slope_deg}")
         if not self.survival_exponent >= 0:
             raise ValueError(f"survival_exponent must be >= 0, got {self.survival_exponent}")
 
@@ -194,7 +198,7 @@ class Evolution:
             if key not in self._cache and key not in todo:
                 todo[key] = (self.genome(ind).to_dict(), cfg.controller, cfg.stage_key,
                              cfg.duration, math.radians(cfg.fall_pitch_deg),
-                             cfg.recurrence_scale, cfg.survival_exponent)
+                             cfg.recurrence_scale, cfg.survival_exponent, cfg.slope_deg)
         for key, result in zip(todo, self.evaluator.map(list(todo.values()))):
             self._cache[key] = result
         results = [self._cache[key] for key in keys]

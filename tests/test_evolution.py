@@ -168,7 +168,7 @@ def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference)
     import shutil
     shutil.copytree(tmp / "ref", tmp_path / "old")
     state = json.loads((tmp_path / "old" / "checkpoint.json").read_text())
-    for field in ("evolve_base", "recurrence_scale", "survival_exponent"):
+    for field in ("evolve_base", "recurrence_scale", "survival_exponent", "slope_deg"):
         state["config"].pop(field)
     (tmp_path / "old" / "checkpoint.json").write_text(json.dumps(state))
     config = EvolutionConfig(**dict(SMALL, generations=4))
