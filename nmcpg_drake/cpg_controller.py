@@ -3,12 +3,13 @@
 The same controller as the diagram of one system per part (``builder`` with
 ``ControllerConfig(fused=False)``: HipFeedback, InclineSensor, InclineFeedback,
 NeuromodulatorDiffuser, ReceptorSynapses, MatsuokaCpg, AntagonisticActuator), computed by
-the same functions of those modules, in the same order, on the same samples: the two give
-bit-identical trajectories (``tests/test_cpg_controller.py``). What it saves is the
-framework's work between the parts: one Python callback per control period instead of
-seven, plus one for the torques it then holds. The torques it holds are state (computed in
-the same update from the new CPG state, by the same function), so the plant reads them
-through a state output port with no Python at all between control updates.
+the same compiled kernels of those modules (numba), in the same order, on the same samples:
+the two give bit-identical trajectories (``tests/test_cpg_controller.py``). What it saves
+is the framework's work between the parts and the interpreter's between the kernels: one
+Python callback per control period, which makes one call into compiled code, instead of
+seven callbacks plus one for the torques. The torques it holds are state (computed in the
+same update from the new CPG state, by the same kernel), so the plant reads them through a
+state output port with no Python at all between control updates.
 """
 
 from __future__ import annotations

@@ -163,6 +163,15 @@ def test_survival_exponent_weighs_distance_by_time_walked():
     assert weighted == pytest.approx(plain * (trial["sim_time_s"] / 3.0) ** 2)
 
 
+def test_stage_terrains_follow_the_slope():
+    from nmcpg_drake.evaluation import stage_terrains
+    assert [t.slope_deg for t in stage_terrains(2)] == [5.0, -5.0]
+    assert [t.slope_deg for t in stage_terrains("monolithic", 2.0)] == [2.0, -2.0]
+    assert [t.kind for t in stage_terrains(1, 2.0)] == ["flat"]
+    with pytest.raises(ValueError, match="slope_deg must be in"):
+        EvolutionConfig(stage="2", slope_deg=0.0).validate()
+
+
 def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference):
     tmp, first = reference
     import shutil
