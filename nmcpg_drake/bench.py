@@ -50,6 +50,9 @@ CALLBACK_MODULES = {"cpg_controller.py": "CpgController (fused: its own code)",
                     "actuator.py": "AntagonisticActuator", "_params.py": "parameter look-ups"}
 
 
+STUDY_EVALUATIONS = 100 * 200  # the study's stage 1: population x generations
+
+
 @dataclasses.dataclass(kw_only=True)
 class BenchConfig:
     duration: float = 30.0  # s, simulated time of the trials
@@ -203,6 +206,7 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
     out["closed_loop_x_m"] = float(built.biped.base_xz(logged.logs["plant_state"][:, -1])[0])
     out["plant_time_step_s"] = time_step
     out["bare_plant_us_per_step"] = bare_us
+    out["bare_plant_real_time_factor"] = time_step / (bare_us * 1e-6)  # no Python at all
     out["closed_loop_us_per_step"] = closed_us
     out["closed_over_bare"] = closed_us / bare_us
     out["closed_loop_parts_us_per_step"] = parts_us
@@ -259,5 +263,11 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
         top = max(throughput)
         out["parallel_efficiency"] = (throughput[top]["evaluations_per_s"]
                                       / (top * throughput[1]["evaluations_per_s"]))
+    # The study's stage 1 (100 x 200 evaluations) at this generation's rate with the most
+    # workers measured: an early-generation rate (later individuals walk longer).
+    top = max(throughput)
+    out["study_stage1_projection_h"] = (STUDY_EVALUATIONS / throughput[top]["evaluations_per_s"]
+                                        / 3600.0)
+    out["study_stage1_projection_workers"] = top
     return out
 

@@ -414,7 +414,8 @@ def _bench(args):
         print(text)
         return
     trial = result["trial"]
-    print(f"bare plant          {result['bare_plant_us_per_step']:8.1f} us/step")
+    print(f"bare plant          {result['bare_plant_us_per_step']:8.1f} us/step "
+          f"({result['bare_plant_real_time_factor']:.1f}x real time)")
     print(f"closed loop         {result['closed_loop_us_per_step']:8.1f} us/step "
           f"(x{result['closed_over_bare']:.2f})")
     print(f"  one system a part {result['closed_loop_parts_us_per_step']:8.1f} us/step "
@@ -428,6 +429,8 @@ def _bench(args):
         print(f"generation, {workers} worker(s) {row['evaluations_per_s']:6.2f} evaluations/s")
     if "parallel_efficiency" in result:
         print(f"parallel efficiency {100 * result['parallel_efficiency']:8.1f} %")
+    print(f"study's stage 1     {result['study_stage1_projection_h']:8.2f} h projected "
+          f"({result['study_stage1_projection_workers']} workers, early-generation rate)")
     for name, fraction in result["breakdown"]["fraction"].items():
         print(f"  {name:<48} {100 * fraction:5.1f} %")
     for row in result["numerics_sweep"]:

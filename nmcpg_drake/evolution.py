@@ -284,9 +284,22 @@ class Evolution:
                     "mutation_rate": cfg.mutation_rate, "trial_duration_s": cfg.duration,
                     "fitness": best["fitness"], "found_in_generation": best["generation"],
                     "trials": best["details"].get("trials", []), "commit": self._commits[0],
-                    "resumed_at_commits": self._commits[1:]}
+                    "resumed_at_commits": self._commits[1:], "config": dataclasses.asdict(cfg),
+                    "from": str(self.from_dir) if self.from_dir else None,
+                    "numerics": _numerics()}
         save_genome(self.out_dir / CHAMPION_NAME, self.genome(_str_to_bits(best["bits"])),
                     controller=cfg.controller, metadata=metadata)
+
+
+def _numerics() -> dict:
+    """The trial numerics evaluation runs with (its diagram's defaults)."""
+    from .biped import PlantConfig
+    from .builder import ControllerConfig
+    plant, controller = PlantConfig(), ControllerConfig()
+    return {"plant_time_step_s": plant.time_step,
+            "contact_approximation": plant.contact_approximation,
+            "control_period_s": controller.control_period,
+            "cpg_substeps": controller.cpg_substeps}
 
 
 def read_checkpoint(run_dir) -> dict:

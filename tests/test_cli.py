@@ -188,5 +188,9 @@ def test_bench_json(tmp_path):
                 "closed_loop_parts_us_per_step"):
         assert result[key] > 0
     assert set(result["generation"]) == {"1", "2"} and 0 < result["parallel_efficiency"]
+    rate = result["generation"]["2"]["evaluations_per_s"]
+    assert result["study_stage1_projection_h"] == pytest.approx(20000 / rate / 3600)
+    assert result["bare_plant_real_time_factor"] == pytest.approx(
+        0.002 / (result["bare_plant_us_per_step"] * 1e-6))
     assert len(result["numerics_sweep"]) == 12
     assert abs(sum(result["breakdown"]["fraction"].values()) - 1.0) < 0.05
