@@ -457,7 +457,11 @@ def _add_analyze(sub):
                          "descending (just before touchdown)")
     lc.add_argument("--settle-time", type=_positive, default=20.0, help="s walked first")
     lc.add_argument("--iterations", type=int, default=20)
-    lc.add_argument("--newton-steps", type=int, default=6)
+    lc.add_argument("--newton-steps", type=int, default=12,
+                    help="Newton steps (Broyden-updated Jacobian), default 12")
+    lc.add_argument("--returns", type=int, default=1,
+                    help="analyse the map of this many section crossings (a gait whose "
+                         "pattern repeats every k strides), default 1")
     lc.add_argument("--eps", type=_positive, default=1e-4, help="relative difference step")
     lc.add_argument("--figures", metavar="DIR", help="write the figures here")
     lc.add_argument("--json", action="store_true")
@@ -469,13 +473,15 @@ def _analyze_limit_cycle(args):
     from .limit_cycle import SectionNotReached
     if args.terrain != "flat":
         raise UsageError(f"limit-cycle analysis needs --terrain flat, got {args.terrain!r}")
+    if args.returns < 1:
+        raise UsageError(f"--returns must be >= 1, got {args.returns}")
     genome_file = resolve_genome(args.genome)
     try:
         result = analyze(genome_file.genome, controller=genome_file.controller,
                          foot=args.foot, clearance=args.clearance,
                          settle_time=args.settle_time,
                          iterations=args.iterations, newton_steps=args.newton_steps,
-                         eps=args.eps,
+                         eps=args.eps, returns=args.returns,
                          progress=None if args.json else (lambda m: print(m, file=sys.stderr)))
     except (ValueError, SectionNotReached) as e:
         raise UsageError(str(e)) from None

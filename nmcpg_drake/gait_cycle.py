@@ -139,7 +139,8 @@ def oscillation_period(signal, dt: float) -> float:
 
 def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "left",
             clearance: float = 0.005, settle_time: float = 20.0, iterations: int = 20,
-            newton_steps: int = 6, eps: float = 1e-4, progress=None) -> dict:
+            newton_steps: int = 6, eps: float = 1e-4, returns: int = 1,
+            progress=None) -> dict:
     """Limit-cycle analysis of a genome's flat-ground gait; a dict of the results."""
     built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
                             controller_config=ControllerConfig(log_period=0.0, fused=True))
@@ -149,7 +150,7 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
     x0, _ = return_map(flow, x0, max_time=5.0)
     cycle = find_limit_cycle(flow, x0, scale=scale, max_time=5.0, iterations=iterations,
                              newton_steps=newton_steps, eps=eps, valid=flow.upright,
-                             progress=progress)
+                             progress=progress, returns=returns)
     # Forward travel over one period from the fixed point.
     flow.start(cycle.fixed_point)
     while flow.context.get_time() < cycle.period - 1e-12:
@@ -160,8 +161,9 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
     walking = bool(flow.upright(cycle.fixed_point) and travel / cycle.period > MIN_WALK_SPEED)
     return {
         "period_s": cycle.period,
-        "step_length_m": travel / 2,
-        "stride_length_m": travel,
+        "returns": returns,
+        "step_length_m": travel / (2 * returns),
+        "stride_length_m": travel / returns,
         "speed_mps": travel / cycle.period,
         "fixed_point_residual": cycle.residual,
         "floquet_multipliers": [[float(m.real), float(m.imag)] for m in cycle.multipliers],

@@ -53,8 +53,18 @@ class SectionNotReached(RuntimeError):
     pass
 
 
-def return_map(flow: Flow, x: np.ndarray, *, max_time: float) -> tuple[np.ndarray, float]:
-    """(P(x), return time) from state x."""
+def return_map(flow: Flow, x: np.ndarray, *, max_time: float,
+               returns: int = 1) -> tuple[np.ndarray, float]:
+    """(P(x), return time) from state x; with ``returns`` = k, P composed k times (the map
+    of a gait whose pattern repeats every k crossings) and the sum of the k times."""
+    total = 0.0
+    for _ in range(returns):
+        x, t = _next_crossing(flow, x, max_time=max_time)
+        total += t
+    return x, total
+
+
+def _next_crossing(flow: Flow, x: np.ndarray, *, max_time: float) -> tuple[np.ndarray, float]:
     flow.start(np.asarray(x, dtype=float))
     t = 0.0
     previous = flow.state()
@@ -92,7 +102,7 @@ class LimitCycle:
         return self.max_abs_multiplier < 1.0
 
 
-def jacobian(flow, x, scale, *, eps, max_time) -> np.ndarray:
+def jacobian(flow, x, scale, *, eps, max_time, returns: int = 1) -> np.ndarray:
     n = len(x)
     J = np.zeros((n, n))
     for i in range(n):
@@ -100,8 +110,8 @@ def jacobian(flow, x, scale, *, eps, max_time) -> np.ndarray:
         plus, minus = x.copy(), x.copy()
         plus[i] += h
         minus[i] -= h
-        J[:, i] = (return_map(flow, plus, max_time=max_time)[0]
-                   - return_map(flow, minus, max_time=max_time)[0]) / (2 * h)
+        J[:, i] = (return_map(flow, plus, max_time=max_time, returns=returns)[0]
+                   - return_map(flow, minus, max_time=max_time, returns=returns)[0]) / (2 * h)
     return J
 
 
@@ -118,16 +128,22 @@ def floquet_multipliers(J: np.ndarray, flow_direction: np.ndarray) -> np.ndarray
 
 def find_limit_cycle(flow: Flow, x0, *, scale=None, max_time: float = 10.0,
                      iterations: int = 30, newton_steps: int = 3, eps: float = 1e-5,
-                     tolerance: float = 1e-9, valid=None, progress=None) -> LimitCycle:
+                     tolerance: float = 1e-9, valid=None, progress=None,
+                     returns: int = 1) -> LimitCycle:
     """Converges onto the orbit by iterating P, refines by Newton, linearises.
 
     Iterating P converges onto a stable orbit. An unstable one (inside an irregular,
     aperiodic walk, for instance) is never reached that way, so Newton starts from the
-    iterate that came back closest to itself; each Newton step is damped (full, half, quarter
-    step) to the first that lowers the residual. The residual reported is that of the point
-    returned, whatever the outcome, so a failed search is visible. ``valid(x)``, if given,
-    says whether a state still belongs to the motion analysed (a biped that has fallen does
-    not): iteration stops at the first invalid image, and Newton keeps to valid points.
+    iterate that came back closest to itself. Newton solves P(x) - x = 0 with the
+    finite-difference Jacobian at its first step and Broyden's rank-one updates of it after
+    each step (one map evaluation a step instead of 2n); each step is damped (full, half,
+    ..., 1/64) to the first that lowers the residual, and where none does, the Jacobian is
+    computed afresh once before giving up. ``newton_steps`` counts the steps taken. The
+    residual reported is that of the point returned, whatever the outcome, so a failed
+    search is visible. ``valid(x)``, if given, says whether a state still belongs to the
+    motion analysed (a biped that has fallen does not): iteration stops at the first
+    invalid image, and Newton keeps to valid points. ``returns`` = k analyses the k-fold
+    map (a pattern that repeats every k crossings); its multipliers are those of k periods.
     """
     x = np.asarray(x0, dtype=float)
     scale = np.ones_like(x) if scale is None else np.asarray(scale, dtype=float)
@@ -135,13 +151,19 @@ def find_limit_cycle(flow: Flow, x0, *, scale=None, max_time: float = 10.0,
     def residual_of(point, image):
         return float(np.max(np.abs(image - point) / scale))
 
+    def P_of(point):
+        return return_map(flow, point, max_time=max_time, returns=returns)
+
+    def J_of(point):
+        return jacobian(flow, point, scale, eps=eps, max_time=max_time, returns=returns)
+
     convergence = []
     best_x, best_residual = x, np.inf
     def ok(point):
         return valid is None or valid(point)
 
     for _ in range(iterations):
-        x_next, _ = return_map(flow, x, max_time=max_time)
+        x_next, _ = P_of(x)
         residual = residual_of(x, x_next)
         convergence.append(residual)
         if not ok(x_next):
@@ -156,34 +178,45 @@ def find_limit_cycle(flow: Flow, x0, *, scale=None, max_time: float = 10.0,
         if residual < tolerance:
             break
     x = best_x
-    P, _ = return_map(flow, x, max_time=max_time)
+    P, _ = P_of(x)
     residual = residual_of(x, P)
-    for _ in range(newton_steps):
-        if residual < tolerance:
-            break
-        J = jacobian(flow, x, scale, eps=eps, max_time=max_time)
-        step = np.linalg.lstsq(np.eye(len(x)) - J, P - x, rcond=None)[0]
-        for damping in (1.0, 0.5, 0.25):
+    A = None  # the Jacobian of F(x) = P(x) - x
+    fresh = False  # whether A was computed at this x (not updated)
+    steps = 0
+    while steps < newton_steps and residual >= tolerance:
+        if A is None:
+            A, fresh = J_of(x) - np.eye(len(x)), True
+        F = P - x
+        step = np.linalg.lstsq(A, -F, rcond=None)[0]
+        for damping in 0.5 ** np.arange(7):
             candidate = x + damping * step
             try:
-                P_candidate, _ = return_map(flow, candidate, max_time=max_time)
+                P_candidate, _ = P_of(candidate)
             except SectionNotReached:
                 continue
             new_residual = residual_of(candidate, P_candidate)
             if new_residual < residual and ok(candidate) and ok(P_candidate):
                 break
         else:
-            if progress:
-                progress("newton: no damped step lowers the residual; stopping")
-            break  # Newton does not help here (non-smooth map): keep the point
+            if fresh:
+                if progress:
+                    progress("newton: no damped step lowers the residual; stopping")
+                break  # Newton does not help here (non-smooth map): keep the point
+            A = None  # the updated Jacobian misled: take it afresh at this point
+            continue
+        s_ = candidate - x
+        y_ = (P_candidate - candidate) - F
+        A = A + np.outer(y_ - A @ s_, s_) / (s_ @ s_)  # Broyden's update
+        fresh = False
         x, P, residual = candidate, P_candidate, new_residual
+        steps += 1
         convergence.append(residual)
         if progress:
             progress(f"newton (step x{damping:g}): residual {residual:.2e}")
-    P, period = return_map(flow, x, max_time=max_time)
+    P, period = P_of(x)
     residual = residual_of(x, P)
-    J = jacobian(flow, x, scale, eps=eps, max_time=max_time)
-    J_check = jacobian(flow, x, scale, eps=10 * eps, max_time=max_time)
+    J = J_of(x)
+    J_check = jacobian(flow, x, scale, eps=10 * eps, max_time=max_time, returns=returns)
     flow.start(x)
     flow.advance()
     direction = (flow.state() - x) / flow.dt

@@ -128,3 +128,15 @@ def test_matsuoka_orbit_against_solve_ivp():
     assert cycle.period == pytest.approx(np.diff(times[-4:]).mean(), rel=1e-3)
     np.testing.assert_allclose(cycle.fixed_point, states[-1], atol=2e-3)
     assert cycle.orbitally_stable and cycle.residual < 1e-6
+
+
+def test_k_fold_map_has_the_k_period_multiplier():
+    # Two crossings a return: the period doubles and the multiplier squares.
+    mu, omega = 0.3, 3.0
+    flow = hopf_flow(mu, omega)
+    cycle = find_limit_cycle(flow, [1.1 * np.sqrt(mu), 0.0], max_time=3 * 2 * np.pi / omega,
+                             iterations=4, newton_steps=3, eps=1e-4, returns=2)
+    assert cycle.period == pytest.approx(2 * 2 * np.pi / omega, rel=1e-4)
+    assert abs(cycle.multipliers[0]) == pytest.approx(np.exp(-2 * mu * 4 * np.pi / omega),
+                                                      rel=1e-3)
+    assert cycle.residual < 1e-6
