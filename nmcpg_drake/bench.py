@@ -164,7 +164,7 @@ def per_system_breakdown(runner, genome, duration) -> dict:
         if base in CALLBACK_MODULES and "nmcpg_drake" in filename:
             seconds[CALLBACK_MODULES[base]] += tottime
     python = sum(seconds.values())
-    seconds["Drake C++ (plant, contact, framework) and numpy"] = max(wall - python, 0.0)
+    seconds["Drake C++ (plant, contact, framework), numpy and the compiled kernels"] = max(wall - python, 0.0)
     return {"profiled_wall_s": wall,
             "fraction": {name: value / wall for name, value in seconds.items()}}
 
