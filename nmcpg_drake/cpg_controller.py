@@ -35,19 +35,13 @@ _NO_NEUROMODULATORS = np.zeros(NUM_NMS)
 
 
 @numba.njit(cache=True)
-def _controller_update(x, plant_state, hip_index, incline, pitch_map, neuromodulated, h,
-                       substeps, hip_gain, signal, w_e, w_f, posture_gain, thresholds,
-                       concentrations, knockout, default_weights, receptors, weights, b,
-                       bias, tau_r, tau_a, gains, effort_limits, cocontraction):
+def _controller_update(x, hip_joint_angles, incline, neuromodulated, h, substeps, hip_gain,
+                       signal, w_e, w_f, posture_gain, thresholds, concentrations, knockout,
+                       default_weights, receptors, weights, b, bias, tau_r, tau_a, gains,
+                       effort_limits, cocontraction):
     """One control update (compiled), made of the parts' own kernels in the diagram's
-    order: sensors, feedback, diffusion, synapses, the CPG's RK4 steps, then the torques of
-    the new CPG state. The incline is read from the state with a non-empty ``pitch_map``,
-    else it is the given ``incline``. Returns (x, torques)."""
-    if pitch_map.shape[0] > 0:
-        incline = state_pitch(plant_state, pitch_map)
-    hip_joint_angles = np.empty(hip_index.shape[0])
-    for k in range(hip_index.shape[0]):
-        hip_joint_angles[k] = plant_state[hip_index[k]]
+    order from the sensed hip angles and incline: feedback, diffusion, synapses, the CPG's
+    RK4 steps, then the torques of the new CPG state. Returns (x, torques)."""
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
             + _incline_feedback(incline, signal, w_e, w_f, posture_gain))
     if neuromodulated:
@@ -137,9 +131,8 @@ class CpgController(ParamsMixin, LeafSystem):
         self._incline_body = int(incline_body_index)
         self._declare_params(params)
         self._state_input = self.DeclareVectorInputPort("plant_state", num_plant_states)
-        self._pitch_map = (np.zeros(0) if pitch_map is None
-                           else np.asarray(pitch_map, dtype=float))
-        if self._pitch_map.size not in (0, num_plant_states):
+        self._pitch_map = None if pitch_map is None else np.asarray(pitch_map, dtype=float)
+        if self._pitch_map is not None and self._pitch_map.size != num_plant_states:
             raise ValueError(f"pitch_map needs {num_plant_states} values")
         self._poses_input = None
         if pitch_map is None:
@@ -211,10 +204,9 @@ class CpgController(ParamsMixin, LeafSystem):
         return diffused_concentrations(incline, params.diffuser)
 
     def _discrete_update(self, context, discrete_state):
-        incline = 0.0 if self._poses_input is None else self._incline(context)
         x, torques = _controller_update(
             context.get_discrete_state(self._state_index).value(),
-            self._state_input.Eval(context), self._hip_q, incline, self._pitch_map,
+            self._state_input.Eval(context)[self._hip_q], self._incline(context),
             self._neuromodulated, self._h, self._substeps,
             *_kernel_args(self.get_params(context)))
         discrete_state.set_value(self._state_index, x)

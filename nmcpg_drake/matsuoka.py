@@ -9,8 +9,8 @@ For neuron i of N::
 with the tonic input s_i = bias * w_ext_i: the constant output ``bias`` of a bias neuron
 through neuron i's external-input synapse, whose weight w_ext_i arrives on an input port
 (so that receptors can modulate it). The equations are written once, in
-:func:`_rates`, compiled by numba (the GA spends most of a control update here: the RK4
-steps cost about 100 us in numpy and 1-2 us compiled); the continuous form hands them to
+:func:`_rates`, compiled by numba (the GA spends most of a control update here: two RK4
+steps cost about 100 us in numpy and 5 us compiled, timed alone); the continuous form hands them to
 Drake's integrators and the discrete form advances them with fixed-step RK4 at a fixed
 control period.
 """
@@ -109,11 +109,6 @@ def matsuoka_advance(x, feed, w_ext, params: MatsuokaParams, h: float, substeps:
     return _rk4_advance(np.asarray(x, dtype=float), _as_vector(feed, n), _as_vector(w_ext, n),
                         params.weights, params.b, params.bias, params.tau_r, params.tau_a,
                         float(h), int(substeps))
-
-
-def matsuoka_rk4_step(x, feed, w_ext, params: MatsuokaParams, h: float):
-    """One classical RK4 step of size h (s) on the stacked state x = [u; f]."""
-    return matsuoka_advance(x, feed, w_ext, params, h, 1)
 
 
 class MatsuokaCpg(ParamsMixin, LeafSystem):
