@@ -37,7 +37,7 @@ from pydrake.trajectories import PiecewisePolynomial
 
 from .biped import PlantConfig, add_biped
 from .builder import ControllerConfig, CpgBipedDiagram
-from .evaluation import LocalEvaluator
+from .evaluation import FitnessTask, LocalEvaluator
 from .evolution import Evolution, EvolutionConfig
 from .genome import Genome
 from .terrain import Terrain, TerrainConfig
@@ -243,7 +243,9 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
         evaluator = LocalEvaluator(workers)
         scratch = tempfile.TemporaryDirectory(prefix=f"nmcpg_bench_{workers}_")
         try:
-            evaluator.map([(Genome().to_dict(), "neuromodulated", 1, 0.1, 0.0)] * workers)  # warm
+            warm = FitnessTask(genome=Genome().to_dict(), controller="neuromodulated", stage=1,
+                               duration=0.1)
+            evaluator.map([warm] * workers)  # each worker builds its diagram first
             evolution = Evolution(EvolutionConfig(population=config.generation_size,
                                                   generations=1, seed=config.seed,
                                                   duration=config.duration),

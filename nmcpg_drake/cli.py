@@ -73,6 +73,9 @@ def _add_evolve(sub):
     p.add_argument("--evolve-base", action="store_const", const=True,
                    help="stage 2 / monolithic: evolve the stage-1 genes too (our option; "
                         "the study evolves only the stage's own genes)")
+    p.add_argument("--include-flat", action="store_const", const=True,
+                   help="stage 2 / monolithic: flat ground is a third trial of the fitness, "
+                        "D_flat x D_up x D_down (our option)")
     engine = p.add_mutually_exclusive_group()
     engine.add_argument("--workers", type=int, default=None,
                         help="local worker processes (default: one per core)")
@@ -457,12 +460,16 @@ def _add_analyze(sub):
                          "descending (just before touchdown)")
     lc.add_argument("--settle-time", type=_positive, default=20.0, help="s walked first")
     lc.add_argument("--iterations", type=int, default=20)
-    lc.add_argument("--newton-steps", type=int, default=12,
-                    help="Newton steps (Broyden-updated Jacobian), default 12")
+    lc.add_argument("--secant-steps", type=int, default=12,
+                    help="coarse secant (Broyden) steps first, default 12")
+    lc.add_argument("--newton-steps", type=int, default=8,
+                    help="then Newton steps, a fresh Jacobian each, default 8")
     lc.add_argument("--returns", type=int, default=1,
                     help="analyse the map of this many section crossings (a gait whose "
                          "pattern repeats every k strides), default 1")
-    lc.add_argument("--eps", type=_positive, default=1e-4, help="relative difference step")
+    lc.add_argument("--eps", type=_positive, default=1e-5,
+                    help="difference step, relative to each coordinate's scale; checked at "
+                         "a tenth of it (default 1e-5)")
     lc.add_argument("--figures", metavar="DIR", help="write the figures here")
     lc.add_argument("--json", action="store_true")
     lc.set_defaults(func=_analyze_limit_cycle)
@@ -481,6 +488,7 @@ def _analyze_limit_cycle(args):
                          foot=args.foot, clearance=args.clearance,
                          settle_time=args.settle_time,
                          iterations=args.iterations, newton_steps=args.newton_steps,
+                         secant_steps=args.secant_steps,
                          eps=args.eps, returns=args.returns,
                          progress=None if args.json else (lambda m: print(m, file=sys.stderr)))
     except (ValueError, SectionNotReached) as e:

@@ -1,12 +1,11 @@
 """Fitness evaluation through one interface: a local process pool or a Dask cluster.
 
-A task is ``(genome dict, controller, stage, duration, fall_pitch[, recurrence_scale[,
-survival_exponent[, slope_deg]]])`` (s, rad, 1, 1, deg; 0, 0, 5 or absent: the study's
-fitness); evaluating it runs the stage's trials and
-returns ``(fitness, details)``. Each worker process keeps one built diagram per
-(controller, terrain) and reuses it for every trial, so a diagram is built once per worker.
-Every trial is deterministic, so the results do not depend on the number of workers or on
-the engine. A trial whose simulation fails scores 0, with its reason in the details.
+A task is a :class:`FitnessTask`: one genome, its controller and stage, the trial length and
+the fitness options; evaluating it runs the stage's trials and returns ``(fitness, details)``.
+Each worker process keeps one built diagram per (controller, terrain) and reuses it for every
+trial, so a diagram is built once per worker. Every trial is deterministic, so the results do
+not depend on the number of workers or on the engine. A trial whose simulation fails scores
+0, with its reason in the details.
 """
 
 from __future__ import annotations
@@ -31,12 +30,35 @@ STAGE_TERRAINS["monolithic"] = STAGE_TERRAINS[2]
 STAGE_SLOPE_DEG = 5.0  # deg, the study's slopes
 
 
-def stage_terrains(stage, slope_deg: float = STAGE_SLOPE_DEG) -> tuple:
-    """The terrains of a stage's fitness; stages 2 and monolithic on +-slope_deg."""
-    if stage == 1 or slope_deg == STAGE_SLOPE_DEG:
-        return STAGE_TERRAINS[stage]
-    return (TerrainConfig(kind="slope", slope_deg=slope_deg),
-            TerrainConfig(kind="slope", slope_deg=-slope_deg))
+def stage_terrains(stage, slope_deg: float = STAGE_SLOPE_DEG, include_flat: bool = False
+                   ) -> tuple:
+    """The terrains of a stage's fitness; stages 2 and monolithic on +-slope_deg, after flat
+    ground when ``include_flat``."""
+    if stage == 1:
+        return STAGE_TERRAINS[1]
+    slopes = STAGE_TERRAINS[stage] if slope_deg == STAGE_SLOPE_DEG else (
+        TerrainConfig(kind="slope", slope_deg=slope_deg),
+        TerrainConfig(kind="slope", slope_deg=-slope_deg))
+    return (STAGE_TERRAINS[1] + slopes) if include_flat else slopes
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class FitnessTask:
+    """One individual's evaluation (picklable: it travels to pool and Dask workers)."""
+
+    genome: dict  # Genome.to_dict() of the individual
+    controller: str  # "neuromodulated" or "monolithic"
+    stage: object  # 1, 2 or "monolithic" (its terrains: stage_terrains)
+    duration: float  # s, trial length, > 0
+    fall_pitch: float = 0.0  # rad, torso beyond this from the vertical is a fall; 0: off
+    recurrence_scale: float = 0.0  # 1, >= 0; 0: off (the study's fitness)
+    survival_exponent: float = 0.0  # 1, >= 0; 0: off (the study's fitness)
+    slope_deg: float = STAGE_SLOPE_DEG  # deg, stages 2 and monolithic walk +- this
+    include_flat: bool = False  # stages 2 and monolithic: flat ground is a trial too
+
+    @property
+    def terrains(self) -> tuple:
+        return stage_terrains(self.stage, self.slope_deg, self.include_flat)
 
 _RUNNERS: dict = {}  # per process: (controller, terrain key) -> TrialRunner
 
@@ -51,22 +73,19 @@ def _runner(controller: str, terrain: TerrainConfig) -> TrialRunner:
     return _RUNNERS[key]
 
 
-def evaluate_task(task) -> tuple[float, dict]:
+def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
     """Fitness of one individual: the product of its (non-negative) trial distances, each
     times 1 / (1 + P / recurrence_scale) when the task gives a recurrence_scale > 0 (P the
     trial's ``recurrence``: 0 for a periodic walk, 1 for a fall), and times
     (time walked / duration) ** survival_exponent when that is > 0."""
-    genome_values, controller, stage, duration, fall_pitch, *more = task
-    recurrence_scale = more[0] if more else 0.0
-    survival_exponent = more[1] if len(more) > 1 else 0.0
-    slope_deg = more[2] if len(more) > 2 else STAGE_SLOPE_DEG
     fitness = 1.0
     details = {"trials": []}
-    for terrain in stage_terrains(stage, slope_deg):
+    duration = task.duration
+    for terrain in task.terrains:
         try:
-            genome = Genome(**genome_values)
-            result = _runner(controller, terrain).run(
-                genome, TrialConfig(duration=duration, fall_pitch=fall_pitch))
+            genome = Genome(**task.genome)
+            result = _runner(task.controller, terrain).run(
+                genome, TrialConfig(duration=duration, fall_pitch=task.fall_pitch))
         except Exception as e:  # one bad individual never stops a run
             details["trials"].append({"terrain": terrain.kind, "failed": True,
                                       "failure_reason": f"{type(e).__name__}: {e}"})
@@ -75,10 +94,10 @@ def evaluate_task(task) -> tuple[float, dict]:
         summary["terrain"] = f"{terrain.kind} {terrain.slope_deg:+g}"
         details["trials"].append(summary)
         fitness *= max(0.0, result.distance_m) if not result.failed else 0.0
-        if recurrence_scale > 0:
-            fitness /= 1.0 + result.recurrence / recurrence_scale
-        if survival_exponent > 0:
-            fitness *= min(1.0, result.sim_time_s / duration) ** survival_exponent
+        if task.recurrence_scale > 0:
+            fitness /= 1.0 + result.recurrence / task.recurrence_scale
+        if task.survival_exponent > 0:
+            fitness *= min(1.0, result.sim_time_s / duration) ** task.survival_exponent
     return float(fitness), details
 
 

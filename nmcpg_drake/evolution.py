@@ -37,6 +37,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .evaluation import FitnessTask
 from .genome import (BITS_PER_GENE, Genome, atomic_write_text, chromosome_length, decode,
                      save_genome, stage_genes)
 
@@ -73,6 +74,8 @@ class EvolutionConfig:
     survival_exponent: float = 0.0  # 1, >= 0; > 0: each trial's distance is multiplied by
     #                 (time before the fall / duration) ** survival_exponent (ours: a fast
     #                 fall scores less than a walk); 0: off, the study's fitness
+    include_flat: bool = False  # stage 2 / monolithic: flat ground is a third trial of the
+    #                             fitness, D_flat x D_up x D_down (ours: keep the flat gait)
 
     def validate(self) -> None:
         if self.stage not in STAGES:
@@ -92,8 +95,9 @@ class EvolutionConfig:
             raise ValueError(f"duration must be > 0 s, got {self.duration}")
         if not 0 <= self.fall_pitch_deg <= 90:
             raise ValueError(f"fall_pitch_deg must be in [0, 90], got {self.fall_pitch_deg}")
-        if self.evolve_base and self.stage == "1":
-            raise ValueError("evolve_base applies to stage 2 and monolithic runs only")
+        for name in ("evolve_base", "include_flat"):
+            if getattr(self, name) and self.stage == "1":
+                raise ValueError(f"{name} applies to stage 2 and monolithic runs only")
         if not self.recurrence_scale >= 0:
             raise ValueError(f"recurrence_scale must be >= 0, got {self.recurrence_scale}")
         if not 0 < self.slope_deg <= 30:
@@ -196,9 +200,13 @@ class Evolution:
         todo = {}
         for key, ind in zip(keys, population):
             if key not in self._cache and key not in todo:
-                todo[key] = (self.genome(ind).to_dict(), cfg.controller, cfg.stage_key,
-                             cfg.duration, math.radians(cfg.fall_pitch_deg),
-                             cfg.recurrence_scale, cfg.survival_exponent, cfg.slope_deg)
+                todo[key] = FitnessTask(
+                    genome=self.genome(ind).to_dict(), controller=cfg.controller,
+                    stage=cfg.stage_key, duration=cfg.duration,
+                    fall_pitch=math.radians(cfg.fall_pitch_deg),
+                    recurrence_scale=cfg.recurrence_scale,
+                    survival_exponent=cfg.survival_exponent, slope_deg=cfg.slope_deg,
+                    include_flat=cfg.include_flat)
         for key, result in zip(todo, self.evaluator.map(list(todo.values()))):
             self._cache[key] = result
         results = [self._cache[key] for key in keys]

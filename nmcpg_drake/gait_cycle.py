@@ -139,8 +139,8 @@ def oscillation_period(signal, dt: float) -> float:
 
 def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "left",
             clearance: float = 0.005, settle_time: float = 20.0, iterations: int = 20,
-            newton_steps: int = 6, eps: float = 1e-4, returns: int = 1,
-            progress=None) -> dict:
+            newton_steps: int = 6, secant_steps: int = 12, eps: float = 1e-5,
+            returns: int = 1, progress=None) -> dict:
     """Limit-cycle analysis of a genome's flat-ground gait; a dict of the results."""
     built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
                             controller_config=ControllerConfig(log_period=0.0, fused=True))
@@ -149,8 +149,9 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
     # Land on the section first.
     x0, _ = return_map(flow, x0, max_time=5.0)
     cycle = find_limit_cycle(flow, x0, scale=scale, max_time=5.0, iterations=iterations,
-                             newton_steps=newton_steps, eps=eps, valid=flow.upright,
-                             progress=progress, returns=returns)
+                             newton_steps=newton_steps, secant_steps=secant_steps,
+                             eps=eps, valid=flow.upright, progress=progress,
+                             returns=returns)
     # Forward travel over one period from the fixed point.
     flow.start(cycle.fixed_point)
     while flow.context.get_time() < cycle.period - 1e-12:
@@ -179,6 +180,8 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
         "section_clearance_m": clearance,
         "min_return_time_s": flow.min_return_time,
         "difference_step": eps,
+        "secant_steps": secant_steps,
+        "newton_steps": newton_steps,
     }
 
 

@@ -9,11 +9,13 @@ The same code serves any system simulated by Drake, through a small :class:`Flow
 * P(x) is the state at the next crossing after leaving x. Coordinates that the dynamics
   do not depend on (cyclic ones, like the biped's forward position) are not part of x.
 * The fixed point x* = P(x*) is found by iterating P (simulation converges onto a stable
-  orbit), then refined by damped Newton on P(x) - x with the finite-difference Jacobian,
-  from the closest return; Newton also finds an unstable orbit, which iteration cannot.
+  orbit), then refined by Newton (Levenberg-Marquardt where Newton overshoots) on
+  P(x) - x with the finite-difference Jacobian, from the closest return; Newton also
+  finds an unstable orbit, which iteration cannot.
 * The Jacobian J of P at x* is taken by central differences, step ``eps`` times each
-  coordinate's scale; it is recomputed at ``10 eps`` to check the step. A perturbation
-  along the flow maps to the same point (J f = 0), so one eigenvalue of J is ~0: the one
+  coordinate's scale; it is recomputed at ``eps / 10`` to check the step (the two agree
+  where the map is linear over the step; a contact that starts or ends within the step
+  makes them differ). A perturbation along the flow maps to the same point (J f = 0), so one eigenvalue of J is ~0: the one
   whose eigenvector is most parallel to the flow direction f is dropped; the others are the
   Floquet multipliers. The orbit is stable when all lie inside the unit circle.
 """
@@ -47,6 +49,10 @@ class Flow:
 
     direction: int = +1  # +1: g rises through 0; -1: g falls through 0
     min_return_time: float = 0.0  # s, crossings earlier than this after the start are ignored
+
+
+LM_DAMPINGS = (0.0, 1e-4, 1e-2, 1.0)  # Levenberg-Marquardt lambdas tried, in order
+STEP_LENGTHS = 0.5 ** np.arange(7)  # fractions of each step tried, in order: 1 ... 1/64
 
 
 class SectionNotReached(RuntimeError):
@@ -89,7 +95,7 @@ class LimitCycle:
     period: float
     residual: float  # |P(x*) - x*| / scale, max over coordinates
     multipliers: np.ndarray  # complex Floquet multipliers, largest modulus first
-    multipliers_check: np.ndarray  # the same at 10x the difference step
+    multipliers_check: np.ndarray  # the same at a tenth of the difference step
     jacobian: np.ndarray
     convergence: list  # residual after each iteration and Newton step
 
@@ -129,22 +135,39 @@ def floquet_multipliers(J: np.ndarray, flow_direction: np.ndarray) -> np.ndarray
 def find_limit_cycle(flow: Flow, x0, *, scale=None, max_time: float = 10.0,
                      iterations: int = 30, newton_steps: int = 3, eps: float = 1e-5,
                      tolerance: float = 1e-9, valid=None, progress=None,
-                     returns: int = 1) -> LimitCycle:
+                     returns: int = 1, secant_steps: int = 12,
+                     coarse_eps: float | None = None) -> LimitCycle:
     """Converges onto the orbit by iterating P, refines by Newton, linearises.
 
     Iterating P converges onto a stable orbit. An unstable one (inside an irregular,
     aperiodic walk, for instance) is never reached that way, so Newton starts from the
-    iterate that came back closest to itself. Newton solves P(x) - x = 0 with the
-    finite-difference Jacobian at its first step and Broyden's rank-one updates of it after
-    each step (one map evaluation a step instead of 2n); each step is damped (full, half,
-    ..., 1/64) to the first that lowers the residual, and where none does, the Jacobian is
-    computed afresh once before giving up. ``newton_steps`` counts the steps taken. The
-    residual reported is that of the point returned, whatever the outcome, so a failed
+    iterate that came back closest to itself, in two phases, coarse then fine:
+
+    * up to ``secant_steps`` secant steps: the Jacobian of P(x) - x by differences at
+      ``coarse_eps`` (default 10 ``eps``), then Broyden's rank-one update after each step
+      (one map evaluation a step). A secant over a whole step sees the map's trend where
+      small-scale kinks (a contact starting a plant step sooner or later) make its local
+      derivative a poor guide. Each step is shortened (1, 1/2, ..., 1/64) to the first that
+      lowers the residual; where none does, the Jacobian is taken afresh once, and where
+      that does not help either, the phase ends.
+    * up to ``newton_steps`` Newton steps in coordinates divided by ``scale``, with the
+      Jacobian taken afresh at ``eps`` every step (2n map evaluations): the Newton step,
+      then Levenberg-Marquardt steps of growing damping (lambda = 1e-4, 1e-2, 1), each
+      shortened as above; the first that lowers the residual is taken; where none does,
+      the search ends. Near the orbit this converges quadratically.
+
+    Measured on an evolved biped gait: either phase alone stalled (secant at a residual of
+    1.2e-3, Newton at 2e-4 on a kink), while the two in turn reached 1e-13.
+
+    The residual reported is that of the point returned, whatever the outcome, so a failed
     search is visible. ``valid(x)``, if given, says whether a state still belongs to the
     motion analysed (a biped that has fallen does not): iteration stops at the first
-    invalid image, and Newton keeps to valid points. ``returns`` = k analyses the k-fold
-    map (a pattern that repeats every k crossings); its multipliers are those of k periods.
+    invalid image, and both phases keep to valid points. ``returns`` = k analyses the
+    k-fold map (a pattern that repeats every k crossings); its multipliers are those of k
+    periods.
     """
+    if coarse_eps is None:
+        coarse_eps = 10 * eps
     x = np.asarray(x0, dtype=float)
     scale = np.ones_like(x) if scale is None else np.asarray(scale, dtype=float)
 
@@ -180,30 +203,39 @@ def find_limit_cycle(flow: Flow, x0, *, scale=None, max_time: float = 10.0,
     x = best_x
     P, _ = P_of(x)
     residual = residual_of(x, P)
-    A = None  # the Jacobian of F(x) = P(x) - x
-    fresh = False  # whether A was computed at this x (not updated)
-    steps = 0
-    while steps < newton_steps and residual >= tolerance:
-        if A is None:
-            A, fresh = J_of(x) - np.eye(len(x)), True
-        F = P - x
-        step = np.linalg.lstsq(A, -F, rcond=None)[0]
-        for damping in 0.5 ** np.arange(7):
-            candidate = x + damping * step
+
+    def candidates(x, step):
+        """(candidate, its image, its residual) along ``step`` (unscaled), for each step
+        length tried, where the candidate and its image are valid."""
+        for length in STEP_LENGTHS:
+            candidate = x + length * step
+            if not ok(candidate):
+                continue
             try:
                 P_candidate, _ = P_of(candidate)
             except SectionNotReached:
                 continue
-            new_residual = residual_of(candidate, P_candidate)
-            if new_residual < residual and ok(candidate) and ok(P_candidate):
-                break
-        else:
+            if ok(P_candidate):
+                yield candidate, P_candidate, residual_of(candidate, P_candidate), length
+
+    # Coarse: secant (Broyden) steps from a Jacobian at the coarse difference step.
+    A = None  # the Jacobian of F(x) = P(x) - x
+    fresh = False  # whether A was computed at this x (not updated)
+    steps = 0
+    while steps < secant_steps and residual >= tolerance:
+        if A is None:
+            A = jacobian(flow, x, scale, eps=coarse_eps, max_time=max_time,
+                         returns=returns) - np.eye(len(x))
+            fresh = True
+        F = P - x
+        step = np.linalg.lstsq(A, -F, rcond=None)[0]
+        accepted = next((c for c in candidates(x, step) if c[2] < residual), None)
+        if accepted is None:
             if fresh:
-                if progress:
-                    progress("newton: no damped step lowers the residual; stopping")
-                break  # Newton does not help here (non-smooth map): keep the point
+                break  # the secant model does not help further: on to the fine steps
             A = None  # the updated Jacobian misled: take it afresh at this point
             continue
+        candidate, P_candidate, new_residual, length = accepted
         s_ = candidate - x
         y_ = (P_candidate - candidate) - F
         A = A + np.outer(y_ - A @ s_, s_) / (s_ @ s_)  # Broyden's update
@@ -212,11 +244,36 @@ def find_limit_cycle(flow: Flow, x0, *, scale=None, max_time: float = 10.0,
         steps += 1
         convergence.append(residual)
         if progress:
-            progress(f"newton (step x{damping:g}): residual {residual:.2e}")
+            progress(f"secant (length {length:g}): residual {residual:.2e}")
+    # Fine: Newton / Levenberg-Marquardt, a fresh Jacobian at the difference step each step.
+    steps = 0
+    while steps < newton_steps and residual >= tolerance:
+        # In scaled coordinates z = x / scale: A = dF/dz / scale, F = (P(x) - x) / scale.
+        A = (J_of(x) - np.eye(len(x))) * scale[None, :] / scale[:, None]
+        F = (P - x) / scale
+        accepted = None
+        for lam in LM_DAMPINGS:
+            if lam == 0.0:
+                step = np.linalg.lstsq(A, -F, rcond=None)[0]
+            else:
+                step = np.linalg.solve(A.T @ A + lam * np.eye(len(x)), -A.T @ F)
+            accepted = next((c + (lam,) for c in candidates(x, step * scale)
+                             if c[2] < residual), None)
+            if accepted:
+                break
+        if accepted is None:
+            if progress:
+                progress("newton: no step lowers the residual; stopping")
+            break
+        x, P, residual, length, lam = accepted
+        steps += 1
+        convergence.append(residual)
+        if progress:
+            progress(f"newton (lambda {lam:g}, length {length:g}): residual {residual:.2e}")
     P, period = P_of(x)
     residual = residual_of(x, P)
     J = J_of(x)
-    J_check = jacobian(flow, x, scale, eps=10 * eps, max_time=max_time, returns=returns)
+    J_check = jacobian(flow, x, scale, eps=eps / 10, max_time=max_time, returns=returns)
     flow.start(x)
     flow.advance()
     direction = (flow.state() - x) / flow.dt

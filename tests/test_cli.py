@@ -15,9 +15,9 @@ KEYS = {"distance_m", "fell", "fall_time_s", "min_waist_height_ratio", "sim_time
         "wall_time_s", "real_time_factor"}
 
 
-def nmcpg(*args, cwd=None, env=None):
+def nmcpg(*args, cwd=None, env=None, timeout=600):
     return subprocess.run([sys.executable, "-m", "nmcpg_drake.cli", *map(str, args)],
-                          capture_output=True, text=True, cwd=cwd, env=env, timeout=600)
+                          capture_output=True, text=True, cwd=cwd, env=env, timeout=timeout)
 
 
 @pytest.mark.parametrize("terrain", [["--terrain", "flat"], ["--terrain", "slope", "--slope-deg", "-5"],
@@ -129,14 +129,15 @@ def test_analyze_limit_cycle_bad_input(tmp_path):
                     reason="no shipped stage-1 genome")
 def test_analyze_limit_cycle_json(tmp_path):
     out = nmcpg("analyze", "limit-cycle", "stage1", "--settle-time", "6", "--iterations", "2",
-                "--newton-steps", "0", "--json", "--figures", tmp_path)
+                "--secant-steps", "0", "--newton-steps", "0", "--json", "--figures", tmp_path)
     assert out.returncode == 0, out.stderr
     result = json.loads(out.stdout)
     for key in ("period_s", "step_length_m", "speed_mps", "fixed_point_residual",
                 "floquet_multipliers", "max_abs_multiplier", "orbitally_stable",
                 "periodic_orbit_found", "orbit_is_the_walk"):
         assert key in result
-    # Two iterations and no Newton find no fixed point: the verdict must not be "stable".
+    # Two iterations and no refinement find no fixed point: the verdict must not be
+    # "stable".
     assert result["fixed_point_residual"] > 1e-3
     assert not result["periodic_orbit_found"] and not result["orbitally_stable"]
     assert 0.2 < result["period_s"] < 3.0

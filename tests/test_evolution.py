@@ -1,14 +1,17 @@
 """The GA: seeded determinism, resume, worker count and engine independence, stage 2."""
 
+import dataclasses
 import json
 from pathlib import Path
 
 import pytest
 
-from nmcpg_drake.evaluation import DaskEvaluator, LocalEvaluator, SerialEvaluator, evaluate_task
+from nmcpg_drake.evaluation import (DaskEvaluator, FitnessTask, LocalEvaluator, SerialEvaluator,
+                                    evaluate_task)
 from nmcpg_drake.evolution import Evolution, EvolutionConfig, read_checkpoint, read_history
 from nmcpg_drake.genome import Genome, load_genome
 
+DATA = Path(__file__).parent / "data"
 SMALL = dict(population=8, generations=3, duration=3.0, seed=7)
 
 
@@ -47,7 +50,7 @@ def test_outputs(reference):
     assert champion.metadata["fitness"] == result["best"]["fitness"]
     assert champion.metadata["population"] == 8 and champion.metadata["seed"] == 7
     # The champion file reproduces its fitness.
-    fitness, _ = evaluate_task((champion.genome.to_dict(), "neuromodulated", 1, 3.0, 0.0))
+    fitness, _ = evaluate_task(FitnessTask(genome=champion.genome.to_dict(), controller="neuromodulated", stage=1, duration=3.0))
     assert fitness == pytest.approx(result["best"]["fitness"], abs=0)
 
 
@@ -97,7 +100,7 @@ def test_failed_trial_scores_zero_with_reason():
     # A genome whose values are outside the ranges cannot even be built: scored 0, reason kept.
     values = Genome().to_dict()
     values["tau_r"] = -1.0
-    fitness, details = evaluate_task((values, "neuromodulated", 1, 1.0, 0.0))
+    fitness, details = evaluate_task(FitnessTask(genome=values, controller="neuromodulated", stage=1, duration=1.0))
     assert fitness == 0.0
     assert "tau_r" in details["trials"][0]["failure_reason"]
 
@@ -147,19 +150,22 @@ def test_stage1_seeded_from_another_run_with_recurrence_fitness(tmp_path, refere
                                        key=lambda z: -z[0])]
     assert set(state["population"][:2]) <= set(best_first)
     # 1-s trials are too short for a recurrence: P = 1, so each distance is divided by 101.
-    plain = evaluate_task((Genome().to_dict(), "neuromodulated", 1, 1.0, 0.0))[0]
-    scaled = evaluate_task((Genome().to_dict(), "neuromodulated", 1, 1.0, 0.0, 0.01))[0]
+    task = FitnessTask(genome=Genome().to_dict(), controller="neuromodulated", stage=1,
+                       duration=1.0)
+    plain = evaluate_task(task)[0]
+    scaled = evaluate_task(dataclasses.replace(task, recurrence_scale=0.01))[0]
     assert scaled == pytest.approx(plain / 101.0)
 
 
 def test_survival_exponent_weighs_distance_by_time_walked():
     # An earlier stage-2 champion: on flat ground it covers ground, then falls.
     faller = load_genome(Path(__file__).parent / "data" / "diverges_with_tamsi_4ms.json")
-    task = (faller.genome.to_dict(), "neuromodulated", 1, 3.0, 0.0)
+    task = FitnessTask(genome=faller.genome.to_dict(), controller="neuromodulated", stage=1,
+                       duration=3.0)
     plain, details = evaluate_task(task)
     trial = details["trials"][0]
     assert trial["fell"] and plain > 0  # it falls before 3 s, having moved
-    weighted = evaluate_task(task + (0.0, 2.0))[0]
+    weighted = evaluate_task(dataclasses.replace(task, survival_exponent=2.0))[0]
     assert weighted == pytest.approx(plain * (trial["sim_time_s"] / 3.0) ** 2)
 
 
@@ -168,6 +174,22 @@ def test_stage_terrains_follow_the_slope():
     assert [t.slope_deg for t in stage_terrains(2)] == [5.0, -5.0]
     assert [t.slope_deg for t in stage_terrains("monolithic", 2.0)] == [2.0, -2.0]
     assert [t.kind for t in stage_terrains(1, 2.0)] == ["flat"]
+    assert [(t.kind, t.slope_deg) for t in stage_terrains(2, 3.0, include_flat=True)] == [
+        ("flat", 0.0), ("slope", 3.0), ("slope", -3.0)]
+
+
+def test_include_flat_multiplies_in_the_flat_distance():
+    # runs/curriculum_2deg's champion: it walks up and down 2 deg and on flat ground.
+    walker = load_genome(DATA / "slope_walker_2deg.json").genome.to_dict()
+    task = FitnessTask(genome=walker, controller="neuromodulated", stage=2, duration=1.5,
+                       slope_deg=2.0)
+    slopes, details = evaluate_task(task)
+    flat = evaluate_task(dataclasses.replace(task, stage=1))[0]
+    both, both_details = evaluate_task(dataclasses.replace(task, include_flat=True))
+    assert [t["terrain"] for t in both_details["trials"]] == ["flat +0", "slope +2",
+                                                             "slope -2"]
+    assert slopes > 0 and flat > 0
+    assert both == pytest.approx(slopes * flat, rel=1e-12)
     with pytest.raises(ValueError, match="slope_deg must be in"):
         EvolutionConfig(stage="2", slope_deg=0.0).validate()
 
@@ -177,7 +199,8 @@ def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference)
     import shutil
     shutil.copytree(tmp / "ref", tmp_path / "old")
     state = json.loads((tmp_path / "old" / "checkpoint.json").read_text())
-    for field in ("evolve_base", "recurrence_scale", "survival_exponent", "slope_deg"):
+    for field in ("evolve_base", "recurrence_scale", "survival_exponent", "slope_deg",
+                  "include_flat"):
         state["config"].pop(field)
     (tmp_path / "old" / "checkpoint.json").write_text(json.dumps(state))
     config = EvolutionConfig(**dict(SMALL, generations=4))
@@ -197,6 +220,8 @@ def test_bad_config_raises():
         EvolutionConfig(fall_pitch_deg=120).validate()
     with pytest.raises(ValueError, match="evolve_base applies to stage 2"):
         EvolutionConfig(stage="1", evolve_base=True).validate()
+    with pytest.raises(ValueError, match="include_flat applies to stage 2"):
+        EvolutionConfig(stage="1", include_flat=True).validate()
     with pytest.raises(ValueError, match="recurrence_scale must be >= 0"):
         EvolutionConfig(recurrence_scale=-1.0).validate()
     with pytest.raises(ValueError, match="survival_exponent must be >= 0"):
