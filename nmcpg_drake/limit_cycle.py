@@ -15,9 +15,10 @@ The same code serves any system simulated by Drake, through a small :class:`Flow
 * The Jacobian J of P at x* is taken by central differences, step ``eps`` times each
   coordinate's scale; it is recomputed at ``eps / 10`` to check the step (the two agree
   where the map is linear over the step; a contact that starts or ends within the step
-  makes them differ). A perturbation along the flow maps to the same point (J f = 0), so one eigenvalue of J is ~0: the one
-  whose eigenvector is most parallel to the flow direction f is dropped; the others are the
-  Floquet multipliers. The orbit is stable when all lie inside the unit circle.
+  makes them differ). A perturbation along the flow maps to the same point (J f = 0), so
+  one eigenvalue of J is ~0: the one whose eigenvector is most parallel to the flow
+  direction f is dropped; the others are the Floquet multipliers. The orbit is stable when
+  all lie inside the unit circle.
 """
 
 from __future__ import annotations
@@ -146,10 +147,10 @@ def find_limit_cycle(flow: Flow, x0, *, scale=None, max_time: float = 10.0,
     * up to ``secant_steps`` secant steps: the Jacobian of P(x) - x by differences at
       ``coarse_eps`` (default 10 ``eps``), then Broyden's rank-one update after each step
       (one map evaluation a step). A secant over a whole step sees the map's trend where
-      small-scale kinks (a contact starting a plant step sooner or later) make its local
-      derivative a poor guide. Each step is shortened (1, 1/2, ..., 1/64) to the first that
-      lowers the residual; where none does, the Jacobian is taken afresh once, and where
-      that does not help either, the phase ends.
+      the map bends on a small scale (a contact starting a plant step sooner or later, we
+      think) and its local derivative is a poor guide. Each step is shortened (1, 1/2,
+      ..., 1/64) to the first that lowers the residual; where none does, the Jacobian is
+      taken afresh once, and where that does not help either, the phase ends.
     * up to ``newton_steps`` Newton steps in coordinates divided by ``scale``, with the
       Jacobian taken afresh at ``eps`` every step (2n map evaluations): the Newton step,
       then Levenberg-Marquardt steps of growing damping (lambda = 1e-4, 1e-2, 1), each
@@ -157,7 +158,7 @@ def find_limit_cycle(flow: Flow, x0, *, scale=None, max_time: float = 10.0,
       the search ends. Near the orbit this converges quadratically.
 
     Measured on an evolved biped gait: either phase alone stalled (secant at a residual of
-    1.2e-3, Newton at 2e-4 on a kink), while the two in turn reached 1e-13.
+    1.2e-3, Newton at 2e-4), while the two in turn reached 5e-10.
 
     The residual reported is that of the point returned, whatever the outcome, so a failed
     search is visible. ``valid(x)``, if given, says whether a state still belongs to the

@@ -145,7 +145,7 @@ def plot_limit_cycle(analysis: dict, logs: dict, built, out_dir) -> list:
     save_figure(fig, paths[-1])
     fig, ax = plt.subplots(figsize=(5, 3.5))
     ax.semilogy(analysis["convergence"], "o-")
-    ax.set_xlabel("return-map iteration (then Newton steps)")
+    ax.set_xlabel("return-map iteration (then secant and Newton steps)")
     ax.set_ylabel("|P(x) - x| / scale")
     ax.grid(alpha=0.3)
     paths.append(out_dir / "return_map_convergence.png")

@@ -50,7 +50,8 @@ def test_outputs(reference):
     assert champion.metadata["fitness"] == result["best"]["fitness"]
     assert champion.metadata["population"] == 8 and champion.metadata["seed"] == 7
     # The champion file reproduces its fitness.
-    fitness, _ = evaluate_task(FitnessTask(genome=champion.genome.to_dict(), controller="neuromodulated", stage=1, duration=3.0))
+    fitness, _ = evaluate_task(FitnessTask(genome=champion.genome.to_dict(),
+                                           controller="neuromodulated", stage=1, duration=3.0))
     assert fitness == pytest.approx(result["best"]["fitness"], abs=0)
 
 
@@ -100,7 +101,8 @@ def test_failed_trial_scores_zero_with_reason():
     # A genome whose values are outside the ranges cannot even be built: scored 0, reason kept.
     values = Genome().to_dict()
     values["tau_r"] = -1.0
-    fitness, details = evaluate_task(FitnessTask(genome=values, controller="neuromodulated", stage=1, duration=1.0))
+    fitness, details = evaluate_task(FitnessTask(genome=values, controller="neuromodulated",
+                                                 stage=1, duration=1.0))
     assert fitness == 0.0
     assert "tau_r" in details["trials"][0]["failure_reason"]
 
