@@ -482,6 +482,9 @@ def _analyze_limit_cycle(args):
         raise UsageError(f"limit-cycle analysis needs --terrain flat, got {args.terrain!r}")
     if args.returns < 1:
         raise UsageError(f"--returns must be >= 1, got {args.returns}")
+    for name in ("iterations", "secant_steps", "newton_steps"):
+        if getattr(args, name) < 0:
+            raise UsageError(f"--{name.replace('_', '-')} must be >= 0, got {getattr(args, name)}")
     genome_file = resolve_genome(args.genome)
     try:
         result = analyze(genome_file.genome, controller=genome_file.controller,

@@ -140,14 +140,22 @@ def oscillation_period(signal, dt: float) -> float:
 def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "left",
             clearance: float = 0.005, settle_time: float = 20.0, iterations: int = 20,
             newton_steps: int = 6, secant_steps: int = 12, eps: float = 1e-5,
-            returns: int = 1, progress=None) -> dict:
-    """Limit-cycle analysis of a genome's flat-ground gait; a dict of the results."""
+            returns: int = 1, progress=None, near: dict | None = None) -> dict:
+    """Limit-cycle analysis of a genome's flat-ground gait; a dict of the results.
+
+    ``near``, the result of an earlier analysis (of a genome a small change away), starts
+    the search at its fixed point, with its scale and return time, instead of walking
+    ``settle_time`` first: a warm start."""
     built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
                             controller_config=ControllerConfig(log_period=0.0, fused=True))
     flow = BipedFlow(built, genome, foot=foot, clearance=clearance)
-    x0, scale = flow.settle(settle_time)
-    # Land on the section first.
-    x0, _ = return_map(flow, x0, max_time=5.0)
+    if near is None:
+        x0, scale = flow.settle(settle_time)
+        # Land on the section first.
+        x0, _ = return_map(flow, x0, max_time=5.0)
+    else:
+        x0, scale = np.array(near["fixed_point"]), np.array(near["scale"])
+        flow.min_return_time = near["min_return_time_s"]
     cycle = find_limit_cycle(flow, x0, scale=scale, max_time=5.0, iterations=iterations,
                              newton_steps=newton_steps, secant_steps=secant_steps,
                              eps=eps, valid=flow.upright, progress=progress,
@@ -177,6 +185,8 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
                                  and cycle.residual < FIXED_POINT_TOLERANCE),
         "convergence": cycle.convergence,
         "state_size": flow.size,
+        "fixed_point": cycle.fixed_point.tolist(),
+        "scale": scale.tolist(),
         "section_clearance_m": clearance,
         "min_return_time_s": flow.min_return_time,
         "difference_step": eps,

@@ -47,10 +47,36 @@ def test_incline_reading_short(tmp_path):
 
 
 @pytest.mark.parametrize("name", ["flat_gait", "slope_gait", "compound_course", "knockout",
-                                  "push_recovery", "robustness_maps", "incline_reading"])
+                                  "push_recovery", "robustness_maps", "incline_reading",
+                                  "floquet_sensitivity"])
 def test_bad_genome_exits_2(tmp_path, name):
     flag = "--genomes" if name in ("push_recovery", "robustness_maps") else "--genome"
     out = script(name, flag, tmp_path / "missing.json", "--out", tmp_path)
     assert out.returncode == 2
     assert "not found" in out.stderr and "Traceback" not in out.stderr
     assert len(out.stderr.strip().splitlines()) == 1
+
+
+def test_floquet_sensitivity_bad_gene_exits_2(tmp_path):
+    out = script("floquet_sensitivity", "--genes", "tau_r,c_nm1", "--out", tmp_path)
+    assert out.returncode == 2 and "not stage-1 genes: c_nm1" in out.stderr
+    assert len(out.stderr.strip().splitlines()) == 1
+
+
+def test_floquet_neighbours_move_one_grid_step():
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("fs", ANALYSIS / "floquet_sensitivity.py")
+    fs = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(fs)
+    from nmcpg_drake.genome import Genome, decode, encode
+    genome = Genome()
+    rows = list(fs.neighbours(genome, ["tau_r", "feedback_gain"], 2))
+    assert [(name, steps) for name, steps, _ in rows] == [
+        ("tau_r", 2), ("tau_r", -2), ("feedback_gain", 2), ("feedback_gain", -2)]
+    for name, steps, neighbour in rows:
+        # The neighbour is on the GA's grid: encoding and decoding it gives it back.
+        back = decode(encode(neighbour, [name]), [name], base=neighbour)
+        assert getattr(back, name) == pytest.approx(getattr(neighbour, name), abs=1e-12)
+        changed = [f for f in Genome.__dataclass_fields__
+                   if getattr(neighbour, f) != getattr(genome, f)]
+        assert changed == [name]

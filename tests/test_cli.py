@@ -123,6 +123,8 @@ def test_analyze_limit_cycle_bad_input(tmp_path):
     assert out.returncode == 2 and "needs --terrain flat" in out.stderr
     out = nmcpg("analyze", "limit-cycle", tmp_path / "none.json")
     assert out.returncode == 2 and "genome file not found" in out.stderr
+    out = nmcpg("analyze", "limit-cycle", "stage1", "--secant-steps", "-1")
+    assert out.returncode == 2 and "--secant-steps must be >= 0" in out.stderr
 
 
 @pytest.mark.skipif(not (genome_path("example").parent / "stage1.json").exists(),
