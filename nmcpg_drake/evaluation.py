@@ -32,8 +32,8 @@ STAGE_SLOPE_DEG = 5.0  # deg, the study's slopes
 
 def stage_terrains(stage, slope_deg: float = STAGE_SLOPE_DEG, include_flat: bool = False
                    ) -> tuple:
-    """The terrains of a stage's fitness; stages 2 and monolithic on +-slope_deg, after flat
-    ground when ``include_flat``."""
+    """The terrains of a stage's fitness: stage 1 on flat ground; stages 2 and monolithic
+    on +-slope_deg, after flat ground when ``include_flat``."""
     if stage == 1:
         return STAGE_TERRAINS[1]
     slopes = STAGE_TERRAINS[stage] if slope_deg == STAGE_SLOPE_DEG else (
@@ -59,6 +59,7 @@ class FitnessTask:
     @property
     def terrains(self) -> tuple:
         return stage_terrains(self.stage, self.slope_deg, self.include_flat)
+
 
 _RUNNERS: dict = {}  # per process: (controller, terrain key) -> TrialRunner
 
