@@ -7,10 +7,11 @@ up and down (a value the GA can reach), and the neighbour's orbit is searched fr
 genome's fixed point (a warm start: no walk, no iteration; secant steps, then Newton). For
 each neighbour: its residual, its largest multipliers at the difference step and at a
 tenth of it, and whether the orbit is found (residual below 1e-6, the two steps agreeing
-to 1 %). Writes OUT/floquet_sensitivity.json and OUT/floquet_sensitivity.png; with
-``--write-stable``, the found neighbour with the smallest largest multiplier, if that is
-below 1, as OUT/stable_neighbour.json (its metadata says where it came from). One
-neighbour takes one to two minutes on an idle core.
+to 1 %), and up to which size a perturbation of it shrinks over 10 strides. Writes
+OUT/floquet_sensitivity.json and OUT/floquet_sensitivity.png; with ``--write-stable``, the
+found neighbour with the smallest largest multiplier, if that is below 1 and perturbations
+up to 1e-4 of the state's range shrink, as OUT/stable_neighbour.json (its metadata says
+where it came from). One neighbour takes one to two minutes on an idle core.
 """
 
 import dataclasses
@@ -30,6 +31,7 @@ from nmcpg_drake.plots import save_figure  # noqa: E402
 
 FOUND_RESIDUAL = 1e-6  # 1, a neighbour's orbit counts as found below this residual
 CHECK_RTOL = 1e-2  # 1, and when the two difference steps agree this well
+SHRINK_AMPLITUDE = 1e-4  # 1, --write-stable also needs perturbations up to this to shrink
 
 
 @dataclasses.dataclass(kw_only=True)
@@ -96,10 +98,13 @@ def run(*, config: Config) -> dict:
                "fixed_point_residual": result["fixed_point_residual"],
                "max_abs_multiplier": moduli[0], "max_abs_multiplier_check": check[0],
                "second_abs_multiplier": moduli[1], "period_s": result["period_s"],
-               "orbit_found": found}
+               "orbit_found": found,
+               "perturbations_shrink_up_to": result["perturbations_shrink_up_to"]}
         summary["rows"].append(row)
         print(json.dumps(row), flush=True)
-        if found and (best is None or moduli[0] < best[0]["max_abs_multiplier"]):
+        stable = (found and moduli[0] < 1.0
+                  and result["perturbations_shrink_up_to"] >= SHRINK_AMPLITUDE)
+        if stable and (best is None or moduli[0] < best[0]["max_abs_multiplier"]):
             best = (row, neighbour)
     fig, ax = plt.subplots(figsize=(max(6, 0.35 * len(summary["rows"])), 3.5))
     labels = [f"{r['gene']} {r['grid_steps']:+d}" for r in summary["rows"]]
@@ -113,7 +118,7 @@ def run(*, config: Config) -> dict:
     ax.legend(fontsize=8)
     save_figure(fig, out / "floquet_sensitivity.png")
     summary["figures"] = ["floquet_sensitivity.png"]
-    if config.write_stable and best is not None and best[0]["max_abs_multiplier"] < 1.0:
+    if config.write_stable and best is not None:
         row, neighbour = best
         metadata = dict(genome_file.metadata)
         metadata["refined"] = (

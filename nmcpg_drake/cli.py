@@ -522,6 +522,9 @@ def _analyze_limit_cycle(args):
     else:
         print("orbitally stable" if result["orbitally_stable"] else "not stable: a multiplier "
               "lies outside the unit circle")
+        for row in result["perturbation_growth"]:
+            print(f"a perturbation of {row['amplitude']:.0e} of the state's range: x "
+                  f"{row['growth']:.3g} over {row['returns']} strides")
 
 
 # ------------------------------------------------------------------------- report

@@ -25,7 +25,7 @@ from .biped import SOLE_SPHERE_RADIUS_M, waist_height_ratio
 from .builder import ControllerConfig, CpgBipedDiagram
 from .genome import Genome
 from .network import HIP_L, HIP_R
-from .limit_cycle import DrakeFlow, find_limit_cycle, return_map
+from .limit_cycle import DrakeFlow, find_limit_cycle, perturbation_growth, return_map
 from .terrain import TerrainConfig
 from .trial import TrialConfig, TrialRunner
 
@@ -140,8 +140,13 @@ def oscillation_period(signal, dt: float) -> float:
 def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "left",
             clearance: float = 0.005, settle_time: float = 20.0, iterations: int = 20,
             newton_steps: int = 6, secant_steps: int = 12, eps: float = 1e-5,
-            returns: int = 1, progress=None, near: dict | None = None) -> dict:
+            returns: int = 1, progress=None, near: dict | None = None,
+            perturbation_returns: int = 10) -> dict:
     """Limit-cycle analysis of a genome's flat-ground gait; a dict of the results.
+
+    Where a periodic orbit is found, perturbations of 1e-6 ... 1e-3 of the state's range
+    are followed for ``perturbation_returns`` strides (``limit_cycle.perturbation_growth``;
+    0: not done): the multipliers describe the map only where it is smooth.
 
     ``near``, the result of an earlier analysis (of a genome a small change away), starts
     the search at its fixed point, with its scale and return time, instead of walking
@@ -168,6 +173,17 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
     # An orbit found must be the walk: forward progress, the waist up (a robot that fell
     # while the map was iterated can sit on a "stable orbit" of its own).
     walking = bool(flow.upright(cycle.fixed_point) and travel / cycle.period > MIN_WALK_SPEED)
+    found = bool(cycle.residual < FIXED_POINT_TOLERANCE)
+    growth = []
+    if found and perturbation_returns > 0:
+        growth = perturbation_growth(flow, cycle.fixed_point, scale=scale,
+                                     returns_count=perturbation_returns, max_time=5.0,
+                                     valid=flow.upright, returns=returns)
+    shrinking = 0.0  # the largest amplitude up to which every perturbation tried shrank
+    for row in growth:
+        if not row["growth"] < 1.0:
+            break
+        shrinking = row["amplitude"]
     return {
         "period_s": cycle.period,
         "returns": returns,
@@ -179,10 +195,11 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
         "floquet_multipliers_check": [[float(m.real), float(m.imag)]
                                       for m in cycle.multipliers_check],
         "max_abs_multiplier": cycle.max_abs_multiplier,
-        "periodic_orbit_found": bool(cycle.residual < FIXED_POINT_TOLERANCE),
+        "periodic_orbit_found": found,
         "orbit_is_the_walk": walking,
-        "orbitally_stable": bool(cycle.orbitally_stable and walking
-                                 and cycle.residual < FIXED_POINT_TOLERANCE),
+        "orbitally_stable": bool(cycle.orbitally_stable and walking and found),
+        "perturbation_growth": growth,
+        "perturbations_shrink_up_to": shrinking,
         "convergence": cycle.convergence,
         "state_size": flow.size,
         "fixed_point": cycle.fixed_point.tolist(),

@@ -284,6 +284,48 @@ def find_limit_cycle(flow: Flow, x0, *, scale=None, max_time: float = 10.0,
                       jacobian=J, convergence=convergence)
 
 
+def perturbation_growth(flow: Flow, x, *, scale=None, amplitudes=(1e-6, 1e-5, 1e-4, 1e-3),
+                        returns_count: int = 10, max_time: float = 10.0, seed: int = 0,
+                        valid=None, returns: int = 1) -> list[dict]:
+    """What the multipliers promise, tested: from the fixed point x, a perturbation of each
+    amplitude (relative to ``scale``, in a random direction of the seeded generator) is
+    mapped once onto the section, then followed for ``returns_count`` more returns;
+    ``growth`` is the deviation from x (max over coordinates, relative) after them over the
+    deviation after the first. A stable orbit shrinks every small enough perturbation by
+    about max |multiplier| ** returns_count; where the map is smooth only on a smaller
+    scale than the amplitude (contacts), the perturbation can grow whatever the multipliers
+    say. A motion that leaves the ``valid`` set, or reaches no section, counts as growth
+    inf."""
+    x = np.asarray(x, dtype=float)
+    scale = np.ones_like(x) if scale is None else np.asarray(scale, dtype=float)
+    direction = np.random.default_rng(seed).uniform(-1.0, 1.0, len(x))
+    direction /= np.max(np.abs(direction))
+
+    def deviation(y):
+        return float(np.max(np.abs(y - x) / scale))
+
+    rows = []
+    for amplitude in amplitudes:
+        y = x + amplitude * direction * scale
+        first, growth = None, None
+        for _ in range(returns_count + 1):
+            try:
+                y, _ = return_map(flow, y, max_time=max_time, returns=returns)
+            except SectionNotReached:
+                growth = np.inf
+                break
+            if valid is not None and not valid(y):
+                growth = np.inf
+                break
+            if first is None:
+                first = deviation(y)
+        if growth is None:
+            growth = deviation(y) / first if first > 0 else 0.0
+        rows.append({"amplitude": float(amplitude), "returns": returns_count,
+                     "growth": float(growth)})
+    return rows
+
+
 class DrakeFlow(Flow):
     """A Flow over a Drake Simulator: ``get_state`` / ``set_state`` map the analysed state
     vector to and from the simulator's context."""

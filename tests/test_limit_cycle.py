@@ -140,3 +140,20 @@ def test_k_fold_map_has_the_k_period_multiplier():
     assert abs(cycle.multipliers[0]) == pytest.approx(np.exp(-2 * mu * 4 * np.pi / omega),
                                                       rel=1e-3)
     assert cycle.residual < 1e-6
+
+
+def test_perturbation_growth_follows_the_multiplier():
+    from nmcpg_drake.limit_cycle import perturbation_growth
+    mu, omega = 0.5, 2 * np.pi
+    multiplier = np.exp(-2 * mu * 2 * np.pi / omega)
+    stable = perturbation_growth(hopf_flow(mu, omega), [np.sqrt(mu), 0.0],
+                                 amplitudes=(1e-4, 1e-2), returns_count=2,
+                                 max_time=3 * 2 * np.pi / omega)
+    # Once on the section (y = 0), the perturbation is radial, and it shrinks by the
+    # multiplier each return.
+    for row in stable:
+        assert row["growth"] == pytest.approx(multiplier ** 2, rel=2e-2)
+    unstable = perturbation_growth(hopf_flow(mu, omega, sign=-1.0), [np.sqrt(mu), 0.0],
+                                   amplitudes=(1e-4,), returns_count=2,
+                                   max_time=3 * 2 * np.pi / omega)
+    assert unstable[0]["growth"] == pytest.approx(1 / multiplier ** 2, rel=2e-2)

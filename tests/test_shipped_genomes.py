@@ -39,3 +39,8 @@ def test_stage1_gait_is_a_periodic_orbit():
               for key in ("floquet_multipliers", "floquet_multipliers_check")]
     np.testing.assert_allclose(moduli[0], moduli[1], rtol=1e-2)
     assert result["orbitally_stable"] == (result["max_abs_multiplier"] < 1.0)
+    # Perturbations of the orbit were followed, and the verdict on them is consistent.
+    growth = result["perturbation_growth"]
+    assert [row["amplitude"] for row in growth] == [1e-6, 1e-5, 1e-4, 1e-3]
+    shrink = result["perturbations_shrink_up_to"]
+    assert all(row["growth"] < 1 for row in growth if row["amplitude"] <= shrink)
