@@ -15,9 +15,9 @@ The same code serves any system simulated by Drake, through a small :class:`Flow
 * The Jacobian J of P at x* is taken by central differences, step ``eps`` times each
   coordinate's scale; it is recomputed at ``eps / 10`` to check the step (the two agree
   where the map is linear over the step; a contact that starts or ends within the step
-  makes them differ). A perturbation along the flow maps to the same point (J f = 0), so
-  one eigenvalue of J is ~0: the one whose eigenvector is most parallel to the flow
-  direction f is dropped; the others are the Floquet multipliers. The orbit is stable when
+  makes them differ). A perturbation along the flow maps to the same point (J f = 0), and
+  every image lies on the section, so one eigenvalue of J is 0: the one of least modulus
+  is dropped (``floquet_multipliers``); the others are the Floquet multipliers. The orbit is stable when
   all lie inside the unit circle.
 """
 
@@ -122,15 +122,20 @@ def jacobian(flow, x, scale, *, eps, max_time, returns: int = 1) -> np.ndarray:
     return J
 
 
-def floquet_multipliers(J: np.ndarray, flow_direction: np.ndarray) -> np.ndarray:
-    """Eigenvalues of J without the one along the flow, largest modulus first."""
-    values, vectors = np.linalg.eig(J)
-    f = flow_direction / np.linalg.norm(flow_direction)
-    alignment = np.abs(f @ vectors) / np.linalg.norm(vectors, axis=0)
-    keep = np.ones(len(values), bool)
-    keep[int(np.argmax(alignment))] = False
-    values = values[keep]
-    return values[np.argsort(-np.abs(values))]
+def floquet_multipliers(J: np.ndarray) -> np.ndarray:
+    """Eigenvalues of the return map's Jacobian J on the full state without the one of the
+    flow direction, largest modulus first.
+
+    P maps every state onto the section, so J maps everything into the section's tangent
+    space T, and J f = 0 for the flow direction f. The eigenvalues of J are therefore those
+    of J restricted to T (the Floquet multipliers) and one more, exactly 0: the one dropped
+    is the eigenvalue of least modulus. (Were another multiplier ~0 as well, the two are
+    the same to within the differences' error.) Dropping instead the eigenvalue whose
+    eigenvector lies closest to f, as this did until 2026-12-14, fails where f is nearly
+    tangent to the section: measured on a biped gait, it dropped a multiplier of 1.56."""
+    values = np.linalg.eigvals(J)
+    values = values[np.argsort(-np.abs(values))]
+    return values[:-1]
 
 
 def find_limit_cycle(flow: Flow, x0, *, scale=None, max_time: float = 10.0,
@@ -275,12 +280,9 @@ def find_limit_cycle(flow: Flow, x0, *, scale=None, max_time: float = 10.0,
     residual = residual_of(x, P)
     J = J_of(x)
     J_check = jacobian(flow, x, scale, eps=eps / 10, max_time=max_time, returns=returns)
-    flow.start(x)
-    flow.advance()
-    direction = (flow.state() - x) / flow.dt
     return LimitCycle(fixed_point=x, period=period, residual=residual,
-                      multipliers=floquet_multipliers(J, direction),
-                      multipliers_check=floquet_multipliers(J_check, direction),
+                      multipliers=floquet_multipliers(J),
+                      multipliers_check=floquet_multipliers(J_check),
                       jacobian=J, convergence=convergence)
 
 

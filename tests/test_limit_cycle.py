@@ -157,3 +157,16 @@ def test_perturbation_growth_follows_the_multiplier():
                                    amplitudes=(1e-4,), returns_count=2,
                                    max_time=3 * 2 * np.pi / omega)
     assert unstable[0]["growth"] == pytest.approx(1 / multiplier ** 2, rel=2e-2)
+
+
+def test_floquet_multipliers_drop_the_flow_eigenvalue_not_a_multiplier():
+    from nmcpg_drake.limit_cycle import floquet_multipliers
+    # A return map's Jacobian on the full state: J f = 0 for the flow direction f, and its
+    # range lies in the section's tangent space (normal n). Q projects along f onto it.
+    n = np.array([0.0, 0.0, 1.0])
+    f = np.array([1.0, 0.0, 0.01])  # nearly tangent to the section
+    Q = np.eye(3) - np.outer(f, n) / (n @ f)
+    J = Q @ np.diag([1.5, 0.5, 0.3]) @ Q
+    # On the tangent space (e1, e2) J acts as diag(1.5, 0.5): those are the multipliers,
+    # though the eigenvector of 1.5 (e1) lies within 0.6 deg of f.
+    np.testing.assert_allclose(np.abs(floquet_multipliers(J)), [1.5, 0.5], rtol=1e-12)
