@@ -17,8 +17,8 @@ The same code serves any system simulated by Drake, through a small :class:`Flow
   where the map is linear over the step; a contact that starts or ends within the step
   makes them differ). A perturbation along the flow maps to the same point (J f = 0), and
   every image lies on the section, so one eigenvalue of J is 0: the one of least modulus
-  is dropped (``floquet_multipliers``); the others are the Floquet multipliers. The orbit is stable when
-  all lie inside the unit circle.
+  is dropped (``floquet_multipliers``); the others are the Floquet multipliers. The
+  orbit is stable when all lie inside the unit circle.
 """
 
 from __future__ import annotations
