@@ -238,14 +238,19 @@ class CpgBipedDiagram:
     def push_port(self):
         return self.diagram.get_input_port(self.push_port_index)
 
-    def params_for(self, genome: Genome, *, knockout=()) -> ControllerParams:
+    def params_for(self, genome: Genome, *, knockout=(), hip_default_weights=None
+                   ) -> ControllerParams:
         cc = self.controller_config
         cocontraction = (np.full(7, cc.cocontraction) if cc.use_cocontraction else None)
-        return controller_params(genome, knockout=knockout, cocontraction=cocontraction)
+        return controller_params(genome, knockout=knockout, cocontraction=cocontraction,
+                                 hip_default_weights=hip_default_weights)
 
-    def set_genome(self, context, genome: Genome, *, knockout=()) -> None:
-        """Writes a genome's parameters into every system's context."""
-        params = self.params_for(genome, knockout=knockout)
+    def set_genome(self, context, genome: Genome, *, knockout=(), hip_default_weights=None
+                   ) -> None:
+        """Writes a genome's parameters into every system's context (``knockout`` and
+        ``hip_default_weights`` as in ``controller.controller_params``)."""
+        params = self.params_for(genome, knockout=knockout,
+                                 hip_default_weights=hip_default_weights)
         if self.controller_config.fused:
             controller = self.systems["controller"]
             controller.set_params(controller.GetMyMutableContextFromRoot(context), params)

@@ -93,6 +93,12 @@ def _add_evolve(sub):
     p.add_argument("--recurrence-scale", type=float,
                    help="> 0: each trial's distance divided by 1 + P / this, P the walk's "
                         "recurrence error (0: periodic; ours); default 0: off")
+    p.add_argument("--graded-step-deg", type=float,
+                   help="> 0: stage 2 / monolithic use the graded fitness (ours): flat, then "
+                        "+-step, +-2 step, ... up to +-slope, in order until the first level "
+                        "not passed; fitness = levels passed + that level's credit")
+    p.add_argument("--pass-distance", type=float,
+                   help="graded fitness: a level's pass distance, m (default 3)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_evolve)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 
@@ -13,7 +14,7 @@ from .genome import Genome
 from .hip_feedback import HipFeedbackParams
 from .incline_feedback import InclineFeedbackParams
 from .matsuoka import MatsuokaParams
-from .network import CONNECTIVITY, per_neuron, weight_matrix
+from .network import CONNECTIVITY, HIP_L, HIP_R, ext, flex, per_neuron, weight_matrix
 from .receptor_synapses import ReceptorParams
 
 EFFORT_LIMITS = np.array([30.0, 40.0, 40.0, 40.0, 40.0, 20.0, 20.0])  # N m, as the URDF
@@ -36,8 +37,10 @@ class ControllerParams:
 
 
 def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
-                      cocontraction=None) -> ControllerParams:
-    """Parameters of every controller system; ``knockout`` lists NM numbers (1-4) removed."""
+                      cocontraction=None, hip_default_weights=None) -> ControllerParams:
+    """Parameters of every controller system; ``knockout`` lists NM numbers (1-4) removed;
+    ``hip_default_weights`` (ext, flex), if given, replaces both hips' w_d (any real value:
+    the weights the receptors could reach, beyond the gene's range)."""
     for k in knockout:
         if k not in (1, 2, 3, 4):
             raise ValueError(f"knock-out takes NM numbers 1-4, got {k!r}")
@@ -45,6 +48,12 @@ def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
     cpg = MatsuokaParams(tau_r=genome.tau_r, tau_a=genome.tau_a, b=genome.b, bias=genome.bias,
                          weights=weight_matrix(values, connectivity))
     default_weights = per_neuron(per_joint(genome, "wd", "_ext"), per_joint(genome, "wd", "_flex"))
+    if hip_default_weights is not None:
+        w_ext, w_flex = (float(w) for w in hip_default_weights)
+        if not (math.isfinite(w_ext) and math.isfinite(w_flex)):
+            raise ValueError(f"hip default weights must be finite, got {hip_default_weights}")
+        default_weights[[ext(HIP_L), ext(HIP_R)]] = w_ext
+        default_weights[[flex(HIP_L), flex(HIP_R)]] = w_flex
     return ControllerParams(
         cpg=cpg,
         hip_feedback=HipFeedbackParams(gain=genome.feedback_gain),

@@ -17,6 +17,8 @@ import os
 import threading
 import time
 
+import numpy as np
+
 from .genome import Genome
 from .terrain import TerrainConfig
 from .trial import TrialConfig, TrialRunner
@@ -42,6 +44,49 @@ def stage_terrains(stage, slope_deg: float = STAGE_SLOPE_DEG, include_flat: bool
     return (STAGE_TERRAINS[1] + slopes) if include_flat else slopes
 
 
+def graded_terrains(slope_deg: float, step_deg: float) -> tuple:
+    """The levels of the graded fitness: flat ground, then +-step, +-2 step, ... up to
+    +-slope_deg (always included), each uphill before downhill."""
+    if not 0 < step_deg <= slope_deg:
+        raise ValueError(f"graded step must be in (0, {slope_deg}] deg, got {step_deg}")
+    magnitudes = list(np.arange(1, int(slope_deg / step_deg + 1e-9) + 1) * step_deg)
+    if slope_deg - magnitudes[-1] > 1e-9:
+        magnitudes.append(slope_deg)
+    levels = [TerrainConfig(kind="flat")]
+    for m in magnitudes:
+        levels += [TerrainConfig(kind="slope", slope_deg=float(m)),
+                   TerrainConfig(kind="slope", slope_deg=-float(m))]
+    return tuple(levels)
+
+
+def trial_score(distance_m: float, time_s: float, duration: float, pass_distance: float
+                ) -> float:
+    """A graded trial's credit in [0, 1]: (time walked / duration) x the distance as a
+    fraction of ``pass_distance``, each clipped to [0, 1]; 1 only for a trial that lasted
+    and went far enough."""
+    time_part = min(1.0, max(0.0, time_s / duration))
+    return time_part * min(1.0, max(0.0, distance_m / pass_distance))
+
+
+def graded_fitness(trials, *, duration: float, pass_distance: float) -> float:
+    """The graded fitness of trials walked level by level (``graded_terrains`` order),
+    each a dict with distance_m, sim_time_s, fell and failed: the number of levels passed
+    before the first failure (a pass: no fall, no failure, distance >= pass_distance),
+    plus that failure's ``trial_score``. With every given level passed it adds
+    1 - pass_distance / (the shortest distance), in [0, 1): how far the weakest walk went.
+    """
+    passed = 0
+    for trial in trials:
+        if trial.get("failed"):
+            return float(passed)
+        score = trial_score(trial["distance_m"], trial["sim_time_s"], duration,
+                            pass_distance)
+        if trial["fell"] or trial["distance_m"] < pass_distance:
+            return passed + score
+        passed += 1
+    return passed + 1.0 - pass_distance / min(t["distance_m"] for t in trials)
+
+
 @dataclasses.dataclass(frozen=True, kw_only=True)
 class FitnessTask:
     """One individual's evaluation (picklable: it travels to pool and Dask workers)."""
@@ -55,9 +100,14 @@ class FitnessTask:
     survival_exponent: float = 0.0  # 1, >= 0; 0: off (the study's fitness)
     slope_deg: float = STAGE_SLOPE_DEG  # deg, stages 2 and monolithic walk +- this
     include_flat: bool = False  # stages 2 and monolithic: flat ground is a trial too
+    graded_step_deg: float = 0.0  # deg, > 0: the graded fitness over graded_terrains
+    #                               (slope_deg, this); 0: off (the product of distances)
+    pass_distance: float = 3.0  # m, > 0: a graded level's pass distance
 
     @property
     def terrains(self) -> tuple:
+        if self.graded_step_deg > 0:
+            return graded_terrains(self.slope_deg, self.graded_step_deg)
         return stage_terrains(self.stage, self.slope_deg, self.include_flat)
 
 
@@ -78,10 +128,14 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
     """Fitness of one individual: the product of its (non-negative) trial distances, each
     times 1 / (1 + P / recurrence_scale) when the task gives a recurrence_scale > 0 (P the
     trial's ``recurrence``: 0 for a periodic walk, 1 for a fall), and times
-    (time walked / duration) ** survival_exponent when that is > 0."""
+    (time walked / duration) ** survival_exponent when that is > 0.
+
+    With ``graded_step_deg`` > 0 it is instead the :func:`graded_fitness` of the levels
+    of :func:`graded_terrains`, walked in order until the first one not passed."""
     fitness = 1.0
     details = {"trials": []}
     duration = task.duration
+    graded = task.graded_step_deg > 0
     for terrain in task.terrains:
         try:
             genome = Genome(**task.genome)
@@ -90,15 +144,25 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
         except Exception as e:  # one bad individual never stops a run
             details["trials"].append({"terrain": terrain.kind, "failed": True,
                                       "failure_reason": f"{type(e).__name__}: {e}"})
+            if graded:
+                return graded_fitness(details["trials"], duration=duration,
+                                      pass_distance=task.pass_distance), details
             return 0.0, details
         summary = result.summary()
         summary["terrain"] = f"{terrain.kind} {terrain.slope_deg:+g}"
         details["trials"].append(summary)
+        if graded:
+            if result.failed or result.fell or result.distance_m < task.pass_distance:
+                break
+            continue
         fitness *= max(0.0, result.distance_m) if not result.failed else 0.0
         if task.recurrence_scale > 0:
             fitness /= 1.0 + result.recurrence / task.recurrence_scale
         if task.survival_exponent > 0:
             fitness *= min(1.0, result.sim_time_s / duration) ** task.survival_exponent
+    if graded:
+        fitness = graded_fitness(details["trials"], duration=duration,
+                                 pass_distance=task.pass_distance)
     return float(fitness), details
 
 

@@ -76,6 +76,12 @@ class EvolutionConfig:
     #                 fall scores less than a walk); 0: off, the study's fitness
     include_flat: bool = False  # stage 2 / monolithic: flat ground is a third trial of the
     #                             fitness, D_flat x D_up x D_down (ours: keep the flat gait)
+    graded_step_deg: float = 0.0  # deg, [0, slope_deg]; > 0: stage 2 / monolithic use the
+    #                 graded fitness (ours): flat ground, then +-step, +-2 step, ... up to
+    #                 +-slope_deg, walked in that order until the first level not passed
+    #                 (a fall, or under pass_distance); fitness = levels passed + that
+    #                 level's credit; 0: off
+    pass_distance: float = 3.0  # m, > 0: a graded level's pass distance (#3's must-show)
 
     def validate(self) -> None:
         if self.stage not in STAGES:
@@ -104,6 +110,18 @@ class EvolutionConfig:
             raise ValueError(f"slope_deg must be in (0, 30], got {self.slope_deg}")
         if not self.survival_exponent >= 0:
             raise ValueError(f"survival_exponent must be >= 0, got {self.survival_exponent}")
+        if not 0 <= self.graded_step_deg <= self.slope_deg:
+            raise ValueError(f"graded_step_deg must be in [0, slope_deg = {self.slope_deg}], "
+                             f"got {self.graded_step_deg}")
+        if self.graded_step_deg > 0:
+            if self.stage == "1":
+                raise ValueError("graded_step_deg applies to stage 2 and monolithic runs only")
+            for name in ("include_flat", "survival_exponent", "recurrence_scale"):
+                if getattr(self, name):
+                    raise ValueError(f"the graded fitness (graded_step_deg > 0) has its own "
+                                     f"terms: {name} must be off")
+        if not self.pass_distance > 0:
+            raise ValueError(f"pass_distance must be > 0 m, got {self.pass_distance}")
 
     @property
     def stage_key(self):
@@ -206,7 +224,8 @@ class Evolution:
                     fall_pitch=math.radians(cfg.fall_pitch_deg),
                     recurrence_scale=cfg.recurrence_scale,
                     survival_exponent=cfg.survival_exponent, slope_deg=cfg.slope_deg,
-                    include_flat=cfg.include_flat)
+                    include_flat=cfg.include_flat, graded_step_deg=cfg.graded_step_deg,
+                    pass_distance=cfg.pass_distance)
         for key, result in zip(todo, self.evaluator.map(list(todo.values()))):
             self._cache[key] = result
         results = [self._cache[key] for key in keys]

@@ -41,6 +41,9 @@ class TrialConfig:
     forward_velocity: float = 0.3  # m/s, initial speed of the whole robot along the ground
     push: PushConfig | None = None
     knockout: list[int] = dataclasses.field(default_factory=list)  # NMs (1-4) removed
+    hip_default_weights: list[float] = dataclasses.field(default_factory=list)  # 1, [] or
+    #   [ext, flex]: both hips' default external-input weights w_d instead of the genome's
+    #   (any finite value: the weights the receptors can reach; analysis only)
 
     def validate(self) -> None:
         if not (math.isfinite(self.duration) and self.duration > 0):
@@ -52,6 +55,10 @@ class TrialConfig:
         if self.push is not None and not 0 <= self.push.start < self.push.end:
             raise ValueError(f"push window must satisfy 0 <= start < end, got "
                              f"[{self.push.start}, {self.push.end}]")
+        if len(self.hip_default_weights) not in (0, 2) or not all(
+                math.isfinite(w) for w in self.hip_default_weights):
+            raise ValueError(f"hip_default_weights takes [] or two finite weights [ext, flex], "
+                             f"got {self.hip_default_weights}")
         for k in self.knockout:
             if k not in (1, 2, 3, 4):
                 raise ValueError(f"knock-out takes NM numbers 1-4, got {k!r}")
@@ -114,7 +121,8 @@ class TrialRunner:
     def reset(self, genome: Genome, config: TrialConfig) -> None:
         built, context = self.built, self.context
         built.diagram.SetDefaultContext(context)
-        built.set_genome(context, genome, knockout=config.knockout)
+        built.set_genome(context, genome, knockout=config.knockout,
+                         hip_default_weights=config.hip_default_weights or None)
         slope = float(built.terrain.slope_at(0.0))
         built.biped.set_pose(context, joint_angles=initial_joint_angles(config, slope),
                              forward_velocity=config.forward_velocity)

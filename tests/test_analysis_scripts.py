@@ -48,7 +48,7 @@ def test_incline_reading_short(tmp_path):
 
 @pytest.mark.parametrize("name", ["flat_gait", "slope_gait", "compound_course", "knockout",
                                   "push_recovery", "robustness_maps", "incline_reading",
-                                  "floquet_sensitivity"])
+                                  "floquet_sensitivity", "modulation_reach"])
 def test_bad_genome_exits_2(tmp_path, name):
     flag = "--genomes" if name in ("push_recovery", "robustness_maps") else "--genome"
     out = script(name, flag, tmp_path / "missing.json", "--out", tmp_path)
@@ -80,3 +80,26 @@ def test_floquet_neighbours_move_one_grid_step():
         changed = [f for f in Genome.__dataclass_fields__
                    if getattr(neighbour, f) != getattr(genome, f)]
         assert changed == [name]
+
+
+@pytest.mark.skipif(not SHIPPED, reason="no shipped genomes")
+def test_modulation_reach_short(tmp_path):
+    out = script("modulation_reach", "--genome", "stage1", "--slopes", "5", "--levels", "2",
+                 "--duration", "1", "--out", tmp_path)
+    assert out.returncode == 0, out.stderr
+    data = json.loads((tmp_path / "modulation_reach.json").read_text())
+    w_d = data["default_weights"]
+    # The receptors' reach: w_d + c, c in [-1.5, 4].
+    assert data["ext_levels"] == pytest.approx([w_d["ext"] - 1.5, w_d["ext"] + 4.0])
+    assert data["flex_levels"] == pytest.approx([w_d["flex"] - 1.5, w_d["flex"] + 4.0])
+    (slope,) = data["slopes"]
+    assert slope["slope_deg"] == 5.0 and slope["pairs"] == 4 and len(slope["rows"]) == 4
+    # 1-s trials cannot go 3 m: none walks.
+    assert slope["pairs_that_walk"] == 0
+    assert {(r["w_ext"], r["w_flex"]) for r in slope["rows"]} == {
+        (e, f) for e in data["ext_levels"] for f in data["flex_levels"]}
+    assert (tmp_path / "modulation_reach.png").exists()
+    for args, message in ((("--levels", "1"), "--levels must be >= 2"),
+                          (("--slopes", "up"), "comma-separated")):
+        out = script("modulation_reach", *args, "--out", tmp_path)
+        assert out.returncode == 2 and message in out.stderr

@@ -161,6 +161,8 @@ CASES = [
      TrialConfig(duration=2.0, push=PushConfig(force=30.0, start=0.5, end=0.8))),
     ("neuromodulated", dict(kind="slope", slope_deg=-5.0), ACTIVE_NM,
      TrialConfig(duration=2.0, knockout=[1])),
+    ("neuromodulated", dict(kind="slope", slope_deg=5.0), ACTIVE_NM,
+     TrialConfig(duration=2.0, hip_default_weights=[3.5, -0.5])),
     ("monolithic", dict(kind="slope", slope_deg=-5.0), dict(signal=1, w_e=5.0, w_f=2.0),
      TrialConfig(duration=2.0)),
 ]

@@ -125,6 +125,27 @@ def test_compound_course_distance_is_along_the_ground(example_genome):
     assert result.distance_m > 0  # starts with 0.3 m/s forward
 
 
+def test_hip_default_weights_replace_the_genomes(example_genome):
+    from nmcpg_drake.network import HIP_L, HIP_R, ext, flex
+    genome = example_genome.replace(c_nm1=0.0, c_nm2=0.0, c_nm3=0.0, c_nm4=0.0)
+    built = CpgBipedDiagram(controller_config=ControllerConfig(log_period=0.01, fused=True))
+    runner = TrialRunner(built)
+    own = runner.run(genome, TrialConfig(duration=1.0))
+    same = runner.run(genome, TrialConfig(duration=1.0, hip_default_weights=[
+        genome.wd_hip_ext, genome.wd_hip_flex]))
+    np.testing.assert_array_equal(same.logs["plant_state"], own.logs["plant_state"])
+    moved = runner.run(genome, TrialConfig(duration=1.0, hip_default_weights=[3.5, -0.5]))
+    # No NM has a concentration, so the logged weights are the given ones throughout
+    # (outside the gene's [0, 2]: the receptors' reach), and the other synapses keep w_d.
+    weights = moved.logs["weights"]
+    np.testing.assert_array_equal(weights[[ext(HIP_L), ext(HIP_R)]], 3.5)
+    np.testing.assert_array_equal(weights[[flex(HIP_L), flex(HIP_R)]], -0.5)
+    others = [i for i in range(14) if i not in (ext(HIP_L), ext(HIP_R), flex(HIP_L),
+                                                flex(HIP_R))]
+    np.testing.assert_array_equal(weights[others], own.logs["weights"][others])
+    assert not np.allclose(moved.logs["plant_state"], own.logs["plant_state"])
+
+
 def test_bad_trial_config_raises(runner, example_genome):
     with pytest.raises(ValueError, match="duration must be > 0"):
         runner.run(example_genome, TrialConfig(duration=-1.0))
@@ -134,6 +155,10 @@ def test_bad_trial_config_raises(runner, example_genome):
         runner.run(example_genome, TrialConfig(knockout=[5]))
     with pytest.raises(ValueError, match="fall_pitch must be in"):
         runner.run(example_genome, TrialConfig(fall_pitch=-0.1))
+    with pytest.raises(ValueError, match="hip_default_weights takes"):
+        runner.run(example_genome, TrialConfig(hip_default_weights=[1.0]))
+    with pytest.raises(ValueError, match="hip_default_weights takes"):
+        runner.run(example_genome, TrialConfig(hip_default_weights=[1.0, float("nan")]))
     with pytest.raises(ValueError, match="unknown controller"):
         CpgBipedDiagram(controller="pid")
 

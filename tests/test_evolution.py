@@ -196,13 +196,77 @@ def test_include_flat_multiplies_in_the_flat_distance():
         EvolutionConfig(stage="2", slope_deg=0.0).validate()
 
 
+def test_graded_terrains_climb_in_steps_up_to_the_slope():
+    from nmcpg_drake.evaluation import graded_terrains
+    assert [(t.kind, t.slope_deg) for t in graded_terrains(2.0, 1.0)] == [
+        ("flat", 0.0), ("slope", 1.0), ("slope", -1.0), ("slope", 2.0), ("slope", -2.0)]
+    # The slope itself is always a level, after the steps below it.
+    assert [t.slope_deg for t in graded_terrains(5.0, 2.0)] == [0.0, 2.0, -2.0, 4.0, -4.0,
+                                                                  5.0, -5.0]
+    with pytest.raises(ValueError, match="graded step must be in"):
+        graded_terrains(5.0, 6.0)
+
+
+def test_graded_fitness_by_hand():
+    from nmcpg_drake.evaluation import graded_fitness
+    walk = dict(distance_m=12.0, sim_time_s=30.0, fell=False, failed=False)
+    short = dict(distance_m=1.5, sim_time_s=30.0, fell=False, failed=False)
+    fall = dict(distance_m=6.0, sim_time_s=7.5, fell=True, failed=False)
+    back = dict(distance_m=-0.6, sim_time_s=1.2, fell=True, failed=False)
+    grade = lambda trials: graded_fitness(trials, duration=30.0, pass_distance=3.0)
+    assert grade([fall]) == pytest.approx(0.25)  # a quarter of the time, far enough
+    assert grade([walk, short]) == pytest.approx(1.5)  # lasted, half the pass distance
+    assert grade([walk, walk, back]) == 2.0  # walked backwards: no credit
+    assert grade([walk, dict(failed=True)]) == 1.0
+    # Every level passed: plus 1 - 3 m / the shortest walk.
+    assert grade([walk, dict(walk, distance_m=4.0)]) == pytest.approx(2.0 + 1.0 - 3.0 / 4.0)
+
+
+def test_graded_fitness_walks_the_levels_until_the_first_not_passed():
+    # runs/curriculum_2deg's champion walks 1.5 s on flat ground and +-1, +-2 deg.
+    walker = load_genome(DATA / "slope_walker_2deg.json").genome.to_dict()
+    task = FitnessTask(genome=walker, controller="neuromodulated", stage=2, duration=1.5,
+                       slope_deg=2.0, graded_step_deg=1.0, pass_distance=0.3)
+    fitness, details = evaluate_task(task)
+    # The oracle: the same genome's trials one by one through the product fitness.
+    distances = []
+    for terrains in ((1, 0.0), (2, 1.0), (2, 2.0)):
+        stage, slope = terrains
+        plain = FitnessTask(genome=walker, controller="neuromodulated", stage=stage,
+                            duration=1.5, slope_deg=slope if slope else 5.0)
+        for trial in evaluate_task(plain)[1]["trials"]:
+            distances.append((trial["distance_m"], trial["fell"], trial["sim_time_s"]))
+    expected, walked = 0.0, 0
+    for distance, fell, time_s in distances:
+        walked += 1
+        if fell or distance < 0.3:
+            expected += min(1, time_s / 1.5) * min(1, max(0, distance / 0.3))
+            break
+        expected += 1
+    else:
+        expected += 1 - 0.3 / min(d for d, _, _ in distances)
+    assert len(details["trials"]) == walked
+    assert [t["terrain"] for t in details["trials"]] == [
+        "flat +0", "slope +1", "slope -1", "slope +2", "slope -2"][:walked]
+    assert fitness == pytest.approx(expected, rel=1e-12)
+    assert fitness > 1  # it passes flat ground at least
+    with pytest.raises(ValueError, match="graded fitness .* include_flat must be off"):
+        EvolutionConfig(stage="2", graded_step_deg=1.0, include_flat=True).validate()
+    with pytest.raises(ValueError, match="graded_step_deg must be in"):
+        EvolutionConfig(stage="2", graded_step_deg=6.0).validate()
+    with pytest.raises(ValueError, match="applies to stage 2"):
+        EvolutionConfig(stage="1", graded_step_deg=1.0).validate()
+    with pytest.raises(ValueError, match="pass_distance must be > 0"):
+        EvolutionConfig(stage="2", pass_distance=0.0).validate()
+
+
 def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference):
     tmp, first = reference
     import shutil
     shutil.copytree(tmp / "ref", tmp_path / "old")
     state = json.loads((tmp_path / "old" / "checkpoint.json").read_text())
     for field in ("evolve_base", "recurrence_scale", "survival_exponent", "slope_deg",
-                  "include_flat"):
+                  "include_flat", "graded_step_deg", "pass_distance"):
         state["config"].pop(field)
     (tmp_path / "old" / "checkpoint.json").write_text(json.dumps(state))
     config = EvolutionConfig(**dict(SMALL, generations=4))

@@ -1,0 +1,115 @@
+"""What the study's stage 2 can reach (beyond the study): the genome's gait walked on each
+slope with both hips' external-input weights held at every pair of a grid.
+
+Stage 2 changes nothing but those weights: w = w_d + c_NMk(t) (eq 6), R1 / R3 on the hip
+extensors' synapses, R2 / R4 on the flexors'. One NM of each sign of the incline is active
+at a time, and c_NMk lies in [-1.5, 4], so a weight can be set anywhere in
+[w_d - 1.5, w_d + 4]. Held constant for a whole trial (the best case for a uniform slope:
+no switching), each grid pair is walked ``duration`` s on each slope; the genome's own NM
+genes are left as they are (a stage-1 genome has none). If no pair walks a slope for the
+whole trial, no neuromodulation on this gait can, unless switching during a stride does
+what no constant weight does. Writes OUT/modulation_reach.json and OUT/modulation_reach.png
+(time walked over the grid, one panel per slope).
+"""
+
+import dataclasses
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram  # noqa: E402
+from nmcpg_drake.experiments import load, script_main, write_json  # noqa: E402
+from nmcpg_drake.genome import gene_range  # noqa: E402
+from nmcpg_drake.plots import save_figure  # noqa: E402
+from nmcpg_drake.terrain import TerrainConfig  # noqa: E402
+from nmcpg_drake.trial import TrialConfig, TrialRunner  # noqa: E402
+
+C_MIN, C_MAX = gene_range("c_nm1")  # 1, the NM concentrations' range (all four alike)
+
+
+@dataclasses.dataclass(kw_only=True)
+class Config:
+    genome: str = "stage1"  # a shipped name or a genome file
+    slopes: str = "5,-5"  # deg, comma-separated, uphill +
+    levels: int = 12  # grid levels per weight over [w_d + C_MIN, w_d + C_MAX], >= 2
+    duration: float = 30.0  # s per trial, > 0
+    pass_distance: float = 3.0  # m, a trial that lasts and goes this far walks the slope
+    out: str = "out/analysis"
+
+
+def parse_slopes(text: str) -> list[float]:
+    try:
+        return [float(s) for s in text.split(",")]
+    except ValueError:
+        raise ValueError(f"--slopes takes comma-separated degrees, got {text!r}") from None
+
+
+def weight_levels(w_d: float, levels: int) -> np.ndarray:
+    """The grid of one hip weight: ``levels`` values over [w_d + C_MIN, w_d + C_MAX]."""
+    return np.linspace(w_d + C_MIN, w_d + C_MAX, levels)
+
+
+def run(*, config: Config) -> dict:
+    if config.levels < 2:
+        raise ValueError(f"--levels must be >= 2, got {config.levels}")
+    if not config.duration > 0:
+        raise ValueError(f"--duration must be > 0 s, got {config.duration}")
+    slopes = parse_slopes(config.slopes)
+    genome_file = load(config.genome)
+    genome = genome_file.genome
+    ext_levels = weight_levels(genome.wd_hip_ext, config.levels)
+    flex_levels = weight_levels(genome.wd_hip_flex, config.levels)
+    out = Path(config.out)
+    out.mkdir(parents=True, exist_ok=True)
+    summary = {"genome": config.genome, "duration_s": config.duration,
+               "default_weights": {"ext": genome.wd_hip_ext, "flex": genome.wd_hip_flex},
+               "ext_levels": ext_levels.tolist(), "flex_levels": flex_levels.tolist(),
+               "slopes": []}
+    fig, axes = plt.subplots(1, len(slopes), figsize=(4.2 * len(slopes), 3.8), squeeze=False)
+    for ax, slope in zip(axes[0], slopes):
+        built = CpgBipedDiagram(controller=genome_file.controller,
+                                terrain=TerrainConfig(kind="slope", slope_deg=slope),
+                                controller_config=ControllerConfig(log_period=0.0, fused=True))
+        runner = TrialRunner(built)
+        time_walked = np.zeros((len(ext_levels), len(flex_levels)))
+        rows = []
+        for i, w_ext in enumerate(ext_levels):
+            for j, w_flex in enumerate(flex_levels):
+                result = runner.run(genome, TrialConfig(
+                    duration=config.duration, hip_default_weights=[w_ext, w_flex]))
+                time_walked[i, j] = result.sim_time_s
+                rows.append({"w_ext": float(w_ext), "w_flex": float(w_flex),
+                             "distance_m": result.distance_m, "fell": result.fell,
+                             "failed": result.failed, "time_s": result.sim_time_s})
+        longest = max(rows, key=lambda r: (r["time_s"], r["distance_m"]))
+        walks = [r for r in rows if not r["fell"] and not r["failed"]
+                 and r["distance_m"] >= config.pass_distance]
+        summary["slopes"].append({"slope_deg": slope, "longest": longest,
+                                  "pairs_that_walk": len(walks), "pairs": len(rows),
+                                  "rows": rows})
+        image = ax.imshow(time_walked, origin="lower", aspect="auto", vmin=0,
+                          vmax=config.duration,
+                          extent=(flex_levels[0], flex_levels[-1], ext_levels[0],
+                                  ext_levels[-1]))
+        ax.plot(genome.wd_hip_flex, genome.wd_hip_ext, "w+", ms=10)
+        ax.set_xlabel("hip flexor weight")
+        ax.set_ylabel("hip extensor weight")
+        ax.set_title(f"{slope:+g} deg: {len(walks)} of {len(rows)} pairs walk")
+        fig.colorbar(image, ax=ax, label="time walked (s)")
+    save_figure(fig, out / "modulation_reach.png")
+    summary["figures"] = ["modulation_reach.png"]
+    write_json(out / "modulation_reach.json", summary)
+    return {k: v for k, v in summary.items() if k != "slopes"} | {
+        "slopes": [{k: v for k, v in s.items() if k != "rows"} for s in summary["slopes"]]}
+
+
+def main():
+    script_main(__doc__, Config, run)
+
+
+if __name__ == "__main__":
+    main()
