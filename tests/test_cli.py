@@ -171,6 +171,39 @@ def test_shipped_study_config_loads():
     assert (config.population, config.generations) == (100, 200)
 
 
+def test_evolve_graded_stage2_end_to_end(tmp_path):
+    from pydrake.common.yaml import yaml_load_typed
+    from nmcpg_drake.evolution import EvolutionConfig
+    shipped = Path(__file__).resolve().parent.parent / "configs" / "stage2_graded.yaml"
+    config = yaml_load_typed(schema=EvolutionConfig, filename=str(shipped))
+    config.validate()
+    assert (config.graded_step_deg, config.slope_deg, config.pass_distance) == (1.0, 5.0, 3.0)
+    common = ["--population", "4", "--generations", "1", "--duration", "0.5", "--seed", "2",
+              "--workers", "1", "--no-progress"]
+    out = nmcpg("evolve", "--stage", "1", *common, "--out", tmp_path / "s1")
+    assert out.returncode == 0, out.stderr
+    out = nmcpg("evolve", "--stage", "2", *common, "--slope-deg", "2", "--graded-step-deg",
+                "1", "--pass-distance", "0.05", "--from", tmp_path / "s1",
+                "--out", tmp_path / "s2")
+    assert out.returncode == 0, out.stderr
+    saved = json.loads((tmp_path / "s2" / "checkpoint.json").read_text())
+    assert saved["config"]["graded_step_deg"] == 1.0
+    assert saved["config"]["pass_distance"] == 0.05
+    champion = json.loads((tmp_path / "s2" / "champion.json").read_text())
+    trials = champion["metadata"]["trials"]
+    # The champion's levels, walked in order until the first not passed, and its fitness
+    # recomputed from them.
+    order = ["flat +0", "slope +1", "slope -1", "slope +2", "slope -2"]
+    assert [t["terrain"] for t in trials] == order[:len(trials)]
+    from nmcpg_drake.evaluation import graded_fitness
+    assert champion["metadata"]["fitness"] == pytest.approx(
+        graded_fitness(trials, duration=0.5, pass_distance=0.05))
+    assert max(saved["fitness"]) == pytest.approx(champion["metadata"]["fitness"])
+    out = nmcpg("evolve", "--stage", "2", *common, "--graded-step-deg", "7",
+                "--from", tmp_path / "s1", "--out", tmp_path / "bad")
+    assert out.returncode == 2 and "graded_step_deg must be in" in out.stderr
+
+
 def test_initial_speed_default_is_the_trials():
     from nmcpg_drake.cli import DEFAULT_INITIAL_SPEED
     from nmcpg_drake.trial import TrialConfig
