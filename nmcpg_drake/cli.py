@@ -157,6 +157,10 @@ def _add_simulate(sub):
                                   "(stage1, stage2, monolithic, example)")
     p.add_argument("--terrain", default="flat", help="flat, slope or compound")
     p.add_argument("--slope-deg", type=float, default=5.0, help="slope angle, deg, uphill +")
+    p.add_argument("--segments", metavar="LEN:DEG,...",
+                   help="--terrain compound: its stretches, length along the ground (m) and "
+                        "angle (deg, uphill +) each, e.g. 4:0,40:5 (default: 6 m down 5 deg, "
+                        "6 m flat, 12 m up 5 deg)")
     p.add_argument("--duration", type=float, default=30.0, help="simulated time, s")
     p.add_argument("--initial-speed", type=float, default=DEFAULT_INITIAL_SPEED,
                    help="initial speed along the ground, m/s (the evolution's: %(default)s)")
@@ -186,6 +190,23 @@ def resolve_genome(name_or_path: str):
         raise UsageError(str(e)) from None
 
 
+def parse_segments(text: str) -> list[tuple[float, float]]:
+    """``LEN:DEG,LEN:DEG,...`` -> [(length m, angle deg), ...] (checked by ``Terrain``)."""
+    from .terrain import Terrain
+    try:
+        segments = [tuple(float(v) for v in part.split(":")) for part in text.split(",")]
+        if any(len(segment) != 2 for segment in segments):
+            raise ValueError
+    except ValueError:
+        raise UsageError(f"--segments takes LEN:DEG,LEN:DEG,... (m and deg), got {text!r}"
+                         ) from None
+    try:
+        Terrain(segments=segments)
+    except ValueError as e:
+        raise UsageError(f"--segments: {e}") from None
+    return segments
+
+
 def _simulate(args):
     from .biped import BASE_MOBILITIES, PlantConfig
     from .builder import ControllerConfig, CpgBipedDiagram
@@ -194,6 +215,11 @@ def _simulate(args):
     if args.terrain not in TERRAIN_KINDS:
         raise UsageError(f"unknown terrain {args.terrain!r}; choose one of "
                          f"{', '.join(TERRAIN_KINDS)}")
+    terrain = TerrainConfig(kind=args.terrain, slope_deg=args.slope_deg)
+    if args.segments is not None:
+        if args.terrain != "compound":
+            raise UsageError("--segments needs --terrain compound")
+        terrain.segments = parse_segments(args.segments)
     if args.base not in BASE_MOBILITIES:
         raise UsageError(f"unknown base {args.base!r}; choose one of {', '.join(BASE_MOBILITIES)}")
     if not abs(args.slope_deg) < 45:
@@ -215,7 +241,7 @@ def _simulate(args):
         meshcat = Meshcat()
     built = CpgBipedDiagram(
         controller=genome_file.controller,
-        terrain=TerrainConfig(kind=args.terrain, slope_deg=args.slope_deg),
+        terrain=terrain,
         plant_config=PlantConfig(base=args.base),
         controller_config=ControllerConfig(log_period=0.01 if args.log or args.gait else 0.0,
                                            fused=True),
@@ -242,6 +268,8 @@ def _simulate(args):
     summary.update(genome=str(args.genome), controller=genome_file.controller,
                    terrain=args.terrain, slope_deg=args.slope_deg if args.terrain == "slope"
                    else None, knockout=list(args.knockout), outputs=outputs)
+    if args.terrain == "compound":
+        summary["segments"] = [list(segment) for segment in terrain.segments]
     if args.json:
         print(json.dumps(summary))
     else:

@@ -57,6 +57,11 @@ def test_simulate_by_name_with_log_push_knockout_and_replay(tmp_path):
     (["simulate", "EXAMPLE", "--knockout", "7"], "knock-out takes NM numbers 1-4"),
     (["simulate", "OUT_OF_RANGE"], "out of range"),
     (["simulate", "EXAMPLE", "--slope-deg", "80", "--terrain", "slope"], "--slope-deg"),
+    (["simulate", "EXAMPLE", "--segments", "4:0"], "--segments needs --terrain compound"),
+    (["simulate", "EXAMPLE", "--terrain", "compound", "--segments", "4:0,40"],
+     "--segments takes LEN:DEG"),
+    (["simulate", "EXAMPLE", "--terrain", "compound", "--segments", "4:50"],
+     "terrain angle must be within"),
     (["evolve", "--stage", "2", "--out", "OUT", "--population", "4", "--generations", "1"],
      "starts from a stage-1 run"),
     (["evolve", "--stage", "1", "--out", "OUT", "--population", "2"], "population must be >= 4"),
@@ -94,6 +99,16 @@ def test_diagram_without_graphviz_writes_dot(tmp_path):
     assert out.returncode == 0, out.stderr
     assert "not found" in out.stdout
     assert "MatsuokaCpg" in (tmp_path / "d.dot").read_text()
+
+
+def test_simulate_compound_segments(tmp_path):
+    # 1 m of flat ground, then 5 deg uphill: the course given is the course walked.
+    out = nmcpg("simulate", genome_path("example"), "--terrain", "compound", "--segments",
+                "1:0,20:5", "--duration", "1", "--json")
+    assert out.returncode == 0, out.stderr
+    summary = json.loads(out.stdout)
+    assert summary["segments"] == [[1.0, 0.0], [20.0, 5.0]]
+    assert summary["terrain"] == "compound" and summary["sim_time_s"] > 0
 
 
 def test_evolve_resume_and_plot_history(tmp_path):
