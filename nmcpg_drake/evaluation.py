@@ -68,6 +68,13 @@ def trial_score(distance_m: float, time_s: float, duration: float, pass_distance
     return time_part * min(1.0, max(0.0, distance_m / pass_distance))
 
 
+def level_passed(trial: dict, pass_distance: float) -> bool:
+    """A graded level is passed by a trial that neither failed nor fell and went at least
+    ``pass_distance`` (m)."""
+    return (not trial.get("failed") and not trial["fell"]
+            and trial["distance_m"] >= pass_distance)
+
+
 def graded_fitness(trials, *, duration: float, pass_distance: float) -> float:
     """The graded fitness of trials walked level by level (``graded_terrains`` order),
     each a dict with distance_m, sim_time_s, fell and failed: the number of levels passed
@@ -79,10 +86,9 @@ def graded_fitness(trials, *, duration: float, pass_distance: float) -> float:
     for trial in trials:
         if trial.get("failed"):
             return float(passed)
-        score = trial_score(trial["distance_m"], trial["sim_time_s"], duration,
-                            pass_distance)
-        if trial["fell"] or trial["distance_m"] < pass_distance:
-            return passed + score
+        if not level_passed(trial, pass_distance):
+            return passed + trial_score(trial["distance_m"], trial["sim_time_s"], duration,
+                                        pass_distance)
         passed += 1
     return passed + 1.0 - pass_distance / min(t["distance_m"] for t in trials)
 
@@ -152,7 +158,7 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
         summary["terrain"] = f"{terrain.kind} {terrain.slope_deg:+g}"
         details["trials"].append(summary)
         if graded:
-            if result.failed or result.fell or result.distance_m < task.pass_distance:
+            if not level_passed(summary, task.pass_distance):
                 break
             continue
         fitness *= max(0.0, result.distance_m) if not result.failed else 0.0
