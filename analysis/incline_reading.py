@@ -16,7 +16,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from nmcpg_drake.experiments import load, script_main, walk, write_json  # noqa: E402
+from nmcpg_drake.experiments import (load, parse_slopes, script_main, walk,  # noqa: E402
+                                     write_json)
 from nmcpg_drake.plots import save_figure  # noqa: E402
 from nmcpg_drake.terrain import TerrainConfig  # noqa: E402
 
@@ -28,16 +29,6 @@ class Config:
     duration: float = 30.0  # s per slope
     skip: float = 1.0  # s, the start left out of the statistics
     out: str = "out/analysis"
-
-
-def parse_slopes(text: str) -> list[float]:
-    try:
-        slopes = [float(part) for part in text.split(",") if part.strip()]
-    except ValueError:
-        raise ValueError(f"--slopes takes comma-separated degrees, got {text!r}") from None
-    if not slopes:
-        raise ValueError("--slopes is empty")
-    return slopes
 
 
 def run(*, config: Config) -> dict:

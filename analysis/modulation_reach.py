@@ -22,7 +22,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram  # noqa: E402
-from nmcpg_drake.experiments import load, script_main, write_json  # noqa: E402
+from nmcpg_drake.experiments import load, parse_slopes, script_main, write_json  # noqa: E402
 from nmcpg_drake.genome import gene_range  # noqa: E402
 from nmcpg_drake.plots import save_figure  # noqa: E402
 from nmcpg_drake.terrain import TerrainConfig  # noqa: E402
@@ -39,13 +39,6 @@ class Config:
     duration: float = 30.0  # s per trial, > 0
     pass_distance: float = 3.0  # m, a trial that lasts and goes this far walks the slope
     out: str = "out/analysis"
-
-
-def parse_slopes(text: str) -> list[float]:
-    try:
-        return [float(s) for s in text.split(",")]
-    except ValueError:
-        raise ValueError(f"--slopes takes comma-separated degrees, got {text!r}") from None
 
 
 def weight_levels(w_d: float, levels: int) -> np.ndarray:

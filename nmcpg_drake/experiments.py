@@ -53,6 +53,17 @@ def outcome(result, built=None) -> dict:
     return out
 
 
+def parse_slopes(text: str) -> list[float]:
+    """A ``--slopes`` value: comma-separated degrees, uphill +."""
+    try:
+        slopes = [float(part) for part in text.split(",") if part.strip()]
+    except ValueError:
+        raise ValueError(f"--slopes takes comma-separated degrees, got {text!r}") from None
+    if not slopes:
+        raise ValueError("--slopes is empty")
+    return slopes
+
+
 def write_json(path, data) -> None:
     atomic_write_text(path, json.dumps(data, indent=2, default=float) + "\n")
 
