@@ -353,10 +353,19 @@ def _str_to_bits(text: str) -> np.ndarray:
 
 
 def _git_commit() -> str:
+    """HEAD of the package's repository, with "-dirty" when its tracked files under
+    ``nmcpg_drake/`` differ from it (the run's code is then not that commit's)."""
+    here = Path(__file__).parent
     try:
         out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
-                             cwd=Path(__file__).parent, timeout=5)
-        return out.stdout.strip() or "unknown"
+                             cwd=here, timeout=5)
+        commit = out.stdout.strip()
+        if not commit:
+            return "unknown"
+        changed = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no",
+                                  "--", "."], capture_output=True, text=True, cwd=here,
+                                 timeout=5)
+        return commit + ("-dirty" if changed.stdout.strip() else "")
     except (OSError, subprocess.SubprocessError):
         return "unknown"
 

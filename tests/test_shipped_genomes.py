@@ -1,4 +1,4 @@
-"""The shipped stage-1 genome, end to end through the CLI: what issues #3 and #6 ask of it."""
+"""The shipped genomes end to end through the CLI: what issues #3 and #6 ask of them."""
 
 import json
 
@@ -44,3 +44,24 @@ def test_stage1_gait_is_a_periodic_orbit():
     assert [row["amplitude"] for row in growth] == [1e-6, 1e-5, 1e-4, 1e-3]
     shrink = result["perturbations_shrink_up_to"]
     assert all(row["growth"] < 1 for row in growth if row["amplitude"] <= shrink)
+
+
+def test_stage2_walks_flat_ground_and_the_levels_it_passed_in_evolution():
+    # The shipped stage 2 is a graded-fitness champion: its metadata lists the levels it
+    # walked, in order, the last one its first failure. Each passed level is re-walked
+    # through the CLI: 30 s without a fall, at least 3 m (the must-show's bar), and the
+    # same distance as in evolution (trials are deterministic).
+    document = json.loads(genome_path("stage2").read_text())
+    trials = document["metadata"]["trials"]
+    assert trials[0]["terrain"] == "flat +0"
+    passed = [t for t in trials if not t["fell"] and not t["failed"]]
+    assert passed, "the shipped stage 2 walks no level"
+    for trial in passed:
+        kind, slope = trial["terrain"].split()
+        out = nmcpg("simulate", "stage2", "--terrain", kind, "--slope-deg", slope,
+                    "--duration", "30", "--json")
+        assert out.returncode == 0, out.stderr
+        result = json.loads(out.stdout)
+        assert not result["fell"] and result["sim_time_s"] == pytest.approx(30.0)
+        assert result["distance_m"] >= 3.0
+        assert result["distance_m"] == pytest.approx(trial["distance_m"], rel=1e-9)
