@@ -22,6 +22,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram  # noqa: E402
+from nmcpg_drake.evaluation import level_passed  # noqa: E402
 from nmcpg_drake.experiments import load, parse_slopes, script_main, write_json  # noqa: E402
 from nmcpg_drake.genome import gene_range  # noqa: E402
 from nmcpg_drake.plots import save_figure  # noqa: E402
@@ -79,8 +80,7 @@ def run(*, config: Config) -> dict:
                              "distance_m": result.distance_m, "fell": result.fell,
                              "failed": result.failed, "time_s": result.sim_time_s})
         longest = max(rows, key=lambda r: (r["time_s"], r["distance_m"]))
-        walks = [r for r in rows if not r["fell"] and not r["failed"]
-                 and r["distance_m"] >= config.pass_distance]
+        walks = [r for r in rows if level_passed(r, config.pass_distance)]
         summary["slopes"].append({"slope_deg": slope, "longest": longest,
                                   "pairs_that_walk": len(walks), "pairs": len(rows),
                                   "rows": rows})

@@ -151,8 +151,7 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
             details["trials"].append({"terrain": terrain.kind, "failed": True,
                                       "failure_reason": f"{type(e).__name__}: {e}"})
             if graded:
-                return graded_fitness(details["trials"], duration=duration,
-                                      pass_distance=task.pass_distance), details
+                break
             return 0.0, details
         summary = result.summary()
         summary["terrain"] = f"{terrain.kind} {terrain.slope_deg:+g}"

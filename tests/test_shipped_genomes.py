@@ -5,6 +5,7 @@ import json
 import numpy as np
 import pytest
 
+from nmcpg_drake.evaluation import level_passed
 from nmcpg_drake.resources import genome_path
 from tests.test_cli import nmcpg
 
@@ -54,7 +55,7 @@ def test_stage2_walks_flat_ground_and_the_levels_it_passed_in_evolution():
     document = json.loads(genome_path("stage2").read_text())
     trials = document["metadata"]["trials"]
     assert trials[0]["terrain"] == "flat +0"
-    passed = [t for t in trials if not t["fell"] and not t["failed"]]
+    passed = [t for t in trials if level_passed(t, pass_distance=3.0)]
     assert passed, "the shipped stage 2 walks no level"
     for trial in passed:
         kind, slope = trial["terrain"].split()
