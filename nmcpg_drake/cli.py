@@ -99,6 +99,9 @@ def _add_evolve(sub):
                         "not passed; fitness = levels passed + that level's credit")
     p.add_argument("--pass-distance", type=float,
                    help="graded fitness: a level's pass distance, m (default 3)")
+    p.add_argument("--graded-time-share", type=float,
+                   help="graded fitness: the part of the failed level's credit, [0, 1), that "
+                        "lasting alone earns (default 0: time x distance)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_evolve)

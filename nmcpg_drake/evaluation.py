@@ -59,13 +59,15 @@ def graded_terrains(slope_deg: float, step_deg: float) -> tuple:
     return tuple(levels)
 
 
-def trial_score(distance_m: float, time_s: float, duration: float, pass_distance: float
-                ) -> float:
-    """A graded trial's credit in [0, 1]: (time walked / duration) x the distance as a
-    fraction of ``pass_distance``, each clipped to [0, 1]; 1 only for a trial that lasted
-    and went far enough."""
+def trial_score(distance_m: float, time_s: float, duration: float, pass_distance: float,
+                time_share: float = 0.0) -> float:
+    """A graded trial's credit in [0, 1]: (time walked / duration) x (time_share + (1 -
+    time_share) x the distance as a fraction of ``pass_distance``), the fractions clipped
+    to [0, 1]; 1 only for a trial that lasted and went far enough. time_share in [0, 1) is
+    the part of the credit that lasting alone earns (0: time x distance)."""
     time_part = min(1.0, max(0.0, time_s / duration))
-    return time_part * min(1.0, max(0.0, distance_m / pass_distance))
+    distance_part = min(1.0, max(0.0, distance_m / pass_distance))
+    return time_part * (time_share + (1.0 - time_share) * distance_part)
 
 
 def level_passed(trial: dict, pass_distance: float) -> bool:
@@ -75,11 +77,12 @@ def level_passed(trial: dict, pass_distance: float) -> bool:
             and trial["distance_m"] >= pass_distance)
 
 
-def graded_fitness(trials, *, duration: float, pass_distance: float) -> float:
+def graded_fitness(trials, *, duration: float, pass_distance: float,
+                   time_share: float = 0.0) -> float:
     """The graded fitness of trials walked level by level (``graded_terrains`` order),
     each a dict with distance_m, sim_time_s, fell and failed: the number of levels passed
     before the first failure (a pass: no fall, no failure, distance >= pass_distance),
-    plus that failure's ``trial_score``. With every given level passed it adds
+    plus that failure's ``trial_score`` (with ``time_share``). With every given level passed it adds
     1 - pass_distance / (the shortest distance), in [0, 1): how far the weakest walk went.
     """
     passed = 0
@@ -88,7 +91,7 @@ def graded_fitness(trials, *, duration: float, pass_distance: float) -> float:
             return float(passed)
         if not level_passed(trial, pass_distance):
             return passed + trial_score(trial["distance_m"], trial["sim_time_s"], duration,
-                                        pass_distance)
+                                        pass_distance, time_share)
         passed += 1
     return passed + 1.0 - pass_distance / min(t["distance_m"] for t in trials)
 
@@ -109,6 +112,8 @@ class FitnessTask:
     graded_step_deg: float = 0.0  # deg, > 0: the graded fitness over graded_terrains
     #                               (slope_deg, this); 0: off (the product of distances)
     pass_distance: float = 3.0  # m, > 0: a graded level's pass distance
+    graded_time_share: float = 0.0  # 1, [0, 1): the part of a failed level's credit that
+    #                                 lasting alone earns (trial_score's time_share)
 
     @property
     def terrains(self) -> tuple:
@@ -167,7 +172,8 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
             fitness *= min(1.0, result.sim_time_s / duration) ** task.survival_exponent
     if graded:
         fitness = graded_fitness(details["trials"], duration=duration,
-                                 pass_distance=task.pass_distance)
+                                 pass_distance=task.pass_distance,
+                                 time_share=task.graded_time_share)
     return float(fitness), details
 
 

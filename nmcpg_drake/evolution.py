@@ -82,6 +82,9 @@ class EvolutionConfig:
     #                 (a fall, or under pass_distance); fitness = levels passed + that
     #                 level's credit; 0: off
     pass_distance: float = 3.0  # m, > 0: a graded level's pass distance (#3's must-show)
+    graded_time_share: float = 0.0  # 1, [0, 1): graded fitness: the part of the failed
+    #                 level's credit that lasting alone earns, (t / duration) x (share +
+    #                 (1 - share) x distance / pass_distance); 0: time x distance
 
     def validate(self) -> None:
         if self.stage not in STAGES:
@@ -122,6 +125,12 @@ class EvolutionConfig:
                                      f"terms: {name} must be off")
         if not self.pass_distance > 0:
             raise ValueError(f"pass_distance must be > 0 m, got {self.pass_distance}")
+        if not 0 <= self.graded_time_share < 1:
+            raise ValueError(f"graded_time_share must be in [0, 1), got "
+                             f"{self.graded_time_share}")
+        if self.graded_time_share and not self.graded_step_deg > 0:
+            raise ValueError("graded_time_share applies to the graded fitness only "
+                             "(graded_step_deg > 0)")
 
     @property
     def stage_key(self):
@@ -225,7 +234,8 @@ class Evolution:
                     recurrence_scale=cfg.recurrence_scale,
                     survival_exponent=cfg.survival_exponent, slope_deg=cfg.slope_deg,
                     include_flat=cfg.include_flat, graded_step_deg=cfg.graded_step_deg,
-                    pass_distance=cfg.pass_distance)
+                    pass_distance=cfg.pass_distance,
+                    graded_time_share=cfg.graded_time_share)
         for key, result in zip(todo, self.evaluator.map(list(todo.values()))):
             self._cache[key] = result
         results = [self._cache[key] for key in keys]

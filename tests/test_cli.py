@@ -198,12 +198,13 @@ def test_evolve_graded_stage2_end_to_end(tmp_path):
     out = nmcpg("evolve", "--stage", "1", *common, "--out", tmp_path / "s1")
     assert out.returncode == 0, out.stderr
     out = nmcpg("evolve", "--stage", "2", *common, "--slope-deg", "2", "--graded-step-deg",
-                "1", "--pass-distance", "0.05", "--from", tmp_path / "s1",
-                "--out", tmp_path / "s2")
+                "1", "--pass-distance", "0.05", "--graded-time-share", "0.3",
+                "--from", tmp_path / "s1", "--out", tmp_path / "s2")
     assert out.returncode == 0, out.stderr
     saved = json.loads((tmp_path / "s2" / "checkpoint.json").read_text())
     assert saved["config"]["graded_step_deg"] == 1.0
     assert saved["config"]["pass_distance"] == 0.05
+    assert saved["config"]["graded_time_share"] == 0.3
     champion = json.loads((tmp_path / "s2" / "champion.json").read_text())
     trials = champion["metadata"]["trials"]
     # The champion's levels, walked in order until the first not passed, and its fitness
@@ -212,11 +213,14 @@ def test_evolve_graded_stage2_end_to_end(tmp_path):
     assert [t["terrain"] for t in trials] == order[:len(trials)]
     from nmcpg_drake.evaluation import graded_fitness
     assert champion["metadata"]["fitness"] == pytest.approx(
-        graded_fitness(trials, duration=0.5, pass_distance=0.05))
+        graded_fitness(trials, duration=0.5, pass_distance=0.05, time_share=0.3))
     assert max(saved["fitness"]) == pytest.approx(champion["metadata"]["fitness"])
     out = nmcpg("evolve", "--stage", "2", *common, "--graded-step-deg", "7",
                 "--from", tmp_path / "s1", "--out", tmp_path / "bad")
     assert out.returncode == 2 and "graded_step_deg must be in" in out.stderr
+    out = nmcpg("evolve", "--stage", "2", *common, "--graded-step-deg", "1",
+                "--graded-time-share", "1.5", "--from", tmp_path / "s1", "--out", tmp_path / "bad")
+    assert out.returncode == 2 and "graded_time_share must be in [0, 1)" in out.stderr
 
 
 def test_initial_speed_default_is_the_trials():

@@ -220,6 +220,17 @@ def test_graded_fitness_by_hand():
     assert grade([walk, dict(failed=True)]) == 1.0
     # Every level passed: plus 1 - 3 m / the shortest walk.
     assert grade([walk, dict(walk, distance_m=4.0)]) == pytest.approx(2.0 + 1.0 - 3.0 / 4.0)
+    # With a time share, lasting earns part of the credit on its own.
+    shared = lambda trials: graded_fitness(trials, duration=30.0, pass_distance=3.0,
+                                           time_share=0.4)
+    assert shared([walk, walk, back]) == pytest.approx(2.0 + (1.2 / 30.0) * 0.4)
+    assert shared([fall]) == pytest.approx(0.25 * (0.4 + 0.6 * 1.0))
+    assert shared([walk, short]) == pytest.approx(1.0 + 1.0 * (0.4 + 0.6 * 0.5))
+    standing = dict(distance_m=0.0, sim_time_s=30.0, fell=False, failed=False)
+    assert shared([standing]) == pytest.approx(0.4)
+    # Passed levels and a failed simulation are scored as without it.
+    assert shared([walk, dict(walk, distance_m=4.0)]) == grade([walk, dict(walk, distance_m=4.0)])
+    assert shared([walk, dict(failed=True)]) == 1.0
 
 
 def test_graded_fitness_walks_the_levels_until_the_first_not_passed():
@@ -258,6 +269,10 @@ def test_graded_fitness_walks_the_levels_until_the_first_not_passed():
         EvolutionConfig(stage="1", graded_step_deg=1.0).validate()
     with pytest.raises(ValueError, match="pass_distance must be > 0"):
         EvolutionConfig(stage="2", pass_distance=0.0).validate()
+    with pytest.raises(ValueError, match=r"graded_time_share must be in \[0, 1\)"):
+        EvolutionConfig(stage="2", graded_step_deg=1.0, graded_time_share=1.0).validate()
+    with pytest.raises(ValueError, match="graded_time_share applies to the graded fitness"):
+        EvolutionConfig(stage="2", graded_time_share=0.5).validate()
 
 
 def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference):
@@ -266,7 +281,7 @@ def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference)
     shutil.copytree(tmp / "ref", tmp_path / "old")
     state = json.loads((tmp_path / "old" / "checkpoint.json").read_text())
     for field in ("evolve_base", "recurrence_scale", "survival_exponent", "slope_deg",
-                  "include_flat", "graded_step_deg", "pass_distance"):
+                  "include_flat", "graded_step_deg", "pass_distance", "graded_time_share"):
         state["config"].pop(field)
     (tmp_path / "old" / "checkpoint.json").write_text(json.dumps(state))
     config = EvolutionConfig(**dict(SMALL, generations=4))
