@@ -16,10 +16,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from nmcpg_drake.experiments import (load, parse_slopes, script_main, walk,  # noqa: E402
-                                     write_json)
+from nmcpg_drake.experiments import (load, parse_slopes, script_main, slope_terrain,  # noqa: E402
+                                     walk, write_json)
 from nmcpg_drake.plots import save_figure  # noqa: E402
-from nmcpg_drake.terrain import TerrainConfig  # noqa: E402
 
 
 @dataclasses.dataclass(kw_only=True)
@@ -42,9 +41,8 @@ def run(*, config: Config) -> dict:
     summary = {"genome": config.genome, "slopes": []}
     fig, ax = plt.subplots(figsize=(8, 4))
     for slope in slopes:
-        terrain = (TerrainConfig(kind="flat") if slope == 0 else
-                   TerrainConfig(kind="slope", slope_deg=slope))
-        built, result = walk(genome_file, terrain=terrain, duration=config.duration)
+        built, result = walk(genome_file, terrain=slope_terrain(slope),
+                             duration=config.duration)
         t, reading = result.logs["time"], result.logs["incline"][0]
         keep = t >= config.skip
         row = {"slope_deg": slope, "fell": result.fell, "fall_time_s": result.fall_time_s,

@@ -23,10 +23,10 @@ import numpy as np  # noqa: E402
 
 from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram  # noqa: E402
 from nmcpg_drake.evaluation import level_passed  # noqa: E402
-from nmcpg_drake.experiments import load, parse_slopes, script_main, write_json  # noqa: E402
+from nmcpg_drake.experiments import (load, parse_slopes, script_main, slope_terrain,  # noqa: E402
+                                     write_json)
 from nmcpg_drake.genome import gene_range  # noqa: E402
 from nmcpg_drake.plots import save_figure  # noqa: E402
-from nmcpg_drake.terrain import TerrainConfig  # noqa: E402
 from nmcpg_drake.trial import TrialConfig, TrialRunner  # noqa: E402
 
 C_MIN, C_MAX = gene_range("c_nm1")  # 1, the NM concentrations' range (all four alike)
@@ -66,7 +66,7 @@ def run(*, config: Config) -> dict:
     fig, axes = plt.subplots(1, len(slopes), figsize=(4.2 * len(slopes), 3.8), squeeze=False)
     for ax, slope in zip(axes[0], slopes):
         built = CpgBipedDiagram(controller=genome_file.controller,
-                                terrain=TerrainConfig(kind="slope", slope_deg=slope),
+                                terrain=slope_terrain(slope),
                                 controller_config=ControllerConfig(log_period=0.0, fused=True))
         runner = TrialRunner(built)
         time_walked = np.zeros((len(ext_levels), len(flex_levels)))

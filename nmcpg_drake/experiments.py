@@ -64,6 +64,13 @@ def parse_slopes(text: str) -> list[float]:
     return slopes
 
 
+def slope_terrain(slope_deg: float) -> TerrainConfig:
+    """A uniform slope of ``slope_deg`` (deg, uphill +); flat ground for 0."""
+    if slope_deg == 0:
+        return TerrainConfig(kind="flat")
+    return TerrainConfig(kind="slope", slope_deg=slope_deg)
+
+
 def write_json(path, data) -> None:
     atomic_write_text(path, json.dumps(data, indent=2, default=float) + "\n")
 

@@ -5,6 +5,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 ANALYSIS = Path(__file__).resolve().parent.parent / "analysis"
@@ -14,6 +15,14 @@ SHIPPED = (ANALYSIS.parent / "models" / "genomes" / "stage1.json").exists()
 def script(name, *args):
     return subprocess.run([sys.executable, str(ANALYSIS / f"{name}.py"), *map(str, args)],
                           capture_output=True, text=True, timeout=600)
+
+
+def _load_script(name):
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(name, ANALYSIS / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 @pytest.mark.skipif(not SHIPPED, reason="no shipped genomes")
@@ -48,7 +57,7 @@ def test_incline_reading_short(tmp_path):
 
 @pytest.mark.parametrize("name", ["flat_gait", "slope_gait", "compound_course", "knockout",
                                   "push_recovery", "robustness_maps", "incline_reading",
-                                  "floquet_sensitivity", "modulation_reach"])
+                                  "floquet_sensitivity", "modulation_reach", "gene_sweep"])
 def test_bad_genome_exits_2(tmp_path, name):
     flag = "--genomes" if name in ("push_recovery", "robustness_maps") else "--genome"
     out = script(name, flag, tmp_path / "missing.json", "--out", tmp_path)
@@ -64,10 +73,7 @@ def test_floquet_sensitivity_bad_gene_exits_2(tmp_path):
 
 
 def test_floquet_neighbours_move_one_grid_step():
-    import importlib.util
-    spec = importlib.util.spec_from_file_location("fs", ANALYSIS / "floquet_sensitivity.py")
-    fs = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(fs)
+    fs = _load_script("floquet_sensitivity")
     from nmcpg_drake.genome import Genome, decode, encode
     genome = Genome()
     rows = list(fs.neighbours(genome, ["tau_r", "feedback_gain"], 2))
@@ -103,3 +109,46 @@ def test_modulation_reach_short(tmp_path):
                           (("--slopes", "up"), "comma-separated")):
         out = script("modulation_reach", *args, "--out", tmp_path)
         assert out.returncode == 2 and message in out.stderr
+
+
+def test_gene_sweep_grid_and_margin_by_hand():
+    gs = _load_script("gene_sweep")
+    # Clipped to the range, the genome's value added, a grid value equal to it kept once.
+    np.testing.assert_allclose(gs.sweep_values(0.5, 0.0, 2.0, 0.1, 3), [0.3, 0.5, 0.7])
+    np.testing.assert_allclose(gs.sweep_values(0.05, 0.0, 2.0, 0.1, 3), [0.0, 0.05, 0.125,
+                                                                         0.25])
+    values = np.array([0.0, 0.1, 0.2, 0.3, 0.4])
+    assert gs.margin(values, [False, True, True, True, True], 2) == pytest.approx(0.2)
+    assert gs.margin(values, [True, True, True, False, True], 2) == pytest.approx(0.1)
+    assert gs.margin(values, [True] * 5, 1) == pytest.approx(0.1)  # the grid's nearer end
+    assert gs.margin(values, [True, True, False, True, True], 2) == 0.0
+
+
+@pytest.mark.skipif(not SHIPPED, reason="no shipped genomes")
+def test_gene_sweep_short(tmp_path):
+    out = script("gene_sweep", "--genome", "stage2", "--gene", "p_hip", "--points", "3",
+                 "--span", "0.05", "--slopes", "0,2", "--duration", "1",
+                 "--pass-distance", "0.2", "--out", tmp_path)
+    assert out.returncode == 0, out.stderr
+    data = json.loads((tmp_path / "gene_sweep.json").read_text())
+    from nmcpg_drake.experiments import shipped, slope_terrain, walk
+    genome_file = shipped("stage2")
+    value = genome_file.genome.p_hip
+    assert data["value"] == value and value in data["values"]
+    np.testing.assert_allclose([data["values"][0], data["values"][-1]],
+                               [value - 1.5, value + 1.5])  # 0.05 of [0, 30] N m
+    for slope in data["slopes"]:
+        assert len(slope["rows"]) == len(data["values"])
+        assert [r["value"] for r in slope["rows"]] == data["values"]
+        assert slope["values_that_pass"] == sum(r["passed"] for r in slope["rows"])
+        # The oracle: the genome's own row is the genome's own trial.
+        _, result = walk(genome_file, terrain=slope_terrain(slope["slope_deg"]), duration=1.0)
+        assert slope["own"]["distance_m"] == result.distance_m
+        assert slope["own"]["passed"] == (not result.fell and result.distance_m >= 0.2)
+    assert (tmp_path / "gene_sweep.png").exists()
+    for args, message in ((("--gene", "wings"), "unknown gene 'wings'"),
+                          (("--span", "0"), "--span must be in (0, 1]"),
+                          (("--points", "1"), "--points must be >= 2")):
+        out = script("gene_sweep", *args, "--out", tmp_path)
+        assert out.returncode == 2 and message in out.stderr
+        assert len(out.stderr.strip().splitlines()) == 1
