@@ -102,9 +102,20 @@ def _add_evolve(sub):
     p.add_argument("--graded-time-share", type=float,
                    help="graded fitness: the part of the failed level's credit, [0, 1), that "
                         "lasting alone earns (default 0: time x distance)")
+    p.add_argument("--start-speeds", type=_speeds, metavar="V,V,...",
+                   help="walk every trial from each of these initial speeds, m/s, the "
+                        "fitness their mean (ours; default: the one speed 0.3)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_evolve)
+
+
+def _speeds(text: str) -> list[float]:
+    from .parsing import parse_floats
+    try:
+        return parse_floats(text, flag="--start-speeds", unit="m/s")
+    except ValueError as e:
+        raise argparse.ArgumentTypeError(str(e)) from None
 
 
 def _evolve(args):

@@ -114,6 +114,8 @@ class FitnessTask:
     pass_distance: float = 3.0  # m, > 0: a graded level's pass distance
     graded_time_share: float = 0.0  # 1, [0, 1): the part of a failed level's credit that
     #                                 lasting alone earns (trial_score's time_share)
+    start_speeds: tuple = ()  # m/s, the initial speeds each terrain is walked from, the
+    #                           fitness their mean; (): TrialConfig's one default speed
 
     @property
     def terrains(self) -> tuple:
@@ -142,25 +144,40 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
     (time walked / duration) ** survival_exponent when that is > 0.
 
     With ``graded_step_deg`` > 0 it is instead the :func:`graded_fitness` of the levels
-    of :func:`graded_terrains`, walked in order until the first one not passed."""
+    of :func:`graded_terrains`, walked in order until the first one not passed.
+
+    With ``start_speeds`` each speed is a start of its own: the trials above are walked
+    from each, and the fitness is the mean of the starts' fitnesses (details: every trial,
+    with its ``start_speed``, and ``start_fitness``)."""
+    speeds = task.start_speeds or (TrialConfig().forward_velocity,)
+    details = {"trials": [], "start_fitness": []}
+    for speed in speeds:
+        fitness, trials = _evaluate_start(task, float(speed))
+        details["start_fitness"].append(fitness)
+        details["trials"] += [dict(trial, start_speed=float(speed)) for trial in trials]
+    return float(np.mean(details["start_fitness"])), details
+
+
+def _evaluate_start(task: FitnessTask, speed: float) -> tuple[float, list]:
+    """(fitness, trials) of one start (see :func:`evaluate_task`)."""
     fitness = 1.0
-    details = {"trials": []}
+    trials = []
     duration = task.duration
     graded = task.graded_step_deg > 0
     for terrain in task.terrains:
         try:
             genome = Genome(**task.genome)
-            result = _runner(task.controller, terrain).run(
-                genome, TrialConfig(duration=duration, fall_pitch=task.fall_pitch))
+            result = _runner(task.controller, terrain).run(genome, TrialConfig(
+                duration=duration, fall_pitch=task.fall_pitch, forward_velocity=speed))
         except Exception as e:  # one bad individual never stops a run
-            details["trials"].append({"terrain": terrain.kind, "failed": True,
-                                      "failure_reason": f"{type(e).__name__}: {e}"})
+            trials.append({"terrain": terrain.kind, "failed": True,
+                           "failure_reason": f"{type(e).__name__}: {e}"})
             if graded:
                 break
-            return 0.0, details
+            return 0.0, trials
         summary = result.summary()
         summary["terrain"] = f"{terrain.kind} {terrain.slope_deg:+g}"
-        details["trials"].append(summary)
+        trials.append(summary)
         if graded:
             if not level_passed(summary, task.pass_distance):
                 break
@@ -171,10 +188,9 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
         if task.survival_exponent > 0:
             fitness *= min(1.0, result.sim_time_s / duration) ** task.survival_exponent
     if graded:
-        fitness = graded_fitness(details["trials"], duration=duration,
-                                 pass_distance=task.pass_distance,
+        fitness = graded_fitness(trials, duration=duration, pass_distance=task.pass_distance,
                                  time_share=task.graded_time_share)
-    return float(fitness), details
+    return float(fitness), trials
 
 
 def _exit_with_parent() -> None:

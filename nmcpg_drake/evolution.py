@@ -85,6 +85,10 @@ class EvolutionConfig:
     graded_time_share: float = 0.0  # 1, [0, 1): graded fitness: the part of the failed
     #                 level's credit that lasting alone earns, (t / duration) x (share +
     #                 (1 - share) x distance / pass_distance); 0: time x distance
+    start_speeds: list[float] = dataclasses.field(default_factory=list)  # m/s, each in
+    #                 [0, 2]: every trial is walked from each of these initial speeds and
+    #                 the fitness is the mean over them (ours: a walk that passes by the
+    #                 luck of one start scores less); []: the one default speed, 0.3 m/s
 
     def validate(self) -> None:
         if self.stage not in STAGES:
@@ -128,6 +132,9 @@ class EvolutionConfig:
         if not 0 <= self.graded_time_share < 1:
             raise ValueError(f"graded_time_share must be in [0, 1), got "
                              f"{self.graded_time_share}")
+        if not all(math.isfinite(v) and 0 <= v <= 2 for v in self.start_speeds):
+            raise ValueError(f"start_speeds must each be in [0, 2] m/s, got "
+                             f"{list(self.start_speeds)}")
         if self.graded_time_share and not self.graded_step_deg > 0:
             raise ValueError("graded_time_share applies to the graded fitness only "
                              "(graded_step_deg > 0)")
@@ -235,7 +242,8 @@ class Evolution:
                     survival_exponent=cfg.survival_exponent, slope_deg=cfg.slope_deg,
                     include_flat=cfg.include_flat, graded_step_deg=cfg.graded_step_deg,
                     pass_distance=cfg.pass_distance,
-                    graded_time_share=cfg.graded_time_share)
+                    graded_time_share=cfg.graded_time_share,
+                    start_speeds=tuple(float(v) for v in cfg.start_speeds))
         for key, result in zip(todo, self.evaluator.map(list(todo.values()))):
             self._cache[key] = result
         results = [self._cache[key] for key in keys]
@@ -320,7 +328,9 @@ class Evolution:
                     "generations_done": generation + 1, "crossover_rate": cfg.crossover_rate,
                     "mutation_rate": cfg.mutation_rate, "trial_duration_s": cfg.duration,
                     "fitness": best["fitness"], "found_in_generation": best["generation"],
-                    "trials": best["details"].get("trials", []), "commit": self._commits[0],
+                    "trials": best["details"].get("trials", []),
+                    "start_fitness": best["details"].get("start_fitness", []),
+                    "commit": self._commits[0],
                     "resumed_at_commits": self._commits[1:], "config": dataclasses.asdict(cfg),
                     "from": str(self.from_dir) if self.from_dir else None,
                     "numerics": _numerics()}

@@ -10,6 +10,7 @@ import numpy as np
 from .builder import ControllerConfig, CpgBipedDiagram
 from .gait import gait_metrics
 from .genome import GenomeError, atomic_write_text, load_genome, load_genome_named
+from .parsing import parse_floats
 from .resources import models_dir
 from .terrain import TerrainConfig
 from .trial import PushConfig, TrialConfig, TrialRunner
@@ -55,13 +56,7 @@ def outcome(result, built=None) -> dict:
 
 def parse_slopes(text: str) -> list[float]:
     """A ``--slopes`` value: comma-separated degrees, uphill +."""
-    try:
-        slopes = [float(part) for part in text.split(",") if part.strip()]
-    except ValueError:
-        raise ValueError(f"--slopes takes comma-separated degrees, got {text!r}") from None
-    if not slopes:
-        raise ValueError("--slopes is empty")
-    return slopes
+    return parse_floats(text, flag="--slopes", unit="degrees")
 
 
 def slope_terrain(slope_deg: float) -> TerrainConfig:

@@ -221,6 +221,26 @@ def test_evolve_graded_stage2_end_to_end(tmp_path):
     out = nmcpg("evolve", "--stage", "2", *common, "--graded-step-deg", "1",
                 "--graded-time-share", "1.5", "--from", tmp_path / "s1", "--out", tmp_path / "bad")
     assert out.returncode == 2 and "graded_time_share must be in [0, 1)" in out.stderr
+    # Two starts per level: every level's trials from each, the fitness their mean.
+    out = nmcpg("evolve", "--stage", "2", *common, "--slope-deg", "2", "--graded-step-deg",
+                "1", "--pass-distance", "0.05", "--start-speeds", "0.2,0.4",
+                "--from", tmp_path / "s1", "--out", tmp_path / "starts")
+    assert out.returncode == 0, out.stderr
+    champion = json.loads((tmp_path / "starts" / "champion.json").read_text())
+    trials = champion["metadata"]["trials"]
+    per_start = [graded_fitness([t for t in trials if t["start_speed"] == v], duration=0.5,
+                                pass_distance=0.05) for v in (0.2, 0.4)]
+    assert champion["metadata"]["start_fitness"] == pytest.approx(per_start)
+    assert champion["metadata"]["fitness"] == pytest.approx(sum(per_start) / 2)
+    saved = json.loads((tmp_path / "starts" / "checkpoint.json").read_text())
+    assert saved["config"]["start_speeds"] == [0.2, 0.4]
+    for value, message in (("fast", "--start-speeds takes comma-separated m/s"),
+                           ("0.3,5", "start_speeds must each be in [0, 2] m/s")):
+        out = nmcpg("evolve", "--stage", "2", *common, "--graded-step-deg", "1",
+                    "--start-speeds", value, "--from", tmp_path / "s1",
+                    "--out", tmp_path / "bad")
+        assert out.returncode == 2 and message in out.stderr
+        assert len(out.stderr.strip().splitlines()) == 1
 
 
 def test_initial_speed_default_is_the_trials():

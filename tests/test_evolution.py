@@ -107,6 +107,31 @@ def test_failed_trial_scores_zero_with_reason():
     assert "tau_r" in details["trials"][0]["failure_reason"]
 
 
+def test_start_speeds_fitness_is_the_mean_over_starts():
+    from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
+    from nmcpg_drake.terrain import TerrainConfig
+    from nmcpg_drake.trial import TrialConfig, TrialRunner
+    walker = load_genome(DATA / "slope_walker_2deg.json").genome
+    task = dict(genome=walker.to_dict(), controller="neuromodulated", stage=1, duration=1.0)
+    fitness, details = evaluate_task(FitnessTask(**task, start_speeds=(0.2, 0.45)))
+    # The oracle: each start walked by a trial runner of its own.
+    runner = TrialRunner(CpgBipedDiagram(controller="neuromodulated",
+                                         terrain=TerrainConfig(kind="flat"),
+                                         controller_config=ControllerConfig(fused=True)))
+    distances = [runner.run(walker, TrialConfig(duration=1.0, forward_velocity=v)).distance_m
+                 for v in (0.2, 0.45)]
+    assert distances[0] != distances[1]
+    assert details["start_fitness"] == [max(0.0, d) for d in distances]
+    assert fitness == pytest.approx(sum(max(0.0, d) for d in distances) / 2, rel=1e-15)
+    assert [t["start_speed"] for t in details["trials"]] == [0.2, 0.45]
+    # No start_speeds: the default start alone, as before.
+    default, _ = evaluate_task(FitnessTask(**task))
+    assert default == evaluate_task(FitnessTask(**task, start_speeds=(0.3,)))[0]
+    assert default == max(0.0, runner.run(walker, TrialConfig(duration=1.0)).distance_m)
+    with pytest.raises(ValueError, match=r"start_speeds must each be in \[0, 2\] m/s"):
+        EvolutionConfig(start_speeds=[0.3, 2.5]).validate()
+
+
 def test_stage2_and_monolithic_start_from_stage1(tmp_path, reference):
     tmp, _ = reference
     stage1 = read_checkpoint(tmp / "ref")
@@ -281,7 +306,8 @@ def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference)
     shutil.copytree(tmp / "ref", tmp_path / "old")
     state = json.loads((tmp_path / "old" / "checkpoint.json").read_text())
     for field in ("evolve_base", "recurrence_scale", "survival_exponent", "slope_deg",
-                  "include_flat", "graded_step_deg", "pass_distance", "graded_time_share"):
+                  "include_flat", "graded_step_deg", "pass_distance", "graded_time_share",
+                  "start_speeds"):
         state["config"].pop(field)
     (tmp_path / "old" / "checkpoint.json").write_text(json.dumps(state))
     config = EvolutionConfig(**dict(SMALL, generations=4))
