@@ -24,9 +24,8 @@ import numpy as np  # noqa: E402
 from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram  # noqa: E402
 from nmcpg_drake.evaluation import level_passed  # noqa: E402
 from nmcpg_drake.experiments import (load, parse_slopes, script_main, slope_terrain,  # noqa: E402
-                                     write_json)
+                                     write_results)
 from nmcpg_drake.genome import GENE_NAMES, gene_range  # noqa: E402
-from nmcpg_drake.plots import save_figure  # noqa: E402
 from nmcpg_drake.trial import TrialConfig, TrialRunner  # noqa: E402
 
 
@@ -119,11 +118,7 @@ def run(*, config: Config) -> dict:
     ax.set_xlabel(f"{config.gene} (the genome's: {value:.3g}, red)")
     ax.set_title(f"{config.genome}: time walked ({config.duration:g} s trials; ringed: passes)")
     fig.colorbar(image, ax=ax, label="time walked (s)")
-    save_figure(fig, out / "gene_sweep.png")
-    summary["figures"] = ["gene_sweep.png"]
-    write_json(out / "gene_sweep.json", summary)
-    return {k: v for k, v in summary.items() if k != "slopes"} | {
-        "slopes": [{k: v for k, v in s.items() if k != "rows"} for s in summary["slopes"]]}
+    return write_results(out, "gene_sweep", fig, summary)
 
 
 def main():

@@ -24,9 +24,8 @@ import numpy as np  # noqa: E402
 from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram  # noqa: E402
 from nmcpg_drake.evaluation import level_passed  # noqa: E402
 from nmcpg_drake.experiments import (load, parse_slopes, script_main, slope_terrain,  # noqa: E402
-                                     write_json)
+                                     write_results)
 from nmcpg_drake.genome import gene_range  # noqa: E402
-from nmcpg_drake.plots import save_figure  # noqa: E402
 from nmcpg_drake.trial import TrialConfig, TrialRunner  # noqa: E402
 
 C_MIN, C_MAX = gene_range("c_nm1")  # 1, the NM concentrations' range (all four alike)
@@ -93,11 +92,7 @@ def run(*, config: Config) -> dict:
         ax.set_ylabel("hip extensor weight")
         ax.set_title(f"{slope:+g} deg: {len(walks)} of {len(rows)} pairs walk")
         fig.colorbar(image, ax=ax, label="time walked (s)")
-    save_figure(fig, out / "modulation_reach.png")
-    summary["figures"] = ["modulation_reach.png"]
-    write_json(out / "modulation_reach.json", summary)
-    return {k: v for k, v in summary.items() if k != "slopes"} | {
-        "slopes": [{k: v for k, v in s.items() if k != "rows"} for s in summary["slopes"]]}
+    return write_results(out, "modulation_reach", fig, summary)
 
 
 def main():

@@ -70,6 +70,17 @@ def write_json(path, data) -> None:
     atomic_write_text(path, json.dumps(data, indent=2, default=float) + "\n")
 
 
+def write_results(out, name: str, fig, summary: dict) -> dict:
+    """Writes OUT/NAME.png (``fig``) and OUT/NAME.json (``summary``, which gains its figure
+    list), and returns the summary without each slope's per-trial ``rows``."""
+    from .plots import save_figure
+    save_figure(fig, out / f"{name}.png")
+    summary["figures"] = [f"{name}.png"]
+    write_json(out / f"{name}.json", summary)
+    return {k: v for k, v in summary.items() if k != "slopes"} | {
+        "slopes": [{k: v for k, v in s.items() if k != "rows"} for s in summary["slopes"]]}
+
+
 def script_main(doc: str, config_type, run) -> None:
     """argparse for an analysis script: its config's fields as flags, then ``run``."""
     parser = argparse.ArgumentParser(description=doc)
