@@ -21,12 +21,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram  # noqa: E402
-from nmcpg_drake.evaluation import level_passed  # noqa: E402
+from nmcpg_drake.evaluation import level_passed, trial_runner  # noqa: E402
 from nmcpg_drake.experiments import (load, parse_slopes, script_main, slope_terrain,  # noqa: E402
                                      write_results)
 from nmcpg_drake.genome import GENE_NAMES, gene_range  # noqa: E402
-from nmcpg_drake.trial import TrialConfig, TrialRunner  # noqa: E402
+from nmcpg_drake.trial import TrialConfig  # noqa: E402
 
 
 @dataclasses.dataclass(kw_only=True)
@@ -91,9 +90,7 @@ def run(*, config: Config) -> dict:
     time_walked = np.zeros((len(slopes), len(values)))
     passes = np.zeros_like(time_walked, dtype=bool)
     for i, slope in enumerate(slopes):
-        runner = TrialRunner(CpgBipedDiagram(
-            controller=genome_file.controller, terrain=slope_terrain(slope),
-            controller_config=ControllerConfig(log_period=0.0, fused=True)))
+        runner = trial_runner(genome_file.controller, slope_terrain(slope))
         rows = []
         for j, v in enumerate(values):
             result = runner.run(genome.replace(**{config.gene: float(v)}),

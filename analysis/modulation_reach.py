@@ -21,12 +21,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram  # noqa: E402
-from nmcpg_drake.evaluation import level_passed  # noqa: E402
+from nmcpg_drake.evaluation import level_passed, trial_runner  # noqa: E402
 from nmcpg_drake.experiments import (load, parse_slopes, script_main, slope_terrain,  # noqa: E402
                                      write_results)
 from nmcpg_drake.genome import gene_range  # noqa: E402
-from nmcpg_drake.trial import TrialConfig, TrialRunner  # noqa: E402
+from nmcpg_drake.trial import TrialConfig  # noqa: E402
 
 C_MIN, C_MAX = gene_range("c_nm1")  # 1, the NM concentrations' range (all four alike)
 
@@ -64,10 +63,7 @@ def run(*, config: Config) -> dict:
                "slopes": []}
     fig, axes = plt.subplots(1, len(slopes), figsize=(4.2 * len(slopes), 3.8), squeeze=False)
     for ax, slope in zip(axes[0], slopes):
-        built = CpgBipedDiagram(controller=genome_file.controller,
-                                terrain=slope_terrain(slope),
-                                controller_config=ControllerConfig(log_period=0.0, fused=True))
-        runner = TrialRunner(built)
+        runner = trial_runner(genome_file.controller, slope_terrain(slope))
         time_walked = np.zeros((len(ext_levels), len(flex_levels)))
         rows = []
         for i, w_ext in enumerate(ext_levels):

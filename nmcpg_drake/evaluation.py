@@ -127,9 +127,12 @@ class FitnessTask:
 _RUNNERS: dict = {}  # per process: (controller, terrain key) -> TrialRunner
 
 
-def _runner(controller: str, terrain: TerrainConfig) -> TrialRunner:
+def trial_runner(controller: str, terrain: TerrainConfig) -> TrialRunner:
+    """This process's runner of unlogged trials (fused controller) on ``terrain``, built on
+    first use and reused: fitness evaluation and the analysis sweeps run through it."""
     from .builder import ControllerConfig, CpgBipedDiagram
-    key = (controller, terrain.kind, terrain.slope_deg)
+    key = (controller, terrain.kind, terrain.slope_deg,
+           tuple(tuple(segment) for segment in terrain.segments), terrain.friction)
     if key not in _RUNNERS:
         built = CpgBipedDiagram(controller=controller, terrain=terrain,
                                 controller_config=ControllerConfig(log_period=0.0, fused=True))
@@ -167,7 +170,7 @@ def _evaluate_start(task: FitnessTask, speed: float) -> tuple[float, list]:
     for terrain in task.terrains:
         try:
             genome = Genome(**task.genome)
-            result = _runner(task.controller, terrain).run(genome, TrialConfig(
+            result = trial_runner(task.controller, terrain).run(genome, TrialConfig(
                 duration=duration, fall_pitch=task.fall_pitch, forward_velocity=speed))
         except Exception as e:  # one bad individual never stops a run
             trials.append({"terrain": terrain.kind, "failed": True,
