@@ -104,7 +104,8 @@ def _add_evolve(sub):
                         "lasting alone earns (default 0: time x distance)")
     p.add_argument("--start-speeds", type=_speeds, metavar="V,V,...",
                    help="walk every trial from each of these initial speeds, m/s, the "
-                        "fitness their mean (ours; default: the one speed 0.3)")
+                        f"fitness their mean (ours; default: the one speed "
+                        f"{DEFAULT_INITIAL_SPEED})")
     p.add_argument("--resume", action="store_true", help="continue the run in --out")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_evolve)

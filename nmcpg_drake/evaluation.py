@@ -154,10 +154,10 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
     with its ``start_speed``, and ``start_fitness``)."""
     speeds = task.start_speeds or (TrialConfig().forward_velocity,)
     details = {"trials": [], "start_fitness": []}
-    for speed in speeds:
-        fitness, trials = _evaluate_start(task, float(speed))
+    for speed in map(float, speeds):
+        fitness, trials = _evaluate_start(task, speed)
         details["start_fitness"].append(fitness)
-        details["trials"] += [dict(trial, start_speed=float(speed)) for trial in trials]
+        details["trials"] += [dict(trial, start_speed=speed) for trial in trials]
     return float(np.mean(details["start_fitness"])), details
 
 

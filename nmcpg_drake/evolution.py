@@ -132,12 +132,12 @@ class EvolutionConfig:
         if not 0 <= self.graded_time_share < 1:
             raise ValueError(f"graded_time_share must be in [0, 1), got "
                              f"{self.graded_time_share}")
-        if not all(math.isfinite(v) and 0 <= v <= 2 for v in self.start_speeds):
-            raise ValueError(f"start_speeds must each be in [0, 2] m/s, got "
-                             f"{list(self.start_speeds)}")
         if self.graded_time_share and not self.graded_step_deg > 0:
             raise ValueError("graded_time_share applies to the graded fitness only "
                              "(graded_step_deg > 0)")
+        if not all(math.isfinite(v) and 0 <= v <= 2 for v in self.start_speeds):
+            raise ValueError(f"start_speeds must each be in [0, 2] m/s, got "
+                             f"{list(self.start_speeds)}")
 
     @property
     def stage_key(self):
@@ -243,7 +243,7 @@ class Evolution:
                     include_flat=cfg.include_flat, graded_step_deg=cfg.graded_step_deg,
                     pass_distance=cfg.pass_distance,
                     graded_time_share=cfg.graded_time_share,
-                    start_speeds=tuple(float(v) for v in cfg.start_speeds))
+                    start_speeds=tuple(cfg.start_speeds))
         for key, result in zip(todo, self.evaluator.map(list(todo.values()))):
             self._cache[key] = result
         results = [self._cache[key] for key in keys]
