@@ -5,11 +5,17 @@ Stage 2 changes nothing but those weights: w = w_d + c_NMk(t) (eq 6), R1 / R3 on
 extensors' synapses, R2 / R4 on the flexors'. One NM of each sign of the incline is active
 at a time, and c_NMk lies in [-1.5, 4], so a weight can be set anywhere in
 [w_d - 1.5, w_d + 4]. Held constant for a whole trial (the best case for a uniform slope:
-no switching), each grid pair is walked ``duration`` s on each slope; the genome's own NM
-genes are left as they are (a stage-1 genome has none). If no pair walks a slope for the
-whole trial, no neuromodulation on this gait can, unless switching during a stride does
-what no constant weight does. Writes OUT/modulation_reach.json and OUT/modulation_reach.png
-(time walked over the grid, one panel per slope).
+no switching), each grid pair is walked ``duration`` s on each slope, with all four of the
+genome's own NMs knocked out, so the weights stay exactly at the pair (a stage-1 genome has
+no NMs to knock out). If no pair walks a slope for the whole trial, no neuromodulation on
+this gait can, unless switching during a stride does what no constant weight does.
+
+The grid is ``levels`` values a weight over the whole reach, or, with ``span`` > 0, over
+[centre - span, centre + span] clipped to it (the centre w_d, or ``centre``): an evolved
+gait can hang on its weights to a few hundredths (``gene_sweep``), finer than a grid over
+the whole reach. Writes
+OUT/modulation_reach.json and OUT/modulation_reach.png (time walked over the grid, one
+panel per slope).
 """
 
 import dataclasses
@@ -25,6 +31,7 @@ from nmcpg_drake.evaluation import level_passed, trial_runner  # noqa: E402
 from nmcpg_drake.experiments import (load, parse_slopes, script_main, slope_terrain,  # noqa: E402
                                      write_results)
 from nmcpg_drake.genome import gene_range  # noqa: E402
+from nmcpg_drake.parsing import parse_floats  # noqa: E402
 from nmcpg_drake.trial import TrialConfig  # noqa: E402
 
 C_MIN, C_MAX = gene_range("c_nm1")  # 1, the NM concentrations' range (all four alike)
@@ -34,30 +41,51 @@ C_MIN, C_MAX = gene_range("c_nm1")  # 1, the NM concentrations' range (all four 
 class Config:
     genome: str = "stage1"  # a shipped name or a genome file
     slopes: str = "5,-5"  # deg, comma-separated, uphill +
-    levels: int = 12  # grid levels per weight over [w_d + C_MIN, w_d + C_MAX], >= 2
+    levels: int = 12  # grid levels per weight, >= 2
+    span: float = 0.0  # 1, >= 0: the grid's half-width about its centre; 0: the whole reach
+    centre: str = ""  # "EXT,FLEX": the window's centre with span > 0; "": the genome's w_d
     duration: float = 30.0  # s per trial, > 0
     pass_distance: float = 3.0  # m, a trial that lasts and goes this far walks the slope
     out: str = "out/analysis"
 
 
-def weight_levels(w_d: float, levels: int) -> np.ndarray:
-    """The grid of one hip weight: ``levels`` values over [w_d + C_MIN, w_d + C_MAX]."""
-    return np.linspace(w_d + C_MIN, w_d + C_MAX, levels)
+def weight_levels(w_d: float, levels: int, span: float = 0.0, centre: float | None = None
+                  ) -> np.ndarray:
+    """The grid of one hip weight: ``levels`` values over the reach [w_d + C_MIN,
+    w_d + C_MAX], or with ``span`` > 0 over [centre - span, centre + span] (centre w_d by
+    default) clipped to it."""
+    low, high = w_d + C_MIN, w_d + C_MAX
+    if span > 0:
+        centre = w_d if centre is None else centre
+        low, high = max(low, centre - span), min(high, centre + span)
+        if not low < high:
+            raise ValueError(f"the window {centre:g} +- {span:g} lies outside the reach "
+                             f"[{w_d + C_MIN:g}, {w_d + C_MAX:g}]")
+    return np.linspace(low, high, levels)
 
 
 def run(*, config: Config) -> dict:
     if config.levels < 2:
         raise ValueError(f"--levels must be >= 2, got {config.levels}")
+    if not config.span >= 0:
+        raise ValueError(f"--span must be >= 0 (0: the whole reach), got {config.span}")
     if not config.duration > 0:
         raise ValueError(f"--duration must be > 0 s, got {config.duration}")
     slopes = parse_slopes(config.slopes)
+    centre = (None, None)
+    if config.centre:
+        centre = parse_floats(config.centre, flag="--centre", unit="weights EXT,FLEX")
+        if len(centre) != 2 or not config.span > 0:
+            raise ValueError(f"--centre takes two weights EXT,FLEX and needs --span > 0, "
+                             f"got {config.centre!r}")
     genome_file = load(config.genome)
     genome = genome_file.genome
-    ext_levels = weight_levels(genome.wd_hip_ext, config.levels)
-    flex_levels = weight_levels(genome.wd_hip_flex, config.levels)
+    ext_levels = weight_levels(genome.wd_hip_ext, config.levels, config.span, centre[0])
+    flex_levels = weight_levels(genome.wd_hip_flex, config.levels, config.span, centre[1])
     out = Path(config.out)
     out.mkdir(parents=True, exist_ok=True)
-    summary = {"genome": config.genome, "duration_s": config.duration,
+    summary = {"genome": config.genome, "duration_s": config.duration, "span": config.span,
+               "centre": list(centre) if config.centre else None,
                "default_weights": {"ext": genome.wd_hip_ext, "flex": genome.wd_hip_flex},
                "ext_levels": ext_levels.tolist(), "flex_levels": flex_levels.tolist(),
                "slopes": []}
@@ -69,7 +97,8 @@ def run(*, config: Config) -> dict:
         for i, w_ext in enumerate(ext_levels):
             for j, w_flex in enumerate(flex_levels):
                 result = runner.run(genome, TrialConfig(
-                    duration=config.duration, hip_default_weights=[w_ext, w_flex]))
+                    duration=config.duration, hip_default_weights=[w_ext, w_flex],
+                    knockout=[1, 2, 3, 4]))
                 time_walked[i, j] = result.sim_time_s
                 rows.append({"w_ext": float(w_ext), "w_flex": float(w_flex),
                              "distance_m": result.distance_m, "fell": result.fell,
@@ -83,7 +112,9 @@ def run(*, config: Config) -> dict:
                           vmax=config.duration,
                           extent=(flex_levels[0], flex_levels[-1], ext_levels[0],
                                   ext_levels[-1]))
-        ax.plot(genome.wd_hip_flex, genome.wd_hip_ext, "w+", ms=10)
+        if (flex_levels[0] <= genome.wd_hip_flex <= flex_levels[-1]
+                and ext_levels[0] <= genome.wd_hip_ext <= ext_levels[-1]):
+            ax.plot(genome.wd_hip_flex, genome.wd_hip_ext, "w+", ms=10)  # the genome's w_d
         ax.set_xlabel("hip flexor weight")
         ax.set_ylabel("hip extensor weight")
         ax.set_title(f"{slope:+g} deg: {len(walks)} of {len(rows)} pairs walk")

@@ -10,7 +10,7 @@ import numpy as np
 from .builder import ControllerConfig, CpgBipedDiagram
 from .gait import gait_metrics
 from .genome import GenomeError, atomic_write_text, load_genome, load_genome_named
-from .parsing import parse_floats
+from .parsing import join_negative_values, parse_floats
 from .resources import models_dir
 from .terrain import TerrainConfig
 from .trial import PushConfig, TrialConfig, TrialRunner
@@ -92,7 +92,7 @@ def script_main(doc: str, config_type, run) -> None:
             continue
         kind = type(default) if default is not None else str
         parser.add_argument(flag, type=kind, default=default, help=f"default {default}")
-    args = parser.parse_args()
+    args = parser.parse_args(join_negative_values(sys.argv[1:]))
     config = config_type(**{f.name: getattr(args, f.name) for f in dataclasses.fields(config_type)})
     try:
         summary = run(config=config)

@@ -106,9 +106,54 @@ def test_modulation_reach_short(tmp_path):
         (e, f) for e in data["ext_levels"] for f in data["flex_levels"]}
     assert (tmp_path / "modulation_reach.png").exists()
     for args, message in ((("--levels", "1"), "--levels must be >= 2"),
+                          (("--span", "-0.1"), "--span must be >= 0"),
+                          (("--centre", "0.2,0.9"), "needs --span > 0"),
+                          (("--span", "0.2", "--centre", "0.2"), "two weights EXT,FLEX"),
+                          (("--span", "0.2", "--centre", "9,0.5"), "outside the reach"),
+                          # a slope list may start with a negative slope (no argparse error)
+                          (("--slopes", "-4,-5", "--levels", "1"), "--levels must be >= 2"),
                           (("--slopes", "up"), "comma-separated")):
         out = script("modulation_reach", *args, "--out", tmp_path)
         assert out.returncode == 2 and message in out.stderr
+
+
+def test_modulation_reach_grid_by_hand():
+    reach = _load_script("modulation_reach")
+    # The whole reach, [w_d - 1.5, w_d + 4], or a window about w_d clipped to it.
+    np.testing.assert_allclose(reach.weight_levels(1.0, 3), [-0.5, 2.25, 5.0])
+    np.testing.assert_allclose(reach.weight_levels(1.0, 3, 0.2), [0.8, 1.0, 1.2])
+    np.testing.assert_allclose(reach.weight_levels(1.0, 2, 2.0), [-0.5, 3.0])
+    np.testing.assert_allclose(reach.weight_levels(1.0, 3, 0.5, 4.8), [4.3, 4.65, 5.0])
+    with pytest.raises(ValueError, match="outside the reach"):
+        reach.weight_levels(1.0, 3, 0.5, 6.0)
+
+
+@pytest.mark.skipif(not SHIPPED, reason="no shipped genomes")
+def test_modulation_reach_holds_the_weights_of_a_stage2_genome(tmp_path):
+    """The NMs are knocked out, so a pair at the genome's own w_d walks as the genome with
+    every NM knocked out, whatever the incline (the stage-2 genome's NMs do act on +2 deg)."""
+    from nmcpg_drake.evaluation import trial_runner
+    from nmcpg_drake.experiments import shipped, slope_terrain
+    from nmcpg_drake.trial import TrialConfig
+    out = script("modulation_reach", "--genome", "stage2", "--slopes", "2", "--levels", "3",
+                 "--span", "0.1", "--duration", "4", "--out", tmp_path)
+    assert out.returncode == 0, out.stderr
+    data = json.loads((tmp_path / "modulation_reach.json").read_text())
+    assert data["span"] == 0.1
+    w_d = data["default_weights"]
+    assert data["ext_levels"] == pytest.approx([w_d["ext"] - 0.1, w_d["ext"], w_d["ext"] + 0.1])
+    own = next(r for r in data["slopes"][0]["rows"]
+               if r["w_ext"] == pytest.approx(w_d["ext"])
+               and r["w_flex"] == pytest.approx(w_d["flex"]))
+    genome_file = shipped("stage2")
+    terrain = slope_terrain(2.0)
+    knocked = trial_runner(genome_file.controller, terrain).run(
+        genome_file.genome, TrialConfig(duration=4.0, knockout=[1, 2, 3, 4]))
+    intact = trial_runner(genome_file.controller, terrain).run(
+        genome_file.genome, TrialConfig(duration=4.0))
+    assert own["distance_m"] == pytest.approx(knocked.distance_m, abs=1e-9)
+    assert own["time_s"] == pytest.approx(knocked.sim_time_s)
+    assert knocked.distance_m != pytest.approx(intact.distance_m, abs=1e-3)
 
 
 def test_gene_sweep_grid_and_margin_by_hand():
