@@ -73,6 +73,9 @@ def _add_evolve(sub):
     p.add_argument("--evolve-base", action="store_const", const=True,
                    help="stage 2 / monolithic: evolve the stage-1 genes too (our option; "
                         "the study evolves only the stage's own genes)")
+    p.add_argument("--base-mutation-rate", type=float,
+                   help="with --evolve-base: the stage-1 genes' own mutation rate, per gene "
+                        "(default: --mutation-rate)")
     p.add_argument("--include-flat", action="store_const", const=True,
                    help="stage 2 / monolithic: flat ground is a third trial of the fitness, "
                         "D_flat x D_up x D_down (our option)")

@@ -16,7 +16,9 @@ Scheme (documented choices; the study gives only its rates):
 * Crossover: with probability ``crossover_rate`` per pair of parents, two-point crossover on
   the evolved bits; otherwise the children copy their parents.
 * Mutation: every evolved gene of every child, with probability ``mutation_rate``, has one
-  of its bits (chosen at random) flipped.
+  of its bits (chosen at random) flipped; with ``evolve_base``, the stage-1 genes may have
+  a rate of their own, ``base_mutation_rate`` (ours: an evolved gait can lose its levels to
+  any one mutation of its stage-1 genes, while the few NM genes still want searching).
 * One ``numpy.random.Generator`` seeded from ``seed`` drives all of it, so a seed fixes the
   result. Fitness is cached by chromosome within a run (trials are deterministic).
 * After every generation an atomically written JSON checkpoint holds the population, its
@@ -66,6 +68,8 @@ class EvolutionConfig:
     #                              [0, 90]; 0: off, the study's fall (waist height) only
     evolve_base: bool = False  # stage 2 / monolithic: also evolve the stage-1 genes (ours;
     #                            the study evolves only the stage's own genes)
+    base_mutation_rate: float = -1.0  # per stage-1 gene of a child with evolve_base, [0, 1];
+    #                                   < 0: mutation_rate, as every other gene
     recurrence_scale: float = 0.0  # 1, >= 0; > 0: each trial's distance is divided by
     #                 1 + P / recurrence_scale, P its gait's recurrence error (0: periodic;
     #                 ours, for a walk that is a limit cycle); 0: off, the study's fitness
@@ -111,6 +115,12 @@ class EvolutionConfig:
         for name in ("evolve_base", "include_flat"):
             if getattr(self, name) and self.stage == "1":
                 raise ValueError(f"{name} applies to stage 2 and monolithic runs only")
+        if self.base_mutation_rate >= 0:
+            if self.base_mutation_rate > 1:
+                raise ValueError(f"base_mutation_rate must be in [0, 1] (or < 0: "
+                                 f"mutation_rate), got {self.base_mutation_rate}")
+            if not self.evolve_base:
+                raise ValueError("base_mutation_rate applies with evolve_base only")
         if not self.recurrence_scale >= 0:
             raise ValueError(f"recurrence_scale must be >= 0, got {self.recurrence_scale}")
         if not 0 < self.slope_deg <= 30:
@@ -166,11 +176,14 @@ class Evolution:
         # The bits that crossover and mutation change: the stage's own genes, or all of
         # them with evolve_base. Bit ranges of each such gene (for mutation).
         self.mutable_start = 0 if config.evolve_base else self.n_base
-        self.gene_slices = []
+        self.gene_slices = []  # (start, stop, mutation rate) of each mutable gene
         position = self.mutable_start
         for name in self.names if config.evolve_base else self.evolved_names:
             width = chromosome_length((name,), config.bits)
-            self.gene_slices.append((position, position + width))
+            rate = config.mutation_rate
+            if name in self.base_names and config.base_mutation_rate >= 0:
+                rate = config.base_mutation_rate
+            self.gene_slices.append((position, position + width, rate))
             position += width
         self.from_dir = Path(from_dir) if from_dir is not None else None
         if config.stage != "1" and self.from_dir is None:
@@ -219,8 +232,8 @@ class Evolution:
                 lo, hi = sorted(rng.integers(self.mutable_start, self.length + 1, size=2))
                 a[lo:hi], b[lo:hi] = b[lo:hi].copy(), a[lo:hi].copy()
             for child in (a, b):
-                for start, stop in self.gene_slices:
-                    if rng.random() < cfg.mutation_rate:
+                for start, stop, rate in self.gene_slices:
+                    if rng.random() < rate:
                         child[rng.integers(start, stop)] ^= 1
                 if len(children) < cfg.population:
                     children.append(child)

@@ -65,6 +65,10 @@ def test_simulate_by_name_with_log_push_knockout_and_replay(tmp_path):
     (["evolve", "--stage", "2", "--out", "OUT", "--population", "4", "--generations", "1"],
      "starts from a stage-1 run"),
     (["evolve", "--stage", "1", "--out", "OUT", "--population", "2"], "population must be >= 4"),
+    (["evolve", "--stage", "2", "--out", "OUT", "--base-mutation-rate", "0.01"],
+     "base_mutation_rate applies with evolve_base only"),
+    (["evolve", "--stage", "2", "--out", "OUT", "--evolve-base", "--base-mutation-rate", "2"],
+     "base_mutation_rate must be in [0, 1]"),
 ])
 def test_bad_input_exits_2_with_one_line(tmp_path, args, message):
     bad = tmp_path / "bad.json"

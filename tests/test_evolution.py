@@ -164,6 +164,38 @@ def test_evolve_base_changes_the_stage1_genes_too(tmp_path, reference):
     assert state["config"]["evolve_base"] is True
 
 
+def test_base_mutation_rate_applies_to_the_stage1_genes(tmp_path, reference):
+    import numpy as np
+    from nmcpg_drake.genome import chromosome_length, stage_genes
+    tmp, _ = reference
+    base = dict(stage="2", population=8, crossover_rate=0.0, mutation_rate=1.0,
+                evolve_base=True, elite=0)
+
+    def children(**changes):
+        evolution = Evolution(EvolutionConfig(**dict(base, **changes)), out_dir=tmp_path,
+                              evaluator=SerialEvaluator(), from_dir=tmp / "ref")
+        parents = np.random.default_rng(1).integers(0, 2, size=(8, evolution.length),
+                                                    dtype=np.uint8)
+        fitness = np.arange(8.0)
+        return evolution, parents, evolution._next_generation(
+            np.random.default_rng(2), parents, fitness)
+
+    # Unset, it is mutation_rate: the same children as that rate given explicitly.
+    _, _, default = children()
+    _, _, explicit = children(base_mutation_rate=1.0)
+    np.testing.assert_array_equal(default, explicit)
+    # At 0 every child keeps a parent's stage-1 bits (no crossover here) and, at rate 1,
+    # differs from that parent by exactly one bit in each of its NM genes.
+    evolution, parents, kids = children(base_mutation_rate=0.0)
+    n1 = chromosome_length(stage_genes(1))
+    assert evolution.n_base == n1
+    for kid in kids:
+        parent = next(p for p in parents if (p[:n1] == kid[:n1]).all())
+        for start, stop, rate in evolution.gene_slices:
+            if start >= n1:
+                assert rate == 1.0 and int(np.sum(parent[start:stop] != kid[start:stop])) == 1
+
+
 def test_stage1_seeded_from_another_run_with_recurrence_fitness(tmp_path, reference):
     tmp, _ = reference
     stage1 = read_checkpoint(tmp / "ref")
@@ -307,7 +339,7 @@ def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference)
     state = json.loads((tmp_path / "old" / "checkpoint.json").read_text())
     for field in ("evolve_base", "recurrence_scale", "survival_exponent", "slope_deg",
                   "include_flat", "graded_step_deg", "pass_distance", "graded_time_share",
-                  "start_speeds"):
+                  "start_speeds", "base_mutation_rate"):
         state["config"].pop(field)
     (tmp_path / "old" / "checkpoint.json").write_text(json.dumps(state))
     config = EvolutionConfig(**dict(SMALL, generations=4))
@@ -333,6 +365,10 @@ def test_bad_config_raises():
         EvolutionConfig(recurrence_scale=-1.0).validate()
     with pytest.raises(ValueError, match="survival_exponent must be >= 0"):
         EvolutionConfig(survival_exponent=-1.0).validate()
+    with pytest.raises(ValueError, match="base_mutation_rate must be in"):
+        EvolutionConfig(stage="2", evolve_base=True, base_mutation_rate=1.5).validate()
+    with pytest.raises(ValueError, match="base_mutation_rate applies with evolve_base only"):
+        EvolutionConfig(stage="2", base_mutation_rate=0.01).validate()
 
 
 def test_lost_worker_trials_are_rerun(tmp_path):
