@@ -13,9 +13,8 @@ this gait can, unless switching during a stride does what no constant weight doe
 The grid is ``levels`` values a weight over the whole reach, or, with ``span`` > 0, over
 [centre - span, centre + span] clipped to it (the centre w_d, or ``centre``): an evolved
 gait can hang on its weights to a few hundredths (``gene_sweep``), finer than a grid over
-the whole reach. Writes
-OUT/modulation_reach.json and OUT/modulation_reach.png (time walked over the grid, one
-panel per slope).
+the whole reach. Writes OUT/modulation_reach.json and OUT/modulation_reach.png (time
+walked over the grid, one panel per slope).
 """
 
 import dataclasses
