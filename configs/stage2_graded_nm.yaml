@@ -1,9 +1,9 @@
 # The graded fitness with the time share (configs/stage2_graded_time.yaml), evolving the NM
 # genes only, as the study's stage 2 does (evolve_base false). With evolve_base every child
-# mutates about 4 of its 41 genes, and one mutation of a stage-1 gene loses the graded
-# champion's +-2 deg levels 10 times in 11 (a scratch count), so the NM genes were hardly
+# mutates about 4 of its 41 genes, and one mutated gene (any of the 41) loses the graded
+# champion's +-2 deg levels 12 times in 13 (a scratch count), so the NM genes were hardly
 # searched. Held constant, the hip weights the receptors can set walk the graded
-# champion's gait 30 s on +3 and +4 deg (analysis/modulation_reach.py --span): this run asks
+# champion's gait 30 s on +3 to +5 deg (analysis/modulation_reach.py --span): this run asks
 # whether NMs switched by the incline can set them. Seeded with the graded run's
 # population, e.g.
 #   nmcpg evolve --config configs/stage2_graded_nm.yaml --from runs/graded_5deg --out runs/graded_nm_5deg
