@@ -79,11 +79,7 @@ def _add_evolve(sub):
     p.add_argument("--include-flat", action="store_const", const=True,
                    help="stage 2 / monolithic: flat ground is a third trial of the fitness, "
                         "D_flat x D_up x D_down (our option)")
-    engine = p.add_mutually_exclusive_group()
-    engine.add_argument("--workers", type=int, default=None,
-                        help="local worker processes (default: one per core)")
-    engine.add_argument("--dask-scheduler", metavar="ADDRESS",
-                        help="evaluate on this Dask distributed scheduler instead")
+    _add_engine(p)
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument("--from", dest="from_dir",
                    help="stage-1 run folder: its last population starts stage 2 and the "
@@ -123,37 +119,11 @@ def _speeds(text: str) -> list[float]:
 
 
 def _evolve(args):
-    from .evaluation import DaskEvaluator, LocalEvaluator
     from .evolution import Evolution, EvolutionConfig
-    import dataclasses
-    config = EvolutionConfig()
-    if args.config:
-        from pydrake.common.yaml import yaml_load_typed
-        try:
-            config = yaml_load_typed(schema=EvolutionConfig, filename=args.config)
-        except FileNotFoundError:
-            raise UsageError(f"config file not found: {args.config}") from None
-        except Exception as e:  # Drake's YAML reader raises several types
-            raise UsageError(f"bad config file {args.config}: {e}") from None
-    overrides = {field.name: getattr(args, field.name)
-                 for field in dataclasses.fields(EvolutionConfig)
-                 if getattr(args, field.name, None) is not None}
-    config = dataclasses.replace(config, **overrides)
     if args.stage is None and not args.config:
         raise UsageError("give --stage (1, 2 or monolithic) or --config")
-    if args.workers is not None and args.workers < 1:
-        raise UsageError(f"--workers must be >= 1, got {args.workers}")
-    try:
-        config.validate()
-    except ValueError as e:
-        raise UsageError(str(e)) from None
-    if args.dask_scheduler:
-        try:
-            evaluator = DaskEvaluator(args.dask_scheduler)
-        except OSError as e:
-            raise UsageError(f"cannot reach Dask scheduler {args.dask_scheduler}: {e}") from None
-    else:
-        evaluator = LocalEvaluator(args.workers)
+    config = _load_typed(EvolutionConfig, args)
+    evaluator = _evaluator(args)
     try:
         evolution = Evolution(config, out_dir=args.out, evaluator=evaluator,
                               from_dir=args.from_dir, command=_command_line())
@@ -163,6 +133,109 @@ def _evolve(args):
     finally:
         evaluator.close()
     print(f"best fitness {result['best']['fitness']:.4g} (generation "
+          f"{result['best']['generation']}); wrote {Path(args.out) / 'champion.json'}, "
+          f"{Path(args.out) / 'history.csv'}")
+
+
+# ------------------------------------------------------------------------- refine
+def _add_refine(sub):
+    p = sub.add_parser("refine", help="refine an evolved genome with CMA-ES (ours)",
+                       description="Refine a genome with CMA-ES on the level-sum fitness "
+                                   "(every level walked, each scoring time x distance "
+                                   "credit); writes DIR/history.csv, DIR/checkpoint.json, "
+                                   "DIR/champion.json.")
+    p.add_argument("genome", help="the start: a genome JSON file or a shipped genome's name")
+    p.add_argument("--config", metavar="FILE.yaml",
+                   help="a RefineConfig as YAML (Drake's yaml_load_typed); the flags below "
+                        "override its fields")
+    p.add_argument("--genes", choices=("all", "1", "2", "monolithic"),
+                   help="the genes searched (default all: stage 1 and the controller's own)")
+    p.add_argument("--sigma", type=float,
+                   help="initial step, a fraction of each gene's range (default 0.03)")
+    p.add_argument("--popsize", type=int, help="candidates per iteration (default 12)")
+    p.add_argument("--iterations", type=int, help="default 100")
+    p.add_argument("--seed", type=int, help="default 0")
+    p.add_argument("--duration", type=_positive, help="trial length, s, default 30")
+    p.add_argument("--levels", type=_levels, metavar="DEG,DEG,...",
+                   help="the slopes walked, deg, 0 flat (default 0,2,-2,3.5,-3.5,5,-5)")
+    p.add_argument("--pass-distance", type=float, help="a level's full credit, m (default 3)")
+    p.add_argument("--time-share", type=float,
+                   help="the part of a level's credit that lasting earns, [0, 1) (default 0.5)")
+    p.add_argument("--start-speeds", type=_speeds, metavar="V,V,...",
+                   help="walk every level from each of these initial speeds, m/s, the "
+                        "fitness their mean (default: the one speed "
+                        f"{DEFAULT_INITIAL_SPEED})")
+    _add_engine(p)
+    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--resume", action="store_true", help="continue the run in --out")
+    p.add_argument("--no-progress", action="store_true")
+    p.set_defaults(func=_refine)
+
+
+def _levels(text: str) -> list[float]:
+    from .parsing import parse_floats
+    try:
+        return parse_floats(text, flag="--levels", unit="deg")
+    except ValueError as e:
+        raise argparse.ArgumentTypeError(str(e)) from None
+
+
+def _add_engine(p) -> None:
+    engine = p.add_mutually_exclusive_group()
+    engine.add_argument("--workers", type=int, default=None,
+                        help="local worker processes (default: one per core)")
+    engine.add_argument("--dask-scheduler", metavar="ADDRESS",
+                        help="evaluate on this Dask distributed scheduler instead")
+
+
+def _load_typed(schema, args):
+    """``schema``'s default, or the --config file's, with the flags given overriding it."""
+    import dataclasses
+    config = schema()
+    if args.config:
+        from pydrake.common.yaml import yaml_load_typed
+        try:
+            config = yaml_load_typed(schema=schema, filename=args.config)
+        except FileNotFoundError:
+            raise UsageError(f"config file not found: {args.config}") from None
+        except Exception as e:  # Drake's YAML reader raises several types
+            raise UsageError(f"bad config file {args.config}: {e}") from None
+    overrides = {field.name: getattr(args, field.name) for field in dataclasses.fields(schema)
+                 if getattr(args, field.name, None) is not None}
+    config = dataclasses.replace(config, **overrides)
+    try:
+        config.validate()
+    except ValueError as e:
+        raise UsageError(str(e)) from None
+    return config
+
+
+def _evaluator(args):
+    from .evaluation import DaskEvaluator, LocalEvaluator
+    if args.workers is not None and args.workers < 1:
+        raise UsageError(f"--workers must be >= 1, got {args.workers}")
+    if args.dask_scheduler:
+        try:
+            return DaskEvaluator(args.dask_scheduler)
+        except OSError as e:
+            raise UsageError(f"cannot reach Dask scheduler {args.dask_scheduler}: {e}") from None
+    return LocalEvaluator(args.workers)
+
+
+def _refine(args):
+    from .refine import Refinement, RefineConfig
+    config = _load_typed(RefineConfig, args)
+    start = resolve_genome(args.genome)
+    evaluator = _evaluator(args)
+    try:
+        refinement = Refinement(config, start=start, out_dir=args.out, evaluator=evaluator,
+                                start_path=str(args.genome), command=_command_line())
+        result = refinement.run(resume=args.resume, progress=not args.no_progress)
+    except ValueError as e:
+        raise UsageError(str(e)) from None
+    finally:
+        evaluator.close()
+    print(f"best fitness {result['best']['fitness']:.4g} of {len(config.levels)} (iteration "
           f"{result['best']['generation']}); wrote {Path(args.out) / 'champion.json'}, "
           f"{Path(args.out) / 'history.csv'}")
 
@@ -608,6 +681,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_simulate(sub)
     _add_diagram(sub)
     _add_evolve(sub)
+    _add_refine(sub)
     _add_plot_history(sub)
     _add_bench(sub)
     _add_analyze(sub)
@@ -616,8 +690,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
+    from .parsing import join_negative_values
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(join_negative_values(sys.argv[1:] if argv is None else argv))
     try:
         args.func(args)
     except UsageError as e:

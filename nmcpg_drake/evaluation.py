@@ -59,6 +59,13 @@ def graded_terrains(slope_deg: float, step_deg: float) -> tuple:
     return tuple(levels)
 
 
+def level_terrains(levels) -> tuple:
+    """The terrains of the level-sum fitness: 0 deg is flat ground, any other angle a slope
+    (deg, uphill +)."""
+    return tuple(TerrainConfig(kind="flat") if float(deg) == 0.0
+                 else TerrainConfig(kind="slope", slope_deg=float(deg)) for deg in levels)
+
+
 def trial_score(distance_m: float, time_s: float, duration: float, pass_distance: float,
                 time_share: float = 0.0) -> float:
     """A graded trial's credit in [0, 1]: (time walked / duration) x (time_share + (1 -
@@ -116,9 +123,13 @@ class FitnessTask:
     #                                 lasting alone earns (trial_score's time_share)
     start_speeds: tuple = ()  # m/s, the initial speeds each terrain is walked from, the
     #                           fitness their mean; (): TrialConfig's one default speed
+    levels: tuple = ()  # deg, each in [-30, 30], 0 flat ground: the level-sum fitness (ours),
+    #                     the sum of every level's trial_score, all walked; (): off
 
     @property
     def terrains(self) -> tuple:
+        if self.levels:
+            return level_terrains(self.levels)
         if self.graded_step_deg > 0:
             return graded_terrains(self.slope_deg, self.graded_step_deg)
         return stage_terrains(self.stage, self.slope_deg, self.include_flat)
@@ -149,6 +160,10 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
     With ``graded_step_deg`` > 0 it is instead the :func:`graded_fitness` of the levels
     of :func:`graded_terrains`, walked in order until the first one not passed.
 
+    With ``levels`` it is instead the sum of every level's :func:`trial_score` (with
+    ``pass_distance`` and ``graded_time_share``): each level is walked, passed or not, so
+    a level beyond a failed one still counts (the CMA-ES refinement's fitness).
+
     With ``start_speeds`` each speed is a start of its own: the trials above are walked
     from each, and the fitness is the mean of the starts' fitnesses (details: every trial,
     with its ``start_speed``, and ``start_fitness``)."""
@@ -166,7 +181,8 @@ def _evaluate_start(task: FitnessTask, speed: float) -> tuple[float, list]:
     fitness = 1.0
     trials = []
     duration = task.duration
-    graded = task.graded_step_deg > 0
+    graded = task.graded_step_deg > 0 and not task.levels
+    level_sum = bool(task.levels)
     for terrain in task.terrains:
         try:
             genome = Genome(**task.genome)
@@ -177,6 +193,8 @@ def _evaluate_start(task: FitnessTask, speed: float) -> tuple[float, list]:
                            "failure_reason": f"{type(e).__name__}: {e}"})
             if graded:
                 break
+            if level_sum:
+                continue
             return 0.0, trials
         summary = result.summary()
         summary["terrain"] = f"{terrain.kind} {terrain.slope_deg:+g}"
@@ -184,6 +202,8 @@ def _evaluate_start(task: FitnessTask, speed: float) -> tuple[float, list]:
         if graded:
             if not level_passed(summary, task.pass_distance):
                 break
+            continue
+        if level_sum:
             continue
         fitness *= max(0.0, result.distance_m) if not result.failed else 0.0
         if task.recurrence_scale > 0:
@@ -193,6 +213,10 @@ def _evaluate_start(task: FitnessTask, speed: float) -> tuple[float, list]:
     if graded:
         fitness = graded_fitness(trials, duration=duration, pass_distance=task.pass_distance,
                                  time_share=task.graded_time_share)
+    if level_sum:
+        fitness = sum(0.0 if trial.get("failed") else trial_score(
+            trial["distance_m"], trial["sim_time_s"], duration, task.pass_distance,
+            task.graded_time_share) for trial in trials)
     return float(fitness), trials
 
 

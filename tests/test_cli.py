@@ -69,6 +69,12 @@ def test_simulate_by_name_with_log_push_knockout_and_replay(tmp_path):
      "base_mutation_rate applies with evolve_base only"),
     (["evolve", "--stage", "2", "--out", "OUT", "--evolve-base", "--base-mutation-rate", "2"],
      "base_mutation_rate must be in [0, 1]"),
+    (["refine", "missing.json", "--out", "OUT"], "genome file not found"),
+    (["refine", "EXAMPLE", "--out", "OUT", "--sigma", "0"], "sigma must be in (0, 0.5]"),
+    (["refine", "EXAMPLE", "--out", "OUT", "--levels", "0,x"], "--levels"),
+    (["refine", "EXAMPLE", "--out", "OUT", "--levels", "0,45"], "each level must be a slope"),
+    (["refine", "EXAMPLE", "--out", "OUT", "--workers", "0"], "--workers must be >= 1"),
+    (["refine", "EXAMPLE", "--out", "OUT", "--config", "none.yaml"], "config file not found"),
 ])
 def test_bad_input_exits_2_with_one_line(tmp_path, args, message):
     bad = tmp_path / "bad.json"
@@ -135,6 +141,27 @@ def test_evolve_resume_and_plot_history(tmp_path):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     out = nmcpg("plot-history", tmp_path / "nothing", "--out", png)
     assert out.returncode == 2 and "history not found" in out.stderr
+
+
+def test_refine_end_to_end_and_resume(tmp_path):
+    run = tmp_path / "run"
+    common = ["refine", "stage2", "--popsize", "4", "--seed", "3", "--duration", "1",
+              "--levels", "-5,0", "--workers", "1", "--no-progress", "--out", run]
+    out = nmcpg(*common, "--iterations", "1")
+    assert out.returncode == 0, out.stderr
+    assert "best fitness" in out.stdout and "of 2" in out.stdout
+    out = nmcpg(*common, "--iterations", "2")  # the folder holds a run: refuse
+    assert out.returncode == 2 and "--resume" in out.stderr
+    out = nmcpg(*common, "--iterations", "2", "--resume")
+    assert out.returncode == 0, out.stderr
+    assert len((run / "history.csv").read_text().splitlines()) == 3
+    champion = json.loads((run / "champion.json").read_text())
+    assert champion["metadata"]["command"].startswith("nmcpg refine stage2")
+    assert [t["terrain"] for t in champion["metadata"]["trials"]] == ["slope -5", "flat +0"]
+    out = nmcpg("simulate", run / "champion.json", "--duration", "1", "--json")
+    assert out.returncode == 0, out.stderr
+    assert json.loads(out.stdout)["distance_m"] == pytest.approx(
+        champion["metadata"]["trials"][1]["distance_m"], abs=0)
 
 
 def test_analyze_limit_cycle_bad_input(tmp_path):
