@@ -79,8 +79,7 @@ def _add_evolve(sub):
     p.add_argument("--include-flat", action="store_const", const=True,
                    help="stage 2 / monolithic: flat ground is a third trial of the fitness, "
                         "D_flat x D_up x D_down (our option)")
-    _add_engine(p)
-    p.add_argument("--out", required=True, help="output folder")
+    _add_run_options(p)
     p.add_argument("--from", dest="from_dir",
                    help="stage-1 run folder: its last population starts stage 2 and the "
                         "monolithic baseline (required), or another stage-1 run (optional)")
@@ -105,17 +104,22 @@ def _add_evolve(sub):
                    help="walk every trial from each of these initial speeds, m/s, the "
                         f"fitness their mean (ours; default: the one speed "
                         f"{DEFAULT_INITIAL_SPEED})")
-    p.add_argument("--resume", action="store_true", help="continue the run in --out")
-    p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_evolve)
 
 
-def _speeds(text: str) -> list[float]:
-    from .parsing import parse_floats
-    try:
-        return parse_floats(text, flag="--start-speeds", unit="m/s")
-    except ValueError as e:
-        raise argparse.ArgumentTypeError(str(e)) from None
+def _float_list(flag: str, unit: str):
+    """An argparse type: a comma-separated list of numbers for ``flag``."""
+    def parse(text: str) -> list[float]:
+        from .parsing import parse_floats
+        try:
+            return parse_floats(text, flag=flag, unit=unit)
+        except ValueError as e:
+            raise argparse.ArgumentTypeError(str(e)) from None
+    return parse
+
+
+_speeds = _float_list("--start-speeds", "m/s")
+_levels = _float_list("--levels", "deg")
 
 
 def _evolve(args):
@@ -165,27 +169,20 @@ def _add_refine(sub):
                    help="walk every level from each of these initial speeds, m/s, the "
                         "fitness their mean (default: the one speed "
                         f"{DEFAULT_INITIAL_SPEED})")
-    _add_engine(p)
-    p.add_argument("--out", required=True, help="output folder")
-    p.add_argument("--resume", action="store_true", help="continue the run in --out")
-    p.add_argument("--no-progress", action="store_true")
+    _add_run_options(p)
     p.set_defaults(func=_refine)
 
 
-def _levels(text: str) -> list[float]:
-    from .parsing import parse_floats
-    try:
-        return parse_floats(text, flag="--levels", unit="deg")
-    except ValueError as e:
-        raise argparse.ArgumentTypeError(str(e)) from None
-
-
-def _add_engine(p) -> None:
+def _add_run_options(p) -> None:
+    """The options of a run: its engine, output folder, resume and progress bar."""
     engine = p.add_mutually_exclusive_group()
     engine.add_argument("--workers", type=int, default=None,
                         help="local worker processes (default: one per core)")
     engine.add_argument("--dask-scheduler", metavar="ADDRESS",
                         help="evaluate on this Dask distributed scheduler instead")
+    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--resume", action="store_true", help="continue the run in --out")
+    p.add_argument("--no-progress", action="store_true")
 
 
 def _load_typed(schema, args):

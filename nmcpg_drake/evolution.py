@@ -265,16 +265,8 @@ class Evolution:
     # --------------------------------------------------------------------- run
     def run(self, *, resume: bool = False, progress: bool = True) -> dict:
         cfg = self.config
-        self.out_dir.mkdir(parents=True, exist_ok=True)
-        checkpoint_file = self.out_dir / CHECKPOINT_NAME
-        if resume and checkpoint_file.exists():
-            state = read_checkpoint(self.out_dir)
-            # A field added since the checkpoint was written reads as its default.
-            saved = dict(dataclasses.asdict(EvolutionConfig()))
-            saved.update(state["config"], generations=cfg.generations)
-            if saved != dataclasses.asdict(cfg):
-                raise ValueError(f"--resume: {checkpoint_file} was written with another "
-                                 f"configuration ({saved})")
+        state = open_checkpoint(self.out_dir, cfg, resume=resume, extend="generations")
+        if state is not None:
             rng = np.random.default_rng()
             rng.bit_generator.state = state["rng_state"]
             population = np.array([_str_to_bits(b) for b in state["population"]])
@@ -287,17 +279,11 @@ class Evolution:
             for ind, value in zip(population, fitness):
                 self._cache.setdefault(bytes(ind), (float(value), {}))
         else:
-            if not resume and checkpoint_file.exists():
-                raise ValueError(f"{self.out_dir} already holds a run; pass --resume to "
-                                 "continue it or choose another --out")
             rng = np.random.default_rng(cfg.seed)
             population = self._initial_population(rng)
             history, best, generation = [], None, -1
-        bar = None
-        if progress:
-            from tqdm import tqdm
-            bar = tqdm(total=cfg.generations, initial=generation + 1, unit="gen",
-                       desc=f"stage {cfg.stage}", dynamic_ncols=True)
+        bar = progress_bar(progress, total=cfg.generations, initial=generation + 1,
+                           unit="gen", desc=f"stage {cfg.stage}")
         try:
             while generation + 1 < cfg.generations:
                 generation += 1
@@ -330,11 +316,7 @@ class Evolution:
                  "history": history, "best": best, "commits": self._commits,
                  "from_dir": str(self.from_dir) if self.from_dir else None}
         atomic_write_text(self.out_dir / CHECKPOINT_NAME, json.dumps(state))
-        buffer = io.StringIO()
-        writer = csv.DictWriter(buffer, fieldnames=HISTORY_FIELDS, lineterminator="\n")
-        writer.writeheader()
-        writer.writerows(history)
-        atomic_write_text(self.out_dir / HISTORY_NAME, buffer.getvalue())
+        write_history(self.out_dir, history, HISTORY_FIELDS)
         cfg = self.config
         metadata = {"command": self.command, "stage": cfg.stage, "seed": cfg.seed,
                     "population": cfg.population, "generations": cfg.generations,
@@ -360,6 +342,46 @@ def _numerics() -> dict:
             "contact_approximation": plant.contact_approximation,
             "control_period_s": controller.control_period,
             "cpg_substeps": controller.cpg_substeps}
+
+
+def open_checkpoint(out_dir, config, *, resume: bool, extend: str) -> dict | None:
+    """The checkpoint in ``out_dir`` to resume from, or None to start afresh (creating the
+    folder). Raises ValueError when the folder holds a run and ``resume`` is off, or when
+    the checkpoint's configuration differs from ``config`` (a dataclass) in anything but
+    the field ``extend`` (the run's length, which a resume may raise). A field added since
+    the checkpoint was written reads as its default."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    path = out_dir / CHECKPOINT_NAME
+    if not path.exists():
+        return None
+    if not resume:
+        raise ValueError(f"{out_dir} already holds a run; pass --resume to continue it or "
+                         "choose another --out")
+    state = read_checkpoint(out_dir)
+    saved = dict(dataclasses.asdict(type(config)()))
+    saved.update(state["config"], **{extend: getattr(config, extend)})
+    if saved != dataclasses.asdict(config):
+        raise ValueError(f"--resume: {path} was written with another configuration "
+                         f"({saved})")
+    return state
+
+
+def write_history(out_dir, history, fields) -> None:
+    """Writes ``out_dir``/history.csv (atomically): one row per generation."""
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=fields, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(history)
+    atomic_write_text(Path(out_dir) / HISTORY_NAME, buffer.getvalue())
+
+
+def progress_bar(enabled: bool, *, total: int, initial: int, unit: str, desc: str):
+    """A tqdm bar, or None when ``enabled`` is off."""
+    if not enabled:
+        return None
+    from tqdm import tqdm
+    return tqdm(total=total, initial=initial, unit=unit, desc=desc, dynamic_ncols=True)
 
 
 def read_checkpoint(run_dir) -> dict:

@@ -35,9 +35,7 @@ and sd of the candidates' fitness, wall time, fresh evaluations, sigma) and
 from __future__ import annotations
 
 import base64
-import csv
 import dataclasses
-import io
 import json
 import math
 import pickle
@@ -49,7 +47,8 @@ import numpy as np
 from .evaluation import FitnessTask
 from .genome import (BITS_PER_GENE, Genome, GenomeFile, atomic_write_text, gene_range,
                      quantize, save_genome, stage_genes)
-from .evolution import CHAMPION_NAME, CHECKPOINT_NAME, HISTORY_NAME, _git_commit, _numerics
+from .evolution import (CHAMPION_NAME, CHECKPOINT_NAME, _git_commit, _numerics,
+                        open_checkpoint, progress_bar, read_checkpoint, write_history)
 
 REFINE_FIELDS = ("generation", "best", "mean", "std", "wall_time_s", "evaluations", "sigma")
 GENE_SETS = ("all", "1", "2", "monolithic")
@@ -189,31 +188,20 @@ class Refinement:
     # --------------------------------------------------------------------- run
     def run(self, *, resume: bool = False, progress: bool = True) -> dict:
         cfg = self.config
-        self.out_dir.mkdir(parents=True, exist_ok=True)
-        checkpoint_file = self.out_dir / CHECKPOINT_NAME
-        if resume and checkpoint_file.exists():
-            state = read_refine_checkpoint(self.out_dir)
-            saved = dict(dataclasses.asdict(RefineConfig()))
-            saved.update(state["config"], iterations=cfg.iterations)
-            if saved != dataclasses.asdict(cfg):
-                raise ValueError(f"--resume: {checkpoint_file} was written with another "
-                                 f"configuration ({saved})")
+        state = open_checkpoint(self.out_dir, cfg, resume=resume, extend="iterations")
+        if state is not None:
+            if "strategy" not in state:
+                raise ValueError(f"--resume: {self.out_dir} holds no refinement")
             if state["start"] != self.start.genome.to_dict():
-                raise ValueError(f"--resume: {checkpoint_file} refines another start genome")
+                raise ValueError(f"--resume: {self.out_dir} refines another start genome")
             es = pickle.loads(base64.b64decode(state["strategy"]))
             history, best, iteration = state["history"], state["best"], state["iteration"]
             self._commits = state.get("commits", []) + self._commits
         else:
-            if not resume and checkpoint_file.exists():
-                raise ValueError(f"{self.out_dir} already holds a run; pass --resume to "
-                                 "continue it or choose another --out")
             es = self._strategy()
             history, best, iteration = [], None, -1
-        bar = None
-        if progress:
-            from tqdm import tqdm
-            bar = tqdm(total=cfg.iterations, initial=iteration + 1, unit="it",
-                       desc="refine", dynamic_ncols=True)
+        bar = progress_bar(progress, total=cfg.iterations, initial=iteration + 1, unit="it",
+                           desc="refine")
         try:
             while iteration + 1 < cfg.iterations:
                 iteration += 1
@@ -248,11 +236,7 @@ class Refinement:
                  "strategy": base64.b64encode(pickle.dumps(es)).decode("ascii"),
                  "history": history, "best": best, "commits": self._commits}
         atomic_write_text(self.out_dir / CHECKPOINT_NAME, json.dumps(state))
-        buffer = io.StringIO()
-        writer = csv.DictWriter(buffer, fieldnames=REFINE_FIELDS, lineterminator="\n")
-        writer.writeheader()
-        writer.writerows(history)
-        atomic_write_text(self.out_dir / HISTORY_NAME, buffer.getvalue())
+        write_history(self.out_dir, history, REFINE_FIELDS)
         metadata = {"command": self.command, "method": "CMA-ES refinement (nmcpg refine)",
                     "from": self.start_path, "seed": cfg.seed, "popsize": cfg.popsize,
                     "iterations": cfg.iterations, "iterations_done": iteration + 1,
@@ -267,13 +251,7 @@ class Refinement:
 
 
 def read_refine_checkpoint(run_dir) -> dict:
-    path = Path(run_dir) / CHECKPOINT_NAME
-    try:
-        state = json.loads(path.read_text())
-    except FileNotFoundError:
-        raise ValueError(f"no checkpoint in {run_dir}") from None
-    except json.JSONDecodeError as e:
-        raise ValueError(f"corrupt checkpoint {path}: {e.msg}") from None
+    state = read_checkpoint(run_dir)
     if "strategy" not in state:
-        raise ValueError(f"{path} is not a refinement's checkpoint")
+        raise ValueError(f"{Path(run_dir) / CHECKPOINT_NAME} is not a refinement's checkpoint")
     return state
