@@ -127,18 +127,24 @@ def _evolve(args):
     if args.stage is None and not args.config:
         raise UsageError("give --stage (1, 2 or monolithic) or --config")
     config = _load_typed(EvolutionConfig, args)
+    _run(args, lambda evaluator: Evolution(config, out_dir=args.out, evaluator=evaluator,
+                                           from_dir=args.from_dir, command=_command_line()),
+         counted="generation")
+
+
+def _run(args, make, *, counted: str, of: str = "") -> None:
+    """Runs ``make(evaluator)`` (an Evolution or a Refinement) on the engine the flags
+    name, then prints its best."""
     evaluator = _evaluator(args)
     try:
-        evolution = Evolution(config, out_dir=args.out, evaluator=evaluator,
-                              from_dir=args.from_dir, command=_command_line())
-        result = evolution.run(resume=args.resume, progress=not args.no_progress)
+        result = make(evaluator).run(resume=args.resume, progress=not args.no_progress)
     except ValueError as e:
         raise UsageError(str(e)) from None
     finally:
         evaluator.close()
-    print(f"best fitness {result['best']['fitness']:.4g} (generation "
-          f"{result['best']['generation']}); wrote {Path(args.out) / 'champion.json'}, "
-          f"{Path(args.out) / 'history.csv'}")
+    best = result["best"]
+    print(f"best fitness {best['fitness']:.4g}{of} ({counted} {best['generation']}); wrote "
+          f"{Path(args.out) / 'champion.json'}, {Path(args.out) / 'history.csv'}")
 
 
 # ------------------------------------------------------------------------- refine
@@ -223,18 +229,10 @@ def _refine(args):
     from .refine import Refinement, RefineConfig
     config = _load_typed(RefineConfig, args)
     start = resolve_genome(args.genome)
-    evaluator = _evaluator(args)
-    try:
-        refinement = Refinement(config, start=start, out_dir=args.out, evaluator=evaluator,
-                                start_path=str(args.genome), command=_command_line())
-        result = refinement.run(resume=args.resume, progress=not args.no_progress)
-    except ValueError as e:
-        raise UsageError(str(e)) from None
-    finally:
-        evaluator.close()
-    print(f"best fitness {result['best']['fitness']:.4g} of {len(config.levels)} (iteration "
-          f"{result['best']['generation']}); wrote {Path(args.out) / 'champion.json'}, "
-          f"{Path(args.out) / 'history.csv'}")
+    _run(args, lambda evaluator: Refinement(config, start=start, out_dir=args.out,
+                                            evaluator=evaluator, start_path=str(args.genome),
+                                            command=_command_line()),
+         counted="iteration", of=f" of {len(config.levels)}")
 
 
 # ----------------------------------------------------------------------- simulate

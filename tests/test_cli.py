@@ -121,19 +121,26 @@ def test_simulate_compound_segments(tmp_path):
     assert summary["terrain"] == "compound" and summary["sim_time_s"] > 0
 
 
+def run_one_then_resume(common, count_flag, run):
+    """Runs ``common`` for 1 generation / iteration, checks that the folder is then refused
+    without --resume, resumes to 2 and returns the champion's document."""
+    out = nmcpg(*common, count_flag, "1")
+    assert out.returncode == 0, out.stderr
+    assert "best fitness" in out.stdout
+    assert {p.name for p in run.iterdir()} >= {"history.csv", "checkpoint.json", "champion.json"}
+    out = nmcpg(*common, count_flag, "2")  # the folder holds a run: refuse
+    assert out.returncode == 2 and "--resume" in out.stderr
+    out = nmcpg(*common, count_flag, "2", "--resume")
+    assert out.returncode == 0, out.stderr
+    assert len((run / "history.csv").read_text().splitlines()) == 3
+    return json.loads((run / "champion.json").read_text())
+
+
 def test_evolve_resume_and_plot_history(tmp_path):
     run = tmp_path / "run"
     common = ["evolve", "--stage", "1", "--population", "4", "--seed", "3", "--duration", "1",
               "--workers", "1", "--no-progress", "--out", run]
-    out = nmcpg(*common, "--generations", "1")
-    assert out.returncode == 0, out.stderr
-    assert {p.name for p in run.iterdir()} >= {"history.csv", "checkpoint.json", "champion.json"}
-    out = nmcpg(*common, "--generations", "2")  # the folder holds a run: refuse
-    assert out.returncode == 2 and "--resume" in out.stderr
-    out = nmcpg(*common, "--generations", "2", "--resume")
-    assert out.returncode == 0, out.stderr
-    assert len((run / "history.csv").read_text().splitlines()) == 3
-    champion = json.loads((run / "champion.json").read_text())
+    champion = run_one_then_resume(common, "--generations", run)
     assert champion["metadata"]["command"].startswith("nmcpg evolve --stage 1")
     png = tmp_path / "h.png"
     out = nmcpg("plot-history", f"stage1={run}", f"stage1={run}", "--out", png)
@@ -147,16 +154,9 @@ def test_refine_end_to_end_and_resume(tmp_path):
     run = tmp_path / "run"
     common = ["refine", "stage2", "--popsize", "4", "--seed", "3", "--duration", "1",
               "--levels", "-5,0", "--workers", "1", "--no-progress", "--out", run]
-    out = nmcpg(*common, "--iterations", "1")
-    assert out.returncode == 0, out.stderr
-    assert "best fitness" in out.stdout and "of 2" in out.stdout
-    out = nmcpg(*common, "--iterations", "2")  # the folder holds a run: refuse
-    assert out.returncode == 2 and "--resume" in out.stderr
-    out = nmcpg(*common, "--iterations", "2", "--resume")
-    assert out.returncode == 0, out.stderr
-    assert len((run / "history.csv").read_text().splitlines()) == 3
-    champion = json.loads((run / "champion.json").read_text())
+    champion = run_one_then_resume(common, "--iterations", run)
     assert champion["metadata"]["command"].startswith("nmcpg refine stage2")
+    assert champion["metadata"]["fitness"] <= 2
     assert [t["terrain"] for t in champion["metadata"]["trials"]] == ["slope -5", "flat +0"]
     out = nmcpg("simulate", run / "champion.json", "--duration", "1", "--json")
     assert out.returncode == 0, out.stderr
