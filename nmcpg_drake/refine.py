@@ -32,7 +32,6 @@ and sd of the candidates' fitness, wall time, fresh evaluations, sigma) and
 ``champion.json`` (the best genome so far, with its levels and the command in its metadata).
 """
 
-from __future__ import annotations
 
 import base64
 import dataclasses

@@ -140,6 +140,19 @@ def test_one_and_two_workers_equal(tmp_path, start, reference):
         assert strip_time(result["history"]) == strip_time(serial["history"])
 
 
+def test_shipped_config_is_the_committed_runs():
+    """configs/refine_stage2.yaml loads as a typed config and is runs/refine_s05's."""
+    import json
+    from pathlib import Path
+    from pydrake.common.yaml import yaml_load_typed
+    root = Path(__file__).resolve().parent.parent
+    config = yaml_load_typed(schema=RefineConfig,
+                             filename=str(root / "configs" / "refine_stage2.yaml"))
+    config.validate()
+    state = json.loads((root / "runs" / "refine_s05" / "checkpoint.json").read_text())
+    assert dataclasses.asdict(config) == state["config"]
+
+
 @pytest.mark.parametrize("change, message", [
     (dict(genes="3"), "genes must be one of"),
     (dict(sigma=0.0), "sigma must be in"),

@@ -1,0 +1,16 @@
+# CMA-ES refinement (ours, nmcpg_drake/refine.py) of the shipped stage 2 on the level-sum
+# fitness: flat ground and +-2, +-3.5, +-5 deg, every level walked, each scoring
+# (t / 30 s) x (0.5 + 0.5 x distance / 3 m). The settings of runs/refine_s05, whose
+# iteration-24 champion walks 30 s down 5 deg:
+#   nmcpg refine stage2 --config configs/refine_stage2.yaml --out runs/refine_s05 --workers 1
+genes: "all"
+sigma: 0.05
+popsize: 12
+iterations: 200
+seed: 1
+bits: 10
+duration: 30.0
+levels: [0.0, 2.0, -2.0, 3.5, -3.5, 5.0, -5.0]
+pass_distance: 3.0
+time_share: 0.5
+start_speeds: []
