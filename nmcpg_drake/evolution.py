@@ -243,24 +243,21 @@ class Evolution:
     def _evaluate(self, population) -> tuple[np.ndarray, list, int]:
         """(fitness, details, fresh simulations) of a population."""
         cfg = self.config
-        keys = [bytes(ind) for ind in population]
-        todo = {}
-        for key, ind in zip(keys, population):
-            if key not in self._cache and key not in todo:
-                todo[key] = FitnessTask(
-                    genome=self.genome(ind).to_dict(), controller=cfg.controller,
-                    stage=cfg.stage_key, duration=cfg.duration,
-                    fall_pitch=math.radians(cfg.fall_pitch_deg),
-                    recurrence_scale=cfg.recurrence_scale,
-                    survival_exponent=cfg.survival_exponent, slope_deg=cfg.slope_deg,
-                    include_flat=cfg.include_flat, graded_step_deg=cfg.graded_step_deg,
-                    pass_distance=cfg.pass_distance,
-                    graded_time_share=cfg.graded_time_share,
-                    start_speeds=tuple(cfg.start_speeds))
-        for key, result in zip(todo, self.evaluator.map(list(todo.values()))):
-            self._cache[key] = result
-        results = [self._cache[key] for key in keys]
-        return np.array([r[0] for r in results]), [r[1] for r in results], len(todo)
+
+        def task(ind) -> FitnessTask:
+            return FitnessTask(
+                genome=self.genome(ind).to_dict(), controller=cfg.controller,
+                stage=cfg.stage_key, duration=cfg.duration,
+                fall_pitch=math.radians(cfg.fall_pitch_deg),
+                recurrence_scale=cfg.recurrence_scale,
+                survival_exponent=cfg.survival_exponent, slope_deg=cfg.slope_deg,
+                include_flat=cfg.include_flat, graded_step_deg=cfg.graded_step_deg,
+                pass_distance=cfg.pass_distance,
+                graded_time_share=cfg.graded_time_share,
+                start_speeds=tuple(cfg.start_speeds))
+
+        return evaluate_cached(self.evaluator, self._cache,
+                               [bytes(ind) for ind in population], population, task)
 
     # --------------------------------------------------------------------- run
     def run(self, *, resume: bool = False, progress: bool = True) -> dict:
@@ -342,6 +339,21 @@ def _numerics() -> dict:
             "contact_approximation": plant.contact_approximation,
             "control_period_s": controller.control_period,
             "cpg_substeps": controller.cpg_substeps}
+
+
+def evaluate_cached(evaluator, cache: dict, keys, items, task
+                    ) -> tuple[np.ndarray, list, int]:
+    """(fitness, details, fresh evaluations) of ``items``, each known by its key in
+    ``keys``: only the keys not in ``cache`` are evaluated, each once, as ``task(item)``
+    on ``evaluator``, and their results are added to ``cache`` (trials are deterministic)."""
+    todo = {}
+    for key, item in zip(keys, items):
+        if key not in cache and key not in todo:
+            todo[key] = task(item)
+    for key, result in zip(todo, evaluator.map(list(todo.values()))):
+        cache[key] = result
+    results = [cache[key] for key in keys]
+    return np.array([r[0] for r in results]), [r[1] for r in results], len(todo)
 
 
 def open_checkpoint(out_dir, config, *, resume: bool, extend: str) -> dict | None:

@@ -47,7 +47,7 @@ from .evaluation import FitnessTask
 from .genome import (BITS_PER_GENE, Genome, GenomeFile, atomic_write_text, gene_range,
                      quantize, save_genome, stage_genes)
 from .evolution import (CHAMPION_NAME, CHECKPOINT_NAME, _git_commit, _numerics,
-                        open_checkpoint, progress_bar, read_checkpoint, write_history)
+                        evaluate_cached, open_checkpoint, progress_bar, write_history)
 
 REFINE_FIELDS = ("generation", "best", "mean", "std", "wall_time_s", "evaluations", "sigma")
 GENE_SETS = ("all", "1", "2", "monolithic")
@@ -163,15 +163,8 @@ class Refinement:
                            start_speeds=tuple(cfg.start_speeds))
 
     def _evaluate(self, genomes) -> tuple[np.ndarray, list, int]:
-        keys = [self._key(g) for g in genomes]
-        todo = {}
-        for key, genome in zip(keys, genomes):
-            if key not in self._cache and key not in todo:
-                todo[key] = self._task(genome)
-        for key, result in zip(todo, self.evaluator.map(list(todo.values()))):
-            self._cache[key] = result
-        results = [self._cache[key] for key in keys]
-        return np.array([r[0] for r in results]), [r[1] for r in results], len(todo)
+        return evaluate_cached(self.evaluator, self._cache, [self._key(g) for g in genomes],
+                               genomes, self._task)
 
     def _strategy(self):
         import cma
@@ -247,10 +240,3 @@ class Refinement:
                     "config": dataclasses.asdict(cfg), "numerics": _numerics()}
         save_genome(self.out_dir / CHAMPION_NAME, Genome(**best["genome"]),
                     controller=self.start.controller, metadata=metadata)
-
-
-def read_refine_checkpoint(run_dir) -> dict:
-    state = read_checkpoint(run_dir)
-    if "strategy" not in state:
-        raise ValueError(f"{Path(run_dir) / CHECKPOINT_NAME} is not a refinement's checkpoint")
-    return state

@@ -9,7 +9,8 @@ import pytest
 from nmcpg_drake.evaluation import (FitnessTask, LocalEvaluator, SerialEvaluator,
                                     evaluate_task, level_terrains, trial_runner, trial_score)
 from nmcpg_drake.genome import GenomeFile, load_genome_named, quantize, stage_genes
-from nmcpg_drake.refine import RefineConfig, Refinement, read_refine_checkpoint, refined_genes
+from nmcpg_drake.evolution import read_checkpoint
+from nmcpg_drake.refine import RefineConfig, Refinement, refined_genes
 from nmcpg_drake.trial import TrialConfig
 
 SMALL = dict(popsize=4, iterations=3, duration=1.5, levels=[0.0, -5.0], seed=5)
@@ -114,7 +115,7 @@ def test_genes_outside_the_set_keep_the_start(tmp_path, start):
 def test_interrupted_and_resumed_equals_uninterrupted(tmp_path, start, reference):
     _, full = reference
     run(tmp_path, "split", start, iterations=2)
-    state = read_refine_checkpoint(tmp_path / "split")
+    state = read_checkpoint(tmp_path / "split")
     assert state["iteration"] == 1
     _, resumed = run(tmp_path, "split", start, resume=True)
     assert strip_time(resumed["history"]) == strip_time(full["history"])
