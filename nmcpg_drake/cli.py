@@ -171,6 +171,8 @@ def _add_refine(sub):
     p.add_argument("--pass-distance", type=float, help="a level's full credit, m (default 3)")
     p.add_argument("--time-share", type=float,
                    help="the part of a level's credit that lasting earns, [0, 1) (default 0.5)")
+    p.add_argument("--combine", choices=("sum", "product"),  # refine.COMBINES
+                   help="the levels' scores summed (default) or multiplied")
     p.add_argument("--start-speeds", type=_speeds, metavar="V,V,...",
                    help="walk every level from each of these initial speeds, m/s, the "
                         "fitness their mean (default: the one speed "
@@ -232,7 +234,8 @@ def _refine(args):
     _run(args, lambda evaluator: Refinement(config, start=start, out_dir=args.out,
                                             evaluator=evaluator, start_path=str(args.genome),
                                             command=_command_line()),
-         counted="iteration", of=f" of {len(config.levels)}")
+         counted="iteration",
+         of=f" of {len(config.levels) if config.combine == 'sum' else 1}")
 
 
 # ----------------------------------------------------------------------- simulate

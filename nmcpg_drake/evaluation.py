@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import concurrent.futures
 import dataclasses
+import math
 import multiprocessing
 import os
 import threading
@@ -125,6 +126,7 @@ class FitnessTask:
     #                           fitness their mean; (): TrialConfig's one default speed
     levels: tuple = ()  # deg, each in [-30, 30], 0 flat ground: the level-sum fitness (ours),
     #                     the sum of every level's trial_score, all walked; (): off
+    level_combine: str = "sum"  # "sum" or "product" of the levels' trial_scores
 
     @property
     def terrains(self) -> tuple:
@@ -134,6 +136,8 @@ class FitnessTask:
             return graded_terrains(self.slope_deg, self.graded_step_deg)
         return stage_terrains(self.stage, self.slope_deg, self.include_flat)
 
+
+LEVEL_COMBINES = {"sum": sum, "product": math.prod}  # FitnessTask.level_combine
 
 _RUNNERS: dict = {}  # per process: (controller, terrain key) -> TrialRunner
 
@@ -162,7 +166,10 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
 
     With ``levels`` it is instead the sum of every level's :func:`trial_score` (with
     ``pass_distance`` and ``graded_time_share``): each level is walked, passed or not, so
-    a level beyond a failed one still counts (the CMA-ES refinement's fitness).
+    a level beyond a failed one still counts (the CMA-ES refinement's fitness). With
+    ``level_combine`` "product" it is their product instead, in [0, 1]: a level's score
+    then weighs by its ratio, so doubling the time on the worst level gains as much as
+    doubling it on the best, and no level can be traded for another.
 
     With ``start_speeds`` each speed is a start of its own: the trials above are walked
     from each, and the fitness is the mean of the starts' fitnesses (details: every trial,
@@ -214,9 +221,10 @@ def _evaluate_start(task: FitnessTask, speed: float) -> tuple[float, list]:
         fitness = graded_fitness(trials, duration=duration, pass_distance=task.pass_distance,
                                  time_share=task.graded_time_share)
     if level_sum:
-        fitness = sum(0.0 if trial.get("failed") else trial_score(
+        scores = [0.0 if trial.get("failed") else trial_score(
             trial["distance_m"], trial["sim_time_s"], duration, task.pass_distance,
-            task.graded_time_share) for trial in trials)
+            task.graded_time_share) for trial in trials]
+        fitness = LEVEL_COMBINES[task.level_combine](scores)
     return float(fitness), trials
 
 

@@ -17,9 +17,11 @@ Scheme (documented choices):
   each gene's range.
 * Fitness: the level-sum fitness (:func:`.evaluation.evaluate_task` with ``levels``):
   every level of ``levels`` is walked and scores (time walked / duration) x (time_share
-  + (1 - time_share) x the distance as a fraction of ``pass_distance``). A genome that
-  passes every level scores ``len(levels)``. CMA-ES minimises, so it is told the negated
-  fitness.
+  + (1 - time_share) x the distance as a fraction of ``pass_distance``), and the scores
+  are summed (``combine`` "sum": a genome that passes every level scores ``len(levels)``)
+  or multiplied ("product": it scores 1, and a gain on one level cannot pay for a loss on
+  another). CMA-ES ranks, so the product is the sum of the scores' logarithms. CMA-ES
+  minimises, so it is told the negated fitness.
 * One seeded ``numpy.random.Generator`` draws CMA-ES's samples, so a seed fixes the
   result. Fitness is cached by rounded genome (trials are deterministic).
 * After every iteration an atomically written JSON checkpoint holds the strategy's whole
@@ -43,7 +45,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .evaluation import FitnessTask
+from .evaluation import LEVEL_COMBINES, FitnessTask
 from .genome import (BITS_PER_GENE, Genome, GenomeFile, atomic_write_text, gene_range,
                      quantize, save_genome, stage_genes)
 from .evolution import (CHAMPION_NAME, CHECKPOINT_NAME, _git_commit, _numerics,
@@ -51,6 +53,7 @@ from .evolution import (CHAMPION_NAME, CHECKPOINT_NAME, _git_commit, _numerics,
 
 REFINE_FIELDS = ("generation", "best", "mean", "std", "wall_time_s", "evaluations", "sigma")
 GENE_SETS = ("all", "1", "2", "monolithic")
+COMBINES = tuple(LEVEL_COMBINES)
 
 
 @dataclasses.dataclass(kw_only=True)
@@ -70,6 +73,8 @@ class RefineConfig:
     #   [-30, 30], 0 flat ground, uphill +; every one is walked (the level-sum fitness)
     pass_distance: float = 3.0  # m, > 0: a level's full distance credit (#3's must-show)
     time_share: float = 0.5  # 1, [0, 1): the part of a level's credit that lasting earns
+    combine: str = "sum"  # one of COMBINES: the levels' scores summed (best: the number
+    #                       of levels) or multiplied (best: 1)
     start_speeds: list[float] = dataclasses.field(default_factory=list)  # m/s, each in
     #   (0, 2]: every level is walked from each, the fitness their mean; []: 0.3 only
 
@@ -96,6 +101,9 @@ class RefineConfig:
             raise ValueError(f"pass_distance must be > 0 m, got {self.pass_distance}")
         if not 0 <= self.time_share < 1:
             raise ValueError(f"time_share must be in [0, 1), got {self.time_share}")
+        if self.combine not in COMBINES:
+            raise ValueError(f"combine must be one of {', '.join(COMBINES)}, got "
+                             f"{self.combine!r}")
         for v in self.start_speeds:
             if not (math.isfinite(v) and 0 < v <= 2):
                 raise ValueError(f"each start speed must be in (0, 2] m/s, got {v}")
@@ -160,7 +168,7 @@ class Refinement:
         return FitnessTask(genome=genome.to_dict(), controller=self.start.controller,
                            stage=2, duration=cfg.duration, levels=tuple(cfg.levels),
                            pass_distance=cfg.pass_distance, graded_time_share=cfg.time_share,
-                           start_speeds=tuple(cfg.start_speeds))
+                           start_speeds=tuple(cfg.start_speeds), level_combine=cfg.combine)
 
     def _evaluate(self, genomes) -> tuple[np.ndarray, list, int]:
         return evaluate_cached(self.evaluator, self._cache, [self._key(g) for g in genomes],

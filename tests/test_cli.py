@@ -1,6 +1,7 @@
 """The nmcpg command end to end, in a subprocess, as a user runs it."""
 
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -9,6 +10,7 @@ from pathlib import Path
 
 import pytest
 
+from nmcpg_drake.evaluation import trial_score
 from nmcpg_drake.resources import genome_path
 
 KEYS = {"distance_m", "fell", "fall_time_s", "min_waist_height_ratio", "sim_time_s",
@@ -74,6 +76,7 @@ def test_simulate_by_name_with_log_push_knockout_and_replay(tmp_path):
     (["refine", "EXAMPLE", "--out", "OUT", "--levels", "0,x"], "--levels"),
     (["refine", "EXAMPLE", "--out", "OUT", "--levels", "0,45"], "each level must be a slope"),
     (["refine", "EXAMPLE", "--out", "OUT", "--workers", "0"], "--workers must be >= 1"),
+    (["refine", "EXAMPLE", "--out", "OUT", "--combine", "mean"], "invalid choice: 'mean'"),
     (["refine", "EXAMPLE", "--out", "OUT", "--config", "none.yaml"], "config file not found"),
 ])
 def test_bad_input_exits_2_with_one_line(tmp_path, args, message):
@@ -153,11 +156,15 @@ def test_evolve_resume_and_plot_history(tmp_path):
 def test_refine_end_to_end_and_resume(tmp_path):
     run = tmp_path / "run"
     common = ["refine", "stage2", "--popsize", "4", "--seed", "3", "--duration", "1",
-              "--levels", "-5,0", "--workers", "1", "--no-progress", "--out", run]
+              "--levels", "-5,0", "--combine", "product", "--workers", "1", "--no-progress",
+              "--out", run]
     champion = run_one_then_resume(common, "--iterations", run)
     assert champion["metadata"]["command"].startswith("nmcpg refine stage2")
-    assert champion["metadata"]["fitness"] <= 2
-    assert [t["terrain"] for t in champion["metadata"]["trials"]] == ["slope -5", "flat +0"]
+    trials = champion["metadata"]["trials"]
+    assert [t["terrain"] for t in trials] == ["slope -5", "flat +0"]
+    # --combine product: the fitness is the two levels' scores multiplied (time share 0.5).
+    assert champion["metadata"]["fitness"] == pytest.approx(math.prod(
+        trial_score(t["distance_m"], t["sim_time_s"], 1.0, 3.0, 0.5) for t in trials))
     out = nmcpg("simulate", run / "champion.json", "--duration", "1", "--json")
     assert out.returncode == 0, out.stderr
     assert json.loads(out.stdout)["distance_m"] == pytest.approx(

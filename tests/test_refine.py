@@ -38,23 +38,31 @@ def strip_time(history):
     return [dict(h, wall_time_s=0) for h in history]
 
 
-def test_level_sum_fitness_by_hand(start):
-    """Every level is walked, a failed one included, and each adds its trial_score."""
+@pytest.mark.parametrize("combine", ["sum", "product"])
+def test_level_fitness_by_hand(start, combine):
+    """Every level is walked, a failed one included, and each adds (or multiplies in) its
+    trial_score."""
     levels = (5.0, 0.0, -5.0)
     task = FitnessTask(genome=start.genome.to_dict(), controller="neuromodulated", stage=2,
-                       duration=4.0, levels=levels, pass_distance=3.0, graded_time_share=0.5)
+                       duration=4.0, levels=levels, pass_distance=3.0, graded_time_share=0.5,
+                       level_combine=combine)
     fitness, details = evaluate_task(task)
     assert [t["terrain"] for t in details["trials"]] == ["slope +5", "flat +0", "slope -5"]
-    expected = 0.0
+    scores = []
     for terrain in level_terrains(levels):
         r = trial_runner("neuromodulated", terrain).run(start.genome, TrialConfig(duration=4.0))
         time_part = min(1.0, r.sim_time_s / 4.0)
-        expected += time_part * (0.5 + 0.5 * min(1.0, max(0.0, r.distance_m) / 3.0))
+        scores.append(time_part * (0.5 + 0.5 * min(1.0, max(0.0, r.distance_m) / 3.0)))
+    expected = sum(scores) if combine == "sum" else scores[0] * scores[1] * scores[2]
     assert fitness == pytest.approx(expected, rel=1e-12)
-    # The shipped stage 2 falls on +5 deg within 4 s and walks flat ground: the sum is
+    # The shipped stage 2 falls on +5 deg within 4 s and walks flat ground: the fitness is
     # neither 0 nor the maximum, and the +5 level's fall still let -5 count.
     assert details["trials"][0]["fell"] and not details["trials"][1]["fell"]
-    assert 1.0 < fitness < 3.0
+    assert 0.0 < scores[0] < 0.5 and scores[1] > 0.5
+    if combine == "sum":
+        assert 1.0 < fitness < 3.0
+    else:
+        assert 0.0 < fitness < scores[0]
     assert trial_score(3.0, 4.0, 4.0, 3.0, 0.5) == 1.0
 
 
@@ -164,6 +172,7 @@ def test_shipped_config_is_the_committed_runs():
     (dict(levels=[0.0, 40.0]), "each level must be a slope in"),
     (dict(levels=[float("nan")]), "each level must be a slope in"),
     (dict(time_share=1.0), "time_share must be in"),
+    (dict(combine="mean"), "combine must be one of sum, product"),
     (dict(pass_distance=0.0), "pass_distance must be > 0"),
     (dict(start_speeds=[0.0]), "each start speed"),
     (dict(duration=-1.0), "duration must be > 0"),
