@@ -159,7 +159,9 @@ def test_shipped_config_is_the_committed_runs():
                              filename=str(root / "configs" / "refine_stage2.yaml"))
     config.validate()
     state = json.loads((root / "runs" / "refine_s05" / "checkpoint.json").read_text())
-    assert dataclasses.asdict(config) == state["config"]
+    # As a resume compares them: a field added since the run (combine) reads as its default.
+    saved = dict(dataclasses.asdict(RefineConfig()), **state["config"])
+    assert dataclasses.asdict(config) == saved
 
 
 @pytest.mark.parametrize("change, message", [
