@@ -169,7 +169,8 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
     a level beyond a failed one still counts (the CMA-ES refinement's fitness). With
     ``level_combine`` "product" it is their product instead, in [0, 1]: a level's score
     then weighs by its ratio, so doubling the time on the worst level gains as much as
-    doubling it on the best, and no level can be traded for another.
+    doubling it on the best: a level is traded for another only at that ratio, never at
+    par (runs/refine_prod_down shows such a trade still happens).
 
     With ``start_speeds`` each speed is a start of its own: the trials above are walked
     from each, and the fitness is the mean of the starts' fitnesses (details: every trial,

@@ -19,8 +19,8 @@ Scheme (documented choices):
   every level of ``levels`` is walked and scores (time walked / duration) x (time_share
   + (1 - time_share) x the distance as a fraction of ``pass_distance``), and the scores
   are summed (``combine`` "sum": a genome that passes every level scores ``len(levels)``)
-  or multiplied ("product": it scores 1, and a gain on one level cannot pay for a loss on
-  another). CMA-ES ranks, so the product is the sum of the scores' logarithms. CMA-ES
+  or multiplied ("product": it scores 1, and a loss on one level is paid for only by a
+  larger ratio of gain on another). CMA-ES ranks, so the product is the sum of the scores' logarithms. CMA-ES
   minimises, so it is told the negated fitness.
 * One seeded ``numpy.random.Generator`` draws CMA-ES's samples, so a seed fixes the
   result. Fitness is cached by rounded genome (trials are deterministic).
