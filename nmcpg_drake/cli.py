@@ -234,8 +234,7 @@ def _refine(args):
     _run(args, lambda evaluator: Refinement(config, start=start, out_dir=args.out,
                                             evaluator=evaluator, start_path=str(args.genome),
                                             command=_command_line()),
-         counted="iteration",
-         of=f" of {len(config.levels) if config.combine == 'sum' else 1}")
+         counted="iteration", of=f" of {config.best_fitness:g}")
 
 
 # ----------------------------------------------------------------------- simulate

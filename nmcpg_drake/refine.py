@@ -20,8 +20,8 @@ Scheme (documented choices):
   + (1 - time_share) x the distance as a fraction of ``pass_distance``), and the scores
   are summed (``combine`` "sum": a genome that passes every level scores ``len(levels)``)
   or multiplied ("product": it scores 1, and a loss on one level is paid for only by a
-  larger ratio of gain on another). CMA-ES ranks, so the product is the sum of the scores' logarithms. CMA-ES
-  minimises, so it is told the negated fitness.
+  larger ratio of gain on another). CMA-ES ranks, so the product is the sum of the
+  scores' logarithms. CMA-ES minimises, so it is told the negated fitness.
 * One seeded ``numpy.random.Generator`` draws CMA-ES's samples, so a seed fixes the
   result. Fitness is cached by rounded genome (trials are deterministic).
 * After every iteration an atomically written JSON checkpoint holds the strategy's whole
@@ -77,6 +77,11 @@ class RefineConfig:
     #                       of levels) or multiplied (best: 1)
     start_speeds: list[float] = dataclasses.field(default_factory=list)  # m/s, each in
     #   (0, 2]: every level is walked from each, the fitness their mean; []: 0.3 only
+
+    @property
+    def best_fitness(self) -> float:
+        """The fitness of a genome that passes every level."""
+        return float(len(self.levels)) if self.combine == "sum" else 1.0
 
     def validate(self) -> None:
         if self.genes not in GENE_SETS:

@@ -9,7 +9,7 @@ import pytest
 from nmcpg_drake.evaluation import (FitnessTask, LocalEvaluator, SerialEvaluator,
                                     evaluate_task, level_terrains, trial_runner, trial_score)
 from nmcpg_drake.genome import GenomeFile, load_genome_named, quantize, stage_genes
-from nmcpg_drake.evolution import read_checkpoint
+from nmcpg_drake.evolution import open_checkpoint, read_checkpoint
 from nmcpg_drake.refine import RefineConfig, Refinement, refined_genes
 from nmcpg_drake.trial import TrialConfig
 
@@ -64,6 +64,11 @@ def test_level_fitness_by_hand(start, combine):
     else:
         assert 0.0 < fitness < scores[0]
     assert trial_score(3.0, 4.0, 4.0, 3.0, 0.5) == 1.0
+
+
+def test_best_fitness_is_every_level_passed():
+    assert RefineConfig(levels=[0.0, 5.0, -5.0]).best_fitness == 3.0
+    assert RefineConfig(levels=[0.0, 5.0, -5.0], combine="product").best_fitness == 1.0
 
 
 def test_level_terrains():
@@ -151,17 +156,17 @@ def test_one_and_two_workers_equal(tmp_path, start, reference):
 
 def test_shipped_config_is_the_committed_runs():
     """configs/refine_stage2.yaml loads as a typed config and is runs/refine_s05's."""
-    import json
     from pathlib import Path
     from pydrake.common.yaml import yaml_load_typed
     root = Path(__file__).resolve().parent.parent
     config = yaml_load_typed(schema=RefineConfig,
                              filename=str(root / "configs" / "refine_stage2.yaml"))
     config.validate()
-    state = json.loads((root / "runs" / "refine_s05" / "checkpoint.json").read_text())
-    # As a resume compares them: a field added since the run (combine) reads as its default.
-    saved = dict(dataclasses.asdict(RefineConfig()), **state["config"])
-    assert dataclasses.asdict(config) == saved
+    # Resuming the run with it is accepted (a field added since the run, such as combine,
+    # reads as its default there), and the one field a resume may change is the run's too.
+    state = open_checkpoint(root / "runs" / "refine_s05", config, resume=True,
+                            extend="iterations")
+    assert config.iterations == state["config"]["iterations"]
 
 
 @pytest.mark.parametrize("change, message", [
