@@ -242,7 +242,7 @@ def _add_simulate(sub):
     p = sub.add_parser("simulate", help="walk one genome on one terrain",
                        description="Simulate one genome walking one terrain.")
     p.add_argument("genome", help="genome JSON file, or the name of a shipped genome "
-                                  "(stage1, stage2, monolithic, example)")
+                                  "(stage1, stage2, stage2_graded, monolithic, example)")
     p.add_argument("--terrain", default="flat", help="flat, slope or compound")
     p.add_argument("--slope-deg", type=float, default=5.0, help="slope angle, deg, uphill +")
     p.add_argument("--segments", metavar="LEN:DEG,...",

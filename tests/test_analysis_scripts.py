@@ -131,12 +131,12 @@ def test_modulation_reach_grid_by_hand():
 @pytest.mark.skipif(not SHIPPED, reason="no shipped genomes")
 def test_modulation_reach_holds_the_weights_of_a_stage2_genome(tmp_path):
     """The NMs are knocked out, so a pair at the genome's own w_d walks as the genome with
-    every NM knocked out, whatever the incline (the stage-2 genome's NMs do act on +2 deg)."""
+    every NM knocked out, whatever the incline (stage2_graded's NMs do act on +2 deg)."""
     from nmcpg_drake.evaluation import trial_runner
     from nmcpg_drake.experiments import shipped, slope_terrain
     from nmcpg_drake.trial import TrialConfig
-    out = script("modulation_reach", "--genome", "stage2", "--slopes", "2", "--levels", "3",
-                 "--span", "0.1", "--duration", "4", "--out", tmp_path)
+    out = script("modulation_reach", "--genome", "stage2_graded", "--slopes", "2",
+                 "--levels", "3", "--span", "0.1", "--duration", "4", "--out", tmp_path)
     assert out.returncode == 0, out.stderr
     data = json.loads((tmp_path / "modulation_reach.json").read_text())
     assert data["span"] == 0.1
@@ -145,7 +145,7 @@ def test_modulation_reach_holds_the_weights_of_a_stage2_genome(tmp_path):
     own = next(r for r in data["slopes"][0]["rows"]
                if r["w_ext"] == pytest.approx(w_d["ext"])
                and r["w_flex"] == pytest.approx(w_d["flex"]))
-    genome_file = shipped("stage2")
+    genome_file = shipped("stage2_graded")
     terrain = slope_terrain(2.0)
     knocked = trial_runner(genome_file.controller, terrain).run(
         genome_file.genome, TrialConfig(duration=4.0, knockout=[1, 2, 3, 4]))
@@ -177,11 +177,13 @@ def test_gene_sweep_short(tmp_path):
     assert out.returncode == 0, out.stderr
     data = json.loads((tmp_path / "gene_sweep.json").read_text())
     from nmcpg_drake.experiments import shipped, slope_terrain, walk
+    from nmcpg_drake.genome import gene_range
     genome_file = shipped("stage2")
     value = genome_file.genome.p_hip
     assert data["value"] == value and value in data["values"]
+    lo, hi = gene_range("p_hip")  # [0, 30] N m: a span of 0.05 is 1.5 N m, clipped to it
     np.testing.assert_allclose([data["values"][0], data["values"][-1]],
-                               [value - 1.5, value + 1.5])  # 0.05 of [0, 30] N m
+                               [max(lo, value - 1.5), min(hi, value + 1.5)])
     for slope in data["slopes"]:
         assert len(slope["rows"]) == len(data["values"])
         assert [r["value"] for r in slope["rows"]] == data["values"]

@@ -18,7 +18,7 @@ SMALL = dict(popsize=4, iterations=3, duration=1.5, levels=[0.0, -5.0], seed=5)
 
 @pytest.fixture(scope="module")
 def start():
-    return load_genome_named("stage2")
+    return load_genome_named("stage2_graded")  # falls on +5 deg: a failed level
 
 
 def run(tmp_path, name, start, evaluator=None, resume=False, **changes):
@@ -55,7 +55,7 @@ def test_level_fitness_by_hand(start, combine):
         scores.append(time_part * (0.5 + 0.5 * min(1.0, max(0.0, r.distance_m) / 3.0)))
     expected = sum(scores) if combine == "sum" else scores[0] * scores[1] * scores[2]
     assert fitness == pytest.approx(expected, rel=1e-12)
-    # The shipped stage 2 falls on +5 deg within 4 s and walks flat ground: the fitness is
+    # stage2_graded falls on +5 deg within 4 s and walks flat ground: the fitness is
     # neither 0 nor the maximum, and the +5 level's fall still let -5 count.
     assert details["trials"][0]["fell"] and not details["trials"][1]["fell"]
     assert 0.0 < scores[0] < 0.5 and scores[1] > 0.5

@@ -47,22 +47,35 @@ def test_stage1_gait_is_a_periodic_orbit():
     assert all(row["growth"] < 1 for row in growth if row["amplitude"] <= shrink)
 
 
-def test_stage2_walks_flat_ground_and_the_levels_it_passed_in_evolution():
-    # The shipped stage 2 is a graded-fitness champion: its metadata lists the levels it
-    # walked, in order, the last one its first failure. Each passed level is re-walked
-    # through the CLI: 30 s without a fall, at least 3 m (the must-show's bar), and the
-    # same distance as in evolution (trials are deterministic).
-    document = json.loads(genome_path("stage2").read_text())
-    trials = document["metadata"]["trials"]
-    assert trials[0]["terrain"] == "flat +0"
-    passed = [t for t in trials if level_passed(t, pass_distance=3.0)]
-    assert passed, "the shipped stage 2 walks no level"
-    for trial in passed:
-        kind, slope = trial["terrain"].split()
-        out = nmcpg("simulate", "stage2", "--terrain", kind, "--slope-deg", slope,
-                    "--duration", "30", "--json")
-        assert out.returncode == 0, out.stderr
-        result = json.loads(out.stdout)
+def _walk(genome, kind, slope, *extra):
+    out = nmcpg("simulate", genome, "--terrain", kind, "--slope-deg", slope,
+                "--duration", "30", *extra, "--json")
+    assert out.returncode == 0, out.stderr
+    return json.loads(out.stdout)
+
+
+def test_stage2_meets_the_must_show_on_flat_ground_and_both_5_deg_slopes():
+    # Issue #3: no fall and at least 3 m in 30 s up and down 5 deg, and no fall on flat
+    # ground; each a walk of alternating steps, and the same distance as the trial the
+    # genome was evolved on (trials are deterministic).
+    trials = {t["terrain"]: t for t in
+              json.loads(genome_path("stage2").read_text())["metadata"]["trials"]}
+    for kind, slope in (("flat", "0"), ("slope", "5"), ("slope", "-5")):
+        result = _walk("stage2", kind, slope, "--gait")
         assert not result["fell"] and result["sim_time_s"] == pytest.approx(30.0)
         assert result["distance_m"] >= 3.0
+        gait = result["gait"]
+        assert gait["steps_left"] >= 10 and gait["steps_right"] >= 10
+        assert gait["alternation"] >= 0.9 and gait["mean_waist_height_ratio"] > 0.9
+        trial = trials[f"{kind} {float(slope):+g}"]
+        assert level_passed(trial, pass_distance=3.0)
         assert result["distance_m"] == pytest.approx(trial["distance_m"], rel=1e-9)
+
+
+def test_stage2_graded_walks_up_2_deg_by_its_neuromodulation():
+    # The graded champion (shipped as stage 2 until 2026-12-15): its +2 deg walk needs NM3,
+    # an NM of a backward lean.
+    intact = _walk("stage2_graded", "slope", "2")
+    assert not intact["fell"] and intact["distance_m"] >= 3.0
+    knocked = _walk("stage2_graded", "slope", "2", "--knockout", "3")
+    assert knocked["fell"] and knocked["distance_m"] < intact["distance_m"]
