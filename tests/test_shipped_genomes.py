@@ -79,3 +79,24 @@ def test_stage2_graded_walks_up_2_deg_by_its_neuromodulation():
     assert not intact["fell"] and intact["distance_m"] >= 3.0
     knocked = _walk("stage2_graded", "slope", "2", "--knockout", "3")
     assert knocked["fell"] and knocked["distance_m"] < intact["distance_m"]
+
+
+def test_demo_walks_the_shipped_stage2_and_writes_its_outputs(tmp_path):
+    # `make demo`, the main job: the table, summary, replay, plot and diagram, and the
+    # three must-show terrains walked as in evolution.
+    out = nmcpg("demo", "--out", tmp_path, timeout=900)
+    assert out.returncode == 0, out.stderr
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    rows = {row["terrain"]: row for row in summary["trials"]}
+    assert list(rows) == ["flat", "slope +5 deg", "slope -5 deg", "compound"]
+    trials = {t["terrain"]: t for t in summary["genome_metadata"]["trials"]}
+    for label, terrain in (("flat", "flat +0"), ("slope +5 deg", "slope +5"),
+                           ("slope -5 deg", "slope -5")):
+        assert not rows[label]["fell"] and rows[label]["gait"]["steps"] >= 20
+        assert rows[label]["distance_m"] == pytest.approx(trials[terrain]["distance_m"],
+                                                          rel=1e-9)
+    table = out.stdout.strip().splitlines()
+    assert table[0].split()[0] == "terrain" and len(table) >= 5
+    for name in ("compound_replay.html", "compound_walk.png"):
+        assert (tmp_path / name).stat().st_size > 0
+    assert (tmp_path / "diagram.svg").exists() or (tmp_path / "diagram.dot").exists()
