@@ -17,7 +17,8 @@ from .trial import PushConfig, TrialConfig, TrialRunner
 
 
 def shipped(name: str):
-    """A shipped genome file (``stage1``, ``stage2``, ``stage2_graded``, ``monolithic``, ``example``)."""
+    """A shipped genome file (``stage1``, ``stage2``, ``stage2_graded``, ``monolithic``,
+    ``example``)."""
     return load_genome(models_dir() / "genomes" / f"{name}.json")
 
 

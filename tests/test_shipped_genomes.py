@@ -58,16 +58,15 @@ def test_stage2_meets_the_must_show_on_flat_ground_and_both_5_deg_slopes():
     # Issue #3: no fall and at least 3 m in 30 s up and down 5 deg, and no fall on flat
     # ground; each a walk of alternating steps, and the same distance as the trial the
     # genome was evolved on (trials are deterministic).
-    trials = {t["terrain"]: t for t in
-              json.loads(genome_path("stage2").read_text())["metadata"]["trials"]}
-    for kind, slope in (("flat", "0"), ("slope", "5"), ("slope", "-5")):
-        result = _walk("stage2", kind, slope, "--gait")
+    trials = json.loads(genome_path("stage2").read_text())["metadata"]["trials"]
+    assert [t["terrain"] for t in trials] == ["flat +0", "slope +5", "slope -5"]
+    for trial in trials:
+        result = _walk("stage2", *trial["terrain"].split(), "--gait")
         assert not result["fell"] and result["sim_time_s"] == pytest.approx(30.0)
         assert result["distance_m"] >= 3.0
         gait = result["gait"]
         assert gait["steps_left"] >= 10 and gait["steps_right"] >= 10
         assert gait["alternation"] >= 0.9 and gait["mean_waist_height_ratio"] > 0.9
-        trial = trials[f"{kind} {float(slope):+g}"]
         assert level_passed(trial, pass_distance=3.0)
         assert result["distance_m"] == pytest.approx(trial["distance_m"], rel=1e-9)
 
