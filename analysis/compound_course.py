@@ -13,7 +13,7 @@ import numpy as np
 
 from nmcpg_drake.experiments import load, outcome, script_main, walk, write_json
 from nmcpg_drake.plots import plot_stick_figures, plot_walk
-from nmcpg_drake.terrain import TerrainConfig
+from nmcpg_drake.model.terrain import TerrainConfig
 
 
 @dataclasses.dataclass(kw_only=True)

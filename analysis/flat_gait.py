@@ -15,9 +15,9 @@ import numpy as np  # noqa: E402
 
 from nmcpg_drake.plots import save_figure  # noqa: E402
 from nmcpg_drake.experiments import load, outcome, script_main, walk, write_json  # noqa: E402
-from nmcpg_drake.network import ANKLE_R, HIP_R, KNEE_R  # noqa: E402
+from nmcpg_drake.model.network import ANKLE_R, HIP_R, KNEE_R  # noqa: E402
 from nmcpg_drake.plots import plot_stick_figures  # noqa: E402
-from nmcpg_drake.terrain import TerrainConfig  # noqa: E402
+from nmcpg_drake.model.terrain import TerrainConfig  # noqa: E402
 
 
 @dataclasses.dataclass(kw_only=True)

@@ -25,8 +25,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from nmcpg_drake.experiments import load, script_main, write_json  # noqa: E402
-from nmcpg_drake.gait_cycle import analyze  # noqa: E402
-from nmcpg_drake.genome import BITS_PER_GENE, gene_range, save_genome, stage_genes  # noqa: E402
+from nmcpg_drake.stability.gait_cycle import analyze  # noqa: E402
+from nmcpg_drake.model.genome import BITS_PER_GENE, gene_range, save_genome, stage_genes  # noqa: E402
 from nmcpg_drake.plots import save_figure  # noqa: E402
 
 FOUND_RESIDUAL = 1e-6  # 1, a neighbour's orbit counts as found below this residual

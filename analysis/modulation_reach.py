@@ -26,10 +26,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from nmcpg_drake.evaluation import level_passed, trial_runner  # noqa: E402
+from nmcpg_drake.evolve.evaluation import level_passed, trial_runner  # noqa: E402
 from nmcpg_drake.experiments import (load, parse_slopes, script_main, slope_terrain,  # noqa: E402
                                      write_results)
-from nmcpg_drake.genome import gene_range  # noqa: E402
+from nmcpg_drake.model.genome import gene_range  # noqa: E402
 from nmcpg_drake.parsing import parse_floats  # noqa: E402
 from nmcpg_drake.trial import TrialConfig  # noqa: E402
 

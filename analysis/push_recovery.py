@@ -21,7 +21,7 @@ import numpy as np  # noqa: E402
 from nmcpg_drake.plots import save_figure  # noqa: E402
 from nmcpg_drake.experiments import load, script_main, walk, write_json  # noqa: E402
 from nmcpg_drake.gait import touchdown_times  # noqa: E402
-from nmcpg_drake.terrain import TerrainConfig  # noqa: E402
+from nmcpg_drake.model.terrain import TerrainConfig  # noqa: E402
 from nmcpg_drake.trial import PushConfig  # noqa: E402
 
 

@@ -14,8 +14,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from nmcpg_drake.plots import save_figure  # noqa: E402
 from nmcpg_drake.experiments import load, outcome, script_main, walk, write_json  # noqa: E402
-from nmcpg_drake.network import HIP_R, ext, flex  # noqa: E402
-from nmcpg_drake.terrain import TerrainConfig  # noqa: E402
+from nmcpg_drake.model.network import HIP_R, ext, flex  # noqa: E402
+from nmcpg_drake.model.terrain import TerrainConfig  # noqa: E402
 
 
 @dataclasses.dataclass(kw_only=True)

@@ -1,4 +1,4 @@
-# CMA-ES refinement (ours, nmcpg_drake/refine.py) of stage2_graded (stage 2 until
+# CMA-ES refinement (ours, nmcpg_drake/evolve/refine.py) of stage2_graded (stage 2 until
 # 2026-12-15) on the level-sum fitness: flat ground and +-2, +-3.5, +-5 deg, every level
 # walked, each scoring (t / 30 s) x (0.5 + 0.5 x distance / 3 m). The settings of
 # runs/refine_s05, whose iteration-24 champion walks 30 s down 5 deg:

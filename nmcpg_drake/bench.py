@@ -35,12 +35,12 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import TrajectorySource
 from pydrake.trajectories import PiecewisePolynomial
 
-from .biped import PlantConfig, add_biped
+from .model.biped import PlantConfig, add_biped
 from .builder import ControllerConfig, CpgBipedDiagram
-from .evaluation import FitnessTask, LocalEvaluator
-from .evolution import Evolution, EvolutionConfig
-from .genome import Genome
-from .terrain import Terrain, TerrainConfig
+from .evolve.evaluation import FitnessTask, LocalEvaluator
+from .evolve.evolution import Evolution, EvolutionConfig
+from .model.genome import Genome
+from .model.terrain import Terrain, TerrainConfig
 from .trial import TrialConfig, TrialRunner, initial_joint_angles
 
 CALLBACK_MODULES = {"cpg_controller.py": "CpgController (fused: its own code)",

@@ -38,20 +38,20 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import (Adder, ConstantVectorSource, LogVectorOutput,
                                         MatrixGain)
 
-from .actuator import AntagonisticActuator
-from .biped import PlantConfig, add_biped
-from .controller import ControllerParams, controller_params
-from .cpg_controller import CpgController
-from .diffuser import NUM_NMS, NeuromodulatorDiffuser
-from .foot_contact import FootContactSensor
-from .genome import CONTROLLERS, Genome
-from .hip_feedback import HipFeedback
-from .incline_feedback import InclineFeedback
-from .incline_sensor import InclineSensor, planar_pitch_map
-from .matsuoka import MatsuokaCpg
-from .network import HIP_L, HIP_R, NUM_NEURONS, ext, flex
-from .receptor_synapses import ReceptorSynapses
-from .terrain import Terrain, TerrainConfig
+from .systems.actuator import AntagonisticActuator
+from .model.biped import PlantConfig, add_biped
+from .systems.controller import ControllerParams, controller_params
+from .systems.cpg_controller import CpgController
+from .systems.diffuser import NUM_NMS, NeuromodulatorDiffuser
+from .systems.foot_contact import FootContactSensor
+from .model.genome import CONTROLLERS, Genome
+from .systems.hip_feedback import HipFeedback
+from .systems.incline_feedback import InclineFeedback
+from .systems.incline_sensor import InclineSensor, planar_pitch_map
+from .systems.matsuoka import MatsuokaCpg
+from .model.network import HIP_L, HIP_R, NUM_NEURONS, ext, flex
+from .systems.receptor_synapses import ReceptorSynapses
+from .model.terrain import Terrain, TerrainConfig
 
 
 @dataclasses.dataclass(kw_only=True)

@@ -123,7 +123,7 @@ _levels = _float_list("--levels", "deg")
 
 
 def _evolve(args):
-    from .evolution import Evolution, EvolutionConfig
+    from .evolve.evolution import Evolution, EvolutionConfig
     if args.stage is None and not args.config:
         raise UsageError("give --stage (1, 2 or monolithic) or --config")
     config = _load_typed(EvolutionConfig, args)
@@ -216,7 +216,7 @@ def _load_typed(schema, args):
 
 
 def _evaluator(args):
-    from .evaluation import DaskEvaluator, LocalEvaluator
+    from .evolve.evaluation import DaskEvaluator, LocalEvaluator
     if args.workers is not None and args.workers < 1:
         raise UsageError(f"--workers must be >= 1, got {args.workers}")
     if args.dask_scheduler:
@@ -228,7 +228,7 @@ def _evaluator(args):
 
 
 def _refine(args):
-    from .refine import Refinement, RefineConfig
+    from .evolve.refine import Refinement, RefineConfig
     config = _load_typed(RefineConfig, args)
     start = resolve_genome(args.genome)
     _run(args, lambda evaluator: Refinement(config, start=start, out_dir=args.out,
@@ -271,7 +271,7 @@ def _add_simulate(sub):
 
 def resolve_genome(name_or_path: str):
     """A genome file path, or a shipped genome by name; returns the loaded GenomeFile."""
-    from .genome import GenomeError, load_genome_named
+    from .model.genome import GenomeError, load_genome_named
     try:
         return load_genome_named(name_or_path)
     except GenomeError as e:
@@ -280,7 +280,7 @@ def resolve_genome(name_or_path: str):
 
 def parse_segments(text: str) -> list[tuple[float, float]]:
     """``LEN:DEG,LEN:DEG,...`` -> [(length m, angle deg), ...] (checked by ``Terrain``)."""
-    from .terrain import Terrain
+    from .model.terrain import Terrain
     try:
         segments = [tuple(float(v) for v in part.split(":")) for part in text.split(",")]
         if any(len(segment) != 2 for segment in segments):
@@ -296,9 +296,9 @@ def parse_segments(text: str) -> list[tuple[float, float]]:
 
 
 def _simulate(args):
-    from .biped import BASE_MOBILITIES, PlantConfig
+    from .model.biped import BASE_MOBILITIES, PlantConfig
     from .builder import ControllerConfig, CpgBipedDiagram
-    from .terrain import TERRAIN_KINDS, TerrainConfig
+    from .model.terrain import TERRAIN_KINDS, TerrainConfig
     from .trial import PushConfig, TrialConfig, TrialRunner
     if args.terrain not in TERRAIN_KINDS:
         raise UsageError(f"unknown terrain {args.terrain!r}; choose one of "
@@ -341,7 +341,7 @@ def _simulate(args):
     outputs = []
     if args.log:
         import numpy as np
-        from .network import NEURON_NAMES
+        from .model.network import NEURON_NAMES
         np.savez_compressed(args.log, neuron_names=np.array(NEURON_NAMES), **result.logs)
         outputs.append(args.log)
     if built.visualizer is not None:
@@ -400,7 +400,7 @@ def _demo(args):
     from .diagram_drawing import write_diagram
     from .gait import gait_metrics
     from .plots import plot_walk
-    from .terrain import TerrainConfig
+    from .model.terrain import TerrainConfig
     from .trial import TrialConfig, TrialRunner
     from pydrake.geometry import Meshcat
     genome_file = resolve_genome(args.genome)
@@ -475,7 +475,7 @@ def _add_plot_history(sub):
 
 
 def _plot_history(args):
-    from .evolution import HISTORY_NAME, read_history
+    from .evolve.evolution import HISTORY_NAME, read_history
     from .plots import plot_histories
     groups = {}
     for spec in args.runs:
@@ -533,7 +533,7 @@ def _bench(args):
     result["genome"] = str(args.genome)
     text = json.dumps(result, indent=2)
     if args.out:
-        from .genome import atomic_write_text
+        from .model.genome import atomic_write_text
         atomic_write_text(args.out, text + "\n")
     if quiet:
         print(text)
@@ -598,8 +598,8 @@ def _add_analyze(sub):
 
 
 def _analyze_limit_cycle(args):
-    from .gait_cycle import analyze
-    from .limit_cycle import SectionNotReached
+    from .stability.gait_cycle import analyze
+    from .stability.limit_cycle import SectionNotReached
     if args.terrain != "flat":
         raise UsageError(f"limit-cycle analysis needs --terrain flat, got {args.terrain!r}")
     if args.returns < 1:
@@ -660,7 +660,7 @@ def _add_report(sub):
 
 
 def _report(args):
-    from .genome import GenomeError
+    from .model.genome import GenomeError
     from .report import build
     try:
         index = build(args.out_dir, quick=args.quick,

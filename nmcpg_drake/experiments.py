@@ -9,10 +9,10 @@ import numpy as np
 
 from .builder import ControllerConfig, CpgBipedDiagram
 from .gait import gait_metrics
-from .genome import GenomeError, atomic_write_text, load_genome, load_genome_named
+from .model.genome import GenomeError, atomic_write_text, load_genome, load_genome_named
 from .parsing import join_negative_values, parse_floats
 from .resources import models_dir
-from .terrain import TerrainConfig
+from .model.terrain import TerrainConfig
 from .trial import PushConfig, TrialConfig, TrialRunner
 
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.interpolate import CubicSpline
 
-from .biped import waist_height_ratio
+from .model.biped import waist_height_ratio
 
 
 def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,

@@ -8,7 +8,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .network import HIP_L, HIP_R, ext, flex  # noqa: E402
+from .model.network import HIP_L, HIP_R, ext, flex  # noqa: E402
 
 
 def save_figure(fig, path, *, dpi: int = 110) -> None:

@@ -13,7 +13,7 @@ import json
 import time
 from pathlib import Path
 
-from .evolution import read_history
+from .evolve.evolution import read_history
 from .plots import plot_histories
 from .resources import models_dir
 
@@ -43,7 +43,7 @@ def comparison_groups(root=None) -> dict:
 def distance_table(*, duration: float) -> list:
     """Each shipped genome on flat ground, +5 and -5 deg and the compound course."""
     from .experiments import shipped, walk
-    from .terrain import TerrainConfig
+    from .model.terrain import TerrainConfig
     rows = []
     for name in ("stage1", "stage2", "monolithic"):
         genome_file = shipped(name)

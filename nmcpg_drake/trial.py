@@ -10,12 +10,12 @@ from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.systems.analysis import Simulator
 
-from .biped import waist_height_ratio
+from .model.biped import waist_height_ratio
 from .gait import recurrence
 from .builder import CpgBipedDiagram
-from .genome import Genome
-from .incline_sensor import pitch
-from .network import HIP_L, HIP_R, KNEE_L, KNEE_R, ANKLE_L, ANKLE_R
+from .model.genome import Genome
+from .systems.incline_sensor import pitch
+from .model.network import HIP_L, HIP_R, KNEE_L, KNEE_R, ANKLE_L, ANKLE_R
 
 DIVERGED_M = 1e4  # a position (m or rad) beyond this means the simulation blew up
 

@@ -7,7 +7,7 @@ logging.getLogger("drake").setLevel(logging.ERROR)
 
 @pytest.fixture(scope="session")
 def example_genome():
-    from nmcpg_drake.genome import load_genome
+    from nmcpg_drake.model.genome import load_genome
     from nmcpg_drake.resources import genome_path
     return load_genome(genome_path("example")).genome
 
@@ -16,5 +16,5 @@ def example_genome():
 def stage1_genome():
     """A genome that walks (tests/data/walker.json: fixed, whatever is shipped later)."""
     from pathlib import Path
-    from nmcpg_drake.genome import load_genome
+    from nmcpg_drake.model.genome import load_genome
     return load_genome(Path(__file__).resolve().parent / "data" / "walker.json").genome

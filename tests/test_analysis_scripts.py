@@ -3,12 +3,12 @@
 import json
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
+from tests import REPO
 
-ANALYSIS = Path(__file__).resolve().parent.parent / "analysis"
+ANALYSIS = REPO / "analysis"
 SHIPPED = (ANALYSIS.parent / "models" / "genomes" / "stage1.json").exists()
 
 
@@ -74,7 +74,7 @@ def test_floquet_sensitivity_bad_gene_exits_2(tmp_path):
 
 def test_floquet_neighbours_move_one_grid_step():
     fs = _load_script("floquet_sensitivity")
-    from nmcpg_drake.genome import Genome, decode, encode
+    from nmcpg_drake.model.genome import Genome, decode, encode
     genome = Genome()
     rows = list(fs.neighbours(genome, ["tau_r", "feedback_gain"], 2))
     assert [(name, steps) for name, steps, _ in rows] == [
@@ -132,7 +132,7 @@ def test_modulation_reach_grid_by_hand():
 def test_modulation_reach_holds_the_weights_of_a_stage2_genome(tmp_path):
     """The NMs are knocked out, so a pair at the genome's own w_d walks as the genome with
     every NM knocked out, whatever the incline (stage2_graded's NMs do act on +2 deg)."""
-    from nmcpg_drake.evaluation import trial_runner
+    from nmcpg_drake.evolve.evaluation import trial_runner
     from nmcpg_drake.experiments import shipped, slope_terrain
     from nmcpg_drake.trial import TrialConfig
     out = script("modulation_reach", "--genome", "stage2_graded", "--slopes", "2",
@@ -177,7 +177,7 @@ def test_gene_sweep_short(tmp_path):
     assert out.returncode == 0, out.stderr
     data = json.loads((tmp_path / "gene_sweep.json").read_text())
     from nmcpg_drake.experiments import shipped, slope_terrain, walk
-    from nmcpg_drake.genome import gene_range
+    from nmcpg_drake.model.genome import gene_range
     genome_file = shipped("stage2")
     value = genome_file.genome.p_hip
     assert data["value"] == value and value in data["values"]

@@ -10,8 +10,9 @@ from pathlib import Path
 
 import pytest
 
-from nmcpg_drake.evaluation import trial_score
+from nmcpg_drake.evolve.evaluation import trial_score
 from nmcpg_drake.resources import genome_path
+from tests import REPO
 
 KEYS = {"distance_m", "fell", "fall_time_s", "min_waist_height_ratio", "sim_time_s",
         "wall_time_s", "real_time_factor"}
@@ -217,8 +218,8 @@ def test_evolve_from_yaml_config_with_override(tmp_path):
 
 def test_shipped_study_config_loads():
     from pydrake.common.yaml import yaml_load_typed
-    from nmcpg_drake.evolution import EvolutionConfig
-    path = Path(__file__).resolve().parent.parent / "configs" / "stage1_study.yaml"
+    from nmcpg_drake.evolve.evolution import EvolutionConfig
+    path = REPO / "configs" / "stage1_study.yaml"
     config = yaml_load_typed(schema=EvolutionConfig, filename=str(path))
     config.validate()
     assert (config.population, config.generations) == (100, 200)
@@ -226,8 +227,8 @@ def test_shipped_study_config_loads():
 
 def test_evolve_graded_stage2_end_to_end(tmp_path):
     from pydrake.common.yaml import yaml_load_typed
-    from nmcpg_drake.evolution import EvolutionConfig
-    shipped = Path(__file__).resolve().parent.parent / "configs" / "stage2_graded.yaml"
+    from nmcpg_drake.evolve.evolution import EvolutionConfig
+    shipped = REPO / "configs" / "stage2_graded.yaml"
     config = yaml_load_typed(schema=EvolutionConfig, filename=str(shipped))
     config.validate()
     assert (config.graded_step_deg, config.slope_deg, config.pass_distance) == (1.0, 5.0, 3.0)
@@ -249,7 +250,7 @@ def test_evolve_graded_stage2_end_to_end(tmp_path):
     # recomputed from them.
     order = ["flat +0", "slope +1", "slope -1", "slope +2", "slope -2"]
     assert [t["terrain"] for t in trials] == order[:len(trials)]
-    from nmcpg_drake.evaluation import graded_fitness
+    from nmcpg_drake.evolve.evaluation import graded_fitness
     assert champion["metadata"]["fitness"] == pytest.approx(
         graded_fitness(trials, duration=0.5, pass_distance=0.05, time_share=0.3))
     assert max(saved["fitness"]) == pytest.approx(champion["metadata"]["fitness"])

@@ -3,11 +3,12 @@
 import numpy as np
 import pytest
 
-from nmcpg_drake.biped import PlantConfig
+from nmcpg_drake.model.biped import PlantConfig
 from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
-from nmcpg_drake.genome import Genome
-from nmcpg_drake.terrain import TerrainConfig
+from nmcpg_drake.model.genome import Genome
+from nmcpg_drake.model.terrain import TerrainConfig
 from nmcpg_drake.trial import PushConfig, TrialConfig, TrialRunner
+from tests import REPO
 
 LEAF_SYSTEMS = ("MatsuokaCpg", "HipFeedback", "InclineSensor", "NeuromodulatorDiffuser",
                 "ReceptorSynapses", "AntagonisticActuator")
@@ -126,7 +127,7 @@ def test_compound_course_distance_is_along_the_ground(example_genome):
 
 
 def test_hip_default_weights_replace_the_genomes(example_genome):
-    from nmcpg_drake.network import HIP_L, HIP_R, ext, flex
+    from nmcpg_drake.model.network import HIP_L, HIP_R, ext, flex
     genome = example_genome.replace(c_nm1=0.0, c_nm2=0.0, c_nm3=0.0, c_nm4=0.0)
     built = CpgBipedDiagram(controller_config=ControllerConfig(log_period=0.01, fused=True))
     runner = TrialRunner(built)
@@ -171,9 +172,8 @@ def test_bad_trial_config_raises(runner, example_genome):
     ("example", "failed to converge"),
 ])
 def test_failed_simulation_is_a_failure_not_a_distance(genome_file, reason):
-    from pathlib import Path
-    from nmcpg_drake.genome import load_genome_named
-    root = Path(__file__).resolve().parent.parent
+    from nmcpg_drake.model.genome import load_genome_named
+    root = REPO
     path = root / genome_file
     genome = load_genome_named(str(path) if path.exists() else genome_file).genome
     built = CpgBipedDiagram(plant_config=PlantConfig(time_step=0.004,

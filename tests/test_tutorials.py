@@ -1,12 +1,12 @@
 """Every tutorial notebook runs top to bottom, headless; a failing cell fails the test."""
 
-from pathlib import Path
 
 import nbformat
 import pytest
 from nbclient import NotebookClient
+from tests import REPO
 
-TUTORIALS = sorted((Path(__file__).resolve().parent.parent / "tutorials").glob("*.ipynb"))
+TUTORIALS = sorted((REPO / "tutorials").glob("*.ipynb"))
 
 
 def test_tutorials_are_there_and_stored_without_outputs():

@@ -1,0 +1,439 @@
+"""A binary genetic algorithm for the CPG genome, in two stages (SPEC section 6).
+
+Scheme (documented choices; the study gives only its rates):
+
+* Chromosome: the bits of the stage's genes (``genome.encode``, Gray code). Stage 1 evolves
+  the CPG circuit, from random bits or, given ``from_dir``, from another stage-1 run's last
+  population (to go on under a changed fitness; any stage may be seeded so from a run of
+  its own stage); stage 2 and the monolithic baseline start from stage 1's last
+  population, carry each individual's stage-1 bits unchanged and evolve only their own
+  genes (the NM genes, or signal / w_e / w_f). With ``evolve_base`` (our option, not the
+  study's) they evolve the stage-1 genes too, so the gait itself can change with the
+  slope fitness.
+* Selection: the ``elite`` best individuals are copied unchanged; every other child comes
+  from two parents each picked by a tournament of ``tournament`` individuals drawn at
+  random (the fittest wins; ties go to the lower index).
+* Crossover: with probability ``crossover_rate`` per pair of parents, two-point crossover on
+  the evolved bits; otherwise the children copy their parents.
+* Mutation: every evolved gene of every child, with probability ``mutation_rate``, has one
+  of its bits (chosen at random) flipped; with ``evolve_base``, the stage-1 genes may have
+  a rate of their own, ``base_mutation_rate`` (ours: an evolved gait can lose its levels to
+  any one mutation of its stage-1 genes, while the few NM genes still want searching).
+* One ``numpy.random.Generator`` seeded from ``seed`` drives all of it, so a seed fixes the
+  result. Fitness is cached by chromosome within a run (trials are deterministic).
+* After every generation an atomically written JSON checkpoint holds the population, its
+  fitness, the generator's state and the history; ``resume`` continues from it to exactly
+  the result of an uninterrupted run (``generations`` may be raised on resume, to extend a
+  finished run: the result equals a run started with the larger number).
+"""
+
+
+import csv
+import dataclasses
+import io
+import json
+import math
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .evaluation import FitnessTask
+from ..model.genome import (BITS_PER_GENE, Genome, atomic_write_text, chromosome_length, decode,
+                     save_genome, stage_genes)
+
+STAGES = ("1", "2", "monolithic")
+CHECKPOINT_NAME = "checkpoint.json"
+HISTORY_NAME = "history.csv"
+CHAMPION_NAME = "champion.json"
+HISTORY_FIELDS = ("generation", "best", "mean", "std", "wall_time_s", "evaluations")
+
+
+@dataclasses.dataclass(kw_only=True)
+class EvolutionConfig:
+    """One evolution run (typed config)."""
+
+    stage: str = "1"  # one of STAGES
+    population: int = 100  # individuals, >= 4
+    generations: int = 200  # generations, >= 1
+    crossover_rate: float = 0.2  # per pair of parents, [0, 1]
+    mutation_rate: float = 0.1  # per evolved gene of a child, [0, 1]
+    elite: int = 2  # best individuals copied unchanged, [0, population)
+    tournament: int = 3  # tournament size, >= 1
+    seed: int = 0
+    bits: int = BITS_PER_GENE  # bits per gene
+    duration: float = 30.0  # s, trial length
+    fall_pitch_deg: float = 0.0  # deg, also a fall: the torso beyond this from the vertical,
+    #                              [0, 90]; 0: off, the study's fall (waist height) only
+    evolve_base: bool = False  # stage 2 / monolithic: also evolve the stage-1 genes (ours;
+    #                            the study evolves only the stage's own genes)
+    base_mutation_rate: float = -1.0  # per stage-1 gene of a child with evolve_base, [0, 1];
+    #                                   < 0: mutation_rate, as every other gene
+    recurrence_scale: float = 0.0  # 1, >= 0; > 0: each trial's distance is divided by
+    #                 1 + P / recurrence_scale, P its gait's recurrence error (0: periodic;
+    #                 ours, for a walk that is a limit cycle); 0: off, the study's fitness
+    slope_deg: float = 5.0  # deg, (0, 30]: stage 2 and monolithic walk +- this (the study:
+    #                         5; a gentler one is ours, a step of a curriculum)
+    survival_exponent: float = 0.0  # 1, >= 0; > 0: each trial's distance is multiplied by
+    #                 (time before the fall / duration) ** survival_exponent (ours: a fast
+    #                 fall scores less than a walk); 0: off, the study's fitness
+    include_flat: bool = False  # stage 2 / monolithic: flat ground is a third trial of the
+    #                             fitness, D_flat x D_up x D_down (ours: keep the flat gait)
+    graded_step_deg: float = 0.0  # deg, [0, slope_deg]; > 0: stage 2 / monolithic use the
+    #                 graded fitness (ours): flat ground, then +-step, +-2 step, ... up to
+    #                 +-slope_deg, walked in that order until the first level not passed
+    #                 (a fall, or under pass_distance); fitness = levels passed + that
+    #                 level's credit; 0: off
+    pass_distance: float = 3.0  # m, > 0: a graded level's pass distance (#3's must-show)
+    graded_time_share: float = 0.0  # 1, [0, 1): graded fitness: the part of the failed
+    #                 level's credit that lasting alone earns, (t / duration) x (share +
+    #                 (1 - share) x distance / pass_distance); 0: time x distance
+    start_speeds: list[float] = dataclasses.field(default_factory=list)  # m/s, each in
+    #                 [0, 2]: every trial is walked from each of these initial speeds and
+    #                 the fitness is the mean over them (ours: a walk that passes by the
+    #                 luck of one start scores less); []: the one default speed, 0.3 m/s
+
+    def validate(self) -> None:
+        if self.stage not in STAGES:
+            raise ValueError(f"unknown stage {self.stage!r}; choose one of {', '.join(STAGES)}")
+        if self.population < 4:
+            raise ValueError(f"population must be >= 4, got {self.population}")
+        if self.generations < 1:
+            raise ValueError(f"generations must be >= 1, got {self.generations}")
+        for name in ("crossover_rate", "mutation_rate"):
+            if not 0 <= getattr(self, name) <= 1:
+                raise ValueError(f"{name} must be in [0, 1], got {getattr(self, name)}")
+        if not 0 <= self.elite < self.population:
+            raise ValueError(f"elite must be in [0, population), got {self.elite}")
+        if self.tournament < 1:
+            raise ValueError(f"tournament must be >= 1, got {self.tournament}")
+        if not self.duration > 0:
+            raise ValueError(f"duration must be > 0 s, got {self.duration}")
+        if not 0 <= self.fall_pitch_deg <= 90:
+            raise ValueError(f"fall_pitch_deg must be in [0, 90], got {self.fall_pitch_deg}")
+        for name in ("evolve_base", "include_flat"):
+            if getattr(self, name) and self.stage == "1":
+                raise ValueError(f"{name} applies to stage 2 and monolithic runs only")
+        if self.base_mutation_rate >= 0:
+            if self.base_mutation_rate > 1:
+                raise ValueError(f"base_mutation_rate must be in [0, 1] (or < 0: "
+                                 f"mutation_rate), got {self.base_mutation_rate}")
+            if not self.evolve_base:
+                raise ValueError("base_mutation_rate applies with evolve_base only")
+        if not self.recurrence_scale >= 0:
+            raise ValueError(f"recurrence_scale must be >= 0, got {self.recurrence_scale}")
+        if not 0 < self.slope_deg <= 30:
+            raise ValueError(f"slope_deg must be in (0, 30], got {self.slope_deg}")
+        if not self.survival_exponent >= 0:
+            raise ValueError(f"survival_exponent must be >= 0, got {self.survival_exponent}")
+        if not 0 <= self.graded_step_deg <= self.slope_deg:
+            raise ValueError(f"graded_step_deg must be in [0, slope_deg = {self.slope_deg}], "
+                             f"got {self.graded_step_deg}")
+        if self.graded_step_deg > 0:
+            if self.stage == "1":
+                raise ValueError("graded_step_deg applies to stage 2 and monolithic runs only")
+            for name in ("include_flat", "survival_exponent", "recurrence_scale"):
+                if getattr(self, name):
+                    raise ValueError(f"the graded fitness (graded_step_deg > 0) has its own "
+                                     f"terms: {name} must be off")
+        if not self.pass_distance > 0:
+            raise ValueError(f"pass_distance must be > 0 m, got {self.pass_distance}")
+        if not 0 <= self.graded_time_share < 1:
+            raise ValueError(f"graded_time_share must be in [0, 1), got "
+                             f"{self.graded_time_share}")
+        if self.graded_time_share and not self.graded_step_deg > 0:
+            raise ValueError("graded_time_share applies to the graded fitness only "
+                             "(graded_step_deg > 0)")
+        if not all(math.isfinite(v) and 0 <= v <= 2 for v in self.start_speeds):
+            raise ValueError(f"start_speeds must each be in [0, 2] m/s, got "
+                             f"{list(self.start_speeds)}")
+
+    @property
+    def stage_key(self):
+        return 1 if self.stage == "1" else (2 if self.stage == "2" else "monolithic")
+
+    @property
+    def controller(self) -> str:
+        return "monolithic" if self.stage == "monolithic" else "neuromodulated"
+
+
+class Evolution:
+    """Runs (or resumes) one evolution into an output folder."""
+
+    def __init__(self, config: EvolutionConfig, *, out_dir, evaluator, from_dir=None,
+                 command: str = ""):
+        config.validate()
+        self.config = config
+        self.out_dir = Path(out_dir)
+        self.evaluator = evaluator
+        self.command = command
+        self.base_names = () if config.stage == "1" else stage_genes(1)
+        self.evolved_names = stage_genes(config.stage_key)
+        self.names = self.base_names + self.evolved_names
+        self.n_base = chromosome_length(self.base_names, config.bits)
+        self.length = chromosome_length(self.names, config.bits)
+        # The bits that crossover and mutation change: the stage's own genes, or all of
+        # them with evolve_base. Bit ranges of each such gene (for mutation).
+        self.mutable_start = 0 if config.evolve_base else self.n_base
+        self.gene_slices = []  # (start, stop, mutation rate) of each mutable gene
+        position = self.mutable_start
+        for name in self.names if config.evolve_base else self.evolved_names:
+            width = chromosome_length((name,), config.bits)
+            rate = config.mutation_rate
+            if name in self.base_names and config.base_mutation_rate >= 0:
+                rate = config.base_mutation_rate
+            self.gene_slices.append((position, position + width, rate))
+            position += width
+        self.from_dir = Path(from_dir) if from_dir is not None else None
+        if config.stage != "1" and self.from_dir is None:
+            raise ValueError(f"stage {config.stage} starts from a stage-1 run: give from_dir")
+        self._cache: dict[bytes, tuple[float, dict]] = {}
+        self._commits = [_git_commit()]  # the code a run started (and each resume) with
+
+    # ------------------------------------------------------------------ genomes
+    def genome(self, bits) -> Genome:
+        return decode(bits, self.names, base=Genome(), bits=self.config.bits)
+
+    def _initial_population(self, rng) -> np.ndarray:
+        n, cfg = self.config.population, self.config
+        evolved = rng.integers(0, 2, size=(n, self.length - self.n_base), dtype=np.uint8)
+        if cfg.stage == "1" and self.from_dir is None:
+            return evolved
+        checkpoint = read_checkpoint(self.from_dir)
+        seed_stage = checkpoint["config"]["stage"]
+        if seed_stage not in ("1", cfg.stage):
+            raise ValueError(f"{self.from_dir} is neither a stage-1 run nor a stage-"
+                             f"{cfg.stage} one")
+        if checkpoint["config"]["bits"] != cfg.bits:
+            raise ValueError(f"{self.from_dir} used a different number of bits per gene")
+        base = np.array([_str_to_bits(b) for b in checkpoint["population"]])
+        fitness = np.array(checkpoint["fitness"])
+        # Its last population, best first, recycled if this population is larger.
+        order = np.argsort(-fitness, kind="stable")
+        base = base[np.resize(order, n)]
+        if seed_stage == cfg.stage:  # a run of this stage seeded with another's population
+            return base
+        return np.concatenate([base, evolved], axis=1)
+
+    # --------------------------------------------------------------- operators
+    def _tournament(self, rng, fitness) -> int:
+        picks = rng.integers(0, len(fitness), size=self.config.tournament)
+        return int(min(picks, key=lambda i: (-fitness[i], i)))
+
+    def _next_generation(self, rng, population, fitness) -> np.ndarray:
+        cfg = self.config
+        order = np.argsort(-fitness, kind="stable")
+        children = [population[i].copy() for i in order[:cfg.elite]]
+        while len(children) < cfg.population:
+            a = population[self._tournament(rng, fitness)].copy()
+            b = population[self._tournament(rng, fitness)].copy()
+            if rng.random() < cfg.crossover_rate:
+                lo, hi = sorted(rng.integers(self.mutable_start, self.length + 1, size=2))
+                a[lo:hi], b[lo:hi] = b[lo:hi].copy(), a[lo:hi].copy()
+            for child in (a, b):
+                for start, stop, rate in self.gene_slices:
+                    if rng.random() < rate:
+                        child[rng.integers(start, stop)] ^= 1
+                if len(children) < cfg.population:
+                    children.append(child)
+        return np.array(children, dtype=np.uint8)
+
+    # -------------------------------------------------------------- evaluation
+    def _evaluate(self, population) -> tuple[np.ndarray, list, int]:
+        """(fitness, details, fresh simulations) of a population."""
+        cfg = self.config
+
+        def task(ind) -> FitnessTask:
+            return FitnessTask(
+                genome=self.genome(ind).to_dict(), controller=cfg.controller,
+                stage=cfg.stage_key, duration=cfg.duration,
+                fall_pitch=math.radians(cfg.fall_pitch_deg),
+                recurrence_scale=cfg.recurrence_scale,
+                survival_exponent=cfg.survival_exponent, slope_deg=cfg.slope_deg,
+                include_flat=cfg.include_flat, graded_step_deg=cfg.graded_step_deg,
+                pass_distance=cfg.pass_distance,
+                graded_time_share=cfg.graded_time_share,
+                start_speeds=tuple(cfg.start_speeds))
+
+        return evaluate_cached(self.evaluator, self._cache,
+                               [bytes(ind) for ind in population], population, task)
+
+    # --------------------------------------------------------------------- run
+    def run(self, *, resume: bool = False, progress: bool = True) -> dict:
+        cfg = self.config
+        state = open_checkpoint(self.out_dir, cfg, resume=resume, extend="generations")
+        if state is not None:
+            rng = np.random.default_rng()
+            rng.bit_generator.state = state["rng_state"]
+            population = np.array([_str_to_bits(b) for b in state["population"]])
+            fitness = np.array(state["fitness"])
+            history = state["history"]
+            best = state["best"]
+            generation = state["generation"]
+            self._commits = state.get("commits", []) + self._commits
+            # Fitness is deterministic: the last population's scores seed the cache.
+            for ind, value in zip(population, fitness):
+                self._cache.setdefault(bytes(ind), (float(value), {}))
+        else:
+            rng = np.random.default_rng(cfg.seed)
+            population = self._initial_population(rng)
+            history, best, generation = [], None, -1
+        bar = progress_bar(progress, total=cfg.generations, initial=generation + 1,
+                           unit="gen", desc=f"stage {cfg.stage}")
+        try:
+            while generation + 1 < cfg.generations:
+                generation += 1
+                if generation > 0:
+                    population = self._next_generation(rng, population, fitness)
+                start = time.perf_counter()
+                fitness, details, evaluations = self._evaluate(population)
+                wall = time.perf_counter() - start
+                i = int(np.argmax(fitness))
+                if best is None or fitness[i] > best["fitness"]:
+                    best = {"fitness": float(fitness[i]), "generation": generation,
+                            "bits": _bits_to_str(population[i]), "details": details[i]}
+                history.append({"generation": generation, "best": float(fitness.max()),
+                                "mean": float(fitness.mean()), "std": float(fitness.std()),
+                                "wall_time_s": round(wall, 3), "evaluations": evaluations})
+                self._write(generation, population, fitness, rng, history, best)
+                if bar is not None:
+                    bar.set_postfix(best=f"{fitness.max():.3g}", mean=f"{fitness.mean():.3g}",
+                                    evals_per_s=f"{evaluations / max(wall, 1e-9):.2f}")
+                    bar.update(1)
+        finally:
+            if bar is not None:
+                bar.close()
+        return {"best": best, "history": history}
+
+    def _write(self, generation, population, fitness, rng, history, best) -> None:
+        state = {"config": dataclasses.asdict(self.config), "generation": generation,
+                 "population": [_bits_to_str(ind) for ind in population],
+                 "fitness": [float(f) for f in fitness], "rng_state": rng.bit_generator.state,
+                 "history": history, "best": best, "commits": self._commits,
+                 "from_dir": str(self.from_dir) if self.from_dir else None}
+        atomic_write_text(self.out_dir / CHECKPOINT_NAME, json.dumps(state))
+        write_history(self.out_dir, history, HISTORY_FIELDS)
+        cfg = self.config
+        metadata = {"command": self.command, "stage": cfg.stage, "seed": cfg.seed,
+                    "population": cfg.population, "generations": cfg.generations,
+                    "generations_done": generation + 1, "crossover_rate": cfg.crossover_rate,
+                    "mutation_rate": cfg.mutation_rate, "trial_duration_s": cfg.duration,
+                    "fitness": best["fitness"], "found_in_generation": best["generation"],
+                    "trials": best["details"].get("trials", []),
+                    "start_fitness": best["details"].get("start_fitness", []),
+                    "commit": self._commits[0],
+                    "resumed_at_commits": self._commits[1:], "config": dataclasses.asdict(cfg),
+                    "from": str(self.from_dir) if self.from_dir else None,
+                    "numerics": _numerics()}
+        save_genome(self.out_dir / CHAMPION_NAME, self.genome(_str_to_bits(best["bits"])),
+                    controller=cfg.controller, metadata=metadata)
+
+
+def _numerics() -> dict:
+    """The trial numerics evaluation runs with (its diagram's defaults)."""
+    from ..model.biped import PlantConfig
+    from ..builder import ControllerConfig
+    plant, controller = PlantConfig(), ControllerConfig()
+    return {"plant_time_step_s": plant.time_step,
+            "contact_approximation": plant.contact_approximation,
+            "control_period_s": controller.control_period,
+            "cpg_substeps": controller.cpg_substeps}
+
+
+def evaluate_cached(evaluator, cache: dict, keys, items, task
+                    ) -> tuple[np.ndarray, list, int]:
+    """(fitness, details, fresh evaluations) of ``items``, each known by its key in
+    ``keys``: only the keys not in ``cache`` are evaluated, each once, as ``task(item)``
+    on ``evaluator``, and their results are added to ``cache`` (trials are deterministic)."""
+    todo = {}
+    for key, item in zip(keys, items):
+        if key not in cache and key not in todo:
+            todo[key] = task(item)
+    for key, result in zip(todo, evaluator.map(list(todo.values()))):
+        cache[key] = result
+    results = [cache[key] for key in keys]
+    return np.array([r[0] for r in results]), [r[1] for r in results], len(todo)
+
+
+def open_checkpoint(out_dir, config, *, resume: bool, extend: str) -> dict | None:
+    """The checkpoint in ``out_dir`` to resume from, or None to start afresh (creating the
+    folder). Raises ValueError when the folder holds a run and ``resume`` is off, or when
+    the checkpoint's configuration differs from ``config`` (a dataclass) in anything but
+    the field ``extend`` (the run's length, which a resume may raise). A field added since
+    the checkpoint was written reads as its default."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    path = out_dir / CHECKPOINT_NAME
+    if not path.exists():
+        return None
+    if not resume:
+        raise ValueError(f"{out_dir} already holds a run; pass --resume to continue it or "
+                         "choose another --out")
+    state = read_checkpoint(out_dir)
+    saved = dict(dataclasses.asdict(type(config)()))
+    saved.update(state["config"], **{extend: getattr(config, extend)})
+    if saved != dataclasses.asdict(config):
+        raise ValueError(f"--resume: {path} was written with another configuration "
+                         f"({saved})")
+    return state
+
+
+def write_history(out_dir, history, fields) -> None:
+    """Writes ``out_dir``/history.csv (atomically): one row per generation."""
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=fields, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(history)
+    atomic_write_text(Path(out_dir) / HISTORY_NAME, buffer.getvalue())
+
+
+def progress_bar(enabled: bool, *, total: int, initial: int, unit: str, desc: str):
+    """A tqdm bar, or None when ``enabled`` is off."""
+    if not enabled:
+        return None
+    from tqdm import tqdm
+    return tqdm(total=total, initial=initial, unit=unit, desc=desc, dynamic_ncols=True)
+
+
+def read_checkpoint(run_dir) -> dict:
+    path = Path(run_dir) / CHECKPOINT_NAME
+    try:
+        return json.loads(path.read_text())
+    except FileNotFoundError:
+        raise ValueError(f"no checkpoint in {run_dir}") from None
+    except json.JSONDecodeError as e:
+        raise ValueError(f"corrupt checkpoint {path}: {e.msg}") from None
+
+
+def read_history(path) -> list[dict]:
+    with open(path, newline="") as f:
+        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+def _bits_to_str(bits) -> str:
+    return "".join("1" if b else "0" for b in bits)
+
+
+def _str_to_bits(text: str) -> np.ndarray:
+    return np.array([c == "1" for c in text], dtype=np.uint8)
+
+
+def _git_commit() -> str:
+    """HEAD of the package's repository, with "-dirty" when its tracked files under
+    ``nmcpg_drake/`` differ from it (the run's code is then not that commit's)."""
+    here = Path(__file__).resolve().parents[1]  # the package folder, every wing
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
+                             cwd=here, timeout=5)
+        commit = out.stdout.strip()
+        if not commit:
+            return "unknown"
+        changed = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no",
+                                  "--", "."], capture_output=True, text=True, cwd=here,
+                                 timeout=5)
+        return commit + ("-dirty" if changed.stdout.strip() else "")
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+

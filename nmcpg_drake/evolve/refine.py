@@ -1,0 +1,255 @@
+"""CMA-ES refinement of an evolved genome (ours, beyond the study).
+
+The binary GA (:mod:`.evolution`) explores; it is poor at the last, fine steps. Its
+mutation flips one bit of a gene, so a child differs from its parent by a jump anywhere from
+one level to half of the gene's range, and an evolved gait loses its slope levels to almost
+any one such jump (README, "stage 2"). CMA-ES (Hansen's ``cma`` package) searches the
+neighbourhood of a genome instead. It samples candidates from a normal distribution about a
+mean and adapts that distribution's shape and size to the successful steps.
+
+Scheme (documented choices):
+
+* Search space: the chosen genes (``genes``), each scaled to [0, 1] over its range, with
+  the range as CMA-ES's bounds. Every candidate is rounded to the nearest chromosome level
+  (``bits`` per gene) before it is walked, so a refined genome is still a chromosome of the
+  GA's. The other genes, and the discrete ``signal``, keep the start genome's values.
+* Start: the mean is the start genome; ``sigma`` is the initial step, as a fraction of
+  each gene's range.
+* Fitness: the level-sum fitness (:func:`.evaluation.evaluate_task` with ``levels``):
+  every level of ``levels`` is walked and scores (time walked / duration) x (time_share
+  + (1 - time_share) x the distance as a fraction of ``pass_distance``), and the scores
+  are summed (``combine`` "sum": a genome that passes every level scores ``len(levels)``)
+  or multiplied ("product": it scores 1, and a loss on one level is paid for only by a
+  larger ratio of gain on another). CMA-ES ranks, so the product is the sum of the
+  scores' logarithms. CMA-ES minimises, so it is told the negated fitness.
+* One seeded ``numpy.random.Generator`` draws CMA-ES's samples, so a seed fixes the
+  result. Fitness is cached by rounded genome (trials are deterministic).
+* After every iteration an atomically written JSON checkpoint holds the strategy's whole
+  state (pickled, base64), its generator's state and the history. ``resume`` continues from
+  it to exactly the result of an uninterrupted run. ``iterations`` may be raised on resume
+  to extend a finished run.
+
+Outputs in the run folder: ``checkpoint.json``, ``history.csv`` (per iteration: best, mean
+and sd of the candidates' fitness, wall time, fresh evaluations, sigma) and
+``champion.json`` (the best genome so far, with its levels and the command in its metadata).
+"""
+
+
+import base64
+import dataclasses
+import json
+import math
+import pickle
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .evaluation import LEVEL_COMBINES, FitnessTask
+from ..model.genome import (BITS_PER_GENE, Genome, GenomeFile, atomic_write_text, gene_range,
+                     quantize, save_genome, stage_genes)
+from .evolution import (CHAMPION_NAME, CHECKPOINT_NAME, _git_commit, _numerics,
+                        evaluate_cached, open_checkpoint, progress_bar, write_history)
+
+REFINE_FIELDS = ("generation", "best", "mean", "std", "wall_time_s", "evaluations", "sigma")
+GENE_SETS = ("all", "1", "2", "monolithic")
+COMBINES = tuple(LEVEL_COMBINES)
+
+
+@dataclasses.dataclass(kw_only=True)
+class RefineConfig:
+    """A CMA-ES refinement (typed config, ``yaml_load_typed``)."""
+
+    genes: str = "all"  # one of GENE_SETS: "all" = the stage-1 genes and the controller's
+    #                     own (NM genes, or w_e / w_f); "1", "2" or "monolithic": that set
+    sigma: float = 0.03  # 1, initial step as a fraction of each gene's range, (0, 0.5]
+    popsize: int = 12  # candidates per iteration, >= 4
+    iterations: int = 100  # CMA-ES iterations, >= 1
+    seed: int = 0
+    bits: int = BITS_PER_GENE  # bits per gene: candidates are rounded to its levels
+    duration: float = 30.0  # s, trial length, > 0
+    levels: list[float] = dataclasses.field(
+        default_factory=lambda: [0.0, 2.0, -2.0, 3.5, -3.5, 5.0, -5.0])  # deg, each in
+    #   [-30, 30], 0 flat ground, uphill +; every one is walked (the level-sum fitness)
+    pass_distance: float = 3.0  # m, > 0: a level's full distance credit (#3's must-show)
+    time_share: float = 0.5  # 1, [0, 1): the part of a level's credit that lasting earns
+    combine: str = "sum"  # one of COMBINES: the levels' scores summed (best: the number
+    #                       of levels) or multiplied (best: 1)
+    start_speeds: list[float] = dataclasses.field(default_factory=list)  # m/s, each in
+    #   (0, 2]: every level is walked from each, the fitness their mean; []: 0.3 only
+
+    @property
+    def best_fitness(self) -> float:
+        """The fitness of a genome that passes every level."""
+        return float(len(self.levels)) if self.combine == "sum" else 1.0
+
+    def validate(self) -> None:
+        if self.genes not in GENE_SETS:
+            raise ValueError(f"genes must be one of {', '.join(GENE_SETS)}, got "
+                             f"{self.genes!r}")
+        if not (math.isfinite(self.sigma) and 0 < self.sigma <= 0.5):
+            raise ValueError(f"sigma must be in (0, 0.5], got {self.sigma}")
+        if self.popsize < 4:
+            raise ValueError(f"popsize must be >= 4, got {self.popsize}")
+        if self.iterations < 1:
+            raise ValueError(f"iterations must be >= 1, got {self.iterations}")
+        if not 2 <= self.bits <= 16:
+            raise ValueError(f"bits must be in [2, 16], got {self.bits}")
+        if not (math.isfinite(self.duration) and self.duration > 0):
+            raise ValueError(f"duration must be > 0 s, got {self.duration}")
+        if not self.levels:
+            raise ValueError("levels must name at least one slope (0: flat ground)")
+        for deg in self.levels:
+            if not (math.isfinite(deg) and -30 <= deg <= 30):
+                raise ValueError(f"each level must be a slope in [-30, 30] deg, got {deg}")
+        if not (math.isfinite(self.pass_distance) and self.pass_distance > 0):
+            raise ValueError(f"pass_distance must be > 0 m, got {self.pass_distance}")
+        if not 0 <= self.time_share < 1:
+            raise ValueError(f"time_share must be in [0, 1), got {self.time_share}")
+        if self.combine not in COMBINES:
+            raise ValueError(f"combine must be one of {', '.join(COMBINES)}, got "
+                             f"{self.combine!r}")
+        for v in self.start_speeds:
+            if not (math.isfinite(v) and 0 < v <= 2):
+                raise ValueError(f"each start speed must be in (0, 2] m/s, got {v}")
+
+
+def refined_genes(genes: str, controller: str) -> tuple[str, ...]:
+    """Names of the genes a refinement searches (never the discrete ``signal``)."""
+    own = "monolithic" if controller == "monolithic" else 2
+    key = {"all": None, "1": 1, "2": 2, "monolithic": "monolithic"}[genes]
+    names = stage_genes(1) + stage_genes(own) if key is None else stage_genes(key)
+    return tuple(n for n in names if n != "signal")
+
+
+class _Normal:
+    """CMA-ES's ``randn`` option, drawn from a seeded Generator (picklable, so the
+    strategy's pickle carries the generator's state)."""
+
+    def __init__(self, seed: int):
+        self.rng = np.random.default_rng(seed)
+
+    def __call__(self, *shape):
+        return self.rng.standard_normal(shape)
+
+
+class Refinement:
+    """Runs (or resumes) one CMA-ES refinement of ``start`` into an output folder."""
+
+    def __init__(self, config: RefineConfig, *, start: GenomeFile, out_dir, evaluator,
+                 start_path: str = "", command: str = ""):
+        config.validate()
+        self.config = config
+        self.start = start
+        self.out_dir = Path(out_dir)
+        self.evaluator = evaluator
+        self.start_path = str(start_path)
+        self.command = command
+        self.names = refined_genes(config.genes, start.controller)
+        self._ranges = np.array([gene_range(n) for n in self.names], dtype=float)
+        self._cache: dict[tuple, tuple[float, dict]] = {}
+        self._commits = [_git_commit()]
+
+    # ------------------------------------------------------------------ genomes
+    def to_unit(self, genome: Genome) -> np.ndarray:
+        lo, hi = self._ranges.T
+        values = np.array([getattr(genome, n) for n in self.names], dtype=float)
+        return (values - lo) / (hi - lo)
+
+    def genome(self, x) -> Genome:
+        """The start genome with the searched genes at ``x`` (unit-scaled), rounded to the
+        chromosome's levels."""
+        lo, hi = self._ranges.T
+        values = lo + np.clip(np.asarray(x, dtype=float), 0.0, 1.0) * (hi - lo)
+        genome = self.start.genome.replace(**{n: float(v) for n, v in zip(self.names, values)})
+        return quantize(genome, self.names, self.config.bits)
+
+    def _key(self, genome: Genome) -> tuple:
+        return tuple(getattr(genome, n) for n in self.names)
+
+    # -------------------------------------------------------------- evaluation
+    def _task(self, genome: Genome) -> FitnessTask:
+        cfg = self.config
+        return FitnessTask(genome=genome.to_dict(), controller=self.start.controller,
+                           stage=2, duration=cfg.duration, levels=tuple(cfg.levels),
+                           pass_distance=cfg.pass_distance, graded_time_share=cfg.time_share,
+                           start_speeds=tuple(cfg.start_speeds), level_combine=cfg.combine)
+
+    def _evaluate(self, genomes) -> tuple[np.ndarray, list, int]:
+        return evaluate_cached(self.evaluator, self._cache, [self._key(g) for g in genomes],
+                               genomes, self._task)
+
+    def _strategy(self):
+        import cma
+        cfg = self.config
+        start = self.to_unit(quantize(self.start.genome, self.names, cfg.bits))
+        options = {"bounds": [0.0, 1.0], "popsize": cfg.popsize, "randn": _Normal(cfg.seed),
+                   "seed": np.nan, "verbose": -9, "verb_log": 0, "verb_disp": 0,
+                   "verb_filenameprefix": str(self.out_dir / ".cma-"),
+                   "CMA_mirrors": 0, "tolfun": 0, "tolx": 0, "tolflatfitness": math.inf,
+                   "tolfunhist": 0, "tolstagnation": math.inf, "maxiter": math.inf}
+        return cma.CMAEvolutionStrategy(np.clip(start, 0.0, 1.0), cfg.sigma, options)
+
+    # --------------------------------------------------------------------- run
+    def run(self, *, resume: bool = False, progress: bool = True) -> dict:
+        cfg = self.config
+        state = open_checkpoint(self.out_dir, cfg, resume=resume, extend="iterations")
+        if state is not None:
+            if "strategy" not in state:
+                raise ValueError(f"--resume: {self.out_dir} holds no refinement")
+            if state["start"] != self.start.genome.to_dict():
+                raise ValueError(f"--resume: {self.out_dir} refines another start genome")
+            es = pickle.loads(base64.b64decode(state["strategy"]))
+            history, best, iteration = state["history"], state["best"], state["iteration"]
+            self._commits = state.get("commits", []) + self._commits
+        else:
+            es = self._strategy()
+            history, best, iteration = [], None, -1
+        bar = progress_bar(progress, total=cfg.iterations, initial=iteration + 1, unit="it",
+                           desc="refine")
+        try:
+            while iteration + 1 < cfg.iterations:
+                iteration += 1
+                start = time.perf_counter()
+                candidates = es.ask()
+                genomes = [self.genome(x) for x in candidates]
+                fitness, details, evaluations = self._evaluate(genomes)
+                es.tell(candidates, [-f for f in fitness])
+                wall = time.perf_counter() - start
+                i = int(np.argmax(fitness))
+                if best is None or fitness[i] > best["fitness"]:
+                    best = {"fitness": float(fitness[i]), "generation": iteration,
+                            "genome": genomes[i].to_dict(), "details": details[i]}
+                history.append({"generation": iteration, "best": float(fitness.max()),
+                                "mean": float(fitness.mean()), "std": float(fitness.std()),
+                                "wall_time_s": round(wall, 3), "evaluations": evaluations,
+                                "sigma": float(es.sigma)})
+                self._write(iteration, es, history, best)
+                if bar is not None:
+                    bar.set_postfix(best=f"{best['fitness']:.3g}",
+                                    mean=f"{fitness.mean():.3g}", sigma=f"{es.sigma:.3g}")
+                    bar.update(1)
+        finally:
+            if bar is not None:
+                bar.close()
+        return {"best": best, "history": history}
+
+    def _write(self, iteration, es, history, best) -> None:
+        cfg = self.config
+        state = {"config": dataclasses.asdict(cfg), "iteration": iteration,
+                 "start": self.start.genome.to_dict(), "start_path": self.start_path,
+                 "strategy": base64.b64encode(pickle.dumps(es)).decode("ascii"),
+                 "history": history, "best": best, "commits": self._commits}
+        atomic_write_text(self.out_dir / CHECKPOINT_NAME, json.dumps(state))
+        write_history(self.out_dir, history, REFINE_FIELDS)
+        metadata = {"command": self.command, "method": "CMA-ES refinement (nmcpg refine)",
+                    "from": self.start_path, "seed": cfg.seed, "popsize": cfg.popsize,
+                    "iterations": cfg.iterations, "iterations_done": iteration + 1,
+                    "trial_duration_s": cfg.duration, "fitness": best["fitness"],
+                    "found_in_generation": best["generation"],
+                    "trials": best["details"].get("trials", []),
+                    "start_fitness": best["details"].get("start_fitness", []),
+                    "commit": self._commits[0], "resumed_at_commits": self._commits[1:],
+                    "config": dataclasses.asdict(cfg), "numerics": _numerics()}
+        save_genome(self.out_dir / CHAMPION_NAME, Genome(**best["genome"]),
+                    controller=self.start.controller, metadata=metadata)

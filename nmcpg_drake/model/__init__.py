@@ -1,0 +1,10 @@
+"""What is simulated, as data: the biped, the terrains, the circuit's layout and the genome.
+
+* :mod:`.biped`: the URDF in a ``MultibodyPlant``, its base joint and joint springs.
+* :mod:`.terrain`: flat ground, slopes and compound courses as collision geometry.
+* :mod:`.network`: oscillators, neurons, connectivity and receptors as tables.
+* :mod:`.genome`: the evolved parameters with units and ranges, files and chromosomes.
+
+The lowest wing: nothing here imports from :mod:`nmcpg_drake.systems`,
+:mod:`nmcpg_drake.evolve` or :mod:`nmcpg_drake.stability`.
+"""

@@ -1,0 +1,299 @@
+"""The parameter set (genome): named fields with units and ranges, JSON files, chromosomes.
+
+Every evolved parameter is a field of :class:`Genome` whose metadata gives its range, unit,
+and the evolution stage that evolves it (1: gait, 2: neuromodulation, "monolithic": the
+baseline's incline feedback). Genes are left/right symmetric: one gene serves both legs.
+
+JSON file format (``GENOME_FORMAT``, version ``GENOME_VERSION``)::
+
+    {"format": "nmcpg-genome", "version": 1, "controller": "neuromodulated",
+     "parameters": {"tau_r": 0.05, ...every field...}, "metadata": {...free-form...}}
+
+``controller`` is ``"neuromodulated"`` (diffuser + receptor synapses) or ``"monolithic"``
+(the baseline's fixed incline feedback, eqs 9-10). Loading validates everything and raises
+:class:`GenomeError` with a one-line message.
+
+Chromosome: each evolved gene is ``BITS_PER_GENE`` bits, Gray-coded, mapped linearly onto
+its range (``2**bits`` levels, both ends included); ``signal`` takes 3 levels.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+GENOME_FORMAT = "nmcpg-genome"
+GENOME_VERSION = 1
+CONTROLLERS = ("neuromodulated", "monolithic")
+BITS_PER_GENE = 10
+
+
+class GenomeError(ValueError):
+    """A genome file or value that cannot be used; the message is one line."""
+
+
+def _gene(default, lo, hi, unit, stage, doc):
+    return dataclasses.field(default=default, metadata=dict(
+        range=(lo, hi), unit=unit, stage=stage, doc=doc))
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class Genome:
+    """All evolved parameters of the CPG controller. Field metadata: range, unit, stage."""
+
+    # Stage 1: the CPG circuit (SPEC section 5).
+    tau_r: float = _gene(0.04, 0.01, 0.075, "s", 1, "rise time constant")
+    tau_a: float = _gene(0.3, 0.04, 0.75, "s", 1, "adaptation time constant")
+    b: float = _gene(2.0, 1.25, 2.0, "1", 1, "adaptation strength")
+    bias: float = _gene(2.0, 0.0, 5.0, "1", 1, "bias neuron output s")
+    w_torso_mutual: float = _gene(2.0, 0.5, 3.0, "1", 1, "torso ext<->flex inhibition")
+    w_hip_mutual: float = _gene(2.0, 0.5, 3.0, "1", 1, "hip ext<->flex inhibition")
+    w_knee_mutual: float = _gene(2.0, 0.5, 3.0, "1", 1, "knee ext<->flex inhibition")
+    w_ankle_mutual: float = _gene(2.0, 0.5, 3.0, "1", 1, "ankle ext<->flex inhibition")
+    w_hip_hip: float = _gene(1.0, 0.0, 3.0, "1", 1, "left<->right hip, like to like")
+    w_hip_knee_same: float = _gene(0.0, 0.0, 3.0, "1", 1, "hip -> knee, ext->ext & flex->flex")
+    w_hip_knee_cross: float = _gene(0.0, 0.0, 3.0, "1", 1, "hip -> knee, ext->flex & flex->ext")
+    w_hip_ankle_same: float = _gene(0.0, 0.0, 3.0, "1", 1, "hip -> ankle, like to like")
+    w_hip_ankle_cross: float = _gene(0.0, 0.0, 3.0, "1", 1, "hip -> ankle, crossed")
+    w_hip_torso_same: float = _gene(0.0, 0.0, 3.0, "1", 1, "both hips -> torso, like to like")
+    w_hip_torso_cross: float = _gene(0.0, 0.0, 3.0, "1", 1, "both hips -> torso, crossed")
+    wd_torso_ext: float = _gene(1.0, 0.0, 2.0, "1", 1, "default external-input weight w_d")
+    wd_torso_flex: float = _gene(1.0, 0.0, 2.0, "1", 1, "default external-input weight w_d")
+    wd_hip_ext: float = _gene(1.0, 0.0, 2.0, "1", 1, "default external-input weight w_d")
+    wd_hip_flex: float = _gene(1.0, 0.0, 2.0, "1", 1, "default external-input weight w_d")
+    wd_knee_ext: float = _gene(1.0, 0.0, 2.0, "1", 1, "default external-input weight w_d")
+    wd_knee_flex: float = _gene(1.0, 0.0, 2.0, "1", 1, "default external-input weight w_d")
+    wd_ankle_ext: float = _gene(1.0, 0.0, 2.0, "1", 1, "default external-input weight w_d")
+    wd_ankle_flex: float = _gene(1.0, 0.0, 2.0, "1", 1, "default external-input weight w_d")
+    feedback_gain: float = _gene(1.0, 0.0, 3.0, "1/rad", 1, "hip feedback gain k (eqs 4-5)")
+    posture_gain: float = _gene(0.0, 0.0, 5.0, "1/rad", 1, "incline -> torso posture reflex")
+    p_torso: float = _gene(10.0, 0.0, 30.0, "N m", 1, "torque gain p")
+    p_hip: float = _gene(10.0, 0.0, 30.0, "N m", 1, "torque gain p")
+    p_knee: float = _gene(10.0, 0.0, 30.0, "N m", 1, "torque gain p")
+    p_ankle: float = _gene(10.0, 0.0, 30.0, "N m", 1, "torque gain p")
+    k_torso: float = _gene(30.0, 0.0, 60.0, "N m/rad", 1, "passive joint stiffness about 0")
+    k_hip: float = _gene(10.0, 0.0, 60.0, "N m/rad", 1, "passive joint stiffness about 0")
+    k_knee: float = _gene(30.0, 0.0, 60.0, "N m/rad", 1, "passive joint stiffness about 0")
+    k_ankle: float = _gene(20.0, 0.0, 60.0, "N m/rad", 1, "passive joint stiffness about 0")
+    # Stage 2: neuromodulation (SPEC section 4).
+    theta_nm1: float = _gene(1.0, 0.0, 1.0, "rad", 2, "NM1 threshold")
+    theta_nm2: float = _gene(1.0, 0.0, 1.0, "rad", 2, "NM2 threshold")
+    theta_nm3: float = _gene(-1.0, -1.0, 0.0, "rad", 2, "NM3 threshold")
+    theta_nm4: float = _gene(-1.0, -1.0, 0.0, "rad", 2, "NM4 threshold")
+    c_nm1: float = _gene(0.0, -1.5, 4.0, "1", 2, "NM1 concentration")
+    c_nm2: float = _gene(0.0, -1.5, 4.0, "1", 2, "NM2 concentration")
+    c_nm3: float = _gene(0.0, -1.5, 4.0, "1", 2, "NM3 concentration")
+    c_nm4: float = _gene(0.0, -1.5, 4.0, "1", 2, "NM4 concentration")
+    # The monolithic baseline (SPEC eqs 9-10).
+    signal: int = _gene(0, -1, 1, "1", "monolithic", "incline feedback sign {-1, 0, 1}")
+    w_e: float = _gene(0.0, 0.0, 20.0, "1/rad", "monolithic", "incline -> hip extensors")
+    w_f: float = _gene(0.0, 0.0, 20.0, "1/rad", "monolithic", "incline -> hip flexors")
+
+    def __post_init__(self):
+        for field in dataclasses.fields(self):
+            value = getattr(self, field.name)
+            lo, hi = field.metadata["range"]
+            if field.name == "signal":
+                if value not in (-1, 0, 1) or isinstance(value, bool):
+                    raise GenomeError(f"signal must be -1, 0 or 1, got {value!r}")
+                continue
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise GenomeError(f"{field.name} must be a number, got {value!r}")
+            if not math.isfinite(value) or not lo <= value <= hi:
+                raise GenomeError(f"{field.name} = {value} is out of range [{lo}, {hi}] "
+                                  f"{field.metadata['unit']}")
+
+    def replace(self, **changes) -> "Genome":
+        return dataclasses.replace(self, **changes)
+
+    def to_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+
+GENES = tuple(dataclasses.fields(Genome))
+GENE_NAMES = tuple(f.name for f in GENES)
+
+
+def stage_genes(stage) -> tuple[str, ...]:
+    """Names of the genes a stage evolves: 1, 2 or "monolithic"."""
+    names = tuple(f.name for f in GENES if f.metadata["stage"] == stage)
+    if not names:
+        raise ValueError(f"unknown stage {stage!r}")
+    return names
+
+
+def gene_range(name: str) -> tuple[float, float]:
+    return Genome.__dataclass_fields__[name].metadata["range"]
+
+
+# ----------------------------------------------------------------------------- files
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class GenomeFile:
+    genome: Genome
+    controller: str = "neuromodulated"
+    metadata: dict = dataclasses.field(default_factory=dict)
+
+
+def genome_document(genome: Genome, *, controller: str = "neuromodulated",
+                    metadata: dict | None = None) -> dict:
+    if controller not in CONTROLLERS:
+        raise GenomeError(f"unknown controller {controller!r}; choose one of "
+                          f"{', '.join(CONTROLLERS)}")
+    return {"format": GENOME_FORMAT, "version": GENOME_VERSION, "controller": controller,
+            "parameters": genome.to_dict(), "metadata": dict(metadata or {})}
+
+
+def parse_genome_document(document) -> GenomeFile:
+    if not isinstance(document, dict):
+        raise GenomeError("genome file must hold a JSON object")
+    if document.get("format") != GENOME_FORMAT:
+        raise GenomeError(f"not a genome file: 'format' must be {GENOME_FORMAT!r}")
+    if document.get("version") != GENOME_VERSION:
+        raise GenomeError(f"unsupported genome version {document.get('version')!r}; "
+                          f"this build reads version {GENOME_VERSION}")
+    controller = document.get("controller", "neuromodulated")
+    if controller not in CONTROLLERS:
+        raise GenomeError(f"unknown controller {controller!r}; choose one of "
+                          f"{', '.join(CONTROLLERS)}")
+    parameters = document.get("parameters")
+    if not isinstance(parameters, dict):
+        raise GenomeError("genome file needs a 'parameters' object")
+    unknown = sorted(set(parameters) - set(GENE_NAMES))
+    if unknown:
+        raise GenomeError(f"unknown parameter(s) in genome file: {', '.join(unknown)}")
+    missing = [name for name in GENE_NAMES if name not in parameters]
+    if missing:
+        raise GenomeError(f"genome file lacks parameter(s): {', '.join(missing)}")
+    metadata = document.get("metadata", {})
+    if not isinstance(metadata, dict):
+        raise GenomeError("genome 'metadata' must be an object")
+    return GenomeFile(genome=Genome(**parameters), controller=controller, metadata=metadata)
+
+
+def load_genome(path) -> GenomeFile:
+    """Reads and validates a genome JSON file; raises GenomeError (one line) on bad input."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise GenomeError(f"genome file not found: {path}") from None
+    except OSError as e:
+        raise GenomeError(f"cannot read genome file {path}: {e.strerror}") from None
+    try:
+        document = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise GenomeError(f"malformed genome file {path}: {e.msg} at line {e.lineno}") from None
+    try:
+        return parse_genome_document(document)
+    except GenomeError as e:
+        raise GenomeError(f"{path}: {e}") from None
+    except TypeError as e:
+        raise GenomeError(f"{path}: {e}") from None
+
+
+def load_genome_named(name_or_path) -> GenomeFile:
+    """A genome file by path, or a shipped genome by name (``stage1``, ``example``, ...)."""
+    from ..resources import models_dir
+    path = Path(name_or_path)
+    text = str(name_or_path)
+    if not path.exists() and "/" not in text and not text.endswith(".json"):
+        path = models_dir() / "genomes" / f"{text}.json"
+    return load_genome(path)
+
+
+def atomic_write_text(path, text: str) -> None:
+    """Writes a file atomically: a temporary file in the same folder, then a rename."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def save_genome(path, genome: Genome, *, controller: str = "neuromodulated",
+                metadata: dict | None = None) -> None:
+    document = genome_document(genome, controller=controller, metadata=metadata)
+    atomic_write_text(path, json.dumps(document, indent=2) + "\n")
+
+
+# ----------------------------------------------------------------------- chromosomes
+
+def _levels(name: str, bits: int) -> int:
+    return 3 if name == "signal" else 2 ** bits
+
+
+def _to_gray(n: np.ndarray) -> np.ndarray:
+    return n ^ (n >> 1)
+
+
+def _from_gray(g: np.ndarray) -> np.ndarray:
+    n = g.copy()
+    shift = g >> 1
+    while np.any(shift):
+        n ^= shift
+        shift >>= 1
+    return n
+
+
+def gene_bits(name: str, bits: int = BITS_PER_GENE) -> int:
+    return 2 if name == "signal" else bits
+
+
+def chromosome_length(names, bits: int = BITS_PER_GENE) -> int:
+    return sum(gene_bits(name, bits) for name in names)
+
+
+def quantize(genome: Genome, names, bits: int = BITS_PER_GENE) -> Genome:
+    """The genome with the named genes rounded to the nearest chromosome level."""
+    return decode(encode(genome, names, bits), names, base=genome, bits=bits)
+
+
+def encode(genome: Genome, names, bits: int = BITS_PER_GENE) -> np.ndarray:
+    """Bit array (uint8) of the named genes, each Gray-coded on its range's levels."""
+    chunks = []
+    for name in names:
+        nbits = gene_bits(name, bits)
+        lo, hi = gene_range(name)
+        top = _levels(name, bits) - 1
+        level = int(round((getattr(genome, name) - lo) / (hi - lo) * top))
+        gray = int(_to_gray(np.array(level)))
+        chunks.append([(gray >> (nbits - 1 - i)) & 1 for i in range(nbits)])
+    return np.array([bit for chunk in chunks for bit in chunk], dtype=np.uint8)
+
+
+def decode(chromosome, names, *, base: Genome, bits: int = BITS_PER_GENE) -> Genome:
+    """The genome ``base`` with the named genes read from ``chromosome``."""
+    chromosome = np.asarray(chromosome, dtype=np.int64)
+    if chromosome.shape != (chromosome_length(names, bits),):
+        raise GenomeError(f"chromosome must have {chromosome_length(names, bits)} bits, "
+                          f"got {chromosome.shape}")
+    values = {}
+    position = 0
+    for name in names:
+        nbits = gene_bits(name, bits)
+        gray = 0
+        for bit in chromosome[position:position + nbits]:
+            gray = (gray << 1) | int(bit)
+        position += nbits
+        level = int(_from_gray(np.array(gray)))
+        lo, hi = gene_range(name)
+        top = _levels(name, bits) - 1
+        if name == "signal":
+            values[name] = int(lo + min(level, top))
+        else:
+            values[name] = float(lo + (hi - lo) * level / top)
+    return base.replace(**values)

@@ -1,0 +1,214 @@
+"""The evolved gait as a limit cycle: the biped's Poincare return map at a foot's touchdown.
+
+The analysed state is the whole diagram state but the forward position (a cyclic
+coordinate on flat ground): the plant's other positions and its velocities, and the CPG's
+membrane potentials and adaptation states (the diffuser and synapses have no state). The
+section is the chosen foot's touchdown ahead of the waist, taken just before contact: the
+height of its lowest sole sphere above the ground falling through ``clearance`` (default
+5 mm) while the foot is in front of the waist (a scuff of the swinging foot under or behind
+the body does not count), located between plant steps by interpolation
+(``limit_cycle.return_map``). The simulation itself detects it, every plant step.
+
+Why not at zero height: velocities jump within the plant step in which a foot lands, so a
+section through that step interpolates between pre- and post-impact states, and the
+crossing fraction then moves the state by the whole jump. Measured on the stage-1 gaits,
+that made the return map's Jacobian meaningless (multipliers in the thousands, and quite
+others at 10x the difference step). Floquet multipliers do not depend on where the
+section cuts the orbit, so a section a few millimetres before contact loses nothing.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..model.biped import SOLE_SPHERE_RADIUS_M, waist_height_ratio
+from ..builder import ControllerConfig, CpgBipedDiagram
+from ..model.genome import Genome
+from ..model.network import HIP_L, HIP_R
+from .limit_cycle import DrakeFlow, find_limit_cycle, perturbation_growth, return_map
+from ..model.terrain import TerrainConfig
+from ..trial import TrialConfig, TrialRunner
+
+
+MIN_WALK_SPEED = 0.05  # m/s, an orbit slower than this is not the walk
+FIXED_POINT_TOLERANCE = 1e-3  # 1, residual (relative to the state's scale) of a fixed point
+
+
+class BipedFlow(DrakeFlow):
+    """A DrakeFlow over a built biped diagram, for one genome."""
+
+    def __init__(self, built: CpgBipedDiagram, genome: Genome, *, foot: str = "left",
+                 clearance: float = 0.005, min_return_time: float = 0.3):
+        if foot not in ("left", "right"):
+            raise ValueError(f"foot must be 'left' or 'right', got {foot!r}")
+        if built.biped.base != "planar":
+            raise ValueError("the limit-cycle analysis needs the planar base")
+        if not built.terrain.is_uniform or built.terrain.segments[0][1] != 0.0:
+            raise ValueError("the limit-cycle analysis needs flat ground (forward position "
+                             "is then a cyclic coordinate)")
+        if not clearance >= 0:
+            raise ValueError(f"section clearance must be >= 0 m, got {clearance}")
+        self.built = built
+        self.genome = genome
+        self._clearance = clearance
+        runner = TrialRunner(built)
+        self.runner = runner
+        plant = built.biped.plant
+        self._plant = plant
+        self._plant_context = plant.GetMyMutableContextFromRoot(runner.context)
+        cpg = built.cpg
+        self._cpg = cpg
+        self._cpg_context = cpg.GetMyMutableContextFromRoot(runner.context)
+        self._nq = plant.num_positions()
+        self._foot = built.biped.feet[0 if foot == "left" else 1]
+        self._hip = HIP_L if foot == "left" else HIP_R
+        self._sole = built.biped.sole_points
+        self._query_context = plant.CreateDefaultContext()
+        trial = TrialConfig()
+        super().__init__(runner.simulator, dt=built.plant_config.time_step,
+                         get_state=self._get_state, set_state=self._set_state,
+                         section=self._foot_height, direction=-1,
+                         min_return_time=min_return_time,
+                         reset=lambda context: runner.reset(genome, trial))
+
+    @property
+    def size(self) -> int:
+        return self._nq - 1 + self._plant.num_velocities() + 2 * self._cpg.num_neurons
+
+    def settle(self, duration: float, *, window: float = 5.0):
+        """Walks the genome from the standard start for ``duration`` s, then ``window`` s
+        more to measure: sets ``min_return_time`` to 0.6 of the hip oscillation's period (a
+        foot rocking from heel to sole after it lands crosses the section again) and
+        returns (the state after ``duration``, each coordinate's range over the window,
+        floored at 1e-3: the scale of the residuals)."""
+        result = self.runner.run(self.genome, TrialConfig(duration=duration))
+        if result.fell or result.failed:
+            raise ValueError(f"the gait falls within {duration} s: no limit cycle to analyse")
+        x0 = self.state()
+        self.start(x0)
+        samples = []
+        for _ in range(int(window / self.dt)):
+            self.advance()
+            samples.append(self.state())
+        samples = np.array(samples)
+        hip = int(self.built.biped.joint_position_indices[self._hip]) - 1
+        self.min_return_time = 0.6 * oscillation_period(samples[:, hip], self.dt)
+        return x0, np.maximum(np.ptp(samples, axis=0), 1e-3)
+
+    def upright(self, x) -> bool:
+        """Whether the waist is above the trials' fall height."""
+        waist = self.built.biped.base_xz(np.concatenate([[0.0], x[:self._nq - 1]]))
+        return waist_height_ratio(*waist, self.built.terrain) > TrialConfig().fall_height_ratio
+
+    def forward_position(self) -> float:
+        return float(self._plant.GetPositions(self._plant_context)[0])
+
+    def _get_state(self, context):
+        q = self._plant.GetPositions(self._plant_context)
+        v = self._plant.GetVelocities(self._plant_context)
+        return np.concatenate([q[1:], v, self._cpg.get_state(self._cpg_context)])
+
+    def _set_state(self, context, x):
+        nq, nv = self._nq, self._plant.num_velocities()
+        self._plant.SetPositions(self._plant_context, np.concatenate([[0.0], x[:nq - 1]]))
+        self._plant.SetVelocities(self._plant_context, x[nq - 1:nq - 1 + nv])
+        self._cpg.set_state(self._cpg_context, x[nq - 1 + nv:])
+
+    def _foot_height(self, x) -> float:
+        q = np.concatenate([[0.0], x[:self._nq - 1]])
+        self._plant.SetPositions(self._query_context, q)
+        p = self._plant.CalcPointsPositions(self._query_context, self._foot.body_frame(),
+                                            self._sole, self._plant.world_frame())
+        # Only a touchdown ahead of the waist (x = 0 here) is the section: a swinging foot
+        # that scuffs the ground under or behind the body is not a heel strike.
+        if np.max(p[0]) <= 0.0:
+            return 1.0
+        return float(np.min(p[2]) - SOLE_SPHERE_RADIUS_M - self._clearance)  # ground z = 0
+
+
+def oscillation_period(signal, dt: float) -> float:
+    """Mean period (s) between upward crossings of a sampled signal's mean."""
+    signal = np.asarray(signal, dtype=float)
+    mean = np.mean(signal)
+    k = np.nonzero((signal[:-1] < mean) & (signal[1:] >= mean))[0]
+    if len(k) < 2:
+        raise ValueError("the hips do not oscillate: no gait cycle to analyse")
+    crossings = k + (mean - signal[k]) / (signal[k + 1] - signal[k])
+    return float(np.mean(np.diff(crossings)) * dt)
+
+
+def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "left",
+            clearance: float = 0.005, settle_time: float = 20.0, iterations: int = 20,
+            newton_steps: int = 6, secant_steps: int = 12, eps: float = 1e-5,
+            returns: int = 1, progress=None, near: dict | None = None,
+            perturbation_returns: int = 10) -> dict:
+    """Limit-cycle analysis of a genome's flat-ground gait; a dict of the results.
+
+    Where a periodic orbit is found, perturbations of 1e-6 ... 1e-3 of the state's range
+    are followed for ``perturbation_returns`` strides (``limit_cycle.perturbation_growth``;
+    0: not done): the multipliers describe the map only where it is smooth.
+
+    ``near``, the result of an earlier analysis (of a genome a small change away), starts
+    the search at its fixed point, with its scale and return time, instead of walking
+    ``settle_time`` first: a warm start."""
+    built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
+                            controller_config=ControllerConfig(log_period=0.0, fused=True))
+    flow = BipedFlow(built, genome, foot=foot, clearance=clearance)
+    if near is None:
+        x0, scale = flow.settle(settle_time)
+        # Land on the section first.
+        x0, _ = return_map(flow, x0, max_time=5.0)
+    else:
+        x0, scale = np.array(near["fixed_point"]), np.array(near["scale"])
+        flow.min_return_time = near["min_return_time_s"]
+    cycle = find_limit_cycle(flow, x0, scale=scale, max_time=5.0, iterations=iterations,
+                             newton_steps=newton_steps, secant_steps=secant_steps,
+                             eps=eps, valid=flow.upright, progress=progress,
+                             returns=returns)
+    # Forward travel over one period from the fixed point.
+    flow.start(cycle.fixed_point)
+    while flow.context.get_time() < cycle.period - 1e-12:
+        flow.advance()
+    travel = flow.forward_position()
+    # An orbit found must be the walk: forward progress, the waist up (a robot that fell
+    # while the map was iterated can sit on a "stable orbit" of its own).
+    walking = bool(flow.upright(cycle.fixed_point) and travel / cycle.period > MIN_WALK_SPEED)
+    found = bool(cycle.residual < FIXED_POINT_TOLERANCE)
+    growth = []
+    if found and perturbation_returns > 0:
+        growth = perturbation_growth(flow, cycle.fixed_point, scale=scale,
+                                     returns_count=perturbation_returns, max_time=5.0,
+                                     valid=flow.upright, returns=returns)
+    shrinking = 0.0  # the largest amplitude up to which every perturbation tried shrank
+    for row in growth:
+        if not row["growth"] < 1.0:
+            break
+        shrinking = row["amplitude"]
+    return {
+        "period_s": cycle.period,
+        "returns": returns,
+        "step_length_m": travel / (2 * returns),
+        "stride_length_m": travel / returns,
+        "speed_mps": travel / cycle.period,
+        "fixed_point_residual": cycle.residual,
+        "floquet_multipliers": [[float(m.real), float(m.imag)] for m in cycle.multipliers],
+        "floquet_multipliers_check": [[float(m.real), float(m.imag)]
+                                      for m in cycle.multipliers_check],
+        "max_abs_multiplier": cycle.max_abs_multiplier,
+        "periodic_orbit_found": found,
+        "orbit_is_the_walk": walking,
+        "orbitally_stable": bool(cycle.orbitally_stable and walking and found),
+        "perturbation_growth": growth,
+        "perturbations_shrink_up_to": shrinking,
+        "convergence": cycle.convergence,
+        "state_size": flow.size,
+        "fixed_point": cycle.fixed_point.tolist(),
+        "scale": scale.tolist(),
+        "section_clearance_m": clearance,
+        "min_return_time_s": flow.min_return_time,
+        "difference_step": eps,
+        "secant_steps": secant_steps,
+        "newton_steps": newton_steps,
+    }
+
+

@@ -1,0 +1,18 @@
+"""The controller's Drake LeafSystems, one a module (SPEC sections 3-4).
+
+* :mod:`.matsuoka`: the Matsuoka oscillator network (``MatsuokaCpg``).
+* :mod:`.hip_feedback`: hip-angle sensory feedback to the hip oscillators (``HipFeedback``).
+* :mod:`.incline_sensor`: a body's sagittal pitch relative to gravity (``InclineSensor``).
+* :mod:`.diffuser`: the incline neuron's neuromodulator diffusion (``NeuromodulatorDiffuser``).
+* :mod:`.receptor_synapses`: receptor-carrying hip input synapses (``ReceptorSynapses``).
+* :mod:`.incline_feedback`: the monolithic baseline's fixed incline feedback
+  (``InclineFeedback``).
+* :mod:`.actuator`: antagonistic muscle-like actuators (``AntagonisticActuator``).
+* :mod:`.foot_contact`: foot contact forces for logging (``FootContactSensor``).
+* :mod:`.cpg_controller`: all of the above fused into one discrete system (``CpgController``),
+  the fast path that trials run on.
+
+Shared helpers: :mod:`._params` (genome-dependent parameters held in the context) and
+:mod:`.controller` (from a genome to each system's parameters). Modules here may import from
+:mod:`nmcpg_drake.model`, never from :mod:`nmcpg_drake.evolve` or :mod:`nmcpg_drake.stability`.
+"""

@@ -1,0 +1,240 @@
+"""The whole CPG controller in one discrete LeafSystem: the fast path trials run on.
+
+The same controller as the diagram of one system per part (``builder`` with
+``ControllerConfig(fused=False)``: HipFeedback, InclineSensor, InclineFeedback,
+NeuromodulatorDiffuser, ReceptorSynapses, MatsuokaCpg, AntagonisticActuator), computed by
+the same compiled kernels of those modules (numba), in the same order, on the same samples:
+the two give bit-identical trajectories (``tests/test_cpg_controller.py``). What it saves
+is the framework's work between the parts and the interpreter's between the kernels: one
+Python callback per control period, which makes one call into compiled code, instead of
+seven callbacks plus one for the torques. The torques it holds are state (computed in the
+same update from the new CPG state, by the same kernel), so the plant reads them through a
+state output port with no Python at all between control updates.
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.math import RigidTransform
+from pydrake.systems.framework import BasicVector, LeafSystem
+
+from ._params import ParamsMixin
+from .actuator import _NO_ANGLES, _antagonistic_torques, antagonistic_torques
+from .controller import ControllerParams
+from .diffuser import NUM_NMS, _diffused_concentrations, diffused_concentrations
+from .hip_feedback import _hip_feedback
+from .incline_feedback import _incline_feedback
+from .incline_sensor import pitch, state_pitch
+from .matsuoka import _rk4_advance
+from ..model.network import NUM_NEURONS, NUM_OSCILLATORS, RECEPTOR_MATRIX
+from .receptor_synapses import _synapse_weights, synapse_weights
+
+_NO_NEUROMODULATORS = np.zeros(NUM_NMS)
+
+
+@numba.njit(cache=True)
+def _controller_update(x, hip_joint_angles, incline, neuromodulated, h, substeps, hip_gain,
+                       signal, w_e, w_f, posture_gain, thresholds, concentrations, knockout,
+                       default_weights, receptors, weights, b, bias, tau_r, tau_a, gains,
+                       effort_limits, cocontraction):
+    """One control update (compiled), made of the parts' own kernels in the diagram's
+    order from the sensed hip angles and incline: feedback, diffusion, synapses, the CPG's
+    RK4 steps, then the torques of the new CPG state. Returns (x, torques)."""
+    feed = (_hip_feedback(hip_joint_angles, hip_gain)
+            + _incline_feedback(incline, signal, w_e, w_f, posture_gain))
+    if neuromodulated:
+        c = _diffused_concentrations(incline, thresholds, concentrations, knockout)
+    else:
+        c = np.zeros(NUM_NMS)
+    w_ext = _synapse_weights(c, default_weights, receptors)
+    x = _rk4_advance(x, feed, w_ext, weights, b, bias, tau_r, tau_a, h, substeps)
+    torques = _antagonistic_torques(np.maximum(x[:NUM_NEURONS], 0.0), gains, effort_limits,
+                                    cocontraction, _NO_ANGLES, False)
+    return x, torques
+
+
+def _kernel_args(params: ControllerParams) -> tuple:
+    """The parameters of :func:`_controller_update` from one ControllerParams, packed once
+    per parameter object (a genome's) and kept on it."""
+    args = params.__dict__.get("_kernel_args")
+    if args is None:
+        cpg, actuator = params.cpg, params.actuator
+        args = ((float(params.hip_feedback.gain),) + params.incline_feedback.kernel_args
+                + params.diffuser.kernel_args
+                + (params.synapses.default_weights, RECEPTOR_MATRIX, cpg.weights,
+                   float(cpg.b), float(cpg.bias), float(cpg.tau_r), float(cpg.tau_a),
+                   actuator.gains, actuator.effort_limits, actuator.cocontraction))
+        object.__setattr__(params, "_kernel_args", args)
+    return args
+
+
+class CpgController(ParamsMixin, LeafSystem):
+    """Sensors, neuromodulation, Matsuoka CPG and actuators of one controller, fused.
+
+    .. pydrake_system::
+
+        name: CpgController
+        input_ports:
+        - plant_state
+        - body_poses (without a pitch_map)
+        output_ports:
+        - torques
+        - y
+        - state
+        - incline
+        - concentrations
+        - weights
+
+    Input ports:
+      plant_state (nq + nv): the MultibodyPlant's state; hip angles at
+        ``hip_position_indices`` (left, right).
+      body_poses (abstract, list of RigidTransform): the plant's ``body_poses``; the incline
+        is the pitch of body ``incline_body_index``. Declared only without a ``pitch_map``;
+        with one (``incline_sensor.planar_pitch_map``) the incline is read from
+        plant_state, as ``InclineSensor`` does with the same map.
+
+    Output ports:
+      torques (7): joint torques T_j (N m), ``biped.JOINTS`` order, held between control
+        updates: a state output port (the torque state below).
+      y (14): neuron outputs (1). Depends on the state only.
+      state (28): [u (14); f (14)] (1).
+      incline (1): [0] the incline reading (rad), from the current inputs.
+      concentrations (4): c_NM1..4(t) (1), from the current inputs (zeros in the
+        monolithic controller).
+      weights (14): external-input synapse weights (1), from the current inputs.
+
+    State (discrete): group 0, the CPG's [u; f] (28), advanced every ``period`` s by
+    ``substeps`` RK4 steps with the inputs sampled at the update; group 1, the torques (7,
+    N m) of the actuators for that CPG state, T = antagonistic_torques(max(u, 0)), written
+    by the same update, by :meth:`set_state`, and by an initialization event (so that a
+    context reset to its defaults and given new parameters holds the right torques once
+    the Simulator is initialized). Parameters: one ``ControllerParams``.
+    """
+
+    def __init__(self, *, params: ControllerParams, neuromodulated: bool, period: float,
+                 substeps: int, initial_state, num_plant_states: int,
+                 hip_position_indices, incline_body_index: int, pitch_map=None):
+        super().__init__()
+        if not period > 0:
+            raise ValueError(f"period must be > 0 s, got {period}")
+        if not (isinstance(substeps, int) and substeps >= 1):
+            raise ValueError(f"substeps must be a positive integer, got {substeps}")
+        x0 = np.asarray(initial_state, dtype=float)
+        if x0.shape != (2 * NUM_NEURONS,):
+            raise ValueError(f"initial_state must have {2 * NUM_NEURONS} elements")
+        self._neuromodulated = bool(neuromodulated)
+        self._h = period / substeps
+        self._substeps = substeps
+        self._hip_q = np.asarray(hip_position_indices, dtype=int)
+        self._incline_body = int(incline_body_index)
+        self._declare_params(params)
+        self._state_input = self.DeclareVectorInputPort("plant_state", num_plant_states)
+        self._pitch_map = None if pitch_map is None else np.asarray(pitch_map, dtype=float)
+        if self._pitch_map is not None and self._pitch_map.size != num_plant_states:
+            raise ValueError(f"pitch_map needs {num_plant_states} values")
+        self._poses_input = None
+        if pitch_map is None:
+            self._poses_input = self.DeclareAbstractInputPort(
+                "body_poses", AbstractValue.Make([RigidTransform()]))
+        self._state_index = self.DeclareDiscreteState(BasicVector(x0))
+        self._torques_index = self.DeclareDiscreteState(NUM_OSCILLATORS)
+        self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._discrete_update)
+        self.DeclareInitializationDiscreteUpdateEvent(self._initialize_torques)
+        self._torques_output = self.DeclareStateOutputPort("torques", self._torques_index)
+        self._y_output = self.DeclareVectorOutputPort(
+            "y", NUM_NEURONS, self._calc_y, prerequisites_of_calc={self.xd_ticket()})
+        self._state_output = self.DeclareStateOutputPort("state", self._state_index)
+        self._incline_output = self.DeclareVectorOutputPort("incline", 1, self._calc_incline)
+        self._concentrations_output = self.DeclareVectorOutputPort(
+            "concentrations", NUM_NMS, self._calc_concentrations)
+        self._weights_output = self.DeclareVectorOutputPort(
+            "weights", NUM_NEURONS, self._calc_weights)
+
+    # Ports.
+    def get_plant_state_input_port(self):
+        return self._state_input
+
+    def get_body_poses_input_port(self):
+        return self._poses_input
+
+    def get_torques_output_port(self):
+        return self._torques_output
+
+    def get_y_output_port(self):
+        return self._y_output
+
+    def get_state_output_port(self):
+        return self._state_output
+
+    def get_incline_output_port(self):
+        return self._incline_output
+
+    def get_concentrations_output_port(self):
+        return self._concentrations_output
+
+    def get_weights_output_port(self):
+        return self._weights_output
+
+    @property
+    def num_neurons(self) -> int:
+        return NUM_NEURONS
+
+    # State.
+    def get_state(self, context) -> np.ndarray:
+        return context.get_discrete_state(self._state_index).CopyToVector()
+
+    def set_state(self, context, x) -> None:
+        """Sets the CPG state [u; f] and the torques it commands (with the context's
+        parameters)."""
+        context.SetDiscreteState(self._state_index, x)
+        context.SetDiscreteState(self._torques_index, self._torques(
+            np.asarray(x, dtype=float), self.get_params(context)))
+
+    # The controller's signals, in the order the diagram of parts computes them.
+    def _incline(self, context) -> float:
+        if self._poses_input is None:
+            return state_pitch(self._state_input.Eval(context), self._pitch_map)
+        return pitch(self._poses_input.Eval(context)[self._incline_body])
+
+    def _concentrations(self, incline: float, params: ControllerParams) -> np.ndarray:
+        if not self._neuromodulated:
+            return _NO_NEUROMODULATORS
+        return diffused_concentrations(incline, params.diffuser)
+
+    def _discrete_update(self, context, discrete_state):
+        x, torques = _controller_update(
+            context.get_discrete_state(self._state_index).value(),
+            self._state_input.Eval(context)[self._hip_q], self._incline(context),
+            self._neuromodulated, self._h, self._substeps,
+            *_kernel_args(self.get_params(context)))
+        discrete_state.set_value(self._state_index, x)
+        discrete_state.set_value(self._torques_index, torques)
+
+    @staticmethod
+    def _torques(x, params: ControllerParams) -> np.ndarray:
+        return antagonistic_torques(np.maximum(x[:NUM_NEURONS], 0.0), params.actuator)
+
+    def _initialize_torques(self, context, discrete_state):
+        discrete_state.set_value(self._torques_index, self._torques(
+            context.get_discrete_state(self._state_index).value(), self.get_params(context)))
+
+    def _y(self, context) -> np.ndarray:
+        return np.maximum(context.get_discrete_state(self._state_index).value()[:NUM_NEURONS],
+                          0.0)
+
+    def _calc_y(self, context, output):
+        output.SetFromVector(self._y(context))
+
+    def _calc_incline(self, context, output):
+        output.SetAtIndex(0, self._incline(context))
+
+    def _calc_concentrations(self, context, output):
+        output.SetFromVector(self._concentrations(self._incline(context),
+                                                  self.get_params(context)))
+
+    def _calc_weights(self, context, output):
+        params = self.get_params(context)
+        output.SetFromVector(synapse_weights(
+            self._concentrations(self._incline(context), params), params.synapses))

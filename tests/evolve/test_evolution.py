@@ -1,0 +1,415 @@
+"""The GA: seeded determinism, resume, worker count and engine independence, stage 2."""
+
+import dataclasses
+import json
+
+import pytest
+
+from nmcpg_drake.evolve.evaluation import (DaskEvaluator, FitnessTask, LocalEvaluator, SerialEvaluator,
+                                    evaluate_task)
+from nmcpg_drake.evolve.evolution import Evolution, EvolutionConfig, read_checkpoint, read_history
+from nmcpg_drake.model.genome import Genome, load_genome
+from tests import DATA, REPO
+
+SMALL = dict(population=8, generations=3, duration=3.0, seed=7)
+
+
+def run(tmp_path, name, evaluator, resume=False, **changes):
+    config = EvolutionConfig(**dict(SMALL, **changes))
+    evolution = Evolution(config, out_dir=tmp_path / name, evaluator=evaluator,
+                          from_dir=changes.get("from_dir") and None)
+    return evolution.run(resume=resume, progress=False)
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("ga")
+    result = run(tmp, "ref", SerialEvaluator())
+    return tmp, result
+
+
+def test_same_seed_same_history(tmp_path, reference):
+    _, first = reference
+    again = run(tmp_path, "again", SerialEvaluator())
+    assert [dict(h, wall_time_s=0) for h in again["history"]] == [
+        dict(h, wall_time_s=0) for h in first["history"]]
+    assert again["best"]["bits"] == first["best"]["bits"]
+    other = run(tmp_path, "other", SerialEvaluator(), seed=8)
+    assert other["best"]["bits"] != first["best"]["bits"]
+
+
+def test_outputs(reference):
+    tmp, result = reference
+    history = read_history(tmp / "ref" / "history.csv")
+    assert [row["generation"] for row in history] == [0, 1, 2]
+    assert all(row["best"] >= row["mean"] >= 0 for row in history)
+    # Elitism: the best never gets worse.
+    assert all(b["best"] >= a["best"] for a, b in zip(history, history[1:]))
+    champion = load_genome(tmp / "ref" / "champion.json")
+    assert champion.metadata["fitness"] == result["best"]["fitness"]
+    assert champion.metadata["population"] == 8 and champion.metadata["seed"] == 7
+    # The champion file reproduces its fitness.
+    fitness, _ = evaluate_task(FitnessTask(genome=champion.genome.to_dict(),
+                                           controller="neuromodulated", stage=1, duration=3.0))
+    assert fitness == pytest.approx(result["best"]["fitness"], abs=0)
+
+
+def test_interrupted_and_resumed_equals_uninterrupted(tmp_path, reference):
+    _, full = reference
+    part = run(tmp_path, "split", SerialEvaluator(), generations=2)
+    assert len(part["history"]) == 2
+    resumed = run(tmp_path, "split", SerialEvaluator(), resume=True)
+    # Identical but for wall time and the count of fresh simulations (the fitness cache of
+    # earlier generations is not kept in the checkpoint).
+    strip = lambda r: [dict(h, wall_time_s=0, evaluations=0) for h in r["history"]]  # noqa
+    assert strip(resumed) == strip(full)
+    assert resumed["best"]["bits"] == full["best"]["bits"]
+    with pytest.raises(ValueError, match="already holds a run"):
+        run(tmp_path, "split", SerialEvaluator())
+    with pytest.raises(ValueError, match="another configuration"):
+        run(tmp_path, "split", SerialEvaluator(), resume=True, seed=99)
+
+
+def test_one_and_two_workers_equal(tmp_path, reference):
+    _, serial = reference
+    for workers in (1, 2):
+        evaluator = LocalEvaluator(workers)
+        try:
+            result = run(tmp_path, f"w{workers}", evaluator)
+        finally:
+            evaluator.close()
+        assert [h["best"] for h in result["history"]] == [h["best"] for h in serial["history"]]
+        assert result["best"]["bits"] == serial["best"]["bits"]
+
+
+def test_dask_local_cluster_equals_process_pool(tmp_path, reference):
+    distributed = pytest.importorskip("distributed")
+    _, serial = reference
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        evaluator = DaskEvaluator(cluster.scheduler_address)
+        try:
+            result = run(tmp_path, "dask", evaluator)
+        finally:
+            evaluator.close()
+    assert [h["best"] for h in result["history"]] == [h["best"] for h in serial["history"]]
+    assert result["best"]["bits"] == serial["best"]["bits"]
+
+
+def test_failed_trial_scores_zero_with_reason():
+    # A genome whose values are outside the ranges cannot even be built: scored 0, reason kept.
+    values = Genome().to_dict()
+    values["tau_r"] = -1.0
+    fitness, details = evaluate_task(FitnessTask(genome=values, controller="neuromodulated",
+                                                 stage=1, duration=1.0))
+    assert fitness == 0.0
+    assert "tau_r" in details["trials"][0]["failure_reason"]
+
+
+def test_start_speeds_fitness_is_the_mean_over_starts():
+    from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
+    from nmcpg_drake.model.terrain import TerrainConfig
+    from nmcpg_drake.trial import TrialConfig, TrialRunner
+    walker = load_genome(DATA / "slope_walker_2deg.json").genome
+    task = dict(genome=walker.to_dict(), controller="neuromodulated", stage=1, duration=1.0)
+    fitness, details = evaluate_task(FitnessTask(**task, start_speeds=(0.2, 0.45)))
+    # The oracle: each start walked by a trial runner of its own.
+    runner = TrialRunner(CpgBipedDiagram(controller="neuromodulated",
+                                         terrain=TerrainConfig(kind="flat"),
+                                         controller_config=ControllerConfig(fused=True)))
+    distances = [runner.run(walker, TrialConfig(duration=1.0, forward_velocity=v)).distance_m
+                 for v in (0.2, 0.45)]
+    assert distances[0] != distances[1]
+    assert details["start_fitness"] == [max(0.0, d) for d in distances]
+    assert fitness == pytest.approx(sum(max(0.0, d) for d in distances) / 2, rel=1e-15)
+    assert [t["start_speed"] for t in details["trials"]] == [0.2, 0.45]
+    # No start_speeds: the default start alone, as before.
+    default, _ = evaluate_task(FitnessTask(**task))
+    assert default == evaluate_task(FitnessTask(**task, start_speeds=(0.3,)))[0]
+    assert default == max(0.0, runner.run(walker, TrialConfig(duration=1.0)).distance_m)
+    with pytest.raises(ValueError, match=r"start_speeds must each be in \[0, 2\] m/s"):
+        EvolutionConfig(start_speeds=[0.3, 2.5]).validate()
+
+
+def test_stage2_and_monolithic_start_from_stage1(tmp_path, reference):
+    tmp, _ = reference
+    stage1 = read_checkpoint(tmp / "ref")
+    for stage in ("2", "monolithic"):
+        config = EvolutionConfig(stage=stage, population=4, generations=2, duration=1.0, seed=1)
+        evolution = Evolution(config, out_dir=tmp_path / stage, evaluator=SerialEvaluator(),
+                              from_dir=tmp / "ref")
+        evolution.run(progress=False)
+        state = read_checkpoint(tmp_path / stage)
+        n1 = len(stage1["population"][0])
+        # Only the stage's own genes evolve: every individual's stage-1 bits come from
+        # stage 1's last population.
+        assert {ind[:n1] for ind in state["population"]} <= set(stage1["population"])
+        champion = json.loads((tmp_path / stage / "champion.json").read_text())
+        assert champion["controller"] == (
+            "monolithic" if stage == "monolithic" else "neuromodulated")
+
+
+def test_evolve_base_changes_the_stage1_genes_too(tmp_path, reference):
+    tmp, _ = reference
+    stage1 = read_checkpoint(tmp / "ref")
+    n1 = len(stage1["population"][0])
+    config = EvolutionConfig(stage="2", population=8, generations=3, duration=0.5, seed=2,
+                             mutation_rate=1.0, evolve_base=True)
+    Evolution(config, out_dir=tmp_path / "base", evaluator=SerialEvaluator(),
+              from_dir=tmp / "ref").run(progress=False)
+    state = read_checkpoint(tmp_path / "base")
+    # With every gene mutated in every child, stage-1 bits no stage-1 individual had.
+    assert not {ind[:n1] for ind in state["population"]} <= set(stage1["population"])
+    assert state["config"]["evolve_base"] is True
+
+
+def test_base_mutation_rate_applies_to_the_stage1_genes(tmp_path, reference):
+    import numpy as np
+    from nmcpg_drake.model.genome import chromosome_length, stage_genes
+    tmp, _ = reference
+    base = dict(stage="2", population=8, crossover_rate=0.0, mutation_rate=1.0,
+                evolve_base=True, elite=0)
+
+    def children(**changes):
+        evolution = Evolution(EvolutionConfig(**dict(base, **changes)), out_dir=tmp_path,
+                              evaluator=SerialEvaluator(), from_dir=tmp / "ref")
+        parents = np.random.default_rng(1).integers(0, 2, size=(8, evolution.length),
+                                                    dtype=np.uint8)
+        fitness = np.arange(8.0)
+        return evolution, parents, evolution._next_generation(
+            np.random.default_rng(2), parents, fitness)
+
+    # Unset, it is mutation_rate: the same children as that rate given explicitly.
+    _, _, default = children()
+    _, _, explicit = children(base_mutation_rate=1.0)
+    np.testing.assert_array_equal(default, explicit)
+    # At 0 every child keeps a parent's stage-1 bits (no crossover here) and, at rate 1,
+    # differs from that parent by exactly one bit in each of its NM genes.
+    evolution, parents, kids = children(base_mutation_rate=0.0)
+    n1 = chromosome_length(stage_genes(1))
+    assert evolution.n_base == n1
+    for kid in kids:
+        parent = next(p for p in parents if (p[:n1] == kid[:n1]).all())
+        for start, stop, rate in evolution.gene_slices:
+            if start >= n1:
+                assert rate == 1.0 and int(np.sum(parent[start:stop] != kid[start:stop])) == 1
+
+
+def test_stage1_seeded_from_another_run_with_recurrence_fitness(tmp_path, reference):
+    tmp, _ = reference
+    stage1 = read_checkpoint(tmp / "ref")
+    config = EvolutionConfig(population=8, generations=1, duration=1.0, seed=4,
+                             recurrence_scale=0.01)
+    Evolution(config, out_dir=tmp_path / "seeded", evaluator=SerialEvaluator(),
+              from_dir=tmp / "ref").run(progress=False)
+    state = read_checkpoint(tmp_path / "seeded")
+    # Generation 0 is the other run's last population (best first), the elite kept.
+    best_first = [b for _, b in sorted(zip(stage1["fitness"], stage1["population"]),
+                                       key=lambda z: -z[0])]
+    assert set(state["population"][:2]) <= set(best_first)
+    # 1-s trials are too short for a recurrence: P = 1, so each distance is divided by 101.
+    task = FitnessTask(genome=Genome().to_dict(), controller="neuromodulated", stage=1,
+                       duration=1.0)
+    plain = evaluate_task(task)[0]
+    scaled = evaluate_task(dataclasses.replace(task, recurrence_scale=0.01))[0]
+    assert scaled == pytest.approx(plain / 101.0)
+
+
+def test_survival_exponent_weighs_distance_by_time_walked():
+    # An earlier stage-2 champion: on flat ground it covers ground, then falls.
+    faller = load_genome(DATA / "diverges_with_tamsi_4ms.json")
+    task = FitnessTask(genome=faller.genome.to_dict(), controller="neuromodulated", stage=1,
+                       duration=3.0)
+    plain, details = evaluate_task(task)
+    trial = details["trials"][0]
+    assert trial["fell"] and plain > 0  # it falls before 3 s, having moved
+    weighted = evaluate_task(dataclasses.replace(task, survival_exponent=2.0))[0]
+    assert weighted == pytest.approx(plain * (trial["sim_time_s"] / 3.0) ** 2)
+
+
+def test_stage_terrains_follow_the_slope():
+    from nmcpg_drake.evolve.evaluation import stage_terrains
+    assert [t.slope_deg for t in stage_terrains(2)] == [5.0, -5.0]
+    assert [t.slope_deg for t in stage_terrains("monolithic", 2.0)] == [2.0, -2.0]
+    assert [t.kind for t in stage_terrains(1, 2.0)] == ["flat"]
+    assert [(t.kind, t.slope_deg) for t in stage_terrains(2, 3.0, include_flat=True)] == [
+        ("flat", 0.0), ("slope", 3.0), ("slope", -3.0)]
+
+
+def test_include_flat_multiplies_in_the_flat_distance():
+    # runs/curriculum_2deg's champion: it walks up and down 2 deg and on flat ground.
+    walker = load_genome(DATA / "slope_walker_2deg.json").genome.to_dict()
+    task = FitnessTask(genome=walker, controller="neuromodulated", stage=2, duration=1.5,
+                       slope_deg=2.0)
+    slopes, details = evaluate_task(task)
+    flat = evaluate_task(dataclasses.replace(task, stage=1))[0]
+    both, both_details = evaluate_task(dataclasses.replace(task, include_flat=True))
+    assert [t["terrain"] for t in both_details["trials"]] == ["flat +0", "slope +2",
+                                                             "slope -2"]
+    assert slopes > 0 and flat > 0
+    assert both == pytest.approx(slopes * flat, rel=1e-12)
+    with pytest.raises(ValueError, match="slope_deg must be in"):
+        EvolutionConfig(stage="2", slope_deg=0.0).validate()
+
+
+def test_graded_terrains_climb_in_steps_up_to_the_slope():
+    from nmcpg_drake.evolve.evaluation import graded_terrains
+    assert [(t.kind, t.slope_deg) for t in graded_terrains(2.0, 1.0)] == [
+        ("flat", 0.0), ("slope", 1.0), ("slope", -1.0), ("slope", 2.0), ("slope", -2.0)]
+    # The slope itself is always a level, after the steps below it.
+    assert [t.slope_deg for t in graded_terrains(5.0, 2.0)] == [0.0, 2.0, -2.0, 4.0, -4.0,
+                                                                  5.0, -5.0]
+    with pytest.raises(ValueError, match="graded step must be in"):
+        graded_terrains(5.0, 6.0)
+
+
+def test_graded_fitness_by_hand():
+    from nmcpg_drake.evolve.evaluation import graded_fitness
+    walk = dict(distance_m=12.0, sim_time_s=30.0, fell=False, failed=False)
+    short = dict(distance_m=1.5, sim_time_s=30.0, fell=False, failed=False)
+    fall = dict(distance_m=6.0, sim_time_s=7.5, fell=True, failed=False)
+    back = dict(distance_m=-0.6, sim_time_s=1.2, fell=True, failed=False)
+    grade = lambda trials: graded_fitness(trials, duration=30.0, pass_distance=3.0)
+    assert grade([fall]) == pytest.approx(0.25)  # a quarter of the time, far enough
+    assert grade([walk, short]) == pytest.approx(1.5)  # lasted, half the pass distance
+    assert grade([walk, walk, back]) == 2.0  # walked backwards: no credit
+    assert grade([walk, dict(failed=True)]) == 1.0
+    # Every level passed: plus 1 - 3 m / the shortest walk.
+    assert grade([walk, dict(walk, distance_m=4.0)]) == pytest.approx(2.0 + 1.0 - 3.0 / 4.0)
+    # With a time share, lasting earns part of the credit on its own.
+    shared = lambda trials: graded_fitness(trials, duration=30.0, pass_distance=3.0,
+                                           time_share=0.4)
+    assert shared([walk, walk, back]) == pytest.approx(2.0 + (1.2 / 30.0) * 0.4)
+    assert shared([fall]) == pytest.approx(0.25 * (0.4 + 0.6 * 1.0))
+    assert shared([walk, short]) == pytest.approx(1.0 + 1.0 * (0.4 + 0.6 * 0.5))
+    standing = dict(distance_m=0.0, sim_time_s=30.0, fell=False, failed=False)
+    assert shared([standing]) == pytest.approx(0.4)
+    # Passed levels and a failed simulation are scored as without it.
+    assert shared([walk, dict(walk, distance_m=4.0)]) == grade([walk, dict(walk, distance_m=4.0)])
+    assert shared([walk, dict(failed=True)]) == 1.0
+
+
+def test_graded_fitness_walks_the_levels_until_the_first_not_passed():
+    # runs/curriculum_2deg's champion walks 1.5 s on flat ground and +-1, +-2 deg.
+    walker = load_genome(DATA / "slope_walker_2deg.json").genome.to_dict()
+    task = FitnessTask(genome=walker, controller="neuromodulated", stage=2, duration=1.5,
+                       slope_deg=2.0, graded_step_deg=1.0, pass_distance=0.3)
+    fitness, details = evaluate_task(task)
+    # The oracle: the same genome's trials one by one through the product fitness.
+    distances = []
+    for terrains in ((1, 0.0), (2, 1.0), (2, 2.0)):
+        stage, slope = terrains
+        plain = FitnessTask(genome=walker, controller="neuromodulated", stage=stage,
+                            duration=1.5, slope_deg=slope if slope else 5.0)
+        for trial in evaluate_task(plain)[1]["trials"]:
+            distances.append((trial["distance_m"], trial["fell"], trial["sim_time_s"]))
+    expected, walked = 0.0, 0
+    for distance, fell, time_s in distances:
+        walked += 1
+        if fell or distance < 0.3:
+            expected += min(1, time_s / 1.5) * min(1, max(0, distance / 0.3))
+            break
+        expected += 1
+    else:
+        expected += 1 - 0.3 / min(d for d, _, _ in distances)
+    assert len(details["trials"]) == walked
+    assert [t["terrain"] for t in details["trials"]] == [
+        "flat +0", "slope +1", "slope -1", "slope +2", "slope -2"][:walked]
+    assert fitness == pytest.approx(expected, rel=1e-12)
+    assert fitness > 1  # it passes flat ground at least
+    with pytest.raises(ValueError, match="graded fitness .* include_flat must be off"):
+        EvolutionConfig(stage="2", graded_step_deg=1.0, include_flat=True).validate()
+    with pytest.raises(ValueError, match="graded_step_deg must be in"):
+        EvolutionConfig(stage="2", graded_step_deg=6.0).validate()
+    with pytest.raises(ValueError, match="applies to stage 2"):
+        EvolutionConfig(stage="1", graded_step_deg=1.0).validate()
+    with pytest.raises(ValueError, match="pass_distance must be > 0"):
+        EvolutionConfig(stage="2", pass_distance=0.0).validate()
+    with pytest.raises(ValueError, match=r"graded_time_share must be in \[0, 1\)"):
+        EvolutionConfig(stage="2", graded_step_deg=1.0, graded_time_share=1.0).validate()
+    with pytest.raises(ValueError, match="graded_time_share applies to the graded fitness"):
+        EvolutionConfig(stage="2", graded_time_share=0.5).validate()
+
+
+def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference):
+    tmp, first = reference
+    import shutil
+    shutil.copytree(tmp / "ref", tmp_path / "old")
+    state = json.loads((tmp_path / "old" / "checkpoint.json").read_text())
+    for field in ("evolve_base", "recurrence_scale", "survival_exponent", "slope_deg",
+                  "include_flat", "graded_step_deg", "pass_distance", "graded_time_share",
+                  "start_speeds", "base_mutation_rate"):
+        state["config"].pop(field)
+    (tmp_path / "old" / "checkpoint.json").write_text(json.dumps(state))
+    config = EvolutionConfig(**dict(SMALL, generations=4))
+    result = Evolution(config, out_dir=tmp_path / "old", evaluator=SerialEvaluator()).run(
+        resume=True, progress=False)
+    assert len(read_history(tmp_path / "old" / "history.csv")) == 4
+
+
+def test_bad_config_raises():
+    with pytest.raises(ValueError, match="population must be >= 4"):
+        EvolutionConfig(population=2).validate()
+    with pytest.raises(ValueError, match="crossover_rate must be in"):
+        EvolutionConfig(crossover_rate=1.5).validate()
+    with pytest.raises(ValueError, match="unknown stage"):
+        EvolutionConfig(stage="3").validate()
+    with pytest.raises(ValueError, match="fall_pitch_deg must be in"):
+        EvolutionConfig(fall_pitch_deg=120).validate()
+    with pytest.raises(ValueError, match="evolve_base applies to stage 2"):
+        EvolutionConfig(stage="1", evolve_base=True).validate()
+    with pytest.raises(ValueError, match="include_flat applies to stage 2"):
+        EvolutionConfig(stage="1", include_flat=True).validate()
+    with pytest.raises(ValueError, match="recurrence_scale must be >= 0"):
+        EvolutionConfig(recurrence_scale=-1.0).validate()
+    with pytest.raises(ValueError, match="survival_exponent must be >= 0"):
+        EvolutionConfig(survival_exponent=-1.0).validate()
+    with pytest.raises(ValueError, match="base_mutation_rate must be in"):
+        EvolutionConfig(stage="2", evolve_base=True, base_mutation_rate=1.5).validate()
+    with pytest.raises(ValueError, match="base_mutation_rate applies with evolve_base only"):
+        EvolutionConfig(stage="2", base_mutation_rate=0.01).validate()
+
+
+def test_lost_worker_trials_are_rerun(tmp_path):
+    from tests._dying_worker import die_once
+    evaluator = LocalEvaluator(2, function=die_once)
+    try:
+        tasks = [(str(tmp_path / "marker"), v) for v in (1.0, 2.0, 3.0, 4.0)]
+        results = evaluator.map(tasks)
+    finally:
+        evaluator.close()
+    assert [r[0] for r in results] == [1.0, 2.0, 3.0, 4.0]
+    assert (tmp_path / "marker").read_text() == "died"
+
+
+def test_workers_exit_when_the_run_is_killed(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+    pid_file = tmp_path / "worker.pid"
+    code = ("from nmcpg_drake.evolve.evaluation import LocalEvaluator\n"
+            "from tests._dying_worker import report_pid_and_sleep\n"
+            f"LocalEvaluator(1, function=report_pid_and_sleep).map([{str(pid_file)!r}])\n")
+    run = subprocess.Popen([sys.executable, "-c", code],
+                           cwd=REPO)
+    try:
+        deadline = time.monotonic() + 60
+        while not pid_file.exists() or not pid_file.read_text():
+            assert time.monotonic() < deadline, "the worker never started"
+            time.sleep(0.1)
+        worker = int(pid_file.read_text())
+        run.send_signal(signal.SIGKILL)  # the run dies mid-trial
+        run.wait()
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline:
+            try:
+                os.kill(worker, 0)
+            except ProcessLookupError:
+                return  # the orphaned worker has exited
+            time.sleep(0.2)
+        os.kill(worker, signal.SIGKILL)
+        raise AssertionError("the worker outlived its killed run by 10 s")
+    finally:
+        run.kill()

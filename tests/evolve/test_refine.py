@@ -1,0 +1,189 @@
+"""CMA-ES refinement: the level-sum fitness by hand, seeded determinism, resume, workers,
+candidates on the chromosome grid, bad configuration."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from nmcpg_drake.evolve.evaluation import (FitnessTask, LocalEvaluator, SerialEvaluator,
+                                    evaluate_task, level_terrains, trial_runner, trial_score)
+from nmcpg_drake.model.genome import GenomeFile, load_genome_named, quantize, stage_genes
+from nmcpg_drake.evolve.evolution import open_checkpoint, read_checkpoint
+from nmcpg_drake.evolve.refine import RefineConfig, Refinement, refined_genes
+from nmcpg_drake.trial import TrialConfig
+from tests import REPO
+
+SMALL = dict(popsize=4, iterations=3, duration=1.5, levels=[0.0, -5.0], seed=5)
+
+
+@pytest.fixture(scope="module")
+def start():
+    return load_genome_named("stage2_graded")  # falls on +5 deg: a failed level
+
+
+def run(tmp_path, name, start, evaluator=None, resume=False, **changes):
+    config = RefineConfig(**dict(SMALL, **changes))
+    dut = Refinement(config, start=start, out_dir=tmp_path / name,
+                     evaluator=evaluator or SerialEvaluator())
+    return dut, dut.run(resume=resume, progress=False)
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory, start):
+    tmp = tmp_path_factory.mktemp("refine")
+    return tmp, run(tmp, "ref", start)[1]
+
+
+def strip_time(history):
+    return [dict(h, wall_time_s=0) for h in history]
+
+
+@pytest.mark.parametrize("combine", ["sum", "product"])
+def test_level_fitness_by_hand(start, combine):
+    """Every level is walked, a failed one included, and each adds (or multiplies in) its
+    trial_score."""
+    levels = (5.0, 0.0, -5.0)
+    task = FitnessTask(genome=start.genome.to_dict(), controller="neuromodulated", stage=2,
+                       duration=4.0, levels=levels, pass_distance=3.0, graded_time_share=0.5,
+                       level_combine=combine)
+    fitness, details = evaluate_task(task)
+    assert [t["terrain"] for t in details["trials"]] == ["slope +5", "flat +0", "slope -5"]
+    scores = []
+    for terrain in level_terrains(levels):
+        r = trial_runner("neuromodulated", terrain).run(start.genome, TrialConfig(duration=4.0))
+        time_part = min(1.0, r.sim_time_s / 4.0)
+        scores.append(time_part * (0.5 + 0.5 * min(1.0, max(0.0, r.distance_m) / 3.0)))
+    expected = sum(scores) if combine == "sum" else scores[0] * scores[1] * scores[2]
+    assert fitness == pytest.approx(expected, rel=1e-12)
+    # stage2_graded falls on +5 deg within 4 s and walks flat ground: the fitness is
+    # neither 0 nor the maximum, and the +5 level's fall still let -5 count.
+    assert details["trials"][0]["fell"] and not details["trials"][1]["fell"]
+    assert 0.0 < scores[0] < 0.5 and scores[1] > 0.5
+    if combine == "sum":
+        assert 1.0 < fitness < 3.0
+    else:
+        assert 0.0 < fitness < scores[0]
+    assert trial_score(3.0, 4.0, 4.0, 3.0, 0.5) == 1.0
+
+
+def test_best_fitness_is_every_level_passed():
+    assert RefineConfig(levels=[0.0, 5.0, -5.0]).best_fitness == 3.0
+    assert RefineConfig(levels=[0.0, 5.0, -5.0], combine="product").best_fitness == 1.0
+
+
+def test_level_terrains():
+    flat, up = level_terrains([0, 3.5])
+    assert flat.kind == "flat" and (up.kind, up.slope_deg) == ("slope", 3.5)
+
+
+def test_refined_genes_by_controller():
+    assert refined_genes("all", "neuromodulated") == stage_genes(1) + stage_genes(2)
+    assert refined_genes("2", "neuromodulated") == stage_genes(2)
+    assert "signal" not in refined_genes("all", "monolithic")
+    assert set(refined_genes("all", "monolithic")) == set(stage_genes(1)) | {"w_e", "w_f"}
+
+
+def test_same_seed_same_history(tmp_path, start, reference):
+    _, first = reference
+    _, again = run(tmp_path, "again", start)
+    assert strip_time(again["history"]) == strip_time(first["history"])
+    assert again["best"]["genome"] == first["best"]["genome"]
+    _, other = run(tmp_path, "other", start, seed=6)
+    assert other["best"]["genome"] != first["best"]["genome"]
+
+
+def test_outputs_and_candidates_on_the_chromosome_grid(tmp_path, start, reference):
+    tmp, result = reference
+    history = result["history"]
+    assert [h["generation"] for h in history] == [0, 1, 2]
+    assert all(h["evaluations"] <= 4 and h["best"] >= h["mean"] for h in history)
+    assert all(0 < h["sigma"] for h in history)
+    champion = load_genome_named(str(tmp / "ref" / "champion.json"))
+    assert champion.metadata["fitness"] == result["best"]["fitness"]
+    # The champion reproduces its fitness and is a chromosome of the GA's.
+    names = refined_genes("all", "neuromodulated")
+    assert quantize(champion.genome, names) == champion.genome
+    fitness, _ = evaluate_task(FitnessTask(genome=champion.genome.to_dict(),
+                                           controller="neuromodulated", stage=2, duration=1.5,
+                                           levels=(0.0, -5.0), graded_time_share=0.5))
+    assert fitness == result["best"]["fitness"]
+    # It differs from the start, in the searched genes only.
+    start_values = start.genome.to_dict()
+    changed = {k for k, v in champion.genome.to_dict().items() if v != start_values[k]}
+    assert changed and changed <= set(names)
+
+
+def test_genes_outside_the_set_keep_the_start(tmp_path, start):
+    dut, result = run(tmp_path, "nm", start, genes="2", iterations=1)
+    best = result["best"]["genome"]
+    for name in stage_genes(1):
+        assert best[name] == getattr(start.genome, name)
+    assert dut.names == stage_genes(2)
+    x = dut.to_unit(start.genome)
+    assert np.all((0 <= x) & (x <= 1))
+    # to_unit and genome() invert each other on the grid.
+    assert dut.genome(x) == quantize(start.genome, dut.names)
+
+
+def test_interrupted_and_resumed_equals_uninterrupted(tmp_path, start, reference):
+    _, full = reference
+    run(tmp_path, "split", start, iterations=2)
+    state = read_checkpoint(tmp_path / "split")
+    assert state["iteration"] == 1
+    _, resumed = run(tmp_path, "split", start, resume=True)
+    assert strip_time(resumed["history"]) == strip_time(full["history"])
+    for key in ("fitness", "generation", "genome"):
+        assert resumed["best"][key] == full["best"][key]
+    with pytest.raises(ValueError, match="already holds a run"):
+        run(tmp_path, "split", start)
+    with pytest.raises(ValueError, match="another configuration"):
+        run(tmp_path, "split", start, resume=True, sigma=0.1)
+    other = GenomeFile(genome=start.genome.replace(tau_r=0.05), controller="neuromodulated")
+    with pytest.raises(ValueError, match="another start genome"):
+        run(tmp_path, "split", other, resume=True)
+
+
+def test_one_and_two_workers_equal(tmp_path, start, reference):
+    _, serial = reference
+    for workers in (1, 2):
+        evaluator = LocalEvaluator(workers)
+        try:
+            _, result = run(tmp_path, f"w{workers}", start, evaluator)
+        finally:
+            evaluator.close()
+        assert strip_time(result["history"]) == strip_time(serial["history"])
+
+
+def test_shipped_config_is_the_committed_runs():
+    """configs/refine_stage2.yaml loads as a typed config and is runs/refine_s05's."""
+    from pydrake.common.yaml import yaml_load_typed
+    root = REPO
+    config = yaml_load_typed(schema=RefineConfig,
+                             filename=str(root / "configs" / "refine_stage2.yaml"))
+    config.validate()
+    # Resuming the run with it is accepted (a field added since the run, such as combine,
+    # reads as its default there), and the one field a resume may change is the run's too.
+    state = open_checkpoint(root / "runs" / "refine_s05", config, resume=True,
+                            extend="iterations")
+    assert config.iterations == state["config"]["iterations"]
+
+
+@pytest.mark.parametrize("change, message", [
+    (dict(genes="3"), "genes must be one of"),
+    (dict(sigma=0.0), "sigma must be in"),
+    (dict(sigma=0.9), "sigma must be in"),
+    (dict(popsize=3), "popsize must be >= 4"),
+    (dict(iterations=0), "iterations must be >= 1"),
+    (dict(levels=[]), "at least one slope"),
+    (dict(levels=[0.0, 40.0]), "each level must be a slope in"),
+    (dict(levels=[float("nan")]), "each level must be a slope in"),
+    (dict(time_share=1.0), "time_share must be in"),
+    (dict(combine="mean"), "combine must be one of sum, product"),
+    (dict(pass_distance=0.0), "pass_distance must be > 0"),
+    (dict(start_speeds=[0.0]), "each start speed"),
+    (dict(duration=-1.0), "duration must be > 0"),
+])
+def test_bad_config_raises(change, message):
+    with pytest.raises(ValueError, match=message):
+        dataclasses.replace(RefineConfig(), **change).validate()

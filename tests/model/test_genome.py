@@ -1,0 +1,94 @@
+import json
+
+import numpy as np
+import pytest
+
+from nmcpg_drake.model.genome import (BITS_PER_GENE, GENE_NAMES, GENES, Genome, GenomeError,
+                                chromosome_length, decode, encode, gene_range, genome_document,
+                                load_genome, quantize, save_genome, stage_genes)
+
+
+def test_every_field_has_range_unit_stage():
+    for field in GENES:
+        lo, hi = field.metadata["range"]
+        assert lo < hi and field.metadata["unit"] and field.metadata["stage"] in (
+            1, 2, "monolithic")
+    assert gene_range("tau_r") == (0.01, 0.075) and gene_range("tau_a") == (0.04, 0.75)
+    assert gene_range("b") == (1.25, 2.0) and gene_range("bias") == (0.0, 5.0)
+    assert gene_range("theta_nm3") == (-1.0, 0.0) and gene_range("c_nm2") == (-1.5, 4.0)
+    assert set(stage_genes(2)) == {f"theta_nm{k}" for k in range(1, 5)} | {
+        f"c_nm{k}" for k in range(1, 5)}
+
+
+def test_json_round_trip(tmp_path):
+    genome = Genome(tau_r=0.03, c_nm2=1.25, signal=-1)
+    path = tmp_path / "g.json"
+    save_genome(path, genome, controller="monolithic", metadata={"seed": 3})
+    loaded = load_genome(path)
+    assert loaded.genome == genome and loaded.controller == "monolithic"
+    assert loaded.metadata == {"seed": 3}
+
+
+@pytest.mark.parametrize("mutate, message", [
+    (lambda d: d["parameters"].update(tau_r=0.5), r"tau_r = 0.5 is out of range \[0.01, 0.075\]"),
+    (lambda d: d["parameters"].pop("b"), "lacks parameter"),
+    (lambda d: d["parameters"].update(speed=1.0), "unknown parameter"),
+    (lambda d: d["parameters"].update(bias="high"), "bias must be a number"),
+    (lambda d: d["parameters"].update(signal=0.5), "signal must be -1, 0 or 1"),
+    (lambda d: d.update(version=99), "unsupported genome version"),
+    (lambda d: d.update(format="other"), "not a genome file"),
+    (lambda d: d.update(controller="pid"), "unknown controller"),
+])
+def test_bad_files_raise_one_line(tmp_path, mutate, message):
+    document = genome_document(Genome())
+    mutate(document)
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(document))
+    with pytest.raises(GenomeError, match=message) as info:
+        load_genome(path)
+    assert "\n" not in str(info.value)
+
+
+def test_malformed_and_missing_files(tmp_path):
+    path = tmp_path / "broken.json"
+    path.write_text("{not json")
+    with pytest.raises(GenomeError, match="malformed genome file"):
+        load_genome(path)
+    with pytest.raises(GenomeError, match="not found"):
+        load_genome(tmp_path / "nope.json")
+
+
+def test_chromosome_round_trip():
+    names = GENE_NAMES
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        bits = rng.integers(0, 2, chromosome_length(names), dtype=np.uint8)
+        genome = decode(bits, names, base=Genome())
+        again = encode(genome, names)
+        # Exact except the signal's redundant 4th code (levels 2 and 3 both mean +1).
+        signal_at = chromosome_length(names[:names.index("signal")])
+        mask = np.ones(len(bits), bool)
+        mask[signal_at:signal_at + 2] = False
+        np.testing.assert_array_equal(again[mask], bits[mask])
+        assert decode(again, names, base=Genome()) == genome
+
+
+def test_quantization_error_is_half_a_level():
+    genome = Genome(tau_r=0.0333, bias=3.14159, c_nm4=-0.777)
+    q = quantize(genome, GENE_NAMES)
+    for name in ("tau_r", "bias", "c_nm4"):
+        lo, hi = gene_range(name)
+        assert abs(getattr(q, name) - getattr(genome, name)) <= (hi - lo) / (
+            2 ** BITS_PER_GENE - 1) / 2 + 1e-12
+    assert quantize(q, GENE_NAMES) == q
+
+
+def test_range_ends_are_levels():
+    names = ("tau_r",)
+    assert decode(encode(Genome(tau_r=0.01), names), names, base=Genome()).tau_r == 0.01
+    assert decode(encode(Genome(tau_r=0.075), names), names, base=Genome()).tau_r == 0.075
+
+
+def test_bad_chromosome_length():
+    with pytest.raises(GenomeError, match="chromosome must have"):
+        decode(np.zeros(3), ("tau_r",), base=Genome())

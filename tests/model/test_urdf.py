@@ -1,0 +1,87 @@
+"""The biped model: bodies, masses, inertias, joints, actuators, base mobility."""
+
+import numpy as np
+import pytest
+from pydrake.multibody.parsing import Parser
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.tree import BodyIndex
+from pydrake.systems.framework import DiagramBuilder
+
+from nmcpg_drake.model.biped import BODIES, JOINTS, PlantConfig, add_biped
+from nmcpg_drake.resources import urdf_path
+from nmcpg_drake.model.terrain import Terrain
+
+MASSES = dict(torso=2.0, waist=1.0, left_thigh=1.0, right_thigh=1.0, left_shank=1.0,
+              right_shank=1.0, left_foot=1.0, right_foot=1.0)
+SIZES = dict(torso=(0.10, 0.30, 0.56), waist=(0.10, 0.36, 0.10), left_thigh=(0.06, 0.06, 0.44),
+             left_shank=(0.05, 0.05, 0.47), left_foot=(0.10, 0.16, 0.04))
+
+
+@pytest.fixture(scope="module")
+def plant():
+    dut = MultibodyPlant(0.0)
+    Parser(dut).AddModels(str(urdf_path()))
+    dut.Finalize()
+    return dut
+
+
+def test_bodies_and_masses(plant):
+    names = {plant.get_body(BodyIndex(i)).name() for i in range(plant.num_bodies())} - {"world"}
+    assert names == set(BODIES) and len(names) == 8
+    for name, mass in MASSES.items():
+        assert plant.GetBodyByName(name).default_mass() == pytest.approx(mass)
+    assert sum(MASSES.values()) == pytest.approx(9.0)
+
+
+@pytest.mark.parametrize("name", SIZES)
+def test_uniform_density_box_inertia(plant, name):
+    x, y, z = SIZES[name]
+    m = MASSES[name]
+    expected = m / 12 * np.array([y * y + z * z, x * x + z * z, x * x + y * y])
+    inertia = plant.GetBodyByName(name).default_spatial_inertia()
+    unit = inertia.get_unit_inertia()
+    # Moments about the centre of mass: shift the unit inertia from Bo to Bcm.
+    about_com = unit.ShiftToCenterOfMass(inertia.get_com()).get_moments()
+    np.testing.assert_allclose(m * about_com, expected, rtol=1e-6)
+
+
+def test_joints_actuators_limits(plant):
+    assert plant.num_actuators() == 7
+    assert [plant.get_joint_actuator(a).joint().name()
+            for a in plant.GetJointActuatorIndices()] == list(JOINTS)
+    for name in JOINTS:
+        joint = plant.GetJointByName(name)
+        assert joint.type_name() == "revolute"
+        assert abs(abs(joint.revolute_axis()[1]) - 1) < 1e-12  # about the lateral axis
+        assert joint.position_lower_limits()[0] < 0 <= joint.position_upper_limits()[0]
+    for side in ("left", "right"):
+        knee = plant.GetJointByName(f"{side}_knee")
+        assert knee.position_upper_limits()[0] == 0.0  # flexes one way only
+    for a in plant.GetJointActuatorIndices():
+        assert plant.get_joint_actuator(a).effort_limit() > 0
+
+
+def test_feet_do_not_overlap():
+    text = urdf_path().read_text()
+    assert 'size="0.1 0.16 0.04"' in text  # two 0.16-wide feet at +-0.09 m leave a gap
+
+
+@pytest.mark.parametrize("base, nq, nv", [("planar", 10, 10), ("floating", 14, 13)])
+def test_base_mobility(base, nq, nv):
+    builder = DiagramBuilder()
+    biped = add_biped(builder, terrain=Terrain(segments=[(1.0, 0.0)]),
+                      config=PlantConfig(base=base))
+    assert biped.plant.num_positions() == nq and biped.plant.num_velocities() == nv
+    diagram = builder.Build()
+    context = diagram.CreateDefaultContext()
+    biped.set_pose(context, joint_angles=np.zeros(7), forward_velocity=0.2)
+    q = biped.plant.GetPositions(biped.plant.GetMyContextFromRoot(context))
+    x, z = biped.base_xz(q)
+    # Standing straight: the waist centre is 1.01 m above the sole (+0.5 mm clearance).
+    assert x == 0.0 and z == pytest.approx(1.01 + 0.0005, abs=1e-9)
+
+
+def test_bad_base_raises():
+    with pytest.raises(ValueError, match="unknown base mobility"):
+        add_biped(DiagramBuilder(), terrain=Terrain(segments=[(1.0, 0.0)]),
+                  config=PlantConfig(base="wheeled"))

@@ -1,0 +1,187 @@
+"""The fused controller: on its own against an independent oracle, then bit for bit
+against the diagram of one system per part."""
+
+import math
+
+import numpy as np
+import pytest
+from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.systems.analysis import Simulator
+from scipy.integrate import solve_ivp
+
+from nmcpg_drake.builder import INITIAL_CPG_STATE, ControllerConfig, CpgBipedDiagram
+from nmcpg_drake.systems.controller import controller_params
+from nmcpg_drake.systems.cpg_controller import CpgController
+from nmcpg_drake.model.genome import Genome
+from nmcpg_drake.model.network import HIP_L, HIP_R, NUM_NEURONS, TORSO, ext, flex
+from nmcpg_drake.model.terrain import TerrainConfig
+from nmcpg_drake.trial import PushConfig, TrialConfig, TrialRunner
+
+NUM_STATES = 20
+HIP_INDICES = (4, 5)  # where this test puts the hips in its made-up plant state
+PERIOD = 0.004
+
+# NMs that do diffuse at a forward lean of 0.1 rad (NM1, NM2) and not the others.
+ACTIVE_NM = dict(theta_nm1=0.05, theta_nm2=0.2, theta_nm3=-0.05, theta_nm4=-0.3,
+                 c_nm1=1.5, c_nm2=-1.0, c_nm3=2.0, c_nm4=0.7)
+
+
+def make_dut(genome, *, neuromodulated=True, substeps=2):
+    return CpgController(params=controller_params(genome), neuromodulated=neuromodulated,
+                         period=PERIOD, substeps=substeps, initial_state=INITIAL_CPG_STATE,
+                         num_plant_states=NUM_STATES, hip_position_indices=HIP_INDICES,
+                         incline_body_index=1)
+
+
+def fix_inputs(dut, context, *, hips, lean):
+    state = np.zeros(NUM_STATES)
+    state[list(HIP_INDICES)] = hips
+    dut.get_plant_state_input_port().FixValue(context, state)
+    poses = [RigidTransform(), RigidTransform(RotationMatrix.MakeYRotation(lean), [0, 0, 1])]
+    dut.get_body_poses_input_port().FixValue(context, poses)
+
+
+def oracle_step(genome, x0, *, hips, lean, neuromodulated=True):
+    """x after one control period, by solve_ivp on eqs 1-3 with hand-built inputs."""
+    feed = np.zeros(NUM_NEURONS)
+    for hip, angle in zip((HIP_L, HIP_R), hips):
+        feed[ext(hip)] = genome.feedback_gain * -angle  # hip flexion = -joint angle
+        feed[flex(hip)] = -genome.feedback_gain * -angle
+    feed[ext(TORSO)] = genome.posture_gain * lean
+    feed[flex(TORSO)] = -genome.posture_gain * lean
+    w_ext = controller_params(genome).synapses.default_weights.copy()
+    if neuromodulated:  # lean 0.1 > theta_nm1 = 0.05, < theta_nm2 = 0.2: only NM1 diffuses
+        for hip in (HIP_L, HIP_R):
+            w_ext[ext(hip)] += genome.c_nm1  # R1 sits on the extensor's synapse
+    weights = controller_params(genome).cpg.weights
+
+    def rate(_, x):
+        u, f = x[:NUM_NEURONS], x[NUM_NEURONS:]
+        y = np.maximum(u, 0)
+        du = (-u - weights @ y + feed - genome.b * f + genome.bias * w_ext) / genome.tau_r
+        return np.concatenate([du, (y - f) / genome.tau_a])
+
+    return solve_ivp(rate, (0, PERIOD), x0, rtol=1e-12, atol=1e-12, method="DOP853").y[:, -1]
+
+
+@pytest.mark.parametrize("neuromodulated", [True, False])
+def test_one_control_period_against_solve_ivp(neuromodulated):
+    genome = Genome(**ACTIVE_NM, posture_gain=2.0, feedback_gain=1.5)
+    dut = make_dut(genome, neuromodulated=neuromodulated)
+    simulator = Simulator(dut)
+    context = simulator.get_mutable_context()
+    # Membrane potentials well away from 0 (y = max(0, u) has a kink there, which would
+    # limit RK4's accuracy): some neurons firing, some silent.
+    u0 = np.where(np.arange(NUM_NEURONS) % 3 == 0, -1.5, np.linspace(0.8, 1.6, NUM_NEURONS))
+    x0 = np.concatenate([u0, np.linspace(0.1, 0.5, NUM_NEURONS)])
+    dut.set_state(context, x0)
+    hips, lean = (0.2, -0.1), 0.1
+    fix_inputs(dut, context, hips=hips, lean=lean)
+    simulator.AdvanceTo(PERIOD / 2)  # the update at t = 0 has happened, the next not yet
+    expected = oracle_step(genome, x0, hips=hips, lean=lean, neuromodulated=neuromodulated)
+    # RK4's truncation error: h lambda = 0.002 s x (1 + w) / tau_r = 0.15 for an oscillator
+    # with both neurons firing, ~1e-6; each input's contribution is >= 1e-2 here.
+    np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
+    # The reported signals are the ones it used.
+    assert dut.get_incline_output_port().Eval(context)[0] == pytest.approx(lean, abs=1e-12)
+    c = dut.get_concentrations_output_port().Eval(context)
+    np.testing.assert_allclose(c, [1.5, 0, 0, 0] if neuromodulated else [0, 0, 0, 0])
+
+
+def test_torques_and_outputs_by_hand():
+    genome = Genome(p_torso=1.0, p_hip=30.0, p_knee=5.0, p_ankle=2.0)
+    dut = make_dut(genome)
+    context = dut.CreateDefaultContext()
+    u = np.array([0.5, -0.2, 3.0, 0.1, -1.0, 2.0, 0.3, 0.3, 0.0, 0.4, 1.0, 0.0, 0.2, 0.1])
+    dut.set_state(context, np.concatenate([u, np.zeros(NUM_NEURONS)]))
+    y = np.maximum(u, 0)
+    np.testing.assert_allclose(dut.get_y_output_port().Eval(context), y)
+    # p (y_ext - y_flex), saturated at the URDF's effort limits (hips 40 N m: 90 and -60).
+    expected = [1.0 * 0.5, 40.0, -40.0, 5.0 * 0.0, 5.0 * -0.4, 2.0 * 1.0, 2.0 * 0.1]
+    np.testing.assert_allclose(dut.get_torques_output_port().Eval(context), expected)
+
+
+def test_torques_are_set_at_initialization():
+    """The torque state follows the CPG state and parameters once the Simulator is
+    initialized, whatever it held before (a context reset to its defaults)."""
+    genome = Genome(p_torso=1.0, p_hip=5.0, p_knee=5.0, p_ankle=2.0)
+    dut = make_dut(genome)
+    simulator = Simulator(dut)
+    context = simulator.get_mutable_context()
+    fix_inputs(dut, context, hips=(0.0, 0.0), lean=0.0)
+    np.testing.assert_array_equal(dut.get_torques_output_port().Eval(context), np.zeros(7))
+    simulator.Initialize()
+    y = np.maximum(INITIAL_CPG_STATE[:NUM_NEURONS], 0)
+    expected = np.clip([1.0, 5.0, 5.0, 5.0, 5.0, 2.0, 2.0] * (y[0::2] - y[1::2]), -40, 40)
+    np.testing.assert_allclose(dut.get_torques_output_port().Eval(context), expected)
+
+
+def test_incline_from_a_pitch_map():
+    """With a pitch map the controller reads the incline from the plant state: the same
+    period as the pose-reading controller, on the same lean."""
+    genome = Genome(**ACTIVE_NM, posture_gain=2.0, feedback_gain=1.5)
+    pitch_map = np.zeros(NUM_STATES)
+    pitch_map[[2, 3]] = (1.0, -1.0)
+    dut = CpgController(params=controller_params(genome), neuromodulated=True, period=PERIOD,
+                        substeps=2, initial_state=INITIAL_CPG_STATE,
+                        num_plant_states=NUM_STATES, hip_position_indices=HIP_INDICES,
+                        incline_body_index=1, pitch_map=pitch_map)
+    assert dut.get_body_poses_input_port() is None
+    simulator = Simulator(dut)
+    context = simulator.get_mutable_context()
+    state = np.zeros(NUM_STATES)
+    state[list(HIP_INDICES)] = (0.2, -0.1)
+    state[[2, 3]] = (0.3, 0.2)  # base pitch 0.3, torso extended 0.2: a lean of 0.1 rad
+    dut.get_plant_state_input_port().FixValue(context, state)
+    simulator.AdvanceTo(PERIOD / 2)
+    assert dut.get_incline_output_port().Eval(context)[0] == pytest.approx(0.1, abs=1e-12)
+    expected = oracle_step(genome, INITIAL_CPG_STATE, hips=(0.2, -0.1), lean=0.1)
+    np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
+
+
+def test_bad_parameters():
+    with pytest.raises(ValueError, match="period must be > 0"):
+        CpgController(params=controller_params(Genome()), neuromodulated=True, period=0.0,
+                      substeps=2, initial_state=INITIAL_CPG_STATE, num_plant_states=20,
+                      hip_position_indices=HIP_INDICES, incline_body_index=1)
+    with pytest.raises(ValueError, match="substeps"):
+        make_dut(Genome(), substeps=0)
+    with pytest.raises(ValueError, match="fused controller is discrete"):
+        CpgBipedDiagram(controller_config=ControllerConfig(fused=True, discrete=False))
+    with pytest.raises(ValueError, match="fused controller is discrete"):
+        CpgBipedDiagram(controller_config=ControllerConfig(fused=True, use_cocontraction=True))
+    dut = make_dut(Genome())
+    with pytest.raises(TypeError, match="ControllerParams"):
+        dut.set_params(dut.CreateDefaultContext(), controller_params(Genome()).cpg)
+
+
+CASES = [
+    ("neuromodulated", dict(kind="flat"), {}, TrialConfig(duration=3.0)),
+    ("neuromodulated", dict(kind="slope", slope_deg=5.0), ACTIVE_NM,
+     TrialConfig(duration=2.0, push=PushConfig(force=30.0, start=0.5, end=0.8))),
+    ("neuromodulated", dict(kind="slope", slope_deg=-5.0), ACTIVE_NM,
+     TrialConfig(duration=2.0, knockout=[1])),
+    ("neuromodulated", dict(kind="slope", slope_deg=5.0), ACTIVE_NM,
+     TrialConfig(duration=2.0, hip_default_weights=[3.5, -0.5])),
+    ("monolithic", dict(kind="slope", slope_deg=-5.0), dict(signal=1, w_e=5.0, w_f=2.0),
+     TrialConfig(duration=2.0)),
+]
+
+
+@pytest.mark.parametrize("controller, terrain, genes, trial", CASES)
+def test_fused_equals_parts_bit_for_bit(controller, terrain, genes, trial, example_genome):
+    genome = example_genome.replace(**genes)
+    results = []
+    for fused in (False, True):
+        built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(**terrain),
+                                controller_config=ControllerConfig(log_period=0.01,
+                                                                   fused=fused))
+        results.append(TrialRunner(built).run(genome, trial))
+    parts, fused = results
+    assert fused.distance_m == parts.distance_m and fused.fell == parts.fell
+    assert set(fused.logs) == set(parts.logs)
+    for name in parts.logs:
+        np.testing.assert_array_equal(fused.logs[name], parts.logs[name], err_msg=name)
+    if genes is ACTIVE_NM:  # the case exercises the neuromodulators
+        assert np.any(parts.logs["concentrations"] != 0)
+        assert math.isfinite(parts.distance_m)
