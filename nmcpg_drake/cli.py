@@ -22,23 +22,109 @@ class UsageError(Exception):
     """Bad input: printed as one line, exit status 2."""
 
 
-def _number(value: str, *, allow_zero: bool) -> float:
-    try:
-        number = float(value)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {value!r}") from None
-    if not (number >= 0 if allow_zero else number > 0) or number == float("inf"):
-        raise argparse.ArgumentTypeError(f"must be {'>=' if allow_zero else '>'} 0, "
-                                         f"got {value}")
-    return number
+def _real(lo: float, hi: float, *, lo_open: bool = False, hi_open: bool = False,
+          integer: bool = False):
+    """An argparse type: a finite number (an integer if ``integer``) in the interval from
+    ``lo`` to ``hi``, each end open or closed; a value outside it is refused in one line."""
+    interval = (f"{'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}")
+
+    def parse(text: str):
+        try:
+            number = int(text) if integer else float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"not {'an integer' if integer else 'a number'}: {text!r}") from None
+        if not math.isfinite(number):
+            raise argparse.ArgumentTypeError(f"must be finite, got {text}")
+        if (number < lo or number > hi or (lo_open and number == lo)
+                or (hi_open and number == hi)):
+            raise argparse.ArgumentTypeError(f"must be in {interval}, got {text}")
+        return number
+    return parse
 
 
-def _positive(value: str) -> float:
-    return _number(value, allow_zero=False)
+# Documented bounds of the numeric flags (the trial's, checked again by TrialConfig).
+MAX_DURATION_S = 600.0  # s, the longest trial (trial.MAX_DURATION_S; a test keeps them equal)
+MAX_SPEED_MPS = 2.0  # m/s, the largest initial speed (trial.MAX_INITIAL_SPEED_MPS)
+_duration = _real(0.0, MAX_DURATION_S, lo_open=True)
+_time = _real(0.0, MAX_DURATION_S)
+_speed = _real(0.0, MAX_SPEED_MPS)
+_slope = _real(-45.0, 45.0, lo_open=True, hi_open=True)
+_pitch_deg = _real(0.0, 90.0)
+_rate = _real(0.0, 1.0)
+_share = _real(0.0, 1.0, hi_open=True)
+_seed = _real(0, 2**32 - 1, integer=True)
+_workers = _real(1, 1024, integer=True)
 
 
-def _non_negative(value: str) -> float:
-    return _number(value, allow_zero=True)
+def _count(lo: int, hi: int = 1_000_000):
+    return _real(lo, hi, integer=True)
+
+
+def _output_file(text: str) -> str:
+    """An argparse type: a file that can be written (its folder exists and is writable; it
+    is not a folder). Checked before any work starts."""
+    import os
+    path = Path(text)
+    if path.is_dir():
+        raise argparse.ArgumentTypeError(f"{text} is a folder, not a file")
+    parent = path.parent
+    if not parent.is_dir():
+        raise argparse.ArgumentTypeError(f"cannot write {text}: folder {parent} does not exist")
+    if not os.access(parent, os.W_OK):
+        raise argparse.ArgumentTypeError(f"cannot write {text}: folder {parent} is not writable")
+    if path.exists() and not os.access(path, os.W_OK):
+        raise argparse.ArgumentTypeError(f"cannot write {text}: not writable")
+    return text
+
+
+def _output_dir(text: str) -> str:
+    """An argparse type: a folder that exists and is writable, or can be made (its nearest
+    existing ancestor is a writable folder). Checked before any work starts."""
+    import os
+    path = Path(text)
+    if path.exists() and not path.is_dir():
+        raise argparse.ArgumentTypeError(f"{text} exists and is not a folder")
+    ancestor = path
+    while not ancestor.exists():
+        ancestor = ancestor.parent
+    if not ancestor.is_dir():
+        raise argparse.ArgumentTypeError(f"cannot make folder {text}: {ancestor} is a file")
+    if not os.access(ancestor, os.W_OK):
+        raise argparse.ArgumentTypeError(f"cannot write in {ancestor}")
+    return text
+
+
+def _input_dir(text: str) -> str:
+    """An argparse type: a folder that exists."""
+    if not Path(text).is_dir():
+        raise argparse.ArgumentTypeError(f"folder not found: {text}")
+    return text
+
+
+def _input_file(kind: str, suffixes: tuple[str, ...] = ()):
+    """An argparse type: a readable text file (UTF-8, no NUL bytes) of the given suffixes."""
+    def parse(text: str) -> str:
+        path = Path(text)
+        if not path.is_file():
+            raise argparse.ArgumentTypeError(
+                f"{kind} not found: {text}" if not path.exists() else f"{text} is not a file")
+        if suffixes and path.suffix.lower() not in suffixes:
+            raise argparse.ArgumentTypeError(
+                f"{kind} must be a {' or '.join(suffixes)} file, got {text}")
+        try:
+            data = path.read_bytes()
+            if b"\0" in data:
+                raise UnicodeDecodeError("utf-8", data, 0, 1, "NUL byte")
+            data.decode("utf-8")
+        except UnicodeDecodeError:
+            raise argparse.ArgumentTypeError(f"{kind} {text} is binary, not UTF-8 text"
+                                             ) from None
+        except OSError as e:
+            raise argparse.ArgumentTypeError(f"cannot read {kind} {text}: {e.strerror}"
+                                             ) from None
+        return text
+    return parse
 
 
 class _Parser(argparse.ArgumentParser):
@@ -55,49 +141,50 @@ def _add_evolve(sub):
     p = sub.add_parser("evolve", help="evolve a genome (stage 1, 2 or the monolithic baseline)",
                        description="Evolve CPG genomes with the binary GA; writes "
                                    "DIR/history.csv, DIR/checkpoint.json, DIR/champion.json.")
-    p.add_argument("--config", metavar="FILE.yaml",
+    p.add_argument("--config", metavar="FILE.yaml", type=_input_file("config file", (".yaml", ".yml")),
                    help="an EvolutionConfig as YAML (Drake's yaml_load_typed); the flags "
                         "below override its fields")
     p.add_argument("--stage", choices=("1", "2", "monolithic"))
-    p.add_argument("--population", type=int, help="default 100")
-    p.add_argument("--generations", type=int, help="default 200")
-    p.add_argument("--crossover-rate", type=float, help="per pair, default 0.2")
-    p.add_argument("--mutation-rate", type=float, help="per gene, default 0.1")
-    p.add_argument("--elite", type=int, help="default 2")
-    p.add_argument("--tournament", type=int, help="default 3")
-    p.add_argument("--seed", type=int, help="default 0")
-    p.add_argument("--duration", type=_positive, help="trial length, s, default 30")
-    p.add_argument("--fall-pitch-deg", type=float,
+    p.add_argument("--population", type=_count(4), help="default 100, >= 4")
+    p.add_argument("--generations", type=_count(1), help="default 200")
+    p.add_argument("--crossover-rate", type=_rate, help="per pair, [0, 1], default 0.2")
+    p.add_argument("--mutation-rate", type=_rate, help="per gene, [0, 1], default 0.1")
+    p.add_argument("--elite", type=_count(0), help="default 2")
+    p.add_argument("--tournament", type=_count(1), help="default 3")
+    p.add_argument("--seed", type=_seed, help="default 0")
+    p.add_argument("--duration", type=_duration,
+                   help=f"trial length, s, (0, {MAX_DURATION_S:g}], default 30")
+    p.add_argument("--fall-pitch-deg", type=_pitch_deg,
                    help="also a fall: the torso beyond this from the vertical, deg; "
                         "default 0: off (the study's fall, waist height, only)")
     p.add_argument("--evolve-base", action="store_const", const=True,
                    help="stage 2 / monolithic: evolve the stage-1 genes too (our option; "
                         "the study evolves only the stage's own genes)")
-    p.add_argument("--base-mutation-rate", type=float,
+    p.add_argument("--base-mutation-rate", type=_rate,
                    help="with --evolve-base: the stage-1 genes' own mutation rate, per gene "
                         "(default: --mutation-rate)")
     p.add_argument("--include-flat", action="store_const", const=True,
                    help="stage 2 / monolithic: flat ground is a third trial of the fitness, "
                         "D_flat x D_up x D_down (our option)")
     _add_run_options(p)
-    p.add_argument("--from", dest="from_dir",
+    p.add_argument("--from", dest="from_dir", type=_input_dir,
                    help="stage-1 run folder: its last population starts stage 2 and the "
                         "monolithic baseline (required), or another stage-1 run (optional)")
-    p.add_argument("--slope-deg", type=float,
+    p.add_argument("--slope-deg", type=_real(0.0, 30.0, lo_open=True),
                    help="stage 2 / monolithic: walk +- this slope, deg (default 5, the study's)")
-    p.add_argument("--survival-exponent", type=float,
+    p.add_argument("--survival-exponent", type=_real(0.0, 100.0),
                    help="> 0: each trial's distance times (time before the fall / duration) "
                         "** this (ours); default 0: off")
-    p.add_argument("--recurrence-scale", type=float,
+    p.add_argument("--recurrence-scale", type=_real(0.0, 1e6),
                    help="> 0: each trial's distance divided by 1 + P / this, P the walk's "
                         "recurrence error (0: periodic; ours); default 0: off")
-    p.add_argument("--graded-step-deg", type=float,
+    p.add_argument("--graded-step-deg", type=_real(0.0, 30.0),
                    help="> 0: stage 2 / monolithic use the graded fitness (ours): flat, then "
                         "+-step, +-2 step, ... up to +-slope, in order until the first level "
                         "not passed; fitness = levels passed + that level's credit")
-    p.add_argument("--pass-distance", type=float,
+    p.add_argument("--pass-distance", type=_real(0.0, 1000.0, lo_open=True),
                    help="graded fitness: a level's pass distance, m (default 3)")
-    p.add_argument("--graded-time-share", type=float,
+    p.add_argument("--graded-time-share", type=_share,
                    help="graded fitness: the part of the failed level's credit, [0, 1), that "
                         "lasting alone earns (default 0: time x distance)")
     p.add_argument("--start-speeds", type=_speeds, metavar="V,V,...",
@@ -107,19 +194,21 @@ def _add_evolve(sub):
     p.set_defaults(func=_evolve)
 
 
-def _float_list(flag: str, unit: str):
-    """An argparse type: a comma-separated list of numbers for ``flag``."""
+def _float_list(flag: str, unit: str, element):
+    """An argparse type: a comma-separated list of numbers for ``flag``, each one checked by
+    the argparse type ``element``."""
     def parse(text: str) -> list[float]:
         from .parsing import parse_floats
         try:
-            return parse_floats(text, flag=flag, unit=unit)
+            values = parse_floats(text, flag=flag, unit=unit)
         except ValueError as e:
             raise argparse.ArgumentTypeError(str(e)) from None
+        return [element(repr(v)) for v in values]
     return parse
 
 
-_speeds = _float_list("--start-speeds", "m/s")
-_levels = _float_list("--levels", "deg")
+_speeds = _float_list("--start-speeds", "m/s", _speed)
+_levels = _float_list("--levels", "deg", _real(-30.0, 30.0))
 
 
 def _evolve(args):
@@ -155,21 +244,24 @@ def _add_refine(sub):
                                    "credit); writes DIR/history.csv, DIR/checkpoint.json, "
                                    "DIR/champion.json.")
     p.add_argument("genome", help="the start: a genome JSON file or a shipped genome's name")
-    p.add_argument("--config", metavar="FILE.yaml",
+    p.add_argument("--config", metavar="FILE.yaml", type=_input_file("config file", (".yaml", ".yml")),
                    help="a RefineConfig as YAML (Drake's yaml_load_typed); the flags below "
                         "override its fields")
     p.add_argument("--genes", choices=("all", "1", "2", "monolithic"),
                    help="the genes searched (default all: stage 1 and the controller's own)")
-    p.add_argument("--sigma", type=float,
+    p.add_argument("--sigma", type=_real(0.0, 0.5, lo_open=True),
                    help="initial step, a fraction of each gene's range (default 0.03)")
-    p.add_argument("--popsize", type=int, help="candidates per iteration (default 12)")
-    p.add_argument("--iterations", type=int, help="default 100")
-    p.add_argument("--seed", type=int, help="default 0")
-    p.add_argument("--duration", type=_positive, help="trial length, s, default 30")
+    p.add_argument("--popsize", type=_count(2, 10_000),
+                   help="candidates per iteration (default 12)")
+    p.add_argument("--iterations", type=_count(1), help="default 100")
+    p.add_argument("--seed", type=_seed, help="default 0")
+    p.add_argument("--duration", type=_duration,
+                   help=f"trial length, s, (0, {MAX_DURATION_S:g}], default 30")
     p.add_argument("--levels", type=_levels, metavar="DEG,DEG,...",
                    help="the slopes walked, deg, 0 flat (default 0,2,-2,3.5,-3.5,5,-5)")
-    p.add_argument("--pass-distance", type=float, help="a level's full credit, m (default 3)")
-    p.add_argument("--time-share", type=float,
+    p.add_argument("--pass-distance", type=_real(0.0, 1000.0, lo_open=True),
+                   help="a level's full credit, m (default 3)")
+    p.add_argument("--time-share", type=_share,
                    help="the part of a level's credit that lasting earns, [0, 1) (default 0.5)")
     p.add_argument("--combine", choices=("sum", "product"),  # refine.COMBINES
                    help="the levels' scores summed (default) or multiplied")
@@ -184,11 +276,11 @@ def _add_refine(sub):
 def _add_run_options(p) -> None:
     """The options of a run: its engine, output folder, resume and progress bar."""
     engine = p.add_mutually_exclusive_group()
-    engine.add_argument("--workers", type=int, default=None,
+    engine.add_argument("--workers", type=_workers, default=None,
                         help="local worker processes (default: one per core)")
     engine.add_argument("--dask-scheduler", metavar="ADDRESS",
                         help="evaluate on this Dask distributed scheduler instead")
-    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--out", required=True, type=_output_dir, help="output folder")
     p.add_argument("--resume", action="store_true", help="continue the run in --out")
     p.add_argument("--no-progress", action="store_true")
 
@@ -244,25 +336,32 @@ def _add_simulate(sub):
     p.add_argument("genome", help="genome JSON file, or the name of a shipped genome "
                                   "(stage1, stage2, stage2_graded, monolithic, example)")
     p.add_argument("--terrain", default="flat", help="flat, slope or compound")
-    p.add_argument("--slope-deg", type=float, default=5.0, help="slope angle, deg, uphill +")
+    p.add_argument("--slope-deg", type=_slope, default=5.0,
+                   help="slope angle, deg, uphill +, (-45, 45)")
     p.add_argument("--segments", metavar="LEN:DEG,...",
                    help="--terrain compound: its stretches, length along the ground (m) and "
                         "angle (deg, uphill +) each, e.g. 4:0,40:5 (default: 6 m down 5 deg, "
                         "6 m flat, 12 m up 5 deg)")
-    p.add_argument("--duration", type=float, default=30.0, help="simulated time, s")
-    p.add_argument("--initial-speed", type=float, default=DEFAULT_INITIAL_SPEED,
-                   help="initial speed along the ground, m/s (the evolution's: %(default)s)")
-    p.add_argument("--fall-pitch-deg", type=float, default=0.0,
+    p.add_argument("--duration", type=_duration, default=30.0,
+                   help=f"simulated time, s, (0, {MAX_DURATION_S:g}]")
+    p.add_argument("--initial-speed", type=_speed, default=DEFAULT_INITIAL_SPEED,
+                   help=f"initial speed along the ground, m/s, [0, {MAX_SPEED_MPS:g}] (the "
+                        "evolution's: %(default)s)")
+    p.add_argument("--fall-pitch-deg", type=_pitch_deg, default=0.0,
                    help="also a fall: the torso beyond this from the vertical, deg; "
                         "0 (default): the waist-height fall only")
-    p.add_argument("--push-force", type=float, default=0.0, help="N, + forward")
-    p.add_argument("--push-start", type=float, default=4.05, help="s")
-    p.add_argument("--push-end", type=float, default=4.8, help="s")
-    p.add_argument("--knockout", type=int, nargs="+", default=[], metavar="NM",
+    p.add_argument("--push-force", type=_real(-5000.0, 5000.0), default=0.0,
+                   help="N, + forward, [-5000, 5000]")
+    p.add_argument("--push-start", type=_time, default=4.05, help="s")
+    p.add_argument("--push-end", type=_time, default=4.8, help="s")
+    p.add_argument("--knockout", type=_real(1, 4, integer=True), nargs="+", default=[],
+                   metavar="NM",
                    help="remove these neuromodulators (1-4)")
     p.add_argument("--base", default="planar", help="planar (default) or floating")
-    p.add_argument("--log", metavar="OUT.npz", help="write the logged signals here")
-    p.add_argument("--meshcat-html", metavar="OUT.html", help="write a Meshcat replay here")
+    p.add_argument("--log", metavar="OUT.npz", type=_output_file,
+                   help="write the logged signals here")
+    p.add_argument("--meshcat-html", metavar="OUT.html", type=_output_file,
+                   help="write a Meshcat replay here")
     p.add_argument("--gait", action="store_true",
                    help="also report gait metrics (steps, alternation, flight, slip)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
@@ -390,8 +489,8 @@ def _add_demo(sub):
                                    "deg slopes and the compound course; write a summary, a "
                                    "Meshcat replay, a plot and the diagram.")
     p.add_argument("--genome", default="stage2", help="genome file or shipped name")
-    p.add_argument("--duration", type=_positive, default=30.0, help="s per terrain")
-    p.add_argument("--out", default="out/demo", help="output folder")
+    p.add_argument("--duration", type=_duration, default=30.0, help="s per terrain")
+    p.add_argument("--out", default="out/demo", type=_output_dir, help="output folder")
     p.set_defaults(func=_demo)
 
 
@@ -445,7 +544,8 @@ def _demo(args):
 def _add_diagram(sub):
     p = sub.add_parser("diagram", help="draw the wired diagram",
                        description="Draw the Drake diagram (pydot + Graphviz).")
-    p.add_argument("--out", default="diagram.svg", help="output .svg (or .png, .dot)")
+    p.add_argument("--out", default="diagram.svg", type=_output_file,
+                   help="output .svg (or .png, .dot)")
     p.add_argument("--controller", choices=("neuromodulated", "monolithic"),
                    default="neuromodulated")
     p.add_argument("--with-loggers", action="store_true", help="draw the loggers too")
@@ -470,7 +570,7 @@ def _add_plot_history(sub):
                    help="history.csv or run folder; runs sharing a LABEL are averaged")
     p.add_argument("--column", choices=("best", "mean"), default="best")
     p.add_argument("--title", default="")
-    p.add_argument("--out", default="history.png")
+    p.add_argument("--out", default="history.png", type=_output_file)
     p.set_defaults(func=_plot_history)
 
 
@@ -504,12 +604,12 @@ def _add_bench(sub):
                                    "trial, a generation's throughput with 1 and 2 workers, a "
                                    "per-system breakdown.")
     p.add_argument("--genome", default="stage1", help="genome file or shipped name")
-    p.add_argument("--duration", type=_positive, default=30.0, help="trial length, s")
-    p.add_argument("--generation-size", type=int, default=100)
-    p.add_argument("--workers", type=int, nargs="+", default=[1, 2])
-    p.add_argument("--repeats", type=int, default=3,
+    p.add_argument("--duration", type=_duration, default=30.0, help="trial length, s")
+    p.add_argument("--generation-size", type=_count(4, 10_000), default=100)
+    p.add_argument("--workers", type=_workers, nargs="+", default=[1, 2])
+    p.add_argument("--repeats", type=_count(1, 100), default=3,
                    help="per-step timings repeated, the fastest kept (default 3)")
-    p.add_argument("--out", help="also write the JSON here")
+    p.add_argument("--out", type=_output_file, help="also write the JSON here")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=_bench)
 
@@ -577,22 +677,22 @@ def _add_analyze(sub):
     lc.add_argument("--terrain", default="flat", help="flat (the only one with a cyclic "
                                                       "forward position)")
     lc.add_argument("--foot", choices=("left", "right"), default="left")
-    lc.add_argument("--clearance", type=_non_negative, default=0.005,
+    lc.add_argument("--clearance", type=_real(0.0, 0.1), default=0.005,
                     help="m, the section: the foot's sole this high above the ground, "
                          "descending (just before touchdown)")
-    lc.add_argument("--settle-time", type=_positive, default=20.0, help="s walked first")
-    lc.add_argument("--iterations", type=int, default=20)
-    lc.add_argument("--secant-steps", type=int, default=12,
+    lc.add_argument("--settle-time", type=_duration, default=20.0, help="s walked first")
+    lc.add_argument("--iterations", type=_count(0, 10_000), default=20)
+    lc.add_argument("--secant-steps", type=_count(0, 10_000), default=12,
                     help="coarse secant (Broyden) steps first, default 12")
-    lc.add_argument("--newton-steps", type=int, default=8,
+    lc.add_argument("--newton-steps", type=_count(0, 10_000), default=8,
                     help="then Newton steps, a fresh Jacobian each, default 8")
-    lc.add_argument("--returns", type=int, default=1,
+    lc.add_argument("--returns", type=_count(1, 100), default=1,
                     help="analyse the map of this many section crossings (a gait whose "
                          "pattern repeats every k strides), default 1")
-    lc.add_argument("--eps", type=_positive, default=1e-5,
+    lc.add_argument("--eps", type=_real(0.0, 0.1, lo_open=True), default=1e-5,
                     help="difference step, relative to each coordinate's scale; checked at "
                          "a tenth of it (default 1e-5)")
-    lc.add_argument("--figures", metavar="DIR", help="write the figures here")
+    lc.add_argument("--figures", metavar="DIR", type=_output_dir, help="write the figures here")
     lc.add_argument("--json", action="store_true")
     lc.set_defaults(func=_analyze_limit_cycle)
 
@@ -654,7 +754,8 @@ def _add_report(sub):
     p = sub.add_parser("report", help="the study's experiments as one HTML page",
                        description="Run the study's experiments on the shipped genomes and "
                                    "write one self-contained HTML page.")
-    p.add_argument("out_dir", help="output folder (index.html, figures, replays)")
+    p.add_argument("out_dir", type=_output_dir,
+                   help="output folder (index.html, figures, replays)")
     p.add_argument("--quick", action="store_true", help="short runs (for tests)")
     p.set_defaults(func=_report)
 

@@ -1,5 +1,6 @@
 """Small parsers of command-line values, shared by the CLI and the analysis scripts."""
 
+import math
 import re
 
 
@@ -11,6 +12,8 @@ def parse_floats(text: str, *, flag: str, unit: str) -> list[float]:
         raise ValueError(f"{flag} takes comma-separated {unit}, got {text!r}") from None
     if not values:
         raise ValueError(f"{flag} is empty")
+    if not all(math.isfinite(v) for v in values):
+        raise ValueError(f"{flag} takes finite {unit}, got {text!r}")
     return values
 
 

@@ -57,14 +57,52 @@ def distance_table(*, duration: float) -> list:
     return rows
 
 
+# What to look for in each figure, shown under it.
+CAPTIONS = {
+    "flat_gait_snapshots.png": "Stick figures of the stage-1 walk on flat ground, every "
+    "0.5 s: look for the legs taking turns and the torso's lean.",
+    "flat_gait_angles.png": "Joint angles over the stage-1 walk: a periodic gait repeats "
+    "the same trace stride after stride; left and right hips run in antiphase.",
+    "slope_gait.png": "The stage-2 genome on each slope: distance, and the hips' mean "
+    "external-input weights. Neuromodulation shows as weights that differ between slopes; "
+    "flat lines mean the weights stayed at w_d.",
+    "compound_snapshots.png": "Stick figures along the compound course (down, flat, up): "
+    "look for where the robot falls, if it does, and on which stretch.",
+    "compound_signals.png": "Signals on the compound course: the incline reading, the four "
+    "neuromodulator concentrations and the hip weights. Look for the weights moving where "
+    "the gradient changes.",
+    "push_recovery.png": "Waist height and speed after a forward and a backward push: a "
+    "recovered walk returns to its band before the push.",
+    "knockout.png": "Each neuromodulator knocked out in turn: the distance on the compound "
+    "course and after a push, against the intact controller. A knock-out that changes "
+    "nothing means that neuromodulator plays no part.",
+    "comparison.png": "Best fitness over generations, mean and +-1 sd over the stored runs "
+    "of each controller: neuromodulated against the monolithic baseline.",
+}
+
+
 def _img(path: Path) -> str:
     data = base64.b64encode(path.read_bytes()).decode()
+    caption = CAPTIONS.get(path.name, path.name)
     return f'<figure><img alt="{html.escape(path.name)}" src="data:image/png;base64,{data}">' \
-           f"<figcaption>{html.escape(path.name)}</figcaption></figure>"
+           f"<figcaption>{html.escape(caption)} <code>{html.escape(path.name)}</code>" \
+           f"</figcaption></figure>"
+
+
+def _contents(sections: list) -> str:
+    """A contents list of the page's h2 headings, each given an anchor."""
+    items = []
+    for i, section in enumerate(sections):
+        if section.startswith("<h2>"):
+            title = section[4:section.index("</h2>")]
+            anchor = f"s{i}"
+            sections[i] = f'<h2 id="{anchor}">{title}</h2>' + section[section.index("</h2>") + 5:]
+            items.append(f'<li><a href="#{anchor}">{title}</a></li>')
+    return f'<nav><h2>Contents</h2><ol>{"".join(items)}</ol></nav>'
 
 
 def _table(rows, columns) -> str:
-    head = "".join(f"<th>{html.escape(c)}</th>" for c in columns)
+    head = "".join(f"<th>{html.escape(c.replace('_', ' '))}</th>" for c in columns)
     body = "".join("<tr>" + "".join(f"<td>{html.escape(_fmt(r.get(c)))}</td>" for c in columns)
                    + "</tr>" for r in rows)
     return f"<table><tr>{head}</tr>{body}</table>"
@@ -105,7 +143,9 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
     for name in ("stage1", "stage2", "monolithic"):
         path = models_dir() / "genomes" / f"{name}.json"
         if path.exists():
-            distance_rows.append({"genome": name, **json.loads(path.read_text())["metadata"]})
+            metadata = json.loads(path.read_text())["metadata"]
+            distance_rows.append({"genome": name, **metadata,
+                                  "commit": str(metadata.get("commit", ""))[:12]})
     sections.append("<h2>Shipped genomes</h2>" + _table(
         distance_rows, ["genome", "stage", "population", "generations", "generations_done",
                         "seed", "fitness", "commit", "command"]))
@@ -162,16 +202,34 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
                         "under runs/comparison/ yet.</p>")
     sections.append("<h2>Timings</h2>" + _table(
         [{"experiment": k, "wall_s": v} for k, v in timings.items()], ["experiment", "wall_s"]))
-    style = ("body{font-family:sans-serif;max-width:1100px;margin:auto}img{max-width:100%}"
-             "table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:2px 6px}")
+    contents = _contents(sections)
+    sections.insert(1, contents)
+    # Readable at 1280 px with no horizontal scroll: a bounded column, figures scaled to it,
+    # tables that wrap long cells (commands, commits) instead of widening the page.
+    style = ("*{box-sizing:border-box}"
+             "body{font-family:system-ui,sans-serif;line-height:1.45;color:#222;"
+             "max-width:1100px;margin:0 auto;padding:0 16px}"
+             "h1{margin-top:24px}h2{border-bottom:1px solid #ddd;padding-bottom:4px}"
+             "nav ol{columns:2}"
+             "img{max-width:100%;height:auto}"
+             "figure{margin:16px 0}figcaption{color:#555;font-size:0.9em}"
+             "table{border-collapse:collapse;width:100%;table-layout:auto;font-size:0.9em}"
+             "td,th{border:1px solid #ccc;padding:3px 6px;vertical-align:top;"
+             "overflow-wrap:break-word}"
+             "th{background:#f3f3f3;text-align:left}"
+             "code{overflow-wrap:anywhere}")
     # A self-check a browser runs: every image decoded, no script errors. Tests read it.
     check = ("<div id='nmcpg-status' hidden></div><script>"
              "var errs=[];window.addEventListener('error',function(e){errs.push(String(e.message||e));},true);"
              "window.addEventListener('load',function(){var imgs=document.images,ok=0;"
              "for(var i=0;i<imgs.length;i++){if(imgs[i].complete&&imgs[i].naturalWidth>0)ok++;}"
+             "var de=document.documentElement;"
              "document.getElementById('nmcpg-status').textContent=JSON.stringify("
-             "{images:imgs.length,loaded:ok,errors:errs});});</script>")
-    page = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>nmcpg_drake report"
+             "{images:imgs.length,loaded:ok,errors:errs,scroll_width:de.scrollWidth,"
+             "inner_width:window.innerWidth});});</script>")
+    page = (f"<!DOCTYPE html><html><head><meta charset='utf-8'>"
+            f"<meta name='viewport' content='width=device-width, initial-scale=1'>"
+            f"<title>nmcpg_drake report"
             f"</title><style>{style}</style></head><body>{''.join(sections)}{check}"
             f"</body></html>")
     index = out / "index.html"

@@ -18,6 +18,8 @@ from .systems.incline_sensor import pitch
 from .model.network import HIP_L, HIP_R, KNEE_L, KNEE_R, ANKLE_L, ANKLE_R
 
 DIVERGED_M = 1e4  # a position (m or rad) beyond this means the simulation blew up
+MAX_DURATION_S = 600.0  # s, the longest trial (its fall-check times are held in memory)
+MAX_INITIAL_SPEED_MPS = 2.0  # m/s, the largest initial speed along the ground
 
 
 @dataclasses.dataclass(kw_only=True)
@@ -46,8 +48,14 @@ class TrialConfig:
     #   (any finite value: the weights the receptors can reach; analysis only)
 
     def validate(self) -> None:
-        if not (math.isfinite(self.duration) and self.duration > 0):
-            raise ValueError(f"duration must be > 0 s, got {self.duration}")
+        if not 0 < self.duration <= MAX_DURATION_S:
+            raise ValueError(f"duration must be in (0, {MAX_DURATION_S:g}] s, got "
+                             f"{self.duration}")
+        if not 0 <= self.forward_velocity <= MAX_INITIAL_SPEED_MPS:
+            raise ValueError(f"forward_velocity must be in [0, {MAX_INITIAL_SPEED_MPS:g}] m/s, "
+                             f"got {self.forward_velocity}")
+        if not 0 < self.check_interval <= 1:
+            raise ValueError(f"check_interval must be in (0, 1] s, got {self.check_interval}")
         if not 0 < self.fall_height_ratio < 1:
             raise ValueError("fall_height_ratio must be in (0, 1)")
         if not 0 <= self.fall_pitch <= math.pi / 2:

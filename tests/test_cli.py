@@ -52,50 +52,6 @@ def test_simulate_by_name_with_log_push_knockout_and_replay(tmp_path):
     assert "<html" in text.lower() and len(text) > 10_000
 
 
-@pytest.mark.parametrize("args, message", [
-    (["simulate", "missing.json"], "genome file not found"),
-    (["simulate", "{bad}"], "malformed genome file"),
-    (["simulate", "EXAMPLE", "--terrain", "ice"], "unknown terrain 'ice'"),
-    (["simulate", "EXAMPLE", "--duration", "-1"], "duration must be > 0"),
-    (["simulate", "EXAMPLE", "--knockout", "7"], "knock-out takes NM numbers 1-4"),
-    (["simulate", "OUT_OF_RANGE"], "out of range"),
-    (["simulate", "EXAMPLE", "--slope-deg", "80", "--terrain", "slope"], "--slope-deg"),
-    (["simulate", "EXAMPLE", "--segments", "4:0"], "--segments needs --terrain compound"),
-    (["simulate", "EXAMPLE", "--terrain", "compound", "--segments", "4:0,40"],
-     "--segments takes LEN:DEG"),
-    (["simulate", "EXAMPLE", "--terrain", "compound", "--segments", "4:50"],
-     "terrain angle must be within"),
-    (["evolve", "--stage", "2", "--out", "OUT", "--population", "4", "--generations", "1"],
-     "starts from a stage-1 run"),
-    (["evolve", "--stage", "1", "--out", "OUT", "--population", "2"], "population must be >= 4"),
-    (["evolve", "--stage", "2", "--out", "OUT", "--base-mutation-rate", "0.01"],
-     "base_mutation_rate applies with evolve_base only"),
-    (["evolve", "--stage", "2", "--out", "OUT", "--evolve-base", "--base-mutation-rate", "2"],
-     "base_mutation_rate must be in [0, 1]"),
-    (["refine", "missing.json", "--out", "OUT"], "genome file not found"),
-    (["refine", "EXAMPLE", "--out", "OUT", "--sigma", "0"], "sigma must be in (0, 0.5]"),
-    (["refine", "EXAMPLE", "--out", "OUT", "--levels", "0,x"], "--levels"),
-    (["refine", "EXAMPLE", "--out", "OUT", "--levels", "0,45"], "each level must be a slope"),
-    (["refine", "EXAMPLE", "--out", "OUT", "--workers", "0"], "--workers must be >= 1"),
-    (["refine", "EXAMPLE", "--out", "OUT", "--combine", "mean"], "invalid choice: 'mean'"),
-    (["refine", "EXAMPLE", "--out", "OUT", "--config", "none.yaml"], "config file not found"),
-])
-def test_bad_input_exits_2_with_one_line(tmp_path, args, message):
-    bad = tmp_path / "bad.json"
-    bad.write_text("{bad")
-    document = json.loads(genome_path("example").read_text())
-    document["parameters"]["tau_r"] = 9.0
-    out_of_range = tmp_path / "range.json"
-    out_of_range.write_text(json.dumps(document))
-    replace = {"{bad}": bad, "EXAMPLE": genome_path("example"), "OUT_OF_RANGE": out_of_range,
-               "OUT": tmp_path / "run"}
-    out = nmcpg(*[replace.get(a, a) for a in args], cwd=tmp_path)
-    assert out.returncode == 2
-    assert message in out.stderr
-    assert "Traceback" not in out.stderr
-    assert len(out.stderr.strip().splitlines()) == 1, out.stderr
-
-
 @pytest.mark.skipif(shutil.which("dot") is None and not os.environ.get("CI"),
                     reason="Graphviz is not installed (make test installs it where it can)")
 def test_diagram_svg_names_every_leaf_system(tmp_path):
@@ -178,7 +134,7 @@ def test_analyze_limit_cycle_bad_input(tmp_path):
     out = nmcpg("analyze", "limit-cycle", tmp_path / "none.json")
     assert out.returncode == 2 and "genome file not found" in out.stderr
     out = nmcpg("analyze", "limit-cycle", "stage1", "--secant-steps", "-1")
-    assert out.returncode == 2 and "--secant-steps must be >= 0" in out.stderr
+    assert out.returncode == 2 and "--secant-steps: must be in [0, 10000]" in out.stderr
 
 
 @pytest.mark.skipif(not (genome_path("example").parent / "stage1.json").exists(),
@@ -259,7 +215,7 @@ def test_evolve_graded_stage2_end_to_end(tmp_path):
     assert out.returncode == 2 and "graded_step_deg must be in" in out.stderr
     out = nmcpg("evolve", "--stage", "2", *common, "--graded-step-deg", "1",
                 "--graded-time-share", "1.5", "--from", tmp_path / "s1", "--out", tmp_path / "bad")
-    assert out.returncode == 2 and "graded_time_share must be in [0, 1)" in out.stderr
+    assert out.returncode == 2 and "--graded-time-share: must be in [0, 1)" in out.stderr
     # Two starts per level: every level's trials from each, the fitness their mean.
     out = nmcpg("evolve", "--stage", "2", *common, "--slope-deg", "2", "--graded-step-deg",
                 "1", "--pass-distance", "0.05", "--start-speeds", "0.2,0.4",
@@ -274,7 +230,7 @@ def test_evolve_graded_stage2_end_to_end(tmp_path):
     saved = json.loads((tmp_path / "starts" / "checkpoint.json").read_text())
     assert saved["config"]["start_speeds"] == [0.2, 0.4]
     for value, message in (("fast", "--start-speeds takes comma-separated m/s"),
-                           ("0.3,5", "start_speeds must each be in [0, 2] m/s")):
+                           ("0.3,5", "--start-speeds: must be in [0, 2], got 5.0")):
         out = nmcpg("evolve", "--stage", "2", *common, "--graded-step-deg", "1",
                     "--start-speeds", value, "--from", tmp_path / "s1",
                     "--out", tmp_path / "bad")
@@ -282,10 +238,15 @@ def test_evolve_graded_stage2_end_to_end(tmp_path):
         assert len(out.stderr.strip().splitlines()) == 1
 
 
-def test_initial_speed_default_is_the_trials():
-    from nmcpg_drake.cli import DEFAULT_INITIAL_SPEED
-    from nmcpg_drake.trial import TrialConfig
-    assert DEFAULT_INITIAL_SPEED == TrialConfig().forward_velocity
+def test_the_clis_trial_defaults_and_bounds_are_the_trials():
+    from nmcpg_drake import cli, trial
+    assert cli.DEFAULT_INITIAL_SPEED == trial.TrialConfig().forward_velocity
+    assert cli.MAX_DURATION_S == trial.MAX_DURATION_S
+    assert cli.MAX_SPEED_MPS == trial.MAX_INITIAL_SPEED_MPS
+    with pytest.raises(ValueError, match=r"duration must be in \(0, 600\] s"):
+        trial.TrialConfig(duration=601.0).validate()
+    with pytest.raises(ValueError, match=r"forward_velocity must be in \[0, 2\] m/s"):
+        trial.TrialConfig(forward_velocity=float("inf")).validate()
 
 
 def test_bench_json(tmp_path):

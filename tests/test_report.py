@@ -36,6 +36,7 @@ def test_report_loads_in_a_browser(tmp_path):
         [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
          "--no-first-run", "--disable-background-networking", "--disable-component-update",
          "--disable-sync", f"--user-data-dir={tmp_path / 'profile'}",
+         "--window-size=1280,900", "--hide-scrollbars",
          "--virtual-time-budget=10000", "--dump-dom", index.as_uri()],
         capture_output=True, text=True, timeout=120).stdout
     match = re.search(r'<div id="nmcpg-status"[^>]*>([^<]*)</div>', dom)
@@ -43,6 +44,11 @@ def test_report_loads_in_a_browser(tmp_path):
     status = json.loads(match.group(1))
     assert status["errors"] == []
     assert status["images"] >= 7 and status["loaded"] == status["images"]
+    # Readable at 1280 px: no horizontal scroll.
+    assert status["inner_width"] == 1280
+    assert status["scroll_width"] <= status["inner_width"], status
+    assert 'href="#s' in page and "<nav>" in page  # the contents list links the sections
+    assert page.count("<figcaption>") == status["images"]
     report = json.loads((tmp_path / "report.json").read_text())
     assert {"flat_gait", "slope_gait", "compound_course", "knockout",
             "push_recovery"} <= set(report["results"])

@@ -406,9 +406,17 @@ def read_checkpoint(run_dir) -> dict:
         raise ValueError(f"corrupt checkpoint {path}: {e.msg}") from None
 
 
+HISTORY_COLUMNS = ("generation", "best", "mean", "std")  # what every history.csv holds
+
+
 def read_history(path) -> list[dict]:
-    with open(path, newline="") as f:
-        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+    """The rows of a run's history.csv, numbers as floats; ValueError if it is not one."""
+    with open(path, newline="", encoding="utf-8") as f:
+        reader = csv.DictReader(f)
+        missing = [c for c in HISTORY_COLUMNS if c not in (reader.fieldnames or ())]
+        if missing:
+            raise ValueError(f"not a history file: no {', '.join(missing)} column")
+        return [{k: float(v) for k, v in row.items()} for row in reader]
 
 
 def _bits_to_str(bits) -> str:

@@ -181,11 +181,13 @@ def load_genome(path) -> GenomeFile:
     """Reads and validates a genome JSON file; raises GenomeError (one line) on bad input."""
     path = Path(path)
     try:
-        text = path.read_text()
+        text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise GenomeError(f"genome file not found: {path}") from None
     except OSError as e:
         raise GenomeError(f"cannot read genome file {path}: {e.strerror}") from None
+    except UnicodeDecodeError:
+        raise GenomeError(f"not a genome file: {path} is binary, not UTF-8 JSON") from None
     try:
         document = json.loads(text)
     except json.JSONDecodeError as e:
