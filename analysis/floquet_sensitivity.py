@@ -74,7 +74,8 @@ def run(*, config: Config) -> dict:
     out = Path(config.out)
     out.mkdir(parents=True, exist_ok=True)
     genome_file = load(config.genome)
-    base = analyze(genome_file.genome, controller=genome_file.controller, eps=config.eps)
+    base = analyze(genome_file.genome, controller=genome_file.controller, eps=config.eps,
+                   plant_config=genome_file.plant_config)
     if not base["periodic_orbit_found"]:
         raise ValueError(f"{config.genome}: no periodic orbit (residual "
                          f"{base['fixed_point_residual']:.1e}): nothing to start from")
@@ -86,6 +87,7 @@ def run(*, config: Config) -> dict:
     best = None
     for name, steps, neighbour in neighbours(genome_file.genome, genes, config.grid_steps):
         result = analyze(neighbour, controller=genome_file.controller, near=base,
+                         plant_config=genome_file.plant_config,
                          iterations=0, secant_steps=config.secant_steps,
                          newton_steps=config.newton_steps,
                          eps=config.eps)

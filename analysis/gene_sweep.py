@@ -90,7 +90,8 @@ def run(*, config: Config) -> dict:
     time_walked = np.zeros((len(slopes), len(values)))
     passes = np.zeros_like(time_walked, dtype=bool)
     for i, slope in enumerate(slopes):
-        runner = trial_runner(genome_file.controller, slope_terrain(slope))
+        runner = trial_runner(genome_file.controller, slope_terrain(slope),
+                              genome_file.plant_config)
         rows = []
         for j, v in enumerate(values):
             result = runner.run(genome.replace(**{config.gene: float(v)}),

@@ -35,7 +35,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import TrajectorySource
 from pydrake.trajectories import PiecewisePolynomial
 
-from .model.biped import PlantConfig, add_biped
+from .model.biped import REFERENCE_PLANT, PlantConfig, add_biped
 from .builder import ControllerConfig, CpgBipedDiagram
 from .evolve.evaluation import FitnessTask, LocalEvaluator
 from .evolve.evolution import Evolution, EvolutionConfig
@@ -62,15 +62,13 @@ class BenchConfig:
     repeats: int = 3  # timings of the per-step costs repeated, the fastest kept, >= 1
 
 
-def _closed_loop(genome, controller, *, duration, time_step, log_period,
-                 contact_approximation=PlantConfig().contact_approximation, fused=True,
-                 repeats=1):
-    """(built, runner, result) of one trial; with ``repeats`` > 1 the trial is run that many
-    times and the result with the least wall time is kept (the others are identical)."""
+def _closed_loop(genome, controller, *, duration, plant: PlantConfig, log_period,
+                 fused=True, repeats=1):
+    """(built, runner, result) of one trial on ``plant``'s numerics; with ``repeats`` > 1
+    the trial is run that many times and the result with the least wall time is kept (the
+    others are identical)."""
     built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
-                            plant_config=PlantConfig(
-                                time_step=time_step,
-                                contact_approximation=contact_approximation),
+                            plant_config=plant,
                             controller_config=ControllerConfig(log_period=log_period,
                                                                fused=fused))
     runner = TrialRunner(built)
@@ -79,15 +77,16 @@ def _closed_loop(genome, controller, *, duration, time_step, log_period,
     return built, runner, result
 
 
-def _bare_plant(result_logs, built, genome, *, time_step):
+def _bare_plant(result_logs, built, genome, *, plant: PlantConfig):
     """(simulator, reset, waist_x) of the plant alone driven by a trial's recorded torques:
     ``reset()`` puts it at the trial's initial state, ``waist_x()`` reads where it is."""
     control_period = built.controller_config.control_period
     times = result_logs["time"]
     torques = result_logs["torques"]
     builder = DiagramBuilder()
+    time_step = plant.time_step
     biped = add_biped(builder, terrain=Terrain.from_config(TerrainConfig(kind="flat")),
-                      config=PlantConfig(time_step=time_step))
+                      config=plant)
     # Torques change only at control updates: a zero-order hold reproduces them exactly.
     # The logger samples at t_k = k P before that instant's update, so sample k holds the
     # torque the plant used at its steps in (t_{k-1}, t_k]. Each break sits half a plant
@@ -121,9 +120,10 @@ def _bare_plant(result_logs, built, genome, *, time_step):
     return simulator, reset, waist_x
 
 
-def paired_step_costs(simulations: dict, *, duration, time_step, chunk=0.1,
+def paired_step_costs(simulations: dict, *, duration, time_step=1.0, chunk=0.1,
                       repeats=1) -> dict:
-    """Microseconds per plant step of each simulation, timed side by side.
+    """Microseconds per ``time_step`` of simulated time (default: per simulated second)
+    of each simulation, timed side by side.
 
     ``simulations`` maps a name to ``(simulator, reset)``. All of them advance together,
     ``chunk`` seconds of simulated time at a time, in turn, so a change in the machine's
@@ -150,6 +150,19 @@ def paired_step_costs(simulations: dict, *, duration, time_step, chunk=0.1,
     return {name: wall / steps * 1e6 for name, wall in best.items()}
 
 
+def _closed(trial_runner, genome, duration):
+    """(simulator, reset) of a closed-loop trial, for ``paired_step_costs``."""
+    def reset():
+        trial_runner.reset(genome, TrialConfig(duration=duration))
+        trial_runner.simulator.Initialize()
+    return trial_runner.simulator, reset
+
+
+def _trial_row(trial) -> dict:
+    return {"distance_m": trial.distance_m, "fell": trial.fell, "sim_time_s": trial.sim_time_s,
+            "wall_time_s": trial.wall_time_s, "real_time_factor": trial.real_time_factor}
+
+
 def per_system_breakdown(runner, genome, duration) -> dict:
     profile = cProfile.Profile()
     start = time.perf_counter()
@@ -171,72 +184,88 @@ def per_system_breakdown(runner, genome, duration) -> dict:
 
 def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulated",
         progress=print) -> dict:
+    chosen, reference = PlantConfig(), REFERENCE_PLANT
     out = {"genome_controller": controller, "duration_s": config.duration,
-           "repeats": config.repeats}
-    time_step = PlantConfig().time_step
-    progress("closed loop, logging torques ...")
-    built, _, logged = _closed_loop(genome, controller, duration=config.duration,
-                                    time_step=time_step,
-                                    log_period=ControllerConfig().control_period)
-    progress("closed loop, no logging ...")
-    _, runner, trial = _closed_loop(genome, controller, duration=config.duration,
-                                    time_step=time_step, log_period=0.0,
-                                    repeats=config.repeats)
+           "repeats": config.repeats, "chosen_numerics": chosen.numerics(),
+           "reference_numerics": reference.numerics()}
+    log_period = ControllerConfig().control_period
+    simulations, built_by, logged_by, trial_by = {}, {}, {}, {}
+    for label, plant in (("reference", reference), ("chosen", chosen)):
+        progress(f"closed loop on the {label} numerics, logging torques ...")
+        built, _, logged = _closed_loop(genome, controller, duration=config.duration,
+                                        plant=plant, log_period=log_period)
+        _, runner, trial = _closed_loop(genome, controller, duration=config.duration,
+                                        plant=plant, log_period=0.0, repeats=config.repeats)
+        built_by[label], logged_by[label], trial_by[label] = built, logged, trial
+        if label == "chosen":
+            chosen_runner = runner
+        bare_simulator, bare_reset, bare_x = _bare_plant(logged.logs, built, genome,
+                                                         plant=plant)
+        simulations[f"bare_{label}"] = (bare_simulator, bare_reset)
+        simulations[f"fused_{label}"] = _closed(runner, genome, config.duration)
+        built_by[f"bare_x_{label}"] = bare_x
     _, parts_runner, parts = _closed_loop(genome, controller, duration=config.duration,
-                                          time_step=time_step, log_period=0.0, fused=False)
-    progress("closed loop (fused and parts) against the bare plant, side by side ...")
-    bare_simulator, bare_reset, bare_x = _bare_plant(logged.logs, built, genome,
-                                                     time_step=time_step)
-
-    def closed(trial_runner):
-        def reset():
-            trial_runner.reset(genome, TrialConfig(duration=config.duration))
-            trial_runner.simulator.Initialize()
-        return trial_runner.simulator, reset
-
+                                          plant=chosen, log_period=0.0, fused=False)
+    simulations["parts_chosen"] = _closed(parts_runner, genome, config.duration)
+    progress("bare plants and closed loops, both numerics, side by side ...")
     # The log's last sample holds the last torque known for the whole of its period.
-    replay_duration = float(logged.logs["time"][-1])
-    costs = paired_step_costs({"bare": (bare_simulator, bare_reset), "fused": closed(runner),
-                               "parts": closed(parts_runner)},
-                              duration=replay_duration, time_step=time_step,
-                              repeats=config.repeats)
-    bare_us, closed_us, parts_us = costs["bare"], costs["fused"], costs["parts"]
-    # The replay is the same simulation: it ends where the closed loop ended.
-    out["bare_plant_replay_x_m"] = bare_x()
-    out["closed_loop_x_m"] = float(built.biped.base_xz(logged.logs["plant_state"][:, -1])[0])
-    out["plant_time_step_s"] = time_step
-    out["bare_plant_us_per_step"] = bare_us
-    out["bare_plant_real_time_factor"] = time_step / (bare_us * 1e-6)  # no Python at all
-    out["closed_loop_us_per_step"] = closed_us
-    out["closed_over_bare"] = closed_us / bare_us
-    out["closed_loop_parts_us_per_step"] = parts_us
-    out["closed_parts_over_bare"] = parts_us / bare_us
+    replay_duration = min(float(logged_by[k].logs["time"][-1]) for k in ("reference", "chosen"))
+    per_second = paired_step_costs(simulations, duration=replay_duration,
+                                   repeats=config.repeats)  # us per simulated second
+    out["plant_speedup_vs_reference"] = (per_second["bare_reference"]
+                                         / per_second["bare_chosen"])
+    out["trial_speedup_vs_reference"] = (per_second["fused_reference"]
+                                         / per_second["fused_chosen"])
+    for label, plant in (("reference", reference), ("chosen", chosen)):
+        steps = 1.0 / plant.time_step  # plant steps per simulated second
+        logged = logged_by[label]
+        out[label] = {
+            "plant_time_step_s": plant.time_step,
+            "bare_plant_us_per_step": per_second[f"bare_{label}"] / steps,
+            "bare_plant_real_time_factor": 1e6 / per_second[f"bare_{label}"],
+            "closed_loop_us_per_step": per_second[f"fused_{label}"] / steps,
+            "closed_over_bare": per_second[f"fused_{label}"] / per_second[f"bare_{label}"],
+            # The replay is the same simulation: it ends where the closed loop ended.
+            "bare_plant_replay_x_m": built_by[f"bare_x_{label}"](),
+            "closed_loop_x_m": float(built_by[label].biped.base_xz(
+                logged.logs["plant_state"][:, -1])[0]),
+            "trial": _trial_row(trial_by[label])}
+    # The chosen numerics' figures at the top level, as before.
+    top = out["chosen"]
+    for key in ("bare_plant_us_per_step", "bare_plant_real_time_factor",
+                "closed_loop_us_per_step", "closed_over_bare", "bare_plant_replay_x_m",
+                "closed_loop_x_m", "trial"):
+        out[key] = top[key]
+    out["plant_time_step_s"] = chosen.time_step
+    out["closed_loop_parts_us_per_step"] = per_second["parts_chosen"] * chosen.time_step
+    out["closed_parts_over_bare"] = per_second["parts_chosen"] / per_second["bare_chosen"]
     out["parts_trial_distance_m"] = parts.distance_m  # bit-identical to the fused trial
-    out["trial"] = {"distance_m": trial.distance_m, "fell": trial.fell,
-                    "sim_time_s": trial.sim_time_s, "wall_time_s": trial.wall_time_s,
-                    "real_time_factor": trial.real_time_factor}
+    trial = trial_by["chosen"]
     progress("half time step ...")
     _, _, half = _closed_loop(genome, controller, duration=config.duration,
-                              time_step=time_step / 2, log_period=0.0)
-    out["half_step"] = {"time_step_s": time_step / 2, "distance_m": half.distance_m,
+                              plant=dataclasses.replace(chosen, time_step=chosen.time_step / 2),
+                              log_period=0.0)
+    out["half_step"] = {"time_step_s": chosen.time_step / 2, "distance_m": half.distance_m,
                         "fell": half.fell,
                         "relative_difference": abs(half.distance_m - trial.distance_m)
                         / max(abs(trial.distance_m), 1e-9)}
     progress("contact approximations and time steps ...")
     sweep = []
-    for approximation in ("lagged", "sap", "similar", "tamsi"):
+    for approximation in ("lagged", "sap", "similar"):  # TAMSI is deprecated in Drake 1.51
         for step in (0.001, 0.002, 0.004):
+            plant = dataclasses.replace(chosen, time_step=step,
+                                        contact_approximation=approximation)
             _, _, r = _closed_loop(genome, controller, duration=config.duration,
-                                   time_step=step, log_period=0.0,
-                                   contact_approximation=approximation)
+                                   plant=plant, log_period=0.0)
             sweep.append({"contact_approximation": approximation, "time_step_s": step,
+                          "sole_contacts": plant.sole_contacts,
                           "distance_m": r.distance_m, "fell": r.fell, "failed": r.failed,
                           "real_time_factor": r.real_time_factor,
                           "us_per_plant_step": r.wall_time_s / (r.sim_time_s / step) * 1e6
                           if r.sim_time_s > 0 else None})
     out["numerics_sweep"] = sweep
     progress("per-system breakdown ...")
-    out["breakdown"] = per_system_breakdown(runner, genome, min(config.duration, 10.0))
+    out["breakdown"] = per_system_breakdown(chosen_runner, genome, min(config.duration, 10.0))
     throughput = {}
     for workers in config.workers:
         progress(f"one early stage-1 generation, {workers} worker(s) ...")
@@ -271,5 +300,68 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
     out["study_stage1_projection_h"] = (STUDY_EVALUATIONS / throughput[top]["evaluations_per_s"]
                                         / 3600.0)
     out["study_stage1_projection_workers"] = top
+    progress("a multi-scenario generation, in full and raced ...")
+    out["racing"] = racing_generation(config, workers=top)
+    out["racing_wall_share"] = out["racing"]["wall_share"]
     return out
+
+
+# The multi-scenario fitness the racing is timed on: flat ground and +-5 deg from three
+# start speeds each (9 trials an individual), the product of the levels' scores (time x
+# distance credit: 0 for no headway), uphill first (most gaits make none there).
+RACING_LEVELS = (5.0, -5.0, 0.0)
+RACING_START_SPEEDS = (0.25, 0.3, 0.35)
+
+
+def racing_generation(config: BenchConfig, *, workers: int) -> dict:
+    """One generation of ``generation_size`` individuals on the multi-scenario fitness,
+    evaluated in full and then raced (each on a fresh cache and the same warm workers):
+    wall times, trials, and the share racing skipped. The population is stage 2's first:
+    the shipped stage-1 run's last population with random NM genes, when the repository
+    holds that run (``runs/stage1_periodic``); else random stage-1 genomes."""
+    from .resources import models_dir
+    seed_run = models_dir().parent / "runs" / "stage1_periodic"
+    from_dir = seed_run if (seed_run / "checkpoint.json").exists() else None
+    evo_config = EvolutionConfig(
+        stage="2" if from_dir else "1", population=config.generation_size, generations=1,
+        seed=config.seed, duration=config.duration, levels=list(RACING_LEVELS),
+        level_combine="product", start_speeds=list(RACING_START_SPEEDS))
+    evaluator = LocalEvaluator(workers)
+    scratch = tempfile.TemporaryDirectory(prefix="nmcpg_bench_racing_")
+    try:
+        warm = FitnessTask(genome=Genome().to_dict(), controller=evo_config.controller,
+                           stage=1, duration=0.1, levels=RACING_LEVELS)
+        evaluator.map([warm] * workers)  # each worker builds its diagrams first
+        row = {"population": config.generation_size, "workers": workers,
+               "levels_deg": list(RACING_LEVELS), "start_speeds": list(RACING_START_SPEEDS),
+               "population_from": str(from_dir.relative_to(models_dir().parent))
+               if from_dir else "random stage-1 genomes"}
+        for mode in ("full", "raced"):
+            evolution = Evolution(evo_config, out_dir=scratch.name, evaluator=evaluator,
+                                  from_dir=from_dir, race=mode == "raced")
+            rng = np.random.default_rng(config.seed)
+            population = evolution._initial_population(rng)
+            start = time.perf_counter()
+            if mode == "full":
+                fitness, _, evaluations = evolution._evaluate(population)
+                trials = evaluations * len(RACING_LEVELS) * len(RACING_START_SPEEDS)
+                row["full"] = {"wall_s": time.perf_counter() - start, "trials": trials,
+                               "best": float(fitness.max())}
+            else:
+                plan = evolution.selection_plan(rng, population)
+                values, exact, _, counts = evolution._race(population, plan)
+                row["raced"] = {"wall_s": time.perf_counter() - start,
+                                "trials": counts["trials"],
+                                "trials_skipped": counts["trials_skipped"],
+                                "individuals_exact": int(exact.sum()),
+                                "best": float(values.max())}
+    finally:
+        evaluator.close()
+        scratch.cleanup()
+    full, raced = row["full"], row["raced"]
+    row["wall_share"] = raced["wall_s"] / full["wall_s"]
+    row["skipped_share"] = raced["trials_skipped"] / max(full["trials"], 1)
+    row["trials_per_core_second"] = full["trials"] / (full["wall_s"] * workers)
+    row["same_best"] = raced["best"] == full["best"]
+    return row
 

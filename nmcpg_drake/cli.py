@@ -172,9 +172,6 @@ def _add_evolve(sub):
                         "monolithic baseline (required), or another stage-1 run (optional)")
     p.add_argument("--slope-deg", type=_real(0.0, 30.0, lo_open=True),
                    help="stage 2 / monolithic: walk +- this slope, deg (default 5, the study's)")
-    p.add_argument("--survival-exponent", type=_real(0.0, 100.0),
-                   help="> 0: each trial's distance times (time before the fall / duration) "
-                        "** this (ours); default 0: off")
     p.add_argument("--recurrence-scale", type=_real(0.0, 1e6),
                    help="> 0: each trial's distance divided by 1 + P / this, P the walk's "
                         "recurrence error (0: periodic; ours); default 0: off")
@@ -187,6 +184,14 @@ def _add_evolve(sub):
     p.add_argument("--graded-time-share", type=_share,
                    help="graded fitness: the part of the failed level's credit, [0, 1), that "
                         "lasting alone earns (default 0: time x distance)")
+    p.add_argument("--levels", type=_levels, metavar="DEG,DEG,...",
+                   help="the level fitness (ours): walk each slope, deg, 0 flat ground, "
+                        "from every start, each scoring time x distance credit "
+                        "(--pass-distance, --graded-time-share) in [0, 1]; evaluated by "
+                        "racing (only what selection needs)")
+    p.add_argument("--level-combine", choices=("sum", "product"),
+                   help="the level fitness: the levels' scores summed or multiplied "
+                        "(default product)")
     p.add_argument("--start-speeds", type=_speeds, metavar="V,V,...",
                    help="walk every trial from each of these initial speeds, m/s, the "
                         f"fitness their mean (ours; default: the one speed "
@@ -372,7 +377,9 @@ def resolve_genome(name_or_path: str):
     """A genome file path, or a shipped genome by name; returns the loaded GenomeFile."""
     from .model.genome import GenomeError, load_genome_named
     try:
-        return load_genome_named(name_or_path)
+        genome_file = load_genome_named(name_or_path)
+        genome_file.plant_config  # its numerics record is checked here, before any work
+        return genome_file
     except GenomeError as e:
         raise UsageError(str(e)) from None
 
@@ -395,7 +402,8 @@ def parse_segments(text: str) -> list[tuple[float, float]]:
 
 
 def _simulate(args):
-    from .model.biped import BASE_MOBILITIES, PlantConfig
+    import dataclasses
+    from .model.biped import BASE_MOBILITIES
     from .builder import ControllerConfig, CpgBipedDiagram
     from .model.terrain import TERRAIN_KINDS, TerrainConfig
     from .trial import PushConfig, TrialConfig, TrialRunner
@@ -429,7 +437,7 @@ def _simulate(args):
     built = CpgBipedDiagram(
         controller=genome_file.controller,
         terrain=terrain,
-        plant_config=PlantConfig(base=args.base),
+        plant_config=dataclasses.replace(genome_file.plant_config, base=args.base),
         controller_config=ControllerConfig(log_period=0.01 if args.log or args.gait else 0.0,
                                            fused=True),
         genome=genome_file.genome, meshcat=meshcat)
@@ -454,7 +462,9 @@ def _simulate(args):
         summary["gait"] = gait_metrics(result.logs, built)
     summary.update(genome=str(args.genome), controller=genome_file.controller,
                    terrain=args.terrain, slope_deg=args.slope_deg if args.terrain == "slope"
-                   else None, knockout=list(args.knockout), outputs=outputs)
+                   else None, knockout=list(args.knockout), outputs=outputs,
+                   initial_speed=args.initial_speed,
+                   numerics=genome_file.plant_config.numerics())
     if args.terrain == "compound":
         summary["segments"] = [list(segment) for segment in terrain.segments]
     if args.json:
@@ -511,6 +521,7 @@ def _demo(args):
         replay = kind == "compound"
         built = CpgBipedDiagram(controller=genome_file.controller,
                                 terrain=TerrainConfig(kind=kind, slope_deg=slope),
+                                plant_config=genome_file.plant_config,
                                 controller_config=ControllerConfig(log_period=0.01, fused=True),
                                 genome=genome_file.genome, meshcat=meshcat if replay else None)
         if replay:
@@ -639,6 +650,10 @@ def _bench(args):
         print(text)
         return
     trial = result["trial"]
+    print(f"chosen numerics     {result['chosen_numerics']} (reference "
+          f"{result['reference_numerics']})")
+    print(f"plant speed-up      x{result['plant_speedup_vs_reference']:.2f} against the "
+          f"reference (closed loop x{result['trial_speedup_vs_reference']:.2f})")
     print(f"bare plant          {result['bare_plant_us_per_step']:8.1f} us/step "
           f"({result['bare_plant_real_time_factor']:.1f}x real time)")
     print(f"closed loop         {result['closed_loop_us_per_step']:8.1f} us/step "
@@ -656,6 +671,10 @@ def _bench(args):
         print(f"parallel efficiency {100 * result['parallel_efficiency']:8.1f} %")
     print(f"study's stage 1     {result['study_stage1_projection_h']:8.2f} h projected "
           f"({result['study_stage1_projection_workers']} workers, early-generation rate)")
+    racing = result["racing"]
+    print(f"racing              {100 * racing['wall_share']:8.1f} % of the full generation's "
+          f"wall time, {100 * racing['skipped_share']:.1f} % of its trials skipped; "
+          f"{racing['trials_per_core_second']:.2f} trials per core-second in full")
     for name, fraction in result["breakdown"]["fraction"].items():
         print(f"  {name:<48} {100 * fraction:5.1f} %")
     for row in result["numerics_sweep"]:
@@ -710,6 +729,7 @@ def _analyze_limit_cycle(args):
     genome_file = resolve_genome(args.genome)
     try:
         result = analyze(genome_file.genome, controller=genome_file.controller,
+                         plant_config=genome_file.plant_config,
                          foot=args.foot, clearance=args.clearance,
                          settle_time=args.settle_time,
                          iterations=args.iterations, newton_steps=args.newton_steps,
@@ -723,6 +743,7 @@ def _analyze_limit_cycle(args):
         from .plots import plot_limit_cycle
         from .trial import TrialConfig, TrialRunner
         built = CpgBipedDiagram(controller=genome_file.controller,
+                                plant_config=genome_file.plant_config,
                                 controller_config=ControllerConfig(log_period=0.005, fused=True))
         logs = TrialRunner(built).run(genome_file.genome,
                                       TrialConfig(duration=args.settle_time)).logs

@@ -27,15 +27,18 @@ def load(name_or_path: str):
 
 
 def walk(genome_file, *, terrain: TerrainConfig, duration: float, push: PushConfig = None,
-         knockout=(), log_period: float = 0.01, meshcat=None):
-    """(built diagram, TrialResult) of one logged walk."""
+         knockout=(), log_period: float = 0.01, meshcat=None,
+         initial_speed: float = TrialConfig().forward_velocity):
+    """(built diagram, TrialResult) of one logged walk, on the numerics the genome was
+    evolved on."""
     built = CpgBipedDiagram(controller=genome_file.controller, terrain=terrain,
+                            plant_config=genome_file.plant_config,
                             controller_config=ControllerConfig(log_period=log_period, fused=True),
                             genome=genome_file.genome, meshcat=meshcat)
     if meshcat is not None:
         built.visualizer.StartRecording(False)
     result = TrialRunner(built).run(genome_file.genome, TrialConfig(
-        duration=duration, push=push, knockout=list(knockout)))
+        duration=duration, push=push, knockout=list(knockout), forward_velocity=initial_speed))
     if meshcat is not None:
         built.visualizer.StopRecording()
         built.visualizer.PublishRecording()

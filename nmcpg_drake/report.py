@@ -81,6 +81,32 @@ CAPTIONS = {
 }
 
 
+START_SPEEDS = (0.25, 0.275, 0.30, 0.325, 0.35)  # m/s, the starts walked (evolution: 0.30)
+START_TERRAINS = {"stage1": ("flat",), "stage2": ("flat", "+5 deg", "-5 deg"),
+                  "monolithic": ("flat", "+5 deg", "-5 deg")}
+
+
+def start_table(*, duration: float) -> list:
+    """Each shipped genome on its terrains from each of START_SPEEDS: does a walk hold from
+    starts evolution never used?"""
+    from .experiments import shipped, walk
+    from .model.terrain import TerrainConfig
+    terrains = {"flat": TerrainConfig(kind="flat"),
+                "+5 deg": TerrainConfig(kind="slope", slope_deg=5.0),
+                "-5 deg": TerrainConfig(kind="slope", slope_deg=-5.0)}
+    rows = []
+    for name, labels in START_TERRAINS.items():
+        genome_file = shipped(name)
+        for label in labels:
+            for speed in START_SPEEDS:
+                _, result = walk(genome_file, terrain=terrains[label], duration=duration,
+                                 log_period=0.0, initial_speed=speed)
+                rows.append({"genome": name, "terrain": label, "initial_speed_mps": speed,
+                             "distance_m": result.distance_m, "fell": result.fell,
+                             "fall_time_s": result.fall_time_s})
+    return rows
+
+
 def _img(path: Path) -> str:
     data = base64.b64encode(path.read_bytes()).decode()
     caption = CAPTIONS.get(path.name, path.name)
@@ -134,6 +160,10 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
     start = time.perf_counter()
     distances = distance_table(duration=4.0 if quick else 30.0)
     timings["distance_table"] = time.perf_counter() - start
+    progress("report: start speeds ...")
+    start = time.perf_counter()
+    starts = start_table(duration=4.0 if quick else 30.0)
+    timings["start_table"] = time.perf_counter() - start
     groups = comparison_groups()
     if groups:
         plot_histories(groups, out / "comparison.png", title="neuromodulated vs monolithic")
@@ -151,6 +181,10 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
                         "seed", "fitness", "commit", "command"]))
     sections.append("<h2>Distance walked in 30 s</h2>" + _table(
         distances, ["genome", "terrain", "distance_m", "fell", "fall_time_s"]))
+    sections.append("<h2>Walks from other starts</h2><p>Each genome from initial speeds "
+                    "evolution never used (it used 0.30 m/s).</p>" + _table(
+                        starts, ["genome", "terrain", "initial_speed_mps", "distance_m", "fell",
+                                 "fall_time_s"]))
     flat = results["flat_gait"]
     sections.append("<h2>1. Stage-1 gait on flat ground</h2>"
                     f"<p>{flat['distance_m']:.2f} m, fell: {flat['fell']}</p>"
@@ -235,6 +269,7 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
     index = out / "index.html"
     index.write_text(page)
     (out / "report.json").write_text(json.dumps(
-        {"results": results, "distances": distances, "timings": timings}, indent=2,
+        {"results": results, "distances": distances, "starts": starts, "timings": timings},
+        indent=2,
         default=float))
     return index

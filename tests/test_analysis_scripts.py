@@ -147,10 +147,9 @@ def test_modulation_reach_holds_the_weights_of_a_stage2_genome(tmp_path):
                and r["w_flex"] == pytest.approx(w_d["flex"]))
     genome_file = shipped("stage2_graded")
     terrain = slope_terrain(2.0)
-    knocked = trial_runner(genome_file.controller, terrain).run(
-        genome_file.genome, TrialConfig(duration=4.0, knockout=[1, 2, 3, 4]))
-    intact = trial_runner(genome_file.controller, terrain).run(
-        genome_file.genome, TrialConfig(duration=4.0))
+    runner = trial_runner(genome_file.controller, terrain, genome_file.plant_config)
+    knocked = runner.run(genome_file.genome, TrialConfig(duration=4.0, knockout=[1, 2, 3, 4]))
+    intact = runner.run(genome_file.genome, TrialConfig(duration=4.0))
     assert own["distance_m"] == pytest.approx(knocked.distance_m, abs=1e-9)
     assert own["time_s"] == pytest.approx(knocked.sim_time_s)
     assert knocked.distance_m != pytest.approx(intact.distance_m, abs=1e-3)

@@ -41,6 +41,10 @@ def _scratch(tmp_path):
     document["parameters"]["tau_r"] = 9.0
     files["out_of_range"] = tmp_path / "range.json"
     files["out_of_range"].write_text(json.dumps(document))
+    document = json.loads(genome_path("example").read_text())
+    document["metadata"]["numerics"] = {"plant_time_step_s": "fast"}
+    files["bad_numerics"] = tmp_path / "numerics.json"
+    files["bad_numerics"].write_text(json.dumps(document))
     files["folder"] = tmp_path / "folder"
     files["folder"].mkdir()
     return files
@@ -83,6 +87,7 @@ CASES = [
     ("simulate-segments-not-compound", ["simulate", "stage1", "--segments", "4:0"],
      "--segments needs --terrain compound"),
     ("simulate-gene-out-of-range", ["simulate", "{out_of_range}"], "out of range"),
+    ("simulate-bad-numerics", ["simulate", "{bad_numerics}"], "bad numerics"),
     ("simulate-meshcat-into-file", ["simulate", "stage1", "--meshcat-html",
                                     "{a_file}/replay.html"], "does not exist"),
     ("simulate-log-is-a-folder", ["simulate", "stage1", "--log", "{folder}"], "is a folder"),

@@ -265,7 +265,24 @@ def test_bench_json(tmp_path):
     assert set(result["generation"]) == {"1", "2"} and 0 < result["parallel_efficiency"]
     rate = result["generation"]["2"]["evaluations_per_s"]
     assert result["study_stage1_projection_h"] == pytest.approx(20000 / rate / 3600)
+    from nmcpg_drake.model.biped import REFERENCE_PLANT, PlantConfig
+    chosen = PlantConfig()
+    assert result["chosen_numerics"] == chosen.numerics()
+    assert result["reference_numerics"] == REFERENCE_PLANT.numerics()
     assert result["bare_plant_real_time_factor"] == pytest.approx(
-        0.002 / (result["bare_plant_us_per_step"] * 1e-6))
-    assert len(result["numerics_sweep"]) == 12
+        chosen.time_step / (result["bare_plant_us_per_step"] * 1e-6))
+    for label in ("reference", "chosen"):  # each replay ends where its closed loop ended
+        row = result[label]
+        assert row["bare_plant_replay_x_m"] == pytest.approx(row["closed_loop_x_m"], abs=1e-6)
+    assert result["plant_speedup_vs_reference"] == pytest.approx(
+        result["reference"]["bare_plant_us_per_step"] / REFERENCE_PLANT.time_step
+        / (result["chosen"]["bare_plant_us_per_step"] / chosen.time_step))
+    assert result["half_step"]["time_step_s"] == chosen.time_step / 2
+    assert len(result["numerics_sweep"]) == 9
+    assert all(r["contact_approximation"] != "tamsi" for r in result["numerics_sweep"])
+    racing = result["racing"]
+    assert racing["same_best"] and racing["population"] == 4
+    assert racing["raced"]["trials"] + racing["raced"]["trials_skipped"] == \
+        racing["full"]["trials"] == 4 * 9
+    assert result["racing_wall_share"] == racing["wall_share"] > 0
     assert abs(sum(result["breakdown"]["fraction"].values()) - 1.0) < 0.05

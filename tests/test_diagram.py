@@ -148,7 +148,7 @@ def test_hip_default_weights_replace_the_genomes(example_genome):
 
 
 def test_bad_trial_config_raises(runner, example_genome):
-    with pytest.raises(ValueError, match="duration must be > 0"):
+    with pytest.raises(ValueError, match=r"duration must be in \(0, 600\] s"):
         runner.run(example_genome, TrialConfig(duration=-1.0))
     with pytest.raises(ValueError, match="push window"):
         runner.run(example_genome, TrialConfig(push=PushConfig(force=1, start=2, end=1)))
@@ -177,7 +177,8 @@ def test_failed_simulation_is_a_failure_not_a_distance(genome_file, reason):
     path = root / genome_file
     genome = load_genome_named(str(path) if path.exists() else genome_file).genome
     built = CpgBipedDiagram(plant_config=PlantConfig(time_step=0.004,
-                                                     contact_approximation="tamsi"),
+                                                     contact_approximation="tamsi",
+                                                     sole_contacts="corners"),
                             controller_config=ControllerConfig(log_period=0.0))
     result = TrialRunner(built).run(genome, TrialConfig(duration=5.0))
     assert result.failed and reason in result.failure_reason

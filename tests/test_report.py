@@ -53,3 +53,5 @@ def test_report_loads_in_a_browser(tmp_path):
     assert {"flat_gait", "slope_gait", "compound_course", "knockout",
             "push_recovery"} <= set(report["results"])
     assert len(report["distances"]) == 12  # 3 genomes x 4 terrains
+    assert len(report["starts"]) == 7 * 5  # stage1 flat, the others on 3 terrains; 5 speeds
+    assert {r["initial_speed_mps"] for r in report["starts"]} == {0.25, 0.275, 0.3, 0.325, 0.35}

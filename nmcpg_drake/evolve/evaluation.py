@@ -114,7 +114,6 @@ class FitnessTask:
     duration: float  # s, trial length, > 0
     fall_pitch: float = 0.0  # rad, torso beyond this from the vertical is a fall; 0: off
     recurrence_scale: float = 0.0  # 1, >= 0; 0: off (the study's fitness)
-    survival_exponent: float = 0.0  # 1, >= 0; 0: off (the study's fitness)
     slope_deg: float = STAGE_SLOPE_DEG  # deg, stages 2 and monolithic walk +- this
     include_flat: bool = False  # stages 2 and monolithic: flat ground is a trial too
     graded_step_deg: float = 0.0  # deg, > 0: the graded fitness over graded_terrains
@@ -127,6 +126,19 @@ class FitnessTask:
     levels: tuple = ()  # deg, each in [-30, 30], 0 flat ground: the level-sum fitness (ours),
     #                     the sum of every level's trial_score, all walked; (): off
     level_combine: str = "sum"  # "sum" or "product" of the levels' trial_scores
+    only: tuple = ()  # level fitness only: walk just these scenarios, (start index,
+    #                   level index) pairs, and return their trials (racing.py); (): all
+
+    @property
+    def speeds(self) -> tuple:
+        """The start speeds, m/s (the one default speed when none are given)."""
+        return tuple(map(float, self.start_speeds or (TrialConfig().forward_velocity,)))
+
+    @property
+    def scenarios(self) -> tuple:
+        """Every (start index, terrain index) pair the fitness walks, in canonical order."""
+        return tuple((s, k) for s in range(len(self.speeds))
+                     for k in range(len(self.terrains)))
 
     @property
     def terrains(self) -> tuple:
@@ -142,14 +154,19 @@ LEVEL_COMBINES = {"sum": sum, "product": math.prod}  # FitnessTask.level_combine
 _RUNNERS: dict = {}  # per process: (controller, terrain key) -> TrialRunner
 
 
-def trial_runner(controller: str, terrain: TerrainConfig) -> TrialRunner:
-    """This process's runner of unlogged trials (fused controller) on ``terrain``, built on
-    first use and reused: fitness evaluation and the analysis sweeps run through it."""
+def trial_runner(controller: str, terrain: TerrainConfig, plant=None) -> TrialRunner:
+    """This process's runner of unlogged trials (fused controller) on ``terrain`` with the
+    ``plant`` numerics (a ``PlantConfig``; default: the current defaults, what evolution
+    runs on), built on first use and reused: fitness evaluation and the analysis sweeps
+    run through it."""
     from ..builder import ControllerConfig, CpgBipedDiagram
+    from ..model.biped import PlantConfig
+    plant = plant or PlantConfig()
     key = (controller, terrain.kind, terrain.slope_deg,
-           tuple(tuple(segment) for segment in terrain.segments), terrain.friction)
+           tuple(tuple(segment) for segment in terrain.segments), terrain.friction,
+           tuple(dataclasses.astuple(plant)))
     if key not in _RUNNERS:
-        built = CpgBipedDiagram(controller=controller, terrain=terrain,
+        built = CpgBipedDiagram(controller=controller, terrain=terrain, plant_config=plant,
                                 controller_config=ControllerConfig(log_period=0.0, fused=True))
         _RUNNERS[key] = TrialRunner(built)
     return _RUNNERS[key]
@@ -159,7 +176,6 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
     """Fitness of one individual: the product of its (non-negative) trial distances, each
     times 1 / (1 + P / recurrence_scale) when the task gives a recurrence_scale > 0 (P the
     trial's ``recurrence``: 0 for a periodic walk, 1 for a fall), and times
-    (time walked / duration) ** survival_exponent when that is > 0.
 
     With ``graded_step_deg`` > 0 it is instead the :func:`graded_fitness` of the levels
     of :func:`graded_terrains`, walked in order until the first one not passed.
@@ -175,13 +191,81 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
     With ``start_speeds`` each speed is a start of its own: the trials above are walked
     from each, and the fitness is the mean of the starts' fitnesses (details: every trial,
     with its ``start_speed``, and ``start_fitness``)."""
-    speeds = task.start_speeds or (TrialConfig().forward_velocity,)
+    if task.levels:
+        keys = task.only or task.scenarios
+        trials = {key: _level_trial(task, key) for key in keys}
+        if task.only:
+            return float("nan"), {"scenarios": [list(key) for key in keys],
+                                  "trials": [trials[key] for key in keys]}
+        return level_fitness(task, trials)
+    if task.only:
+        raise ValueError("FitnessTask.only applies to the level fitness (levels) only")
     details = {"trials": [], "start_fitness": []}
-    for speed in map(float, speeds):
+    for speed in task.speeds:
         fitness, trials = _evaluate_start(task, speed)
         details["start_fitness"].append(fitness)
         details["trials"] += [dict(trial, start_speed=speed) for trial in trials]
     return float(np.mean(details["start_fitness"])), details
+
+
+def _level_trial(task: FitnessTask, key) -> dict:
+    """The trial of one scenario of a level fitness: start ``key[0]``, level ``key[1]``."""
+    start, level = key
+    speed, terrain = task.speeds[start], task.terrains[level]
+    try:
+        result = trial_runner(task.controller, terrain).run(Genome(**task.genome), TrialConfig(
+            duration=task.duration, fall_pitch=task.fall_pitch, forward_velocity=speed))
+    except Exception as e:  # one bad individual never stops a run
+        return {"terrain": terrain.kind, "failed": True, "start_speed": speed,
+                "failure_reason": f"{type(e).__name__}: {e}"}
+    return dict(result.summary(), terrain=f"{terrain.kind} {terrain.slope_deg:+g}",
+                start_speed=speed)
+
+
+def level_score(task: FitnessTask, trial: dict) -> float:
+    """A level trial's score in [0, 1] (:func:`trial_score`; 0 for a failed simulation)."""
+    if trial.get("failed"):
+        return 0.0
+    return trial_score(trial["distance_m"], trial["sim_time_s"], task.duration,
+                       task.pass_distance, task.graded_time_share)
+
+
+def level_start_values(task: FitnessTask, trials: dict) -> tuple[list, list]:
+    """Per start, the lowest and highest fitness its levels can still give, from the
+    ``trials`` walked so far ((start, level) -> trial): every unwalked level counted at
+    score 0 (low) and 1 (high). A start whose levels are all walked, or (product) one
+    with a level that scored 0, has both equal to its fitness."""
+    combine = LEVEL_COMBINES[task.level_combine]
+    lows, highs = [], []
+    for s in range(len(task.speeds)):
+        scores = [level_score(task, trials[(s, k)]) for k in range(len(task.terrains))
+                  if (s, k) in trials]
+        unwalked = len(task.terrains) - len(scores)
+        known = combine(scores)
+        if unwalked == 0 or (task.level_combine == "product" and 0.0 in scores):
+            lows.append(float(known))
+            highs.append(float(known))
+        elif task.level_combine == "sum":
+            lows.append(float(known))
+            highs.append(float(known + unwalked))
+        else:
+            lows.append(0.0)
+            highs.append(float(known))
+    return lows, highs
+
+
+def level_fitness(task: FitnessTask, trials: dict) -> tuple[float, dict]:
+    """(fitness, details) of a level fitness from its scenarios' trials ((start, level) ->
+    trial): each start's levels combined (sum or product of :func:`level_score`), the
+    fitness the mean over starts. Exact once :func:`level_start_values` agree (every
+    scenario walked, or a product's zero); the one computation full evaluation and
+    racing share."""
+    lows, highs = level_start_values(task, trials)
+    if lows != highs:
+        raise ValueError("the level fitness is not yet decided by these trials")
+    details = {"trials": [trials[key] for key in task.scenarios if key in trials],
+               "start_fitness": lows}
+    return float(np.mean(lows)), details
 
 
 def _evaluate_start(task: FitnessTask, speed: float) -> tuple[float, list]:
@@ -189,8 +273,7 @@ def _evaluate_start(task: FitnessTask, speed: float) -> tuple[float, list]:
     fitness = 1.0
     trials = []
     duration = task.duration
-    graded = task.graded_step_deg > 0 and not task.levels
-    level_sum = bool(task.levels)
+    graded = task.graded_step_deg > 0
     for terrain in task.terrains:
         try:
             genome = Genome(**task.genome)
@@ -201,8 +284,6 @@ def _evaluate_start(task: FitnessTask, speed: float) -> tuple[float, list]:
                            "failure_reason": f"{type(e).__name__}: {e}"})
             if graded:
                 break
-            if level_sum:
-                continue
             return 0.0, trials
         summary = result.summary()
         summary["terrain"] = f"{terrain.kind} {terrain.slope_deg:+g}"
@@ -211,21 +292,12 @@ def _evaluate_start(task: FitnessTask, speed: float) -> tuple[float, list]:
             if not level_passed(summary, task.pass_distance):
                 break
             continue
-        if level_sum:
-            continue
         fitness *= max(0.0, result.distance_m) if not result.failed else 0.0
         if task.recurrence_scale > 0:
             fitness /= 1.0 + result.recurrence / task.recurrence_scale
-        if task.survival_exponent > 0:
-            fitness *= min(1.0, result.sim_time_s / duration) ** task.survival_exponent
     if graded:
         fitness = graded_fitness(trials, duration=duration, pass_distance=task.pass_distance,
                                  time_share=task.graded_time_share)
-    if level_sum:
-        scores = [0.0 if trial.get("failed") else trial_score(
-            trial["distance_m"], trial["sim_time_s"], duration, task.pass_distance,
-            task.graded_time_share) for trial in trials]
-        fitness = LEVEL_COMBINES[task.level_combine](scores)
     return float(fitness), trials
 
 

@@ -40,6 +40,7 @@ from pathlib import Path
 import numpy as np
 
 from .evaluation import FitnessTask
+from .racing import race
 from ..model.genome import (BITS_PER_GENE, Genome, atomic_write_text, chromosome_length, decode,
                      save_genome, stage_genes)
 
@@ -48,6 +49,9 @@ CHECKPOINT_NAME = "checkpoint.json"
 HISTORY_NAME = "history.csv"
 CHAMPION_NAME = "champion.json"
 HISTORY_FIELDS = ("generation", "best", "mean", "std", "wall_time_s", "evaluations")
+# A raced run's history also counts its trials: walked, and skipped by racing. Its mean
+# and std are then over each individual's value, exact or (undecided) an upper bound.
+RACING_FIELDS = ("trials", "trials_skipped")
 
 
 @dataclasses.dataclass(kw_only=True)
@@ -75,9 +79,6 @@ class EvolutionConfig:
     #                 ours, for a walk that is a limit cycle); 0: off, the study's fitness
     slope_deg: float = 5.0  # deg, (0, 30]: stage 2 and monolithic walk +- this (the study:
     #                         5; a gentler one is ours, a step of a curriculum)
-    survival_exponent: float = 0.0  # 1, >= 0; > 0: each trial's distance is multiplied by
-    #                 (time before the fall / duration) ** survival_exponent (ours: a fast
-    #                 fall scores less than a walk); 0: off, the study's fitness
     include_flat: bool = False  # stage 2 / monolithic: flat ground is a third trial of the
     #                             fitness, D_flat x D_up x D_down (ours: keep the flat gait)
     graded_step_deg: float = 0.0  # deg, [0, slope_deg]; > 0: stage 2 / monolithic use the
@@ -89,6 +90,12 @@ class EvolutionConfig:
     graded_time_share: float = 0.0  # 1, [0, 1): graded fitness: the part of the failed
     #                 level's credit that lasting alone earns, (t / duration) x (share +
     #                 (1 - share) x distance / pass_distance); 0: time x distance
+    levels: list[float] = dataclasses.field(default_factory=list)  # deg, each in [-30,
+    #                 30], 0 flat ground: the level fitness (ours, as nmcpg refine's): every
+    #                 level walked from every start, each scoring trial_score (pass_distance,
+    #                 graded_time_share) in [0, 1], combined by level_combine per start, the
+    #                 mean over starts; evaluated by racing (racing.py); []: off
+    level_combine: str = "product"  # "sum" or "product" of the levels' scores
     start_speeds: list[float] = dataclasses.field(default_factory=list)  # m/s, each in
     #                 [0, 2]: every trial is walked from each of these initial speeds and
     #                 the fitness is the mean over them (ours: a walk that passes by the
@@ -125,15 +132,13 @@ class EvolutionConfig:
             raise ValueError(f"recurrence_scale must be >= 0, got {self.recurrence_scale}")
         if not 0 < self.slope_deg <= 30:
             raise ValueError(f"slope_deg must be in (0, 30], got {self.slope_deg}")
-        if not self.survival_exponent >= 0:
-            raise ValueError(f"survival_exponent must be >= 0, got {self.survival_exponent}")
         if not 0 <= self.graded_step_deg <= self.slope_deg:
             raise ValueError(f"graded_step_deg must be in [0, slope_deg = {self.slope_deg}], "
                              f"got {self.graded_step_deg}")
         if self.graded_step_deg > 0:
             if self.stage == "1":
                 raise ValueError("graded_step_deg applies to stage 2 and monolithic runs only")
-            for name in ("include_flat", "survival_exponent", "recurrence_scale"):
+            for name in ("include_flat", "recurrence_scale"):
                 if getattr(self, name):
                     raise ValueError(f"the graded fitness (graded_step_deg > 0) has its own "
                                      f"terms: {name} must be off")
@@ -142,9 +147,19 @@ class EvolutionConfig:
         if not 0 <= self.graded_time_share < 1:
             raise ValueError(f"graded_time_share must be in [0, 1), got "
                              f"{self.graded_time_share}")
-        if self.graded_time_share and not self.graded_step_deg > 0:
-            raise ValueError("graded_time_share applies to the graded fitness only "
-                             "(graded_step_deg > 0)")
+        if self.graded_time_share and not (self.graded_step_deg > 0 or self.levels):
+            raise ValueError("graded_time_share applies to the graded and level fitnesses "
+                             "only (graded_step_deg > 0 or levels)")
+        if self.level_combine not in ("sum", "product"):
+            raise ValueError(f"level_combine must be sum or product, got "
+                             f"{self.level_combine!r}")
+        if self.levels:
+            if not all(math.isfinite(d) and -30 <= d <= 30 for d in self.levels):
+                raise ValueError(f"levels must each be in [-30, 30] deg, got {self.levels}")
+            for name in ("graded_step_deg", "include_flat", "recurrence_scale"):
+                if getattr(self, name):
+                    raise ValueError(f"the level fitness (levels) has its own terms: {name} "
+                                     f"must be off")
         if not all(math.isfinite(v) and 0 <= v <= 2 for v in self.start_speeds):
             raise ValueError(f"start_speeds must each be in [0, 2] m/s, got "
                              f"{list(self.start_speeds)}")
@@ -162,7 +177,7 @@ class Evolution:
     """Runs (or resumes) one evolution into an output folder."""
 
     def __init__(self, config: EvolutionConfig, *, out_dir, evaluator, from_dir=None,
-                 command: str = ""):
+                 command: str = "", race: bool = True):
         config.validate()
         self.config = config
         self.out_dir = Path(out_dir)
@@ -190,6 +205,10 @@ class Evolution:
             raise ValueError(f"stage {config.stage} starts from a stage-1 run: give from_dir")
         self._cache: dict[bytes, tuple[float, dict]] = {}
         self._commits = [_git_commit()]  # the code a run started (and each resume) with
+        # The level fitness is raced (racing.py); race=False evaluates every individual in
+        # full (the same choices, by construction: tests compare the two).
+        self.racing = bool(config.levels) and race
+        self.selections: list = []  # per generation made: its elites' and parents' indices
 
     # ------------------------------------------------------------------ genomes
     def genome(self, bits) -> Genome:
@@ -217,17 +236,23 @@ class Evolution:
         return np.concatenate([base, evolved], axis=1)
 
     # --------------------------------------------------------------- operators
-    def _tournament(self, rng, fitness) -> int:
+    def _tournament(self, rng, fitness, record=None) -> int:
         picks = rng.integers(0, len(fitness), size=self.config.tournament)
+        if record is not None:
+            record.append([int(i) for i in picks])
         return int(min(picks, key=lambda i: (-fitness[i], i)))
 
-    def _next_generation(self, rng, population, fitness) -> np.ndarray:
+    def _next_generation(self, rng, population, fitness, record=None) -> np.ndarray:
+        """The next population; ``record`` (a list) receives each tournament's picks."""
         cfg = self.config
         order = np.argsort(-fitness, kind="stable")
         children = [population[i].copy() for i in order[:cfg.elite]]
+        parents = []
         while len(children) < cfg.population:
-            a = population[self._tournament(rng, fitness)].copy()
-            b = population[self._tournament(rng, fitness)].copy()
+            a_i = self._tournament(rng, fitness, record)
+            b_i = self._tournament(rng, fitness, record)
+            parents += [a_i, b_i]
+            a, b = population[a_i].copy(), population[b_i].copy()
             if rng.random() < cfg.crossover_rate:
                 lo, hi = sorted(rng.integers(self.mutable_start, self.length + 1, size=2))
                 a[lo:hi], b[lo:hi] = b[lo:hi].copy(), a[lo:hi].copy()
@@ -237,27 +262,60 @@ class Evolution:
                         child[rng.integers(start, stop)] ^= 1
                 if len(children) < cfg.population:
                     children.append(child)
+        if record is None:
+            self.selections.append({"elites": [int(i) for i in order[:cfg.elite]],
+                                    "parents": parents})
         return np.array(children, dtype=np.uint8)
 
     # -------------------------------------------------------------- evaluation
-    def _evaluate(self, population) -> tuple[np.ndarray, list, int]:
-        """(fitness, details, fresh simulations) of a population."""
+    def _task(self, ind) -> FitnessTask:
         cfg = self.config
+        return FitnessTask(
+            genome=self.genome(ind).to_dict(), controller=cfg.controller,
+            stage=cfg.stage_key, duration=cfg.duration,
+            fall_pitch=math.radians(cfg.fall_pitch_deg),
+            recurrence_scale=cfg.recurrence_scale, slope_deg=cfg.slope_deg,
+            include_flat=cfg.include_flat, graded_step_deg=cfg.graded_step_deg,
+            pass_distance=cfg.pass_distance, graded_time_share=cfg.graded_time_share,
+            start_speeds=tuple(cfg.start_speeds), levels=tuple(cfg.levels),
+            level_combine=cfg.level_combine)
 
-        def task(ind) -> FitnessTask:
-            return FitnessTask(
-                genome=self.genome(ind).to_dict(), controller=cfg.controller,
-                stage=cfg.stage_key, duration=cfg.duration,
-                fall_pitch=math.radians(cfg.fall_pitch_deg),
-                recurrence_scale=cfg.recurrence_scale,
-                survival_exponent=cfg.survival_exponent, slope_deg=cfg.slope_deg,
-                include_flat=cfg.include_flat, graded_step_deg=cfg.graded_step_deg,
-                pass_distance=cfg.pass_distance,
-                graded_time_share=cfg.graded_time_share,
-                start_speeds=tuple(cfg.start_speeds))
-
+    def _evaluate(self, population) -> tuple[np.ndarray, list, int]:
+        """(fitness, details, fresh simulations) of a population, every individual in
+        full."""
         return evaluate_cached(self.evaluator, self._cache,
-                               [bytes(ind) for ind in population], population, task)
+                               [bytes(ind) for ind in population], population, self._task)
+
+    def selection_plan(self, rng, population) -> list:
+        """The individuals each tournament of the next generation compares: drawn on a
+        copy of ``rng`` (its draws do not depend on fitness), ``rng`` left unchanged."""
+        scratch = np.random.default_rng()
+        scratch.bit_generator.state = rng.bit_generator.state
+        picks = []
+        self._next_generation(scratch, population, np.zeros(len(population)), record=picks)
+        return picks
+
+    def _race(self, population, tournaments) -> tuple[np.ndarray, np.ndarray, list, dict]:
+        """(values, exact, details, counts) of a population by racing: the elites' and
+        ``tournaments``' choices decided, on each distinct individual once."""
+        keys = [bytes(ind) for ind in population]
+        unique = list(dict.fromkeys(keys))
+        where = {key: u for u, key in enumerate(unique)}
+        inds = {key: ind for key, ind in zip(keys, population)}
+        known = {where[key]: self._cache[key] for key in unique if key in self._cache}
+        result = race(self.evaluator, [self._task(inds[key]) for key in unique],
+                      tournaments=[[where[keys[i]] for i in members]
+                                   for members in tournaments],
+                      elite=self.config.elite, known=known)
+        for u, key in enumerate(unique):
+            if result.exact[u] and key not in self._cache:
+                self._cache[key] = (float(result.values[u]), result.details[u])
+        index = [where[key] for key in keys]
+        counts = {"evaluations": int(sum(1 for u in range(len(unique))
+                                         if u not in known and result.exact[u])),
+                  "trials": result.trials, "trials_skipped": result.trials_full - result.trials}
+        return (result.values[index], result.exact[index],
+                [result.details[u] for u in index], counts)
 
     # --------------------------------------------------------------------- run
     def run(self, *, resume: bool = False, progress: bool = True) -> dict:
@@ -272,9 +330,12 @@ class Evolution:
             best = state["best"]
             generation = state["generation"]
             self._commits = state.get("commits", []) + self._commits
-            # Fitness is deterministic: the last population's scores seed the cache.
-            for ind, value in zip(population, fitness):
-                self._cache.setdefault(bytes(ind), (float(value), {}))
+            # Fitness is deterministic: the last population's exact scores seed the cache
+            # (a raced one's undecided values are upper bounds, not scores).
+            exact = state.get("exact", [True] * len(fitness))
+            for ind, value, is_exact in zip(population, fitness, exact):
+                if is_exact:
+                    self._cache.setdefault(bytes(ind), (float(value), {}))
         else:
             rng = np.random.default_rng(cfg.seed)
             population = self._initial_population(rng)
@@ -287,7 +348,16 @@ class Evolution:
                 if generation > 0:
                     population = self._next_generation(rng, population, fitness)
                 start = time.perf_counter()
-                fitness, details, evaluations = self._evaluate(population)
+                counts = {}
+                if self.racing:
+                    # The next generation's tournaments, even after the last generation:
+                    # a resume may extend the run.
+                    plan = self.selection_plan(rng, population)
+                    fitness, exact, details, counts = self._race(population, plan)
+                    evaluations = counts.pop("evaluations")
+                else:
+                    fitness, details, evaluations = self._evaluate(population)
+                    exact = np.ones(len(population), dtype=bool)
                 wall = time.perf_counter() - start
                 i = int(np.argmax(fitness))
                 if best is None or fitness[i] > best["fitness"]:
@@ -295,8 +365,9 @@ class Evolution:
                             "bits": _bits_to_str(population[i]), "details": details[i]}
                 history.append({"generation": generation, "best": float(fitness.max()),
                                 "mean": float(fitness.mean()), "std": float(fitness.std()),
-                                "wall_time_s": round(wall, 3), "evaluations": evaluations})
-                self._write(generation, population, fitness, rng, history, best)
+                                "wall_time_s": round(wall, 3), "evaluations": evaluations,
+                                **counts})
+                self._write(generation, population, fitness, rng, history, best, exact)
                 if bar is not None:
                     bar.set_postfix(best=f"{fitness.max():.3g}", mean=f"{fitness.mean():.3g}",
                                     evals_per_s=f"{evaluations / max(wall, 1e-9):.2f}")
@@ -306,14 +377,16 @@ class Evolution:
                 bar.close()
         return {"best": best, "history": history}
 
-    def _write(self, generation, population, fitness, rng, history, best) -> None:
+    def _write(self, generation, population, fitness, rng, history, best, exact) -> None:
         state = {"config": dataclasses.asdict(self.config), "generation": generation,
                  "population": [_bits_to_str(ind) for ind in population],
-                 "fitness": [float(f) for f in fitness], "rng_state": rng.bit_generator.state,
+                 "fitness": [float(f) for f in fitness],
+                 "exact": [bool(e) for e in exact], "rng_state": rng.bit_generator.state,
                  "history": history, "best": best, "commits": self._commits,
                  "from_dir": str(self.from_dir) if self.from_dir else None}
         atomic_write_text(self.out_dir / CHECKPOINT_NAME, json.dumps(state))
-        write_history(self.out_dir, history, HISTORY_FIELDS)
+        write_history(self.out_dir, history,
+                      HISTORY_FIELDS + (RACING_FIELDS if self.racing else ()))
         cfg = self.config
         metadata = {"command": self.command, "stage": cfg.stage, "seed": cfg.seed,
                     "population": cfg.population, "generations": cfg.generations,
@@ -334,9 +407,8 @@ def _numerics() -> dict:
     """The trial numerics evaluation runs with (its diagram's defaults)."""
     from ..model.biped import PlantConfig
     from ..builder import ControllerConfig
-    plant, controller = PlantConfig(), ControllerConfig()
-    return {"plant_time_step_s": plant.time_step,
-            "contact_approximation": plant.contact_approximation,
+    controller = ControllerConfig()
+    return {**PlantConfig().numerics(),
             "control_period_s": controller.control_period,
             "cpg_substeps": controller.cpg_substeps}
 
@@ -356,12 +428,18 @@ def evaluate_cached(evaluator, cache: dict, keys, items, task
     return np.array([r[0] for r in results]), [r[1] for r in results], len(todo)
 
 
+# Options that no kept run used, retired, with the value that meant "off": a checkpoint
+# that holds one at that value resumes; one that used it does not.
+RETIRED_FIELDS = {"survival_exponent": 0.0}
+
+
 def open_checkpoint(out_dir, config, *, resume: bool, extend: str) -> dict | None:
     """The checkpoint in ``out_dir`` to resume from, or None to start afresh (creating the
     folder). Raises ValueError when the folder holds a run and ``resume`` is off, or when
     the checkpoint's configuration differs from ``config`` (a dataclass) in anything but
     the field ``extend`` (the run's length, which a resume may raise). A field added since
-    the checkpoint was written reads as its default."""
+    the checkpoint was written reads as its default; a retired one (RETIRED_FIELDS) must
+    hold its "off" value."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     path = out_dir / CHECKPOINT_NAME
@@ -372,7 +450,12 @@ def open_checkpoint(out_dir, config, *, resume: bool, extend: str) -> dict | Non
                          "choose another --out")
     state = read_checkpoint(out_dir)
     saved = dict(dataclasses.asdict(type(config)()))
-    saved.update(state["config"], **{extend: getattr(config, extend)})
+    stored = dict(state["config"])
+    for field, off in RETIRED_FIELDS.items():
+        if field in stored and stored.pop(field) != off:
+            raise ValueError(f"--resume: {path} was written with {field}, an option retired "
+                             f"on 2026-12-15; resume it with the commit in its history")
+    saved.update(stored, **{extend: getattr(config, extend)})
     if saved != dataclasses.asdict(config):
         raise ValueError(f"--resume: {path} was written with another configuration "
                          f"({saved})")

@@ -20,6 +20,7 @@ can set them per genome without rebuilding the diagram.
 from __future__ import annotations
 
 import dataclasses
+import re
 
 import numpy as np
 from pydrake.math import RigidTransform, RollPitchYaw
@@ -50,14 +51,53 @@ def waist_height_ratio(x, z, terrain):
 _X_WF = RigidTransform(RollPitchYaw(-np.pi / 2, 0.0, 0.0), [0.0, 0.0, 0.0])
 
 
+# Sole contact geometry, the (x, y) of each sole sphere's centre in the foot's frame (m):
+# "corners", the URDF's four, or "heel_toe", two on the sole's centre line (for the planar
+# base the left and right corners are redundant: they lie on the same pitch axis).
+SOLE_LAYOUTS = {
+    "corners": ((-0.03, 0.07), (-0.03, -0.07), (0.07, 0.07), (0.07, -0.07)),
+    "heel_toe": ((-0.03, 0.0), (0.07, 0.0)),
+}
+SOLE_Z_M = -0.04  # m, the sole spheres' centre height in the foot's frame
+
+
 @dataclasses.dataclass(kw_only=True)
 class PlantConfig:
-    """The plant's numerics (typed config)."""
+    """The plant's numerics (typed config). The defaults are the chosen numerics (since
+    2026-12-15, measured by ``nmcpg bench``); :data:`REFERENCE_PLANT` is the set-up every
+    genome before then was evolved on. A genome file records the numerics it was evolved on
+    (:meth:`numerics`), and is walked on them (``GenomeFile.plant_config``)."""
 
-    time_step: float = 0.002  # s, discrete plant step, (0, 0.01]
+    time_step: float = 0.004  # s, discrete plant step, (0, 0.01]
     contact_approximation: str = "lagged"  # Drake's discrete contact approximation
     penetration_allowance: float = 0.002  # m, sets point-contact stiffness, (0, 0.05]
+    sole_contacts: str = "heel_toe"  # one of SOLE_LAYOUTS
     base: str = "planar"  # one of BASE_MOBILITIES
+
+    def numerics(self) -> dict:
+        """The numerics a genome file records (the base mobility is the user's choice)."""
+        return {"plant_time_step_s": self.time_step,
+                "contact_approximation": self.contact_approximation,
+                "penetration_allowance_m": self.penetration_allowance,
+                "sole_contacts": self.sole_contacts}
+
+    @classmethod
+    def from_numerics(cls, numerics: dict | None) -> "PlantConfig":
+        """The plant a genome file's ``numerics`` record names; what it leaves out is the
+        reference's (files written before a field was recorded were made on it)."""
+        numerics = numerics or {}
+        ref = REFERENCE_PLANT
+        return cls(time_step=float(numerics.get("plant_time_step_s", ref.time_step)),
+                   contact_approximation=str(numerics.get("contact_approximation",
+                                                          ref.contact_approximation)),
+                   penetration_allowance=float(numerics.get("penetration_allowance_m",
+                                                            ref.penetration_allowance)),
+                   sole_contacts=str(numerics.get("sole_contacts", ref.sole_contacts)))
+
+
+# The numerics every genome until 2026-12-15 was evolved on (the bench times both).
+REFERENCE_PLANT = PlantConfig(time_step=0.002, contact_approximation="lagged",
+                              penetration_allowance=0.002, sole_contacts="corners")
 
 
 @dataclasses.dataclass
@@ -74,7 +114,7 @@ class Biped:
     waist: object
     torso: object
     feet: list
-    sole_points: np.ndarray  # (3, 4) sole sphere centres in a foot's frame
+    sole_points: np.ndarray  # (3, n) sole sphere centres in a foot's frame (n = 4 or 2)
 
     @property
     def joint_position_indices(self) -> np.ndarray:
@@ -140,6 +180,28 @@ class Biped:
         plant.SetVelocities(plant_context, v)
 
 
+_SOLE_RE = re.compile(r"\s*<collision name=\"sole_\d+\">.*?</collision>", re.S)
+
+
+def _urdf_with_soles(layout) -> str:
+    """The URDF's text with each foot's sole spheres replaced by ``layout``'s."""
+    text = urdf_path().read_text()
+    spheres = "".join(
+        f'\n    <collision name="sole_{i}">\n      <origin xyz="{x:g} {y:g} {SOLE_Z_M:g}"/>'
+        f'\n      <geometry><sphere radius="{SOLE_SPHERE_RADIUS_M:g}"/></geometry>'
+        f"\n    </collision>" for i, (x, y) in enumerate(layout))
+    out, count = [], 0
+    for part in re.split(r"(<link name=\"(?:left|right)_foot\">.*?</link>)", text, flags=re.S):
+        if re.match(r"<link name=\"(left|right)_foot\">", part):
+            stripped = _SOLE_RE.sub("", part)
+            part = stripped.replace("</link>", spheres + "\n  </link>")
+            count += 1
+        out.append(part)
+    if count != 2:
+        raise ValueError(f"{urdf_path()}: expected two feet, found {count}")
+    return "".join(out)
+
+
 def add_biped(builder, *, terrain: Terrain, config: PlantConfig = PlantConfig()) -> Biped:
     """Adds the plant (biped + terrain) and its SceneGraph to ``builder``; finalizes it."""
     if config.base not in BASE_MOBILITIES:
@@ -152,7 +214,11 @@ def add_biped(builder, *, terrain: Terrain, config: PlantConfig = PlantConfig())
                              discrete_contact_approximation=config.contact_approximation,
                              penetration_allowance=config.penetration_allowance),
         builder)
-    Parser(plant).AddModels(str(urdf_path()))
+    if config.sole_contacts not in SOLE_LAYOUTS:
+        raise ValueError(f"unknown sole_contacts {config.sole_contacts!r}; choose one of "
+                         f"{', '.join(SOLE_LAYOUTS)}")
+    layout = SOLE_LAYOUTS[config.sole_contacts]
+    Parser(plant).AddModelsFromString(_urdf_with_soles(layout), "urdf")
     terrain.add_to_plant(plant)
     waist = plant.GetBodyByName("waist")
     if config.base == "planar":
@@ -165,8 +231,7 @@ def add_biped(builder, *, terrain: Terrain, config: PlantConfig = PlantConfig())
     springs = [plant.AddForceElement(RevoluteSpring(joint, 0.0, 0.0)) for joint in joints]
     actuators = [plant.GetJointActuatorByName(f"{name}_motor") for name in JOINTS]
     plant.Finalize()
-    sole = np.array([[x, y, -0.05 + SOLE_SPHERE_RADIUS_M]
-                     for x, y in [(-0.03, 0.07), (-0.03, -0.07), (0.07, 0.07), (0.07, -0.07)]]).T
+    sole = np.array([[x, y, SOLE_Z_M] for x, y in layout]).T
     return Biped(plant=plant, scene_graph=scene_graph, terrain=terrain, base=config.base,
                  joints=joints, actuators=actuators, springs=springs, waist=waist,
                  torso=plant.GetBodyByName("torso"),

@@ -140,6 +140,19 @@ class GenomeFile:
     controller: str = "neuromodulated"
     metadata: dict = dataclasses.field(default_factory=dict)
 
+    @property
+    def plant_config(self):
+        """The plant numerics the genome was evolved on (its metadata's ``numerics``; the
+        reference set-up where the file records none): a ``biped.PlantConfig``."""
+        from .biped import PlantConfig
+        numerics = self.metadata.get("numerics")
+        if numerics is not None and not isinstance(numerics, dict):
+            raise GenomeError("genome metadata 'numerics' must be an object")
+        try:
+            return PlantConfig.from_numerics(numerics)
+        except (TypeError, ValueError) as e:
+            raise GenomeError(f"bad numerics in genome metadata: {e}") from None
+
 
 def genome_document(genome: Genome, *, controller: str = "neuromodulated",
                     metadata: dict | None = None) -> dict:

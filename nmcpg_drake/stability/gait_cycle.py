@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..model.biped import SOLE_SPHERE_RADIUS_M, waist_height_ratio
+from ..model.biped import SOLE_SPHERE_RADIUS_M, PlantConfig, waist_height_ratio
 from ..builder import ControllerConfig, CpgBipedDiagram
 from ..model.genome import Genome
 from ..model.network import HIP_L, HIP_R
@@ -141,7 +141,7 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
             clearance: float = 0.005, settle_time: float = 20.0, iterations: int = 20,
             newton_steps: int = 6, secant_steps: int = 12, eps: float = 1e-5,
             returns: int = 1, progress=None, near: dict | None = None,
-            perturbation_returns: int = 10) -> dict:
+            perturbation_returns: int = 10, plant_config=None) -> dict:
     """Limit-cycle analysis of a genome's flat-ground gait; a dict of the results.
 
     Where a periodic orbit is found, perturbations of 1e-6 ... 1e-3 of the state's range
@@ -152,6 +152,7 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
     the search at its fixed point, with its scale and return time, instead of walking
     ``settle_time`` first: a warm start."""
     built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
+                            plant_config=plant_config or PlantConfig(),
                             controller_config=ControllerConfig(log_period=0.0, fused=True))
     flow = BipedFlow(built, genome, foot=foot, clearance=clearance)
     if near is None:

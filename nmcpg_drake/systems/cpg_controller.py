@@ -4,7 +4,7 @@ The same controller as the diagram of one system per part (``builder`` with
 ``ControllerConfig(fused=False)``: HipFeedback, InclineSensor, InclineFeedback,
 NeuromodulatorDiffuser, ReceptorSynapses, MatsuokaCpg, AntagonisticActuator), computed by
 the same compiled kernels of those modules (numba), in the same order, on the same samples:
-the two give bit-identical trajectories (``tests/test_cpg_controller.py``). What it saves
+the two give bit-identical trajectories (``tests/systems/test_cpg_controller.py``). What it saves
 is the framework's work between the parts and the interpreter's between the kernels: one
 Python callback per control period, which makes one call into compiled code, instead of
 seven callbacks plus one for the torques. The torques it holds are state (computed in the
@@ -204,10 +204,13 @@ class CpgController(ParamsMixin, LeafSystem):
         return diffused_concentrations(incline, params.diffuser)
 
     def _discrete_update(self, context, discrete_state):
+        # The plant state is read once: the hip angles and (planar) the incline from it.
+        plant_state = self._state_input.Eval(context)
+        incline = (state_pitch(plant_state, self._pitch_map) if self._poses_input is None
+                   else pitch(self._poses_input.Eval(context)[self._incline_body]))
         x, torques = _controller_update(
-            context.get_discrete_state(self._state_index).value(),
-            self._state_input.Eval(context)[self._hip_q], self._incline(context),
-            self._neuromodulated, self._h, self._substeps,
+            context.get_discrete_state(self._state_index).value(), plant_state[self._hip_q],
+            incline, self._neuromodulated, self._h, self._substeps,
             *_kernel_args(self.get_params(context)))
         discrete_state.set_value(self._state_index, x)
         discrete_state.set_value(self._torques_index, torques)

@@ -215,16 +215,23 @@ def test_stage1_seeded_from_another_run_with_recurrence_fitness(tmp_path, refere
     assert scaled == pytest.approx(plain / 101.0)
 
 
-def test_survival_exponent_weighs_distance_by_time_walked():
-    # An earlier stage-2 champion: on flat ground it covers ground, then falls.
-    faller = load_genome(DATA / "diverges_with_tamsi_4ms.json")
-    task = FitnessTask(genome=faller.genome.to_dict(), controller="neuromodulated", stage=1,
-                       duration=3.0)
-    plain, details = evaluate_task(task)
-    trial = details["trials"][0]
-    assert trial["fell"] and plain > 0  # it falls before 3 s, having moved
-    weighted = evaluate_task(dataclasses.replace(task, survival_exponent=2.0))[0]
-    assert weighted == pytest.approx(plain * (trial["sim_time_s"] / 3.0) ** 2)
+def test_a_checkpoint_with_a_retired_option_resumes_only_if_it_was_off(tmp_path, reference):
+    tmp, _ = reference
+    import shutil
+    for value, resumes in ((0.0, True), (2.0, False)):
+        run = tmp_path / f"retired_{value:g}"
+        shutil.copytree(tmp / "ref", run)
+        state = json.loads((run / "checkpoint.json").read_text())
+        state["config"]["survival_exponent"] = value
+        (run / "checkpoint.json").write_text(json.dumps(state))
+        evolution = Evolution(EvolutionConfig(**dict(SMALL, generations=4)), out_dir=run,
+                              evaluator=SerialEvaluator())
+        if resumes:
+            evolution.run(resume=True, progress=False)
+            assert len(read_history(run / "history.csv")) == 4
+        else:
+            with pytest.raises(ValueError, match="survival_exponent, an option retired"):
+                evolution.run(resume=True, progress=False)
 
 
 def test_stage_terrains_follow_the_slope():
@@ -327,7 +334,7 @@ def test_graded_fitness_walks_the_levels_until_the_first_not_passed():
         EvolutionConfig(stage="2", pass_distance=0.0).validate()
     with pytest.raises(ValueError, match=r"graded_time_share must be in \[0, 1\)"):
         EvolutionConfig(stage="2", graded_step_deg=1.0, graded_time_share=1.0).validate()
-    with pytest.raises(ValueError, match="graded_time_share applies to the graded fitness"):
+    with pytest.raises(ValueError, match="graded_time_share applies to the graded and level"):
         EvolutionConfig(stage="2", graded_time_share=0.5).validate()
 
 
@@ -336,13 +343,13 @@ def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference)
     import shutil
     shutil.copytree(tmp / "ref", tmp_path / "old")
     state = json.loads((tmp_path / "old" / "checkpoint.json").read_text())
-    for field in ("evolve_base", "recurrence_scale", "survival_exponent", "slope_deg",
+    for field in ("evolve_base", "recurrence_scale", "slope_deg",
                   "include_flat", "graded_step_deg", "pass_distance", "graded_time_share",
                   "start_speeds", "base_mutation_rate"):
         state["config"].pop(field)
     (tmp_path / "old" / "checkpoint.json").write_text(json.dumps(state))
     config = EvolutionConfig(**dict(SMALL, generations=4))
-    result = Evolution(config, out_dir=tmp_path / "old", evaluator=SerialEvaluator()).run(
+    Evolution(config, out_dir=tmp_path / "old", evaluator=SerialEvaluator()).run(
         resume=True, progress=False)
     assert len(read_history(tmp_path / "old" / "history.csv")) == 4
 
@@ -362,8 +369,12 @@ def test_bad_config_raises():
         EvolutionConfig(stage="1", include_flat=True).validate()
     with pytest.raises(ValueError, match="recurrence_scale must be >= 0"):
         EvolutionConfig(recurrence_scale=-1.0).validate()
-    with pytest.raises(ValueError, match="survival_exponent must be >= 0"):
-        EvolutionConfig(survival_exponent=-1.0).validate()
+    with pytest.raises(ValueError, match="levels must each be in"):
+        EvolutionConfig(levels=[0.0, 45.0]).validate()
+    with pytest.raises(ValueError, match="level fitness .* graded_step_deg must be off"):
+        EvolutionConfig(stage="2", levels=[5.0], graded_step_deg=1.0).validate()
+    with pytest.raises(ValueError, match="level_combine must be"):
+        EvolutionConfig(level_combine="mean").validate()
     with pytest.raises(ValueError, match="base_mutation_rate must be in"):
         EvolutionConfig(stage="2", evolve_base=True, base_mutation_rate=1.5).validate()
     with pytest.raises(ValueError, match="base_mutation_rate applies with evolve_base only"):

@@ -85,3 +85,48 @@ def test_bad_base_raises():
     with pytest.raises(ValueError, match="unknown base mobility"):
         add_biped(DiagramBuilder(), terrain=Terrain(segments=[(1.0, 0.0)]),
                   config=PlantConfig(base="wheeled"))
+
+
+def _sole_spheres(config):
+    """{foot: sorted sphere centres (x, y, z) in the foot's frame} of a built plant."""
+    from pydrake.geometry import Sphere
+    builder = DiagramBuilder()
+    biped = add_biped(builder, terrain=Terrain(segments=[(10.0, 0.0)]), config=config)
+    inspector = biped.scene_graph.model_inspector()
+    out = {}
+    for foot in biped.feet:
+        centres = []
+        for geometry in biped.plant.GetCollisionGeometriesForBody(foot):
+            shape = inspector.GetShape(geometry)
+            assert isinstance(shape, Sphere) and shape.radius() == pytest.approx(0.01)
+            centres.append(tuple(np.round(inspector.GetPoseInFrame(geometry).translation(), 6)))
+        out[foot.name()] = sorted(centres)
+    return out, biped
+
+
+def test_sole_contacts_corners_are_the_urdfs_and_heel_toe_their_centre_line():
+    corners, biped = _sole_spheres(PlantConfig(sole_contacts="corners"))
+    expected = sorted((x, y, -0.04) for x in (-0.03, 0.07) for y in (-0.07, 0.07))
+    assert corners == {"left_foot": expected, "right_foot": expected}
+    np.testing.assert_allclose(sorted(map(tuple, biped.sole_points.T)), expected)
+    heel_toe, biped = _sole_spheres(PlantConfig(sole_contacts="heel_toe"))
+    expected = [(-0.03, 0.0, -0.04), (0.07, 0.0, -0.04)]
+    assert heel_toe == {"left_foot": expected, "right_foot": expected}
+    np.testing.assert_allclose(sorted(map(tuple, biped.sole_points.T)), expected)
+    with pytest.raises(ValueError, match="unknown sole_contacts 'spikes'"):
+        _sole_spheres(PlantConfig(sole_contacts="spikes"))
+
+
+def test_numerics_round_trip_and_what_a_genome_file_reads():
+    from nmcpg_drake.model.biped import REFERENCE_PLANT
+    from nmcpg_drake.model.genome import Genome, GenomeError, GenomeFile
+    chosen = PlantConfig()
+    assert PlantConfig.from_numerics(chosen.numerics()) == chosen
+    # A file that records no numerics, or only some, was made on the reference.
+    assert GenomeFile(genome=Genome()).plant_config == REFERENCE_PLANT
+    partial = GenomeFile(genome=Genome(), metadata={"numerics": {"plant_time_step_s": 0.003}})
+    assert partial.plant_config == PlantConfig(
+        time_step=0.003, sole_contacts=REFERENCE_PLANT.sole_contacts)
+    with pytest.raises(GenomeError, match="bad numerics"):
+        GenomeFile(genome=Genome(),
+                   metadata={"numerics": {"plant_time_step_s": "fast"}}).plant_config
