@@ -369,7 +369,9 @@ def _add_simulate(sub):
                    help="write a Meshcat replay here")
     p.add_argument("--gait", action="store_true",
                    help="also report gait metrics (steps, alternation, flight, slip)")
-    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--json", action="store_true",
+                   help="print one JSON object (with the hip weights' modulation: the share "
+                        "of the time after 5 s that a hip weight is off w_d, and their means)")
     p.set_defaults(func=_simulate)
 
 
@@ -438,8 +440,8 @@ def _simulate(args):
         controller=genome_file.controller,
         terrain=terrain,
         plant_config=dataclasses.replace(genome_file.plant_config, base=args.base),
-        controller_config=ControllerConfig(log_period=0.01 if args.log or args.gait else 0.0,
-                                           fused=True),
+        controller_config=ControllerConfig(
+            log_period=0.01 if args.log or args.gait or args.json else 0.0, fused=True),
         genome=genome_file.genome, meshcat=meshcat)
     runner = TrialRunner(built)
     if built.visualizer is not None:
@@ -457,6 +459,9 @@ def _simulate(args):
         Path(args.meshcat_html).write_text(meshcat.StaticHtml())
         outputs.append(args.meshcat_html)
     summary = result.summary()
+    if result.logs:
+        from .gait import hip_weight_modulation
+        summary.update(hip_weight_modulation(result.logs, genome_file.genome))
     if args.gait:
         from .gait import gait_metrics
         summary["gait"] = gait_metrics(result.logs, built)

@@ -173,3 +173,26 @@ def recurrence(t: np.ndarray, q: np.ndarray, *, window: float = 10.0,
     errors = [error(lag) for lag in fine]
     i = int(np.argmin(errors))
     return float(errors[i]), float(fine[i])
+
+
+def hip_weight_modulation(logs: dict, genome, *, settle_time: float = 5.0) -> dict:
+    """How much the neuromodulation moved the hips' external-input weights (eq 6), over the
+    logged samples after ``settle_time`` (s):
+
+    * ``hip_weight_modulated_share``: the fraction of those samples at which either hip's
+      extensor or flexor weight differs from its default w_d (the genome's);
+    * ``mean_hip_weights``: [extensor, flexor], each averaged over both hips and the same
+      samples (w_d where no NM acts).
+    """
+    from .model.network import HIPS, ext, flex
+    t = logs["time"]
+    keep = t >= settle_time
+    if not keep.any():
+        return {"hip_weight_modulated_share": None, "mean_hip_weights": None}
+    weights = logs["weights"][:, keep]
+    extensor = weights[[ext(j) for j in HIPS]]
+    flexor = weights[[flex(j) for j in HIPS]]
+    moved = (np.any(np.abs(extensor - genome.wd_hip_ext) > 1e-9, axis=0)
+             | np.any(np.abs(flexor - genome.wd_hip_flex) > 1e-9, axis=0))
+    return {"hip_weight_modulated_share": float(moved.mean()),
+            "mean_hip_weights": [float(extensor.mean()), float(flexor.mean())]}

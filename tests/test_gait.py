@@ -84,3 +84,28 @@ def test_recurrence_of_periodic_and_aperiodic_signals():
     # Too short a record: no verdict.
     p, lag = recurrence(t[:500], q[:, :500])
     assert p == 1.0 and np.isnan(lag)
+
+
+def test_hip_weight_modulation_counts_the_time_a_hip_weight_is_off_its_default():
+    from nmcpg_drake.experiments import shipped, slope_terrain, walk
+    from nmcpg_drake.gait import hip_weight_modulation
+    genome_file = shipped("stage2_graded")  # its NMs act early on +2 deg
+    genome = genome_file.genome
+    _, intact = walk(genome_file, terrain=slope_terrain(2.0), duration=6.0)
+    _, knocked = walk(genome_file, terrain=slope_terrain(2.0), duration=6.0,
+                      knockout=[1, 2, 3, 4])
+    moved = hip_weight_modulation(intact.logs, genome, settle_time=0.0)
+    still = hip_weight_modulation(knocked.logs, genome, settle_time=0.0)
+    assert 0 < moved["hip_weight_modulated_share"] < 1
+    assert moved["mean_hip_weights"][0] > genome.wd_hip_ext  # NM1-4 raise the extensor's
+    assert still["hip_weight_modulated_share"] == 0.0
+    np.testing.assert_allclose(still["mean_hip_weights"], [genome.wd_hip_ext, genome.wd_hip_flex])
+    # By hand: the share is of the samples after settle_time at which a weight moved.
+    weights = intact.logs["weights"]
+    from nmcpg_drake.model.network import HIP_L, HIP_R, ext, flex
+    rows = [ext(HIP_L), ext(HIP_R), flex(HIP_L), flex(HIP_R)]
+    default = np.array([genome.wd_hip_ext] * 2 + [genome.wd_hip_flex] * 2)[:, None]
+    keep = intact.logs["time"] >= 3.0
+    expected = np.any(np.abs(weights[rows][:, keep] - default) > 1e-9, axis=0).mean()
+    assert hip_weight_modulation(intact.logs, genome, settle_time=3.0)[
+        "hip_weight_modulated_share"] == pytest.approx(expected)

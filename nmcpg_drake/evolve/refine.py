@@ -3,7 +3,7 @@
 The binary GA (:mod:`.evolution`) explores; it is poor at the last, fine steps. Its
 mutation flips one bit of a gene, so a child differs from its parent by a jump anywhere from
 one level to half of the gene's range, and an evolved gait loses its slope levels to almost
-any one such jump (README, "stage 2"). CMA-ES (Hansen's ``cma`` package) searches the
+any one such jump (docs/research-log.md, "Evolution"). CMA-ES (Hansen's ``cma`` package) searches the
 neighbourhood of a genome instead. It samples candidates from a normal distribution about a
 mean and adapts that distribution's shape and size to the successful steps.
 
