@@ -95,6 +95,10 @@ def _output_dir(text: str) -> str:
     return text
 
 
+def _config_file(text: str) -> str:
+    return _input_file("config file", (".yaml", ".yml"))(text)
+
+
 def _input_dir(text: str) -> str:
     """An argparse type: a folder that exists."""
     if not Path(text).is_dir():
@@ -141,7 +145,7 @@ def _add_evolve(sub):
     p = sub.add_parser("evolve", help="evolve a genome (stage 1, 2 or the monolithic baseline)",
                        description="Evolve CPG genomes with the binary GA; writes "
                                    "DIR/history.csv, DIR/checkpoint.json, DIR/champion.json.")
-    p.add_argument("--config", metavar="FILE.yaml", type=_input_file("config file", (".yaml", ".yml")),
+    p.add_argument("--config", metavar="FILE.yaml", type=_config_file,
                    help="an EvolutionConfig as YAML (Drake's yaml_load_typed); the flags "
                         "below override its fields")
     p.add_argument("--stage", choices=("1", "2", "monolithic"))
@@ -249,7 +253,7 @@ def _add_refine(sub):
                                    "credit); writes DIR/history.csv, DIR/checkpoint.json, "
                                    "DIR/champion.json.")
     p.add_argument("genome", help="the start: a genome JSON file or a shipped genome's name")
-    p.add_argument("--config", metavar="FILE.yaml", type=_input_file("config file", (".yaml", ".yml")),
+    p.add_argument("--config", metavar="FILE.yaml", type=_config_file,
                    help="a RefineConfig as YAML (Drake's yaml_load_typed); the flags below "
                         "override its fields")
     p.add_argument("--genes", choices=("all", "1", "2", "monolithic"),

@@ -41,8 +41,8 @@ import numpy as np
 
 from .evaluation import FitnessTask
 from .racing import race
-from ..model.genome import (BITS_PER_GENE, Genome, atomic_write_text, chromosome_length, decode,
-                     save_genome, stage_genes)
+from ..model.genome import (BITS_PER_GENE, Genome, atomic_write_text, chromosome_length,
+                            decode, save_genome, stage_genes)
 
 STAGES = ("1", "2", "monolithic")
 CHECKPOINT_NAME = "checkpoint.json"

@@ -50,9 +50,12 @@ class RaceResult:
     trials_full: int  # trials a full evaluation walks (the individuals not cached)
 
 
-def _bounds(task, trials) -> tuple[float, float]:
+def _bounds(task, trials) -> tuple[float, bool]:
+    """The upper bound of an individual's fitness, and whether its fitness is decided
+    (every start's interval closed: a mean of intervals can round to a point while one of
+    them is still open, so each start is checked)."""
     lows, highs = level_start_values(task, trials)
-    return float(np.mean(lows)), float(np.mean(highs))
+    return float(np.mean(highs)), lows == highs
 
 
 def _next_level(task, walked) -> tuple:
@@ -78,15 +81,15 @@ def race(evaluator, tasks: list, *, tournaments: list, elite: int,
     n = len(tasks)
     known = dict(known or {})
     walked = [dict() for _ in range(n)]  # (start, level) -> trial
-    low, high = np.zeros(n), np.full(n, np.inf)
+    high = np.full(n, np.inf)
     exact = np.zeros(n, dtype=bool)
     details: list = [None] * n
     for i, (fitness, detail) in known.items():
-        low[i] = high[i] = fitness
+        high[i] = fitness
         exact[i], details[i] = True, detail
     for i in range(n):
         if not exact[i]:
-            low[i], high[i] = _bounds(tasks[i], {})
+            high[i], _ = _bounds(tasks[i], {})
     trials = 0
     trials_full = sum(len(tasks[i].scenarios) for i in range(n) if i not in known)
 
@@ -127,10 +130,9 @@ def race(evaluator, tasks: list, *, tournaments: list, elite: int,
             for key, trial in zip(chosen, partial["trials"]):
                 walked[i][key] = trial
             trials += len(chosen)
-            low[i], high[i] = _bounds(task, walked[i])
-            if low[i] == high[i]:
-                fitness, details[i] = level_fitness(task, walked[i])
-                low[i] = high[i] = fitness
+            high[i], decided = _bounds(task, walked[i])
+            if decided:
+                high[i], details[i] = level_fitness(task, walked[i])
                 exact[i] = True
     for i in range(n):
         if details[i] is None:

@@ -3,9 +3,9 @@
 The binary GA (:mod:`.evolution`) explores; it is poor at the last, fine steps. Its
 mutation flips one bit of a gene, so a child differs from its parent by a jump anywhere from
 one level to half of the gene's range, and an evolved gait loses its slope levels to almost
-any one such jump (docs/research-log.md, "Evolution"). CMA-ES (Hansen's ``cma`` package) searches the
-neighbourhood of a genome instead. It samples candidates from a normal distribution about a
-mean and adapts that distribution's shape and size to the successful steps.
+any one such jump (docs/research-log.md, "Evolution"). CMA-ES (Hansen's ``cma`` package)
+searches the neighbourhood of a genome instead. It samples candidates from a normal
+distribution about a mean and adapts that distribution's shape and size to the successful steps.
 
 Scheme (documented choices):
 
@@ -46,8 +46,8 @@ from pathlib import Path
 import numpy as np
 
 from .evaluation import LEVEL_COMBINES, FitnessTask
-from ..model.genome import (BITS_PER_GENE, Genome, GenomeFile, atomic_write_text, gene_range,
-                     quantize, save_genome, stage_genes)
+from ..model.genome import (BITS_PER_GENE, Genome, GenomeFile, atomic_write_text,
+                            gene_range, quantize, save_genome, stage_genes)
 from .evolution import (CHAMPION_NAME, CHECKPOINT_NAME, _git_commit, _numerics,
                         evaluate_cached, open_checkpoint, progress_bar, write_history)
 

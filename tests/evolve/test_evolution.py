@@ -5,8 +5,8 @@ import json
 
 import pytest
 
-from nmcpg_drake.evolve.evaluation import (DaskEvaluator, FitnessTask, LocalEvaluator, SerialEvaluator,
-                                    evaluate_task)
+from nmcpg_drake.evolve.evaluation import (DaskEvaluator, FitnessTask, LocalEvaluator,
+                                           SerialEvaluator, evaluate_task)
 from nmcpg_drake.evolve.evolution import Evolution, EvolutionConfig, read_checkpoint, read_history
 from nmcpg_drake.model.genome import Genome, load_genome
 from tests import DATA, REPO

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from nmcpg_drake.evolve.evaluation import (FitnessTask, LocalEvaluator, SerialEvaluator,
-                                    evaluate_task, level_terrains, trial_runner, trial_score)
+                                           evaluate_task, level_terrains, trial_runner, trial_score)
 from nmcpg_drake.model.genome import GenomeFile, load_genome_named, quantize, stage_genes
 from nmcpg_drake.evolve.evolution import open_checkpoint, read_checkpoint
 from nmcpg_drake.evolve.refine import RefineConfig, Refinement, refined_genes

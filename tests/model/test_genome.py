@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 
 from nmcpg_drake.model.genome import (BITS_PER_GENE, GENE_NAMES, GENES, Genome, GenomeError,
-                                chromosome_length, decode, encode, gene_range, genome_document,
-                                load_genome, quantize, save_genome, stage_genes)
+                                      chromosome_length, decode, encode, gene_range,
+                                      genome_document, load_genome, quantize, save_genome,
+                                      stage_genes)
 
 
 def test_every_field_has_range_unit_stage():
