@@ -8,8 +8,8 @@ The package in wings, each importing only from the wings below it:
 * :mod:`nmcpg_drake.model`: what is simulated: the biped (``biped``), the terrains
   (``terrain``), the circuit's layout (``network``) and the evolved parameters (``genome``).
 * :mod:`nmcpg_drake.systems`: the controller's Drake LeafSystems, one a module: Matsuoka
-  oscillators, hip feedback, incline sensor, neuromodulator diffuser, receptor synapses,
-  incline feedback, actuators, foot contact, and the fused controller.
+  oscillators, hip feedback, incline sensor, incline neuron, neuromodulator diffuser,
+  receptor synapses, incline feedback, actuators, foot contact, and the fused controller.
 * :mod:`nmcpg_drake.evolve`: fitness evaluation (pool or Dask), the binary GA, CMA-ES.
 * :mod:`nmcpg_drake.stability`: Poincare return maps and Floquet multipliers of the gait.
 

@@ -47,6 +47,7 @@ from .systems.foot_contact import FootContactSensor
 from .model.genome import CONTROLLERS, Genome
 from .systems.hip_feedback import HipFeedback
 from .systems.incline_feedback import InclineFeedback
+from .systems.incline_neuron import InclineNeuron
 from .systems.incline_sensor import InclineSensor, planar_pitch_map
 from .systems.matsuoka import MatsuokaCpg
 from .model.network import HIP_L, HIP_R, NUM_NEURONS, ext, flex
@@ -173,9 +174,12 @@ class CpgBipedDiagram:
         connect(incline_feedback.get_feedback_output_port(), feedback_sum.get_input_port(1))
         connect(feedback_sum.get_output_port(), cpg.get_feedback_input_port())
         if self.controller == "neuromodulated":
+            neuron = add("incline_neuron", InclineNeuron(params=params.incline_neuron,
+                                                         period=cc.control_period))
             diffuser = add("diffuser", NeuromodulatorDiffuser(params=params.diffuser))
-            self.systems["diffuser"] = diffuser
-            connect(incline.get_incline_output_port(), diffuser.get_incline_input_port())
+            self.systems.update(incline_neuron=neuron, diffuser=diffuser)
+            connect(incline.get_incline_output_port(), neuron.get_incline_input_port())
+            connect(neuron.get_reading_output_port(), diffuser.get_incline_input_port())
             connect(diffuser.get_concentrations_output_port(),
                     synapses.get_concentrations_input_port())
         else:
@@ -190,9 +194,11 @@ class CpgBipedDiagram:
             connect(angles.get_output_port(), actuator.get_joint_angles_input_port())
         connect(actuator.get_torques_output_port(), plant.get_actuation_input_port())
         self.cpg = cpg
+        neuromodulated = self.controller == "neuromodulated"
         return self._log_sources(
             cpg, weights=synapses, incline=incline, torques=actuator,
-            concentrations=diffuser if self.controller == "neuromodulated" else None)
+            concentrations=diffuser if neuromodulated else None,
+            reading=neuron.get_reading_output_port() if neuromodulated else None)
 
     def _add_fused(self, builder, params) -> dict:
         """The controller as one CpgController; returns the ports to log by name."""
@@ -212,9 +218,11 @@ class CpgBipedDiagram:
         builder.Connect(controller.get_torques_output_port(), plant.get_actuation_input_port())
         self.systems = dict(controller=controller)
         self.cpg = controller
+        neuromodulated = self.controller == "neuromodulated"
         return self._log_sources(
             controller, weights=controller, incline=controller, torques=controller,
-            concentrations=controller if self.controller == "neuromodulated" else None)
+            concentrations=controller if neuromodulated else None,
+            reading=controller.get_incline_reading_output_port() if neuromodulated else None)
 
     def _pitch_map(self):
         """The incline read from the plant state where the base allows (planar), else None
@@ -223,7 +231,7 @@ class CpgBipedDiagram:
         return planar_pitch_map(plant, plant.GetBodyByName(self.controller_config.incline_body))
 
     @staticmethod
-    def _log_sources(cpg, *, weights, incline, torques, concentrations) -> dict:
+    def _log_sources(cpg, *, weights, incline, torques, concentrations, reading) -> dict:
         """The controller's ports to log by name, from the systems that own them."""
         sources = dict(cpg_state=cpg.get_state_output_port(),
                        neuron_outputs=cpg.get_y_output_port(),
@@ -232,6 +240,7 @@ class CpgBipedDiagram:
                        torques=torques.get_torques_output_port())
         if concentrations is not None:
             sources["concentrations"] = concentrations.get_concentrations_output_port()
+            sources["incline_reading"] = reading  # what the diffuser reads
         return sources
 
     @property
@@ -257,7 +266,8 @@ class CpgBipedDiagram:
         for name, value in (("cpg", params.cpg), ("hip_feedback", params.hip_feedback),
                             ("receptor_synapses", params.synapses),
                             ("actuator", params.actuator), ("diffuser", params.diffuser),
-                            ("incline_feedback", params.incline_feedback)):
+                            ("incline_feedback", params.incline_feedback),
+                            ("incline_neuron", params.incline_neuron)):
             system = self.systems.get(name)
             if system is not None:
                 system.set_params(system.GetMyMutableContextFromRoot(context), value)

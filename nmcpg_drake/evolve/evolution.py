@@ -227,6 +227,10 @@ class Evolution:
         if checkpoint["config"]["bits"] != cfg.bits:
             raise ValueError(f"{self.from_dir} used a different number of bits per gene")
         base = np.array([_str_to_bits(b) for b in checkpoint["population"]])
+        expected = self.n_base if seed_stage != cfg.stage else self.length
+        if base.shape[1] != expected:
+            raise ValueError(f"{self.from_dir}'s chromosomes have {base.shape[1]} bits where "
+                             f"this build's genome needs {expected} (genes were added since)")
         fitness = np.array(checkpoint["fitness"])
         # Its last population, best first, recycled if this population is larger.
         order = np.argsort(-fitness, kind="stable")
@@ -325,6 +329,11 @@ class Evolution:
             rng = np.random.default_rng()
             rng.bit_generator.state = state["rng_state"]
             population = np.array([_str_to_bits(b) for b in state["population"]])
+            if population.shape[1] != self.length:
+                raise ValueError(
+                    f"--resume: {self.out_dir}'s chromosomes have {population.shape[1]} bits, "
+                    f"this build's stage-{cfg.stage} genome {self.length} (genes were added "
+                    f"since); resume it with the commit in its history")
             fitness = np.array(state["fitness"])
             history = state["history"]
             best = state["best"]

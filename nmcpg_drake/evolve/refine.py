@@ -46,8 +46,8 @@ from pathlib import Path
 import numpy as np
 
 from .evaluation import LEVEL_COMBINES, FitnessTask
-from ..model.genome import (BITS_PER_GENE, Genome, GenomeFile, atomic_write_text,
-                            gene_range, quantize, save_genome, stage_genes)
+from ..model.genome import (ADDED_GENES, BITS_PER_GENE, Genome, GenomeFile,
+                            atomic_write_text, gene_range, quantize, save_genome, stage_genes)
 from .evolution import (CHAMPION_NAME, CHECKPOINT_NAME, _git_commit, _numerics,
                         evaluate_cached, open_checkpoint, progress_bar, write_history)
 
@@ -197,9 +197,13 @@ class Refinement:
         if state is not None:
             if "strategy" not in state:
                 raise ValueError(f"--resume: {self.out_dir} holds no refinement")
-            if state["start"] != self.start.genome.to_dict():
+            if {**ADDED_GENES, **state["start"]} != self.start.genome.to_dict():
                 raise ValueError(f"--resume: {self.out_dir} refines another start genome")
             es = pickle.loads(base64.b64decode(state["strategy"]))
+            if es.N != len(self.names):
+                raise ValueError(f"--resume: {self.out_dir} searched {es.N} genes, this build "
+                                 f"{len(self.names)} (genes were added since); resume it "
+                                 f"with the commit in its history")
             history, best, iteration = state["history"], state["best"], state["iteration"]
             self._commits = state.get("commits", []) + self._commits
         else:

@@ -90,6 +90,10 @@ class Genome:
     c_nm2: float = _gene(0.0, -1.5, 4.0, "1", 2, "NM2 concentration")
     c_nm3: float = _gene(0.0, -1.5, 4.0, "1", 2, "NM3 concentration")
     c_nm4: float = _gene(0.0, -1.5, 4.0, "1", 2, "NM4 concentration")
+    # The incline sensory neuron's own dynamics (ours, since 2026-12-15; 0 and 0 are the
+    # study's instantaneous reading): a leak of this time constant, then this offset.
+    tau_incline: float = _gene(0.0, 0.0, 2.0, "s", 2, "incline neuron time constant")
+    incline_offset: float = _gene(0.0, -0.6, 0.6, "rad", 2, "incline neuron offset")
     # The monolithic baseline (SPEC eqs 9-10).
     signal: int = _gene(0, -1, 1, "1", "monolithic", "incline feedback sign {-1, 0, 1}")
     w_e: float = _gene(0.0, 0.0, 20.0, "1/rad", "monolithic", "incline -> hip extensors")
@@ -118,6 +122,9 @@ class Genome:
 
 GENES = tuple(dataclasses.fields(Genome))
 GENE_NAMES = tuple(f.name for f in GENES)
+# Genes added after files of this version were first written, with the value that keeps
+# such a file's genome as it was: a file without them reads these.
+ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0}
 
 
 def stage_genes(stage) -> tuple[str, ...]:
@@ -181,6 +188,7 @@ def parse_genome_document(document) -> GenomeFile:
     unknown = sorted(set(parameters) - set(GENE_NAMES))
     if unknown:
         raise GenomeError(f"unknown parameter(s) in genome file: {', '.join(unknown)}")
+    parameters = {**ADDED_GENES, **parameters}
     missing = [name for name in GENE_NAMES if name not in parameters]
     if missing:
         raise GenomeError(f"genome file lacks parameter(s): {', '.join(missing)}")

@@ -48,6 +48,9 @@ class BipedFlow(DrakeFlow):
                              "is then a cyclic coordinate)")
         if not clearance >= 0:
             raise ValueError(f"section clearance must be >= 0 m, got {clearance}")
+        if genome.tau_incline > 0 and built.controller == "neuromodulated":
+            raise ValueError("the limit-cycle analysis does not include the incline neuron's "
+                             "state yet: it needs tau_incline = 0")
         self.built = built
         self.genome = genome
         self._clearance = clearance

@@ -3,6 +3,8 @@
 * :mod:`.matsuoka`: the Matsuoka oscillator network (``MatsuokaCpg``).
 * :mod:`.hip_feedback`: hip-angle sensory feedback to the hip oscillators (``HipFeedback``).
 * :mod:`.incline_sensor`: a body's sagittal pitch relative to gravity (``InclineSensor``).
+* :mod:`.incline_neuron`: the incline sensory neuron's leaky, offset reading
+  (``InclineNeuron``; the study's instantaneous reading with tau = 0, offset = 0).
 * :mod:`.diffuser`: the incline neuron's neuromodulator diffusion (``NeuromodulatorDiffuser``).
 * :mod:`.receptor_synapses`: receptor-carrying hip input synapses (``ReceptorSynapses``).
 * :mod:`.incline_feedback`: the monolithic baseline's fixed incline feedback

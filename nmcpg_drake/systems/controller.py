@@ -13,6 +13,7 @@ from .diffuser import DiffuserParams
 from ..model.genome import Genome
 from .hip_feedback import HipFeedbackParams
 from .incline_feedback import InclineFeedbackParams
+from .incline_neuron import InclineNeuronParams
 from .matsuoka import MatsuokaParams
 from ..model.network import CONNECTIVITY, HIP_L, HIP_R, ext, flex, per_neuron, weight_matrix
 from .receptor_synapses import ReceptorParams
@@ -34,6 +35,7 @@ class ControllerParams:
     actuator: ActuatorParams
     incline_feedback: InclineFeedbackParams
     stiffness: np.ndarray  # N m/rad, (7,) passive joint stiffness, JOINTS order
+    incline_neuron: InclineNeuronParams = InclineNeuronParams()
 
 
 def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
@@ -66,4 +68,5 @@ def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
                                 cocontraction=cocontraction),
         incline_feedback=InclineFeedbackParams(signal=genome.signal, w_e=genome.w_e,
                                                w_f=genome.w_f, posture_gain=genome.posture_gain),
-        stiffness=per_joint(genome, "k"))
+        stiffness=per_joint(genome, "k"),
+        incline_neuron=InclineNeuronParams(tau=genome.tau_incline, offset=genome.incline_offset))

@@ -26,6 +26,7 @@ from .controller import ControllerParams
 from .diffuser import NUM_NMS, _diffused_concentrations, diffused_concentrations
 from .hip_feedback import _hip_feedback
 from .incline_feedback import _incline_feedback
+from .incline_neuron import _incline_reading
 from .incline_sensor import pitch, state_pitch
 from .matsuoka import _rk4_advance
 from ..model.network import NUM_NEURONS, NUM_OSCILLATORS, RECEPTOR_MATRIX
@@ -35,24 +36,26 @@ _NO_NEUROMODULATORS = np.zeros(NUM_NMS)
 
 
 @numba.njit(cache=True)
-def _controller_update(x, hip_joint_angles, incline, neuromodulated, h, substeps, hip_gain,
-                       signal, w_e, w_f, posture_gain, thresholds, concentrations, knockout,
-                       default_weights, receptors, weights, b, bias, tau_r, tau_a, gains,
-                       effort_limits, cocontraction):
+def _controller_update(x, r, hip_joint_angles, incline, neuromodulated, h, substeps,
+                       alpha, offset, hip_gain, signal, w_e, w_f, posture_gain, thresholds,
+                       concentrations, knockout, default_weights, receptors, weights, b, bias,
+                       tau_r, tau_a, gains, effort_limits, cocontraction):
     """One control update (compiled), made of the parts' own kernels in the diagram's
-    order from the sensed hip angles and incline: feedback, diffusion, synapses, the CPG's
-    RK4 steps, then the torques of the new CPG state. Returns (x, torques)."""
+    order from the sensed hip angles and incline: feedback, the incline neuron's reading,
+    diffusion, synapses, the CPG's RK4 steps, then the torques of the new CPG state.
+    Returns (x, torques, the incline neuron's state r)."""
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
             + _incline_feedback(incline, signal, w_e, w_f, posture_gain))
+    reading, r = _incline_reading(r, incline, alpha, offset)
     if neuromodulated:
-        c = _diffused_concentrations(incline, thresholds, concentrations, knockout)
+        c = _diffused_concentrations(reading, thresholds, concentrations, knockout)
     else:
         c = np.zeros(NUM_NMS)
     w_ext = _synapse_weights(c, default_weights, receptors)
     x = _rk4_advance(x, feed, w_ext, weights, b, bias, tau_r, tau_a, h, substeps)
     torques = _antagonistic_torques(np.maximum(x[:NUM_NEURONS], 0.0), gains, effort_limits,
                                     cocontraction, _NO_ANGLES, False)
-    return x, torques
+    return x, torques, r
 
 
 def _kernel_args(params: ControllerParams) -> tuple:
@@ -84,6 +87,7 @@ class CpgController(ParamsMixin, LeafSystem):
         - y
         - state
         - incline
+        - incline_reading
         - concentrations
         - weights
 
@@ -100,7 +104,10 @@ class CpgController(ParamsMixin, LeafSystem):
         updates: a state output port (the torque state below).
       y (14): neuron outputs (1). Depends on the state only.
       state (28): [u (14); f (14)] (1).
-      incline (1): [0] the incline reading (rad), from the current inputs.
+      incline (1): [0] the incline sensor's reading (rad), from the current inputs.
+      incline_reading (1): [0] the incline neuron's reading (rad), what the NMs are
+        diffused from (``incline_neuron.InclineNeuron``: the incline itself with tau = 0
+        and offset = 0), from the current inputs and the neuron's state.
       concentrations (4): c_NM1..4(t) (1), from the current inputs (zeros in the
         monolithic controller).
       weights (14): external-input synapse weights (1), from the current inputs.
@@ -110,7 +117,9 @@ class CpgController(ParamsMixin, LeafSystem):
     N m) of the actuators for that CPG state, T = antagonistic_torques(max(u, 0)), written
     by the same update, by :meth:`set_state`, and by an initialization event (so that a
     context reset to its defaults and given new parameters holds the right torques once
-    the Simulator is initialized). Parameters: one ``ControllerParams``.
+    the Simulator is initialized); group 2, the incline neuron's state r (1, rad), advanced
+    by the same update and set to the incline by the initialization event. Parameters:
+    one ``ControllerParams``.
     """
 
     def __init__(self, *, params: ControllerParams, neuromodulated: bool, period: float,
@@ -126,6 +135,7 @@ class CpgController(ParamsMixin, LeafSystem):
             raise ValueError(f"initial_state must have {2 * NUM_NEURONS} elements")
         self._neuromodulated = bool(neuromodulated)
         self._h = period / substeps
+        self._period = float(period)
         self._substeps = substeps
         self._hip_q = np.asarray(hip_position_indices, dtype=int)
         self._incline_body = int(incline_body_index)
@@ -140,6 +150,7 @@ class CpgController(ParamsMixin, LeafSystem):
                 "body_poses", AbstractValue.Make([RigidTransform()]))
         self._state_index = self.DeclareDiscreteState(BasicVector(x0))
         self._torques_index = self.DeclareDiscreteState(NUM_OSCILLATORS)
+        self._neuron_index = self.DeclareDiscreteState(1)
         self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._discrete_update)
         self.DeclareInitializationDiscreteUpdateEvent(self._initialize_torques)
         self._torques_output = self.DeclareStateOutputPort("torques", self._torques_index)
@@ -147,6 +158,8 @@ class CpgController(ParamsMixin, LeafSystem):
             "y", NUM_NEURONS, self._calc_y, prerequisites_of_calc={self.xd_ticket()})
         self._state_output = self.DeclareStateOutputPort("state", self._state_index)
         self._incline_output = self.DeclareVectorOutputPort("incline", 1, self._calc_incline)
+        self._reading_output = self.DeclareVectorOutputPort(
+            "incline_reading", 1, self._calc_incline_reading)
         self._concentrations_output = self.DeclareVectorOutputPort(
             "concentrations", NUM_NMS, self._calc_concentrations)
         self._weights_output = self.DeclareVectorOutputPort(
@@ -170,6 +183,9 @@ class CpgController(ParamsMixin, LeafSystem):
 
     def get_incline_output_port(self):
         return self._incline_output
+
+    def get_incline_reading_output_port(self):
+        return self._reading_output
 
     def get_concentrations_output_port(self):
         return self._concentrations_output
@@ -198,6 +214,19 @@ class CpgController(ParamsMixin, LeafSystem):
             return state_pitch(self._state_input.Eval(context), self._pitch_map)
         return pitch(self._poses_input.Eval(context)[self._incline_body])
 
+    def _neuron_args(self, params: ControllerParams) -> tuple:
+        """(alpha, offset) of the incline neuron, per parameter object."""
+        args = params.__dict__.get("_neuron_args")
+        if args is None:
+            neuron = params.incline_neuron
+            args = (neuron.alpha(self._period), float(neuron.offset))
+            object.__setattr__(params, "_neuron_args", args)
+        return args
+
+    def _reading(self, context, params: ControllerParams) -> float:
+        return _incline_reading(context.get_discrete_state(self._neuron_index).GetAtIndex(0),
+                                self._incline(context), *self._neuron_args(params))[0]
+
     def _concentrations(self, incline: float, params: ControllerParams) -> np.ndarray:
         if not self._neuromodulated:
             return _NO_NEUROMODULATORS
@@ -208,12 +237,15 @@ class CpgController(ParamsMixin, LeafSystem):
         plant_state = self._state_input.Eval(context)
         incline = (state_pitch(plant_state, self._pitch_map) if self._poses_input is None
                    else pitch(self._poses_input.Eval(context)[self._incline_body]))
-        x, torques = _controller_update(
-            context.get_discrete_state(self._state_index).value(), plant_state[self._hip_q],
-            incline, self._neuromodulated, self._h, self._substeps,
-            *_kernel_args(self.get_params(context)))
+        params = self.get_params(context)
+        x, torques, r = _controller_update(
+            context.get_discrete_state(self._state_index).value(),
+            context.get_discrete_state(self._neuron_index).GetAtIndex(0),
+            plant_state[self._hip_q], incline, self._neuromodulated, self._h, self._substeps,
+            *self._neuron_args(params), *_kernel_args(params))
         discrete_state.set_value(self._state_index, x)
         discrete_state.set_value(self._torques_index, torques)
+        discrete_state.get_mutable_vector(self._neuron_index).SetAtIndex(0, r)
 
     @staticmethod
     def _torques(x, params: ControllerParams) -> np.ndarray:
@@ -222,6 +254,8 @@ class CpgController(ParamsMixin, LeafSystem):
     def _initialize_torques(self, context, discrete_state):
         discrete_state.set_value(self._torques_index, self._torques(
             context.get_discrete_state(self._state_index).value(), self.get_params(context)))
+        discrete_state.get_mutable_vector(self._neuron_index).SetAtIndex(
+            0, self._incline(context))
 
     def _y(self, context) -> np.ndarray:
         return np.maximum(context.get_discrete_state(self._state_index).value()[:NUM_NEURONS],
@@ -233,11 +267,14 @@ class CpgController(ParamsMixin, LeafSystem):
     def _calc_incline(self, context, output):
         output.SetAtIndex(0, self._incline(context))
 
+    def _calc_incline_reading(self, context, output):
+        output.SetAtIndex(0, self._reading(context, self.get_params(context)))
+
     def _calc_concentrations(self, context, output):
-        output.SetFromVector(self._concentrations(self._incline(context),
-                                                  self.get_params(context)))
+        params = self.get_params(context)
+        output.SetFromVector(self._concentrations(self._reading(context, params), params))
 
     def _calc_weights(self, context, output):
         params = self.get_params(context)
         output.SetFromVector(synapse_weights(
-            self._concentrations(self._incline(context), params), params.synapses))
+            self._concentrations(self._reading(context, params), params), params.synapses))

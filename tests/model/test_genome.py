@@ -18,7 +18,7 @@ def test_every_field_has_range_unit_stage():
     assert gene_range("b") == (1.25, 2.0) and gene_range("bias") == (0.0, 5.0)
     assert gene_range("theta_nm3") == (-1.0, 0.0) and gene_range("c_nm2") == (-1.5, 4.0)
     assert set(stage_genes(2)) == {f"theta_nm{k}" for k in range(1, 5)} | {
-        f"c_nm{k}" for k in range(1, 5)}
+        f"c_nm{k}" for k in range(1, 5)} | {"tau_incline", "incline_offset"}
 
 
 def test_json_round_trip(tmp_path):
@@ -93,3 +93,16 @@ def test_range_ends_are_levels():
 def test_bad_chromosome_length():
     with pytest.raises(GenomeError, match="chromosome must have"):
         decode(np.zeros(3), ("tau_r",), base=Genome())
+
+
+def test_a_file_written_before_a_gene_was_added_reads_its_neutral_value(tmp_path):
+    from nmcpg_drake.model.genome import ADDED_GENES
+    document = genome_document(Genome(theta_nm1=0.4))
+    for name in ADDED_GENES:
+        document["parameters"].pop(name)
+    path = tmp_path / "old.json"
+    path.write_text(json.dumps(document))
+    genome = load_genome(path).genome
+    assert genome.theta_nm1 == 0.4
+    assert {name: getattr(genome, name) for name in ADDED_GENES} == ADDED_GENES
+    assert ADDED_GENES == {"tau_incline": 0.0, "incline_offset": 0.0}  # the study's reading

@@ -170,3 +170,13 @@ def test_floquet_multipliers_drop_the_flow_eigenvalue_not_a_multiplier():
     # On the tangent space (e1, e2) J acts as diag(1.5, 0.5): those are the multipliers,
     # though the eigenvector of 1.5 (e1) lies within 0.6 deg of f.
     np.testing.assert_allclose(np.abs(floquet_multipliers(J)), [1.5, 0.5], rtol=1e-12)
+
+
+def test_the_biped_flow_refuses_an_incline_neuron_it_does_not_follow():
+    from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
+    from nmcpg_drake.model.genome import Genome
+    from nmcpg_drake.stability.gait_cycle import BipedFlow
+    built = CpgBipedDiagram(controller_config=ControllerConfig(log_period=0.0, fused=True))
+    with pytest.raises(ValueError, match="needs tau_incline = 0"):
+        BipedFlow(built, Genome(tau_incline=0.5))
+    BipedFlow(built, Genome())  # the study's instantaneous reading is analysed

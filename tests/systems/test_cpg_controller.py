@@ -165,6 +165,9 @@ CASES = [
      TrialConfig(duration=2.0, hip_default_weights=[3.5, -0.5])),
     ("monolithic", dict(kind="slope", slope_deg=-5.0), dict(signal=1, w_e=5.0, w_f=2.0),
      TrialConfig(duration=2.0)),
+    # The incline neuron leaking and offset: its state is part of both controllers.
+    ("neuromodulated", dict(kind="slope", slope_deg=5.0),
+     ACTIVE_NM | dict(tau_incline=0.4, incline_offset=0.05), TrialConfig(duration=2.0)),
 ]
 
 
@@ -182,6 +185,8 @@ def test_fused_equals_parts_bit_for_bit(controller, terrain, genes, trial, examp
     assert set(fused.logs) == set(parts.logs)
     for name in parts.logs:
         np.testing.assert_array_equal(fused.logs[name], parts.logs[name], err_msg=name)
-    if genes is ACTIVE_NM:  # the case exercises the neuromodulators
+    if set(ACTIVE_NM) <= set(genes):  # the case exercises the neuromodulators
         assert np.any(parts.logs["concentrations"] != 0)
+    if genes.get("tau_incline"):  # the neuron's reading is not the incline
+        assert np.all(parts.logs["incline_reading"] != parts.logs["incline"])
         assert math.isfinite(parts.distance_m)
