@@ -1,0 +1,18 @@
+# Stage 1 on the chosen plant numerics (4-ms step, heel-and-toe soles; docs/design.md) from
+# three start speeds, for a gait that holds from starts it was not fitted to (#22): each
+# start's distance divided by 1 + P / 0.01 (P the walk's recurrence error: 0 for a periodic
+# walk), the fitness their mean. Seeded with the shipped stage 1's run (reference numerics):
+#   nmcpg evolve --config configs/stage1_robust.yaml --from runs/stage1_periodic --out runs/stage1_robust
+stage: "1"
+population: 60
+generations: 60
+crossover_rate: 0.2
+mutation_rate: 0.1
+elite: 2
+tournament: 3
+seed: 21
+bits: 10
+duration: 30.0
+fall_pitch_deg: 0.0
+recurrence_scale: 0.01
+start_speeds: [0.25, 0.30, 0.35]
