@@ -189,7 +189,7 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
            "repeats": config.repeats, "chosen_numerics": chosen.numerics(),
            "reference_numerics": reference.numerics()}
     log_period = ControllerConfig().control_period
-    simulations, built_by, logged_by, trial_by = {}, {}, {}, {}
+    simulations, built_by, logged_by, trial_by, bare_x_by = {}, {}, {}, {}, {}
     for label, plant in (("reference", reference), ("chosen", chosen)):
         progress(f"closed loop on the {label} numerics, logging torques ...")
         built, _, logged = _closed_loop(genome, controller, duration=config.duration,
@@ -203,7 +203,7 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
                                                          plant=plant)
         simulations[f"bare_{label}"] = (bare_simulator, bare_reset)
         simulations[f"fused_{label}"] = _closed(runner, genome, config.duration)
-        built_by[f"bare_x_{label}"] = bare_x
+        bare_x_by[label] = bare_x
     _, parts_runner, parts = _closed_loop(genome, controller, duration=config.duration,
                                           plant=chosen, log_period=0.0, fused=False)
     simulations["parts_chosen"] = _closed(parts_runner, genome, config.duration)
@@ -226,7 +226,7 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
             "closed_loop_us_per_step": per_second[f"fused_{label}"] / steps,
             "closed_over_bare": per_second[f"fused_{label}"] / per_second[f"bare_{label}"],
             # The replay is the same simulation: it ends where the closed loop ended.
-            "bare_plant_replay_x_m": built_by[f"bare_x_{label}"](),
+            "bare_plant_replay_x_m": bare_x_by[label](),
             "closed_loop_x_m": float(built_by[label].biped.base_xz(
                 logged.logs["plant_state"][:, -1])[0]),
             "trial": _trial_row(trial_by[label])}

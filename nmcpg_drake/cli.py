@@ -8,6 +8,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import shlex
 import sys
 from pathlib import Path
@@ -64,7 +65,6 @@ def _count(lo: int, hi: int = 1_000_000):
 def _output_file(text: str) -> str:
     """An argparse type: a file that can be written (its folder exists and is writable; it
     is not a folder). Checked before any work starts."""
-    import os
     path = Path(text)
     if path.is_dir():
         raise argparse.ArgumentTypeError(f"{text} is a folder, not a file")
@@ -81,7 +81,6 @@ def _output_file(text: str) -> str:
 def _output_dir(text: str) -> str:
     """An argparse type: a folder that exists and is writable, or can be made (its nearest
     existing ancestor is a writable folder). Checked before any work starts."""
-    import os
     path = Path(text)
     if path.exists() and not path.is_dir():
         raise argparse.ArgumentTypeError(f"{text} exists and is not a folder")
@@ -118,15 +117,16 @@ def _input_file(kind: str, suffixes: tuple[str, ...] = ()):
                 f"{kind} must be a {' or '.join(suffixes)} file, got {text}")
         try:
             data = path.read_bytes()
-            if b"\0" in data:
-                raise UnicodeDecodeError("utf-8", data, 0, 1, "NUL byte")
-            data.decode("utf-8")
-        except UnicodeDecodeError:
-            raise argparse.ArgumentTypeError(f"{kind} {text} is binary, not UTF-8 text"
-                                             ) from None
         except OSError as e:
             raise argparse.ArgumentTypeError(f"cannot read {kind} {text}: {e.strerror}"
                                              ) from None
+        try:
+            data.decode("utf-8")
+            binary = b"\0" in data
+        except UnicodeDecodeError:
+            binary = True
+        if binary:
+            raise argparse.ArgumentTypeError(f"{kind} {text} is binary, not UTF-8 text")
         return text
     return parse
 
@@ -318,8 +318,6 @@ def _load_typed(schema, args):
 
 def _evaluator(args):
     from .evolve.evaluation import DaskEvaluator, LocalEvaluator
-    if args.workers is not None and args.workers < 1:
-        raise UsageError(f"--workers must be >= 1, got {args.workers}")
     if args.dask_scheduler:
         try:
             return DaskEvaluator(args.dask_scheduler)
@@ -423,8 +421,6 @@ def _simulate(args):
         terrain.segments = parse_segments(args.segments)
     if args.base not in BASE_MOBILITIES:
         raise UsageError(f"unknown base {args.base!r}; choose one of {', '.join(BASE_MOBILITIES)}")
-    if not abs(args.slope_deg) < 45:
-        raise UsageError(f"--slope-deg must be within (-45, 45), got {args.slope_deg}")
     push = None
     if args.push_force != 0.0:
         push = PushConfig(force=args.push_force, start=args.push_start, end=args.push_end)
@@ -636,12 +632,6 @@ def _add_bench(sub):
 
 def _bench(args):
     from .bench import BenchConfig, run
-    if args.generation_size < 4:
-        raise UsageError("--generation-size must be >= 4")
-    if any(w < 1 for w in args.workers):
-        raise UsageError("--workers must be >= 1")
-    if args.repeats < 1:
-        raise UsageError("--repeats must be >= 1")
     genome_file = resolve_genome(args.genome)
     quiet = args.json
     result = run(config=BenchConfig(duration=args.duration,
@@ -730,11 +720,6 @@ def _analyze_limit_cycle(args):
     from .stability.limit_cycle import SectionNotReached
     if args.terrain != "flat":
         raise UsageError(f"limit-cycle analysis needs --terrain flat, got {args.terrain!r}")
-    if args.returns < 1:
-        raise UsageError(f"--returns must be >= 1, got {args.returns}")
-    for name in ("iterations", "secant_steps", "newton_steps"):
-        if getattr(args, name) < 0:
-            raise UsageError(f"--{name.replace('_', '-')} must be >= 0, got {getattr(args, name)}")
     genome_file = resolve_genome(args.genome)
     try:
         result = analyze(genome_file.genome, controller=genome_file.controller,

@@ -13,6 +13,7 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 
 from .model.biped import waist_height_ratio
+from .model.network import HIPS, ext, flex
 
 
 def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
@@ -184,7 +185,6 @@ def hip_weight_modulation(logs: dict, genome, *, settle_time: float = 5.0) -> di
     * ``mean_hip_weights``: [extensor, flexor], each averaged over both hips and the same
       samples (w_d where no NM acts).
     """
-    from .model.network import HIPS, ext, flex
     t = logs["time"]
     keep = t >= settle_time
     if not keep.any():

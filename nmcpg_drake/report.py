@@ -40,17 +40,22 @@ def comparison_groups(root=None) -> dict:
     return groups
 
 
+def _terrains() -> dict:
+    """The report's terrains by label: flat ground, +5 and -5 deg, the compound course."""
+    from .model.terrain import TerrainConfig
+    return {"flat": TerrainConfig(kind="flat"),
+            "+5 deg": TerrainConfig(kind="slope", slope_deg=5.0),
+            "-5 deg": TerrainConfig(kind="slope", slope_deg=-5.0),
+            "compound": TerrainConfig(kind="compound")}
+
+
 def distance_table(*, duration: float) -> list:
     """Each shipped genome on flat ground, +5 and -5 deg and the compound course."""
     from .experiments import shipped, walk
-    from .model.terrain import TerrainConfig
     rows = []
     for name in ("stage1", "stage2", "monolithic"):
         genome_file = shipped(name)
-        for label, terrain in (("flat", TerrainConfig(kind="flat")),
-                               ("+5 deg", TerrainConfig(kind="slope", slope_deg=5.0)),
-                               ("-5 deg", TerrainConfig(kind="slope", slope_deg=-5.0)),
-                               ("compound", TerrainConfig(kind="compound"))):
+        for label, terrain in _terrains().items():
             _, result = walk(genome_file, terrain=terrain, duration=duration, log_period=0.0)
             rows.append({"genome": name, "terrain": label, "distance_m": result.distance_m,
                          "fell": result.fell, "fall_time_s": result.fall_time_s})
@@ -88,19 +93,21 @@ START_TERRAINS = {"stage1": ("flat",), "stage2": ("flat", "+5 deg", "-5 deg"),
 
 def start_table(*, duration: float) -> list:
     """Each shipped genome on its terrains from each of START_SPEEDS: does a walk hold from
-    starts evolution never used?"""
-    from .experiments import shipped, walk
-    from .model.terrain import TerrainConfig
-    terrains = {"flat": TerrainConfig(kind="flat"),
-                "+5 deg": TerrainConfig(kind="slope", slope_deg=5.0),
-                "-5 deg": TerrainConfig(kind="slope", slope_deg=-5.0)}
+    starts evolution never used? One built diagram per genome and terrain serves every
+    start."""
+    from .evolve.evaluation import trial_runner
+    from .experiments import shipped
+    from .trial import TrialConfig
+    terrains = _terrains()
     rows = []
     for name, labels in START_TERRAINS.items():
         genome_file = shipped(name)
         for label in labels:
+            runner = trial_runner(genome_file.controller, terrains[label],
+                                  genome_file.plant_config)
             for speed in START_SPEEDS:
-                _, result = walk(genome_file, terrain=terrains[label], duration=duration,
-                                 log_period=0.0, initial_speed=speed)
+                result = runner.run(genome_file.genome, TrialConfig(duration=duration,
+                                                                    forward_velocity=speed))
                 rows.append({"genome": name, "terrain": label, "initial_speed_mps": speed,
                              "distance_m": result.distance_m, "fell": result.fell,
                              "fall_time_s": result.fall_time_s})

@@ -208,18 +208,24 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
     return float(np.mean(details["start_fitness"])), details
 
 
-def _level_trial(task: FitnessTask, key) -> dict:
-    """The trial of one scenario of a level fitness: start ``key[0]``, level ``key[1]``."""
-    start, level = key
-    speed, terrain = task.speeds[start], task.terrains[level]
+def _walk(task: FitnessTask, terrain: TerrainConfig, speed: float) -> tuple[dict, bool]:
+    """(trial, completed) of the task's genome on ``terrain`` from ``speed``: the trial's
+    summary with its terrain's label, or, where running it raised (one bad individual never
+    stops a run), a failed trial with the reason, and completed False."""
     try:
         result = trial_runner(task.controller, terrain).run(Genome(**task.genome), TrialConfig(
             duration=task.duration, fall_pitch=task.fall_pitch, forward_velocity=speed))
-    except Exception as e:  # one bad individual never stops a run
-        return {"terrain": terrain.kind, "failed": True, "start_speed": speed,
-                "failure_reason": f"{type(e).__name__}: {e}"}
-    return dict(result.summary(), terrain=f"{terrain.kind} {terrain.slope_deg:+g}",
-                start_speed=speed)
+    except Exception as e:
+        return {"terrain": terrain.kind, "failed": True,
+                "failure_reason": f"{type(e).__name__}: {e}"}, False
+    return dict(result.summary(), terrain=f"{terrain.kind} {terrain.slope_deg:+g}"), True
+
+
+def _level_trial(task: FitnessTask, key) -> dict:
+    """The trial of one scenario of a level fitness: start ``key[0]``, level ``key[1]``."""
+    start, level = key
+    speed = task.speeds[start]
+    return dict(_walk(task, task.terrains[level], speed)[0], start_speed=speed)
 
 
 def level_score(task: FitnessTask, trial: dict) -> float:
@@ -275,26 +281,19 @@ def _evaluate_start(task: FitnessTask, speed: float) -> tuple[float, list]:
     duration = task.duration
     graded = task.graded_step_deg > 0
     for terrain in task.terrains:
-        try:
-            genome = Genome(**task.genome)
-            result = trial_runner(task.controller, terrain).run(genome, TrialConfig(
-                duration=duration, fall_pitch=task.fall_pitch, forward_velocity=speed))
-        except Exception as e:  # one bad individual never stops a run
-            trials.append({"terrain": terrain.kind, "failed": True,
-                           "failure_reason": f"{type(e).__name__}: {e}"})
+        trial, completed = _walk(task, terrain, speed)
+        trials.append(trial)
+        if not completed:
             if graded:
                 break
             return 0.0, trials
-        summary = result.summary()
-        summary["terrain"] = f"{terrain.kind} {terrain.slope_deg:+g}"
-        trials.append(summary)
         if graded:
-            if not level_passed(summary, task.pass_distance):
+            if not level_passed(trial, task.pass_distance):
                 break
             continue
-        fitness *= max(0.0, result.distance_m) if not result.failed else 0.0
+        fitness *= max(0.0, trial["distance_m"]) if not trial["failed"] else 0.0
         if task.recurrence_scale > 0:
-            fitness /= 1.0 + result.recurrence / task.recurrence_scale
+            fitness /= 1.0 + trial["recurrence"] / task.recurrence_scale
     if graded:
         fitness = graded_fitness(trials, duration=duration, pass_distance=task.pass_distance,
                                  time_share=task.graded_time_share)

@@ -38,7 +38,7 @@ import dataclasses
 
 import numpy as np
 
-from .evaluation import level_fitness, level_score, level_start_values
+from .evaluation import level_fitness, level_start_values
 
 
 @dataclasses.dataclass
@@ -61,9 +61,8 @@ def _bounds(task, trials) -> tuple[float, bool]:
 def _next_level(task, walked) -> tuple:
     """The scenarios of an individual's next round: its first level (in the task's order)
     not yet walked at every start, at each start not yet decided (a product's zero)."""
-    decided = {s for s in range(len(task.speeds)) if task.level_combine == "product" and any(
-        level_score(task, walked[(s, k)]) == 0.0 for k in range(len(task.terrains))
-        if (s, k) in walked)}
+    lows, highs = level_start_values(task, walked)
+    decided = {s for s, (low, high) in enumerate(zip(lows, highs)) if low == high}
     for k in range(len(task.terrains)):
         keys = tuple((s, k) for s in range(len(task.speeds))
                      if s not in decided and (s, k) not in walked)

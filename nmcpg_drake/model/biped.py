@@ -76,23 +76,23 @@ class PlantConfig:
 
     def numerics(self) -> dict:
         """The numerics a genome file records (the base mobility is the user's choice)."""
-        return {"plant_time_step_s": self.time_step,
-                "contact_approximation": self.contact_approximation,
-                "penetration_allowance_m": self.penetration_allowance,
-                "sole_contacts": self.sole_contacts}
+        return {key: getattr(self, field) for key, (field, _) in _NUMERICS_FIELDS.items()}
 
     @classmethod
     def from_numerics(cls, numerics: dict | None) -> "PlantConfig":
         """The plant a genome file's ``numerics`` record names; what it leaves out is the
         reference's (files written before a field was recorded were made on it)."""
         numerics = numerics or {}
-        ref = REFERENCE_PLANT
-        return cls(time_step=float(numerics.get("plant_time_step_s", ref.time_step)),
-                   contact_approximation=str(numerics.get("contact_approximation",
-                                                          ref.contact_approximation)),
-                   penetration_allowance=float(numerics.get("penetration_allowance_m",
-                                                            ref.penetration_allowance)),
-                   sole_contacts=str(numerics.get("sole_contacts", ref.sole_contacts)))
+        return cls(**{field: kind(numerics[key]) if key in numerics
+                      else getattr(REFERENCE_PLANT, field)
+                      for key, (field, kind) in _NUMERICS_FIELDS.items()})
+
+
+# A genome file's numerics record: its key -> (PlantConfig field, type).
+_NUMERICS_FIELDS = {"plant_time_step_s": ("time_step", float),
+                    "contact_approximation": ("contact_approximation", str),
+                    "penetration_allowance_m": ("penetration_allowance", float),
+                    "sole_contacts": ("sole_contacts", str)}
 
 
 # The numerics every genome until 2026-12-15 was evolved on (the bench times both).
@@ -209,14 +209,14 @@ def add_biped(builder, *, terrain: Terrain, config: PlantConfig = PlantConfig())
                          f"{', '.join(BASE_MOBILITIES)}")
     if not 0 < config.time_step <= 0.01:
         raise ValueError(f"plant time_step must be in (0, 0.01] s, got {config.time_step}")
+    if config.sole_contacts not in SOLE_LAYOUTS:
+        raise ValueError(f"unknown sole_contacts {config.sole_contacts!r}; choose one of "
+                         f"{', '.join(SOLE_LAYOUTS)}")
     plant, scene_graph = AddMultibodyPlant(
         MultibodyPlantConfig(time_step=config.time_step,
                              discrete_contact_approximation=config.contact_approximation,
                              penetration_allowance=config.penetration_allowance),
         builder)
-    if config.sole_contacts not in SOLE_LAYOUTS:
-        raise ValueError(f"unknown sole_contacts {config.sole_contacts!r}; choose one of "
-                         f"{', '.join(SOLE_LAYOUTS)}")
     layout = SOLE_LAYOUTS[config.sole_contacts]
     Parser(plant).AddModelsFromString(_urdf_with_soles(layout), "urdf")
     terrain.add_to_plant(plant)
