@@ -20,7 +20,9 @@ trial applies a push by fixing that input, without any Python in the loop.
 
 The incline sensor reads the torso's pitch from the plant state (the sum of the joint angles
 from the world to the torso, exact for the planar base); with the floating base it reads
-the torso's pose (``plant.body_poses``) instead.
+the torso's pose (``plant.body_poses``) instead. With the planar base a ground incline
+sensor (``ground_incline``: the pitch of a still foot) feeds the incline neuron too, which
+reads it where the genome's ``incline_source`` is 1.
 
 With ``ControllerConfig(fused=True)`` the controller is one system instead
 (``cpg_controller.CpgController``: the same compiled functions on the same samples,
@@ -48,6 +50,7 @@ from .model.genome import CONTROLLERS, Genome
 from .systems.hip_feedback import HipFeedback
 from .systems.incline_feedback import InclineFeedback
 from .systems.incline_neuron import InclineNeuron
+from .systems.ground_incline import GroundInclineSensor, foot_pitch_maps
 from .systems.incline_sensor import InclineSensor, planar_pitch_map
 from .systems.matsuoka import MatsuokaCpg
 from .model.network import HIP_L, HIP_R, NUM_NEURONS, ext, flex
@@ -179,6 +182,14 @@ class CpgBipedDiagram:
             diffuser = add("diffuser", NeuromodulatorDiffuser(params=params.diffuser))
             self.systems.update(incline_neuron=neuron, diffuser=diffuser)
             connect(incline.get_incline_output_port(), neuron.get_incline_input_port())
+            foot_maps = self._foot_maps()
+            if foot_maps is not None:
+                ground = add("ground_incline", GroundInclineSensor(
+                    foot_maps=foot_maps, period=cc.control_period))
+                self.systems["ground_incline"] = ground
+                connect(plant.get_state_output_port(), ground.get_plant_state_input_port())
+                connect(ground.get_ground_incline_output_port(),
+                        neuron.get_ground_incline_input_port())
             connect(neuron.get_reading_output_port(), diffuser.get_incline_input_port())
             connect(diffuser.get_concentrations_output_port(),
                     synapses.get_concentrations_input_port())
@@ -195,10 +206,12 @@ class CpgBipedDiagram:
         connect(actuator.get_torques_output_port(), plant.get_actuation_input_port())
         self.cpg = cpg
         neuromodulated = self.controller == "neuromodulated"
+        ground = self.systems.get("ground_incline")
         return self._log_sources(
             cpg, weights=synapses, incline=incline, torques=actuator,
             concentrations=diffuser if neuromodulated else None,
-            reading=neuron.get_reading_output_port() if neuromodulated else None)
+            reading=neuron.get_reading_output_port() if neuromodulated else None,
+            ground=None if ground is None else ground.get_ground_incline_output_port())
 
     def _add_fused(self, builder, params) -> dict:
         """The controller as one CpgController; returns the ports to log by name."""
@@ -210,7 +223,7 @@ class CpgBipedDiagram:
             initial_state=INITIAL_CPG_STATE, num_plant_states=plant.num_multibody_states(),
             hip_position_indices=biped.joint_position_indices[[HIP_L, HIP_R]],
             incline_body_index=int(plant.GetBodyByName(cc.incline_body).index()),
-            pitch_map=self._pitch_map()))
+            pitch_map=self._pitch_map(), foot_maps=self._foot_maps()))
         builder.Connect(plant.get_state_output_port(), controller.get_plant_state_input_port())
         if controller.get_body_poses_input_port() is not None:
             builder.Connect(plant.get_body_poses_output_port(),
@@ -222,7 +235,9 @@ class CpgBipedDiagram:
         return self._log_sources(
             controller, weights=controller, incline=controller, torques=controller,
             concentrations=controller if neuromodulated else None,
-            reading=controller.get_incline_reading_output_port() if neuromodulated else None)
+            reading=controller.get_incline_reading_output_port() if neuromodulated else None,
+            ground=(controller.get_ground_incline_output_port()
+                    if neuromodulated and self._foot_maps() is not None else None))
 
     def _pitch_map(self):
         """The incline read from the plant state where the base allows (planar), else None
@@ -230,8 +245,17 @@ class CpgBipedDiagram:
         plant = self.biped.plant
         return planar_pitch_map(plant, plant.GetBodyByName(self.controller_config.incline_body))
 
+    def _foot_maps(self):
+        """The feet's pitch maps of the ground incline sensor (planar base), else None (no
+        ground incline: a genome with incline_source 1 is then refused)."""
+        if not hasattr(self, "_feet_maps"):
+            self._feet_maps = (None if self._pitch_map() is None
+                               else foot_pitch_maps(self.biped.plant, self.biped.feet))
+        return self._feet_maps
+
     @staticmethod
-    def _log_sources(cpg, *, weights, incline, torques, concentrations, reading) -> dict:
+    def _log_sources(cpg, *, weights, incline, torques, concentrations, reading,
+                     ground) -> dict:
         """The controller's ports to log by name, from the systems that own them."""
         sources = dict(cpg_state=cpg.get_state_output_port(),
                        neuron_outputs=cpg.get_y_output_port(),
@@ -241,6 +265,8 @@ class CpgBipedDiagram:
         if concentrations is not None:
             sources["concentrations"] = concentrations.get_concentrations_output_port()
             sources["incline_reading"] = reading  # what the diffuser reads
+        if ground is not None:
+            sources["ground_incline"] = ground  # the ground incline sensor's reading
         return sources
 
     @property
@@ -260,6 +286,8 @@ class CpgBipedDiagram:
         ``hip_default_weights`` as in ``controller.controller_params``)."""
         params = self.params_for(genome, knockout=knockout,
                                  hip_default_weights=hip_default_weights)
+        if params.incline_neuron.source == 1 and self._foot_maps() is None:
+            raise ValueError("incline_source 1 (the ground incline) needs the planar base")
         if self.controller_config.fused:
             controller = self.systems["controller"]
             controller.set_params(controller.GetMyMutableContextFromRoot(context), params)

@@ -704,9 +704,10 @@ def _add_analyze(sub):
                     help="coarse secant (Broyden) steps first, default 12")
     lc.add_argument("--newton-steps", type=_count(0, 10_000), default=8,
                     help="then Newton steps, a fresh Jacobian each, default 8")
-    lc.add_argument("--returns", type=_count(1, 100), default=1,
+    lc.add_argument("--returns", type=_count(0, 100), default=0,
                     help="analyse the map of this many section crossings (a gait whose "
-                         "pattern repeats every k strides), default 1")
+                         "pattern repeats every k strides); 0 (default): the walk's own, "
+                         "found from its strides")
     lc.add_argument("--eps", type=_real(0.0, 0.1, lo_open=True), default=1e-5,
                     help="difference step, relative to each coordinate's scale; checked at "
                          "a tenth of it (default 1e-5)")
@@ -746,8 +747,8 @@ def _analyze_limit_cycle(args):
     if args.json:
         print(json.dumps(result))
         return
-    print(f"period {result['period_s']:.3f} s, step {result['step_length_m']:.3f} m, speed "
-          f"{result['speed_mps']:.3f} m/s")
+    print(f"period {result['period_s']:.3f} s ({result['returns']} stride(s)), step "
+          f"{result['step_length_m']:.3f} m, speed {result['speed_mps']:.3f} m/s")
     print(f"fixed-point residual {result['fixed_point_residual']:.2e} (relative to the "
           f"state's scale); max |multiplier| {result['max_abs_multiplier']:.3g}")
     if not result["orbit_is_the_walk"]:

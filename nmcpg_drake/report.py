@@ -93,24 +93,36 @@ START_TERRAINS = {"stage1": ("flat",), "stage2": ("flat", "+5 deg", "-5 deg"),
 
 def start_table(*, duration: float) -> list:
     """Each shipped genome on its terrains from each of START_SPEEDS: does a walk hold from
-    starts evolution never used? One built diagram per genome and terrain serves every
-    start."""
-    from .evolve.evaluation import trial_runner
+    starts evolution never used, with steps of both legs, and do its NMs act? One built
+    diagram (fused, logged every 10 ms) per genome and terrain serves every start."""
+    from .builder import ControllerConfig, CpgBipedDiagram
     from .experiments import shipped
-    from .trial import TrialConfig
+    from .gait import gait_metrics, hip_weight_modulation
+    from .trial import TrialConfig, TrialRunner
     terrains = _terrains()
     rows = []
     for name, labels in START_TERRAINS.items():
         genome_file = shipped(name)
         for label in labels:
-            runner = trial_runner(genome_file.controller, terrains[label],
-                                  genome_file.plant_config)
+            built = CpgBipedDiagram(controller=genome_file.controller,
+                                    terrain=terrains[label],
+                                    plant_config=genome_file.plant_config,
+                                    controller_config=ControllerConfig(log_period=0.01,
+                                                                       fused=True))
+            runner = TrialRunner(built)
             for speed in START_SPEEDS:
                 result = runner.run(genome_file.genome, TrialConfig(duration=duration,
                                                                     forward_velocity=speed))
-                rows.append({"genome": name, "terrain": label, "initial_speed_mps": speed,
-                             "distance_m": result.distance_m, "fell": result.fell,
-                             "fall_time_s": result.fall_time_s})
+                gait = gait_metrics(result.logs, built)
+                row = {"genome": name, "terrain": label, "initial_speed_mps": speed,
+                       "distance_m": result.distance_m, "fell": result.fell,
+                       "fall_time_s": result.fall_time_s,
+                       "steps_left": gait.get("steps_left", 0),
+                       "steps_right": gait.get("steps_right", 0),
+                       "alternation": gait.get("alternation")}
+                if genome_file.controller == "neuromodulated":
+                    row.update(hip_weight_modulation(result.logs, genome_file.genome))
+                rows.append(row)
     return rows
 
 
@@ -144,6 +156,8 @@ def _table(rows, columns) -> str:
 def _fmt(value) -> str:
     if isinstance(value, float):
         return f"{value:.3g}"
+    if isinstance(value, list):
+        return ", ".join(map(_fmt, value))
     return "" if value is None else str(value)
 
 
@@ -188,10 +202,13 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
                         "seed", "fitness", "commit", "command"]))
     sections.append("<h2>Distance walked in 30 s</h2>" + _table(
         distances, ["genome", "terrain", "distance_m", "fell", "fall_time_s"]))
-    sections.append("<h2>Walks from other starts</h2><p>Each genome from initial speeds "
-                    "evolution never used (it used 0.30 m/s).</p>" + _table(
+    sections.append("<h2>Walks from other starts</h2><p>Each genome from five initial "
+                    "speeds, steps of each leg, and the share of the time after the first "
+                    "5 s during which a hip weight differs from its w_d (its NMs "
+                    "acting).</p>" + _table(
                         starts, ["genome", "terrain", "initial_speed_mps", "distance_m", "fell",
-                                 "fall_time_s"]))
+                                 "fall_time_s", "steps_left", "steps_right", "alternation",
+                                 "hip_weight_modulated_share", "mean_hip_weights"]))
     flat = results["flat_gait"]
     sections.append("<h2>1. Stage-1 gait on flat ground</h2>"
                     f"<p>{flat['distance_m']:.2f} m, fell: {flat['fell']}</p>"

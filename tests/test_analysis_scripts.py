@@ -49,6 +49,10 @@ def test_incline_reading_short(tmp_path):
     assert (flat["slope_deg"], up["slope_deg"]) == (0.0, 5.0)
     assert not flat["fell"] and -1.5 < flat["p5_rad"] <= flat["mean_rad"] <= flat["p95_rad"] < 1.5
     assert flat["samples"] == 151  # 0.5 to 2.0 s, both ends, at the 10-ms log
+    # A standing foot's pitch: the slope (uphill reads negative), within half a degree.
+    assert abs(flat["ground_min_rad"]) < 0.01 and abs(flat["ground_max_rad"]) < 0.01
+    assert up["ground_min_rad"] == pytest.approx(-np.radians(5.0), abs=0.01)
+    assert up["ground_max_rad"] == pytest.approx(-np.radians(5.0), abs=0.01)
     assert len(data["nm_thresholds_rad"]) == 4
     assert (tmp_path / "incline_reading.png").exists()
     out = script("incline_reading", "--slopes", "up", "--out", tmp_path)

@@ -142,7 +142,8 @@ CASES = [
     ("refine-out-under-a-file", ["refine", "stage2", "--out", "{a_file}/r"], "is a file"),
     # analyze
     ("analyze-eps-inf", ["analyze", "limit-cycle", "stage1", "--eps", "inf"], "finite"),
-    ("analyze-returns-0", ["analyze", "limit-cycle", "stage1", "--returns", "0"], "[1, 100]"),
+    ("analyze-returns-negative", ["analyze", "limit-cycle", "stage1", "--returns", "-1"],
+     "[0, 100]"),
     ("analyze-figures-is-a-file", ["analyze", "limit-cycle", "stage1", "--figures",
                                    "{a_file}"], "is not a folder"),
     ("analyze-non-utf8-genome", ["analyze", "limit-cycle", "{latin1}"], "not UTF-8"),

@@ -10,7 +10,8 @@ from nmcpg_drake.model.terrain import TerrainConfig
 from nmcpg_drake.trial import PushConfig, TrialConfig, TrialRunner
 from tests import REPO
 
-LEAF_SYSTEMS = ("MatsuokaCpg", "HipFeedback", "InclineSensor", "NeuromodulatorDiffuser",
+LEAF_SYSTEMS = ("MatsuokaCpg", "HipFeedback", "InclineSensor", "InclineNeuron",
+                "GroundInclineSensor", "NeuromodulatorDiffuser",
                 "ReceptorSynapses", "AntagonisticActuator")
 
 
@@ -106,6 +107,9 @@ def test_monolithic_and_floating_base_run(example_genome):
                                            controller_config=ControllerConfig(log_period=0.0)))
     result = floating.run(example_genome, TrialConfig(duration=1.0))
     assert not result.failed and result.sim_time_s == pytest.approx(1.0)
+    # The ground incline reads the feet's pitch from the planar state: refused here.
+    with pytest.raises(ValueError, match="incline_source 1 .* needs the planar base"):
+        floating.run(example_genome.replace(incline_source=1), TrialConfig(duration=1.0))
 
 
 def test_continuous_and_discrete_cpg_agree_at_first(example_genome):

@@ -46,7 +46,7 @@ from pathlib import Path
 import numpy as np
 
 from .evaluation import LEVEL_COMBINES, FitnessTask
-from ..model.genome import (ADDED_GENES, BITS_PER_GENE, Genome, GenomeFile,
+from ..model.genome import (ADDED_GENES, BITS_PER_GENE, INTEGER_GENES, Genome, GenomeFile,
                             atomic_write_text, gene_range, quantize, save_genome, stage_genes)
 from .evolution import (CHAMPION_NAME, CHECKPOINT_NAME, _git_commit, _numerics,
                         evaluate_cached, open_checkpoint, progress_bar, write_history)
@@ -115,11 +115,12 @@ class RefineConfig:
 
 
 def refined_genes(genes: str, controller: str) -> tuple[str, ...]:
-    """Names of the genes a refinement searches (never the discrete ``signal``)."""
+    """Names of the genes a refinement searches (never the integer ones, ``signal`` and
+    ``incline_source``)."""
     own = "monolithic" if controller == "monolithic" else 2
     key = {"all": None, "1": 1, "2": 2, "monolithic": "monolithic"}[genes]
     names = stage_genes(1) + stage_genes(own) if key is None else stage_genes(key)
-    return tuple(n for n in names if n != "signal")
+    return tuple(n for n in names if n not in INTEGER_GENES)
 
 
 class _Normal:

@@ -14,7 +14,8 @@ JSON file format (``GENOME_FORMAT``, version ``GENOME_VERSION``)::
 :class:`GenomeError` with a one-line message.
 
 Chromosome: each evolved gene is ``BITS_PER_GENE`` bits, Gray-coded, mapped linearly onto
-its range (``2**bits`` levels, both ends included); ``signal`` takes 3 levels.
+its range (``2**bits`` levels, both ends included); an integer gene (``INTEGER_GENES``:
+``signal``, ``incline_source``) takes each of its values as one level.
 """
 
 from __future__ import annotations
@@ -36,6 +37,11 @@ BITS_PER_GENE = 10
 
 class GenomeError(ValueError):
     """A genome file or value that cannot be used; the message is one line."""
+
+
+# Genes that take integer values only, every one of their range's (a chromosome codes each
+# value as one level).
+INTEGER_GENES = ("signal", "incline_source")
 
 
 def _gene(default, lo, hi, unit, stage, doc):
@@ -94,6 +100,9 @@ class Genome:
     # study's instantaneous reading): a leak of this time constant, then this offset.
     tau_incline: float = _gene(0.0, 0.0, 2.0, "s", 2, "incline neuron time constant")
     incline_offset: float = _gene(0.0, -0.6, 0.6, "rad", 2, "incline neuron offset")
+    # What the incline neuron reads (ours, since 2026-12-15): 0 the torso's pitch (the
+    # study's), 1 the ground's incline under a still foot (systems/ground_incline.py).
+    incline_source: int = _gene(0, 0, 1, "1", 2, "incline neuron input: 0 torso, 1 ground")
     # The monolithic baseline (SPEC eqs 9-10).
     signal: int = _gene(0, -1, 1, "1", "monolithic", "incline feedback sign {-1, 0, 1}")
     w_e: float = _gene(0.0, 0.0, 20.0, "1/rad", "monolithic", "incline -> hip extensors")
@@ -103,9 +112,10 @@ class Genome:
         for field in dataclasses.fields(self):
             value = getattr(self, field.name)
             lo, hi = field.metadata["range"]
-            if field.name == "signal":
-                if value not in (-1, 0, 1) or isinstance(value, bool):
-                    raise GenomeError(f"signal must be -1, 0 or 1, got {value!r}")
+            if field.name in INTEGER_GENES:
+                if isinstance(value, bool) or value not in range(lo, hi + 1):
+                    raise GenomeError(f"{field.name} must be one of "
+                                      f"{', '.join(map(str, range(lo, hi + 1)))}, got {value!r}")
                 continue
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise GenomeError(f"{field.name} must be a number, got {value!r}")
@@ -124,7 +134,7 @@ GENES = tuple(dataclasses.fields(Genome))
 GENE_NAMES = tuple(f.name for f in GENES)
 # Genes added after files of this version were first written, with the value that keeps
 # such a file's genome as it was: a file without them reads these.
-ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0}
+ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0}
 
 
 def stage_genes(stage) -> tuple[str, ...]:
@@ -256,7 +266,10 @@ def save_genome(path, genome: Genome, *, controller: str = "neuromodulated",
 # ----------------------------------------------------------------------- chromosomes
 
 def _levels(name: str, bits: int) -> int:
-    return 3 if name == "signal" else 2 ** bits
+    if name in INTEGER_GENES:
+        lo, hi = gene_range(name)
+        return hi - lo + 1
+    return 2 ** bits
 
 
 def _to_gray(n: np.ndarray) -> np.ndarray:
@@ -273,7 +286,9 @@ def _from_gray(g: np.ndarray) -> np.ndarray:
 
 
 def gene_bits(name: str, bits: int = BITS_PER_GENE) -> int:
-    return 2 if name == "signal" else bits
+    if name in INTEGER_GENES:
+        return max(1, (_levels(name, bits) - 1).bit_length())
+    return bits
 
 
 def chromosome_length(names, bits: int = BITS_PER_GENE) -> int:
@@ -315,7 +330,7 @@ def decode(chromosome, names, *, base: Genome, bits: int = BITS_PER_GENE) -> Gen
         level = int(_from_gray(np.array(gray)))
         lo, hi = gene_range(name)
         top = _levels(name, bits) - 1
-        if name == "signal":
+        if name in INTEGER_GENES:
             values[name] = int(lo + min(level, top))
         else:
             values[name] = float(lo + (hi - lo) * level / top)

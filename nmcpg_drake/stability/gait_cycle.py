@@ -25,7 +25,8 @@ from ..model.biped import SOLE_SPHERE_RADIUS_M, PlantConfig, waist_height_ratio
 from ..builder import ControllerConfig, CpgBipedDiagram
 from ..model.genome import Genome
 from ..model.network import HIP_L, HIP_R
-from .limit_cycle import DrakeFlow, find_limit_cycle, perturbation_growth, return_map
+from .limit_cycle import (DrakeFlow, find_limit_cycle, pattern_returns, perturbation_growth,
+                          return_map)
 from ..model.terrain import TerrainConfig
 from ..trial import TrialConfig, TrialRunner
 
@@ -48,9 +49,11 @@ class BipedFlow(DrakeFlow):
                              "is then a cyclic coordinate)")
         if not clearance >= 0:
             raise ValueError(f"section clearance must be >= 0 m, got {clearance}")
-        if genome.tau_incline > 0 and built.controller == "neuromodulated":
+        if built.controller == "neuromodulated" and (genome.tau_incline > 0
+                                                     or genome.incline_source == 1):
             raise ValueError("the limit-cycle analysis does not include the incline neuron's "
-                             "state yet: it needs tau_incline = 0")
+                             "or the ground incline's state yet: it needs tau_incline = 0 "
+                             "and incline_source 0")
         self.built = built
         self.genome = genome
         self._clearance = clearance
@@ -140,12 +143,26 @@ def oscillation_period(signal, dt: float) -> float:
     return float(np.mean(np.diff(crossings)) * dt)
 
 
+def walk_returns(flow: BipedFlow, x0, scale, *, max_returns: int = 4,
+                 strides: int = 16) -> tuple[int, list]:
+    """The walk's own period in strides, and each candidate's recurrence error: the return
+    map iterated ``strides`` times from x0 (on the section), then
+    ``limit_cycle.pattern_returns`` of the iterates."""
+    iterates = [np.asarray(x0, dtype=float)]
+    for _ in range(strides):
+        iterates.append(return_map(flow, iterates[-1], max_time=5.0)[0])
+    return pattern_returns(iterates, scale, max_returns=max_returns)
+
+
 def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "left",
             clearance: float = 0.005, settle_time: float = 20.0, iterations: int = 20,
             newton_steps: int = 6, secant_steps: int = 12, eps: float = 1e-5,
-            returns: int = 1, progress=None, near: dict | None = None,
+            returns: int = 0, progress=None, near: dict | None = None,
             perturbation_returns: int = 10, plant_config=None) -> dict:
     """Limit-cycle analysis of a genome's flat-ground gait; a dict of the results.
+    ``returns`` is the number of strides the map spans (its multipliers are those of that
+    many strides); 0 (default): the walk's own period, from :func:`walk_returns` (with
+    ``near``: the earlier analysis's).
 
     Where a periodic orbit is found, perturbations of 1e-6 ... 1e-3 of the state's range
     are followed for ``perturbation_returns`` strides (``limit_cycle.perturbation_growth``;
@@ -165,6 +182,15 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
     else:
         x0, scale = np.array(near["fixed_point"]), np.array(near["scale"])
         flow.min_return_time = near["min_return_time_s"]
+    recurrence = None
+    if returns == 0:
+        if near is not None:
+            returns = near["returns"]
+        else:
+            returns, recurrence = walk_returns(flow, x0, scale)
+            if progress:
+                progress(f"the walk repeats every {returns} stride(s) (recurrence error "
+                         f"per candidate: {', '.join(f'{e:.2g}' for e in recurrence)})")
     cycle = find_limit_cycle(flow, x0, scale=scale, max_time=5.0, iterations=iterations,
                              newton_steps=newton_steps, secant_steps=secant_steps,
                              eps=eps, valid=flow.upright, progress=progress,
@@ -191,6 +217,7 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
     return {
         "period_s": cycle.period,
         "returns": returns,
+        "walk_recurrence_errors": recurrence,
         "step_length_m": travel / (2 * returns),
         "stride_length_m": travel / returns,
         "speed_mps": travel / cycle.period,

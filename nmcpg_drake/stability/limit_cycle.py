@@ -71,6 +71,26 @@ def return_map(flow: Flow, x: np.ndarray, *, max_time: float,
     return x, total
 
 
+def pattern_returns(iterates, scale, *, max_returns: int = 4) -> tuple[int, list]:
+    """(k, errors): how many returns a sequence of return-map iterates takes to repeat.
+    For k = 1 ... ``max_returns``, e_k is the largest |x_(i+k) - x_i| / scale (over the
+    coordinates) over the last ``2 max_returns`` iterates; k is the smallest with e_k at
+    most twice the least e. A motion that repeats every return gives 1, one that
+    alternates between two (a flip of the one-return orbit) 2, and so on. Where the
+    iterates are still settling onto a one-return orbit whose multiplier is near -1, this
+    can give 2: the k-fold map's fixed point is then the same orbit, and its multipliers
+    the k-th powers of the one-return map's, so the orbit's stability reads the same."""
+    iterates = np.asarray(iterates, dtype=float)
+    tail = 2 * max_returns
+    if len(iterates) < tail + max_returns:
+        raise ValueError(f"need at least {tail + max_returns} iterates, got {len(iterates)}")
+    n = len(iterates)
+    errors = [float(np.max(np.abs(iterates[n - tail:] - iterates[n - tail - k:n - k])
+                           / scale)) for k in range(1, max_returns + 1)]
+    least = min(errors)
+    return next(k for k, e in enumerate(errors, start=1) if e <= 2 * least), errors
+
+
 def _next_crossing(flow: Flow, x: np.ndarray, *, max_time: float) -> tuple[np.ndarray, float]:
     flow.start(np.asarray(x, dtype=float))
     t = 0.0

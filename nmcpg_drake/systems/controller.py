@@ -69,4 +69,5 @@ def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
         incline_feedback=InclineFeedbackParams(signal=genome.signal, w_e=genome.w_e,
                                                w_f=genome.w_f, posture_gain=genome.posture_gain),
         stiffness=per_joint(genome, "k"),
-        incline_neuron=InclineNeuronParams(tau=genome.tau_incline, offset=genome.incline_offset))
+        incline_neuron=InclineNeuronParams(tau=genome.tau_incline, offset=genome.incline_offset,
+                                           source=genome.incline_source))

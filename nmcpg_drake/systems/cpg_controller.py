@@ -24,6 +24,8 @@ from ._params import ParamsMixin
 from .actuator import _NO_ANGLES, _antagonistic_torques, antagonistic_torques
 from .controller import ControllerParams
 from .diffuser import NUM_NMS, _diffused_concentrations, diffused_concentrations
+from .ground_incline import (GroundInclineParams, _ground_incline_start,
+                             _ground_incline_update)
 from .hip_feedback import _hip_feedback
 from .incline_feedback import _incline_feedback
 from .incline_neuron import _incline_reading
@@ -36,17 +38,18 @@ _NO_NEUROMODULATORS = np.zeros(NUM_NMS)
 
 
 @numba.njit(cache=True)
-def _controller_update(x, r, hip_joint_angles, incline, neuromodulated, h, substeps,
-                       alpha, offset, hip_gain, signal, w_e, w_f, posture_gain, thresholds,
-                       concentrations, knockout, default_weights, receptors, weights, b, bias,
-                       tau_r, tau_a, gains, effort_limits, cocontraction):
+def _controller_update(x, r, hip_joint_angles, incline, ground, neuromodulated, h, substeps,
+                       alpha, offset, source, hip_gain, signal, w_e, w_f, posture_gain,
+                       thresholds, concentrations, knockout, default_weights, receptors,
+                       weights, b, bias, tau_r, tau_a, gains, effort_limits, cocontraction):
     """One control update (compiled), made of the parts' own kernels in the diagram's
-    order from the sensed hip angles and incline: feedback, the incline neuron's reading,
-    diffusion, synapses, the CPG's RK4 steps, then the torques of the new CPG state.
-    Returns (x, torques, the incline neuron's state r)."""
+    order from the sensed hip angles, incline and ground incline: feedback, the incline
+    neuron's reading (of the incline, or with source 1 of the ground incline), diffusion,
+    synapses, the CPG's RK4 steps, then the torques of the new CPG state. Returns (x,
+    torques, the incline neuron's state r)."""
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
             + _incline_feedback(incline, signal, w_e, w_f, posture_gain))
-    reading, r = _incline_reading(r, incline, alpha, offset)
+    reading, r = _incline_reading(r, ground if source == 1 else incline, alpha, offset)
     if neuromodulated:
         c = _diffused_concentrations(reading, thresholds, concentrations, knockout)
     else:
@@ -88,6 +91,7 @@ class CpgController(ParamsMixin, LeafSystem):
         - state
         - incline
         - incline_reading
+        - ground_incline
         - concentrations
         - weights
 
@@ -106,8 +110,11 @@ class CpgController(ParamsMixin, LeafSystem):
       state (28): [u (14); f (14)] (1).
       incline (1): [0] the incline sensor's reading (rad), from the current inputs.
       incline_reading (1): [0] the incline neuron's reading (rad), what the NMs are
-        diffused from (``incline_neuron.InclineNeuron``: the incline itself with tau = 0
-        and offset = 0), from the current inputs and the neuron's state.
+        diffused from (``incline_neuron.InclineNeuron``: the incline itself with tau = 0,
+        offset = 0 and source 0), from the current inputs and the neuron's state.
+      ground_incline (1): [0] the ground incline sensor's held reading (rad, positive on a
+        downhill; ``ground_incline.GroundInclineSensor``), from the state (0 without
+        ``foot_maps``).
       concentrations (4): c_NM1..4(t) (1), from the current inputs (zeros in the
         monolithic controller).
       weights (14): external-input synapse weights (1), from the current inputs.
@@ -118,13 +125,17 @@ class CpgController(ParamsMixin, LeafSystem):
     by the same update, by :meth:`set_state`, and by an initialization event (so that a
     context reset to its defaults and given new parameters holds the right torques once
     the Simulator is initialized); group 2, the incline neuron's state r (1, rad), advanced
-    by the same update and set to the incline by the initialization event. Parameters:
-    one ``ControllerParams``.
+    by the same update and set to the incline by the initialization event (to the ground
+    incline where the neuron's source is 1); group 3, the ground incline sensor's state
+    (3: its held reading, rad, and the two feet's still counts, ``ground_incline``), kept
+    given ``foot_maps`` (the planar base) and set at initialization to [the feet's mean
+    pitch, 0, 0]. Parameters: one ``ControllerParams``.
     """
 
     def __init__(self, *, params: ControllerParams, neuromodulated: bool, period: float,
                  substeps: int, initial_state, num_plant_states: int,
-                 hip_position_indices, incline_body_index: int, pitch_map=None):
+                 hip_position_indices, incline_body_index: int, pitch_map=None,
+                 foot_maps=None):
         super().__init__()
         if not period > 0:
             raise ValueError(f"period must be > 0 s, got {period}")
@@ -151,6 +162,9 @@ class CpgController(ParamsMixin, LeafSystem):
         self._state_index = self.DeclareDiscreteState(BasicVector(x0))
         self._torques_index = self.DeclareDiscreteState(NUM_OSCILLATORS)
         self._neuron_index = self.DeclareDiscreteState(1)
+        self._foot_maps = None if foot_maps is None else np.asarray(foot_maps, dtype=float)
+        self._ground = GroundInclineParams()
+        self._ground_index = self.DeclareDiscreteState(3)
         self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._discrete_update)
         self.DeclareInitializationDiscreteUpdateEvent(self._initialize_torques)
         self._torques_output = self.DeclareStateOutputPort("torques", self._torques_index)
@@ -160,6 +174,9 @@ class CpgController(ParamsMixin, LeafSystem):
         self._incline_output = self.DeclareVectorOutputPort("incline", 1, self._calc_incline)
         self._reading_output = self.DeclareVectorOutputPort(
             "incline_reading", 1, self._calc_incline_reading)
+        self._ground_output = self.DeclareVectorOutputPort(
+            "ground_incline", 1, self._calc_ground_incline,
+            prerequisites_of_calc={self.discrete_state_ticket(self._ground_index)})
         self._concentrations_output = self.DeclareVectorOutputPort(
             "concentrations", NUM_NMS, self._calc_concentrations)
         self._weights_output = self.DeclareVectorOutputPort(
@@ -186,6 +203,9 @@ class CpgController(ParamsMixin, LeafSystem):
 
     def get_incline_reading_output_port(self):
         return self._reading_output
+
+    def get_ground_incline_output_port(self):
+        return self._ground_output
 
     def get_concentrations_output_port(self):
         return self._concentrations_output
@@ -215,17 +235,25 @@ class CpgController(ParamsMixin, LeafSystem):
         return pitch(self._poses_input.Eval(context)[self._incline_body])
 
     def _neuron_args(self, params: ControllerParams) -> tuple:
-        """(alpha, offset) of the incline neuron, per parameter object."""
+        """(alpha, offset, source) of the incline neuron, per parameter object."""
         args = params.__dict__.get("_neuron_args")
         if args is None:
             neuron = params.incline_neuron
-            args = (neuron.alpha(self._period), float(neuron.offset))
+            args = (neuron.alpha(self._period), float(neuron.offset), int(neuron.source))
             object.__setattr__(params, "_neuron_args", args)
         return args
 
+    def _neuron_input(self, context, params: ControllerParams) -> float:
+        """The incline neuron's input: the incline, or (source 1) the ground incline held
+        in the state."""
+        if params.incline_neuron.source == 1:
+            return context.get_discrete_state(self._ground_index).GetAtIndex(0)
+        return self._incline(context)
+
     def _reading(self, context, params: ControllerParams) -> float:
+        alpha, offset, _ = self._neuron_args(params)
         return _incline_reading(context.get_discrete_state(self._neuron_index).GetAtIndex(0),
-                                self._incline(context), *self._neuron_args(params))[0]
+                                self._neuron_input(context, params), alpha, offset)[0]
 
     def _concentrations(self, incline: float, params: ControllerParams) -> np.ndarray:
         if not self._neuromodulated:
@@ -238,14 +266,19 @@ class CpgController(ParamsMixin, LeafSystem):
         incline = (state_pitch(plant_state, self._pitch_map) if self._poses_input is None
                    else pitch(self._poses_input.Eval(context)[self._incline_body]))
         params = self.get_params(context)
+        g = context.get_discrete_state(self._ground_index).value()
         x, torques, r = _controller_update(
             context.get_discrete_state(self._state_index).value(),
             context.get_discrete_state(self._neuron_index).GetAtIndex(0),
-            plant_state[self._hip_q], incline, self._neuromodulated, self._h, self._substeps,
-            *self._neuron_args(params), *_kernel_args(params))
+            plant_state[self._hip_q], incline, g[0], self._neuromodulated, self._h,
+            self._substeps, *self._neuron_args(params), *_kernel_args(params))
         discrete_state.set_value(self._state_index, x)
         discrete_state.set_value(self._torques_index, torques)
         discrete_state.get_mutable_vector(self._neuron_index).SetAtIndex(0, r)
+        if self._foot_maps is not None:
+            discrete_state.set_value(self._ground_index, _ground_incline_update(
+                g, plant_state, self._foot_maps, self._ground.still_rate,
+                self._ground.still_periods))
 
     @staticmethod
     def _torques(x, params: ControllerParams) -> np.ndarray:
@@ -254,8 +287,14 @@ class CpgController(ParamsMixin, LeafSystem):
     def _initialize_torques(self, context, discrete_state):
         discrete_state.set_value(self._torques_index, self._torques(
             context.get_discrete_state(self._state_index).value(), self.get_params(context)))
+        params = self.get_params(context)
+        if self._foot_maps is not None:
+            g = _ground_incline_start(self._state_input.Eval(context), self._foot_maps)
+            discrete_state.set_value(self._ground_index, g)
+        elif params.incline_neuron.source == 1:
+            raise ValueError("the ground incline (source 1) needs foot_maps (a planar base)")
         discrete_state.get_mutable_vector(self._neuron_index).SetAtIndex(
-            0, self._incline(context))
+            0, g[0] if params.incline_neuron.source == 1 else self._incline(context))
 
     def _y(self, context) -> np.ndarray:
         return np.maximum(context.get_discrete_state(self._state_index).value()[:NUM_NEURONS],
@@ -266,6 +305,9 @@ class CpgController(ParamsMixin, LeafSystem):
 
     def _calc_incline(self, context, output):
         output.SetAtIndex(0, self._incline(context))
+
+    def _calc_ground_incline(self, context, output):
+        output.SetAtIndex(0, context.get_discrete_state(self._ground_index).GetAtIndex(0))
 
     def _calc_incline_reading(self, context, output):
         output.SetAtIndex(0, self._reading(context, self.get_params(context)))

@@ -12,7 +12,9 @@ the exact discretization of tau dr/dt = -r + x for an input held over the period
 about an offset (the walk's own mean lean, say, so that the NMs of a backward lean can
 diffuse too). tau = 0 and offset = 0 give the study's instantaneous reading exactly.
 The state starts at the first reading (an initialization event), so a trial starts
-without a transient.
+without a transient. Its input x is one of two sensors' (``source``): the incline sensor's,
+the body's pitch (0, the study's), or the ground incline sensor's (1,
+``ground_incline.GroundInclineSensor``, ours).
 """
 
 from __future__ import annotations
@@ -28,14 +30,19 @@ from ._params import ParamsMixin
 
 TAU_RANGE = (0.0, 2.0)  # s
 OFFSET_RANGE = (-0.6, 0.6)  # rad
+SOURCES = ("body", "ground")  # the reading's input, by InclineNeuronParams.source
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
 class InclineNeuronParams:
     tau: float = 0.0  # s, the leak's time constant, [0, 2]; 0: no leak (the study's)
     offset: float = 0.0  # rad, subtracted from the leaky reading, [-0.6, 0.6]
+    source: int = 0  # 1, the input read: 0 the body's pitch (the study's), 1 the ground's
 
     def __post_init__(self):
+        if isinstance(self.source, bool) or self.source not in range(len(SOURCES)):
+            raise ValueError(f"incline neuron source must be 0 (body) or 1 (ground), got "
+                             f"{self.source!r}")
         for name, (lo, hi) in (("tau", TAU_RANGE), ("offset", OFFSET_RANGE)):
             value = getattr(self, name)
             if not (math.isfinite(value) and lo <= value <= hi):
@@ -62,11 +69,15 @@ class InclineNeuron(ParamsMixin, LeafSystem):
         name: InclineNeuron
         input_ports:
         - incline
+        - ground_incline
         output_ports:
         - reading
 
     Input ports:
-      incline (1): [0] the incline sensor's reading x (rad, positive leaning forward).
+      incline (1): [0] the incline sensor's reading (rad, positive leaning forward): x
+        where the parameters' source is 0.
+      ground_incline (1): [0] the ground incline sensor's reading (rad, positive on a
+        downhill): x where the source is 1. Only the one read need be connected.
 
     Output ports:
       reading (1): [0] y = r_k - offset (rad), with r_k the state the current input
@@ -83,6 +94,8 @@ class InclineNeuron(ParamsMixin, LeafSystem):
         self._period = float(period)
         self._declare_params(params)
         self._incline_input = self.DeclareVectorInputPort("incline", 1)
+        self._ground_input = self.DeclareVectorInputPort("ground_incline", 1)
+        self._inputs = (self._incline_input, self._ground_input)  # by source
         self._state_index = self.DeclareDiscreteState(BasicVector(np.zeros(1)))
         self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._discrete_update)
         self.DeclareInitializationDiscreteUpdateEvent(self._initialize)
@@ -91,14 +104,20 @@ class InclineNeuron(ParamsMixin, LeafSystem):
     def get_incline_input_port(self):
         return self._incline_input
 
+    def get_ground_incline_input_port(self):
+        return self._ground_input
+
     def get_reading_output_port(self):
         return self._reading_output
+
+    def _input(self, context, params) -> float:
+        return self._inputs[params.source].Eval(context)[0]
 
     def _step(self, context):
         params = self.get_params(context)
         return _incline_reading(context.get_discrete_state(self._state_index).GetAtIndex(0),
-                                self._incline_input.Eval(context)[0],
-                                params.alpha(self._period), params.offset)
+                                self._input(context, params), params.alpha(self._period),
+                                params.offset)
 
     def _calc_reading(self, context, output):
         output.SetAtIndex(0, self._step(context)[0])
@@ -108,4 +127,4 @@ class InclineNeuron(ParamsMixin, LeafSystem):
 
     def _initialize(self, context, discrete_state):
         discrete_state.get_mutable_vector(self._state_index).SetAtIndex(
-            0, self._incline_input.Eval(context)[0])
+            0, self._input(context, self.get_params(context)))

@@ -78,8 +78,10 @@ def test_level_terrains():
 
 
 def test_refined_genes_by_controller():
-    assert refined_genes("all", "neuromodulated") == stage_genes(1) + stage_genes(2)
-    assert refined_genes("2", "neuromodulated") == stage_genes(2)
+    # CMA-ES searches real genes only: the integer incline_source keeps the start's value.
+    nm_genes = tuple(n for n in stage_genes(2) if n != "incline_source")
+    assert refined_genes("all", "neuromodulated") == stage_genes(1) + nm_genes
+    assert refined_genes("2", "neuromodulated") == nm_genes
     assert "signal" not in refined_genes("all", "monolithic")
     assert set(refined_genes("all", "monolithic")) == set(stage_genes(1)) | {"w_e", "w_f"}
 
@@ -117,9 +119,9 @@ def test_outputs_and_candidates_on_the_chromosome_grid(tmp_path, start, referenc
 def test_genes_outside_the_set_keep_the_start(tmp_path, start):
     dut, result = run(tmp_path, "nm", start, genes="2", iterations=1)
     best = result["best"]["genome"]
-    for name in stage_genes(1):
+    for name in stage_genes(1) + ("incline_source",):
         assert best[name] == getattr(start.genome, name)
-    assert dut.names == stage_genes(2)
+    assert dut.names == tuple(n for n in stage_genes(2) if n != "incline_source")
     x = dut.to_unit(start.genome)
     assert np.all((0 <= x) & (x <= 1))
     # to_unit and genome() invert each other on the grid.

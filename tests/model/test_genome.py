@@ -18,7 +18,7 @@ def test_every_field_has_range_unit_stage():
     assert gene_range("b") == (1.25, 2.0) and gene_range("bias") == (0.0, 5.0)
     assert gene_range("theta_nm3") == (-1.0, 0.0) and gene_range("c_nm2") == (-1.5, 4.0)
     assert set(stage_genes(2)) == {f"theta_nm{k}" for k in range(1, 5)} | {
-        f"c_nm{k}" for k in range(1, 5)} | {"tau_incline", "incline_offset"}
+        f"c_nm{k}" for k in range(1, 5)} | {"tau_incline", "incline_offset", "incline_source"}
 
 
 def test_json_round_trip(tmp_path):
@@ -35,7 +35,9 @@ def test_json_round_trip(tmp_path):
     (lambda d: d["parameters"].pop("b"), "lacks parameter"),
     (lambda d: d["parameters"].update(speed=1.0), "unknown parameter"),
     (lambda d: d["parameters"].update(bias="high"), "bias must be a number"),
-    (lambda d: d["parameters"].update(signal=0.5), "signal must be -1, 0 or 1"),
+    (lambda d: d["parameters"].update(signal=0.5), "signal must be one of -1, 0, 1"),
+    (lambda d: d["parameters"].update(incline_source=2), "incline_source must be one of 0, 1"),
+    (lambda d: d["parameters"].update(incline_source=True), "incline_source must be one of"),
     (lambda d: d.update(version=99), "unsupported genome version"),
     (lambda d: d.update(format="other"), "not a genome file"),
     (lambda d: d.update(controller="pid"), "unknown controller"),
@@ -105,4 +107,16 @@ def test_a_file_written_before_a_gene_was_added_reads_its_neutral_value(tmp_path
     genome = load_genome(path).genome
     assert genome.theta_nm1 == 0.4
     assert {name: getattr(genome, name) for name in ADDED_GENES} == ADDED_GENES
-    assert ADDED_GENES == {"tau_incline": 0.0, "incline_offset": 0.0}  # the study's reading
+    # the study's reading: the torso's pitch, instantaneous
+    assert ADDED_GENES == {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0}
+
+
+def test_integer_genes_take_one_level_a_value():
+    from nmcpg_drake.model.genome import gene_bits
+    assert gene_bits("incline_source") == 1 and gene_bits("signal") == 2
+    names = ("incline_source",)
+    for value in (0, 1):
+        bits = encode(Genome(incline_source=value), names)
+        assert bits.tolist() == [value]
+        decoded = decode(bits, names, base=Genome()).incline_source
+        assert decoded == value and isinstance(decoded, int)

@@ -5,7 +5,8 @@ import pytest
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import LeafSystem
 
-from nmcpg_drake.stability.limit_cycle import DrakeFlow, find_limit_cycle, return_map
+from nmcpg_drake.stability.limit_cycle import (DrakeFlow, find_limit_cycle, pattern_returns,
+                                             return_map)
 
 
 class Hopf(LeafSystem):
@@ -180,3 +181,35 @@ def test_the_biped_flow_refuses_an_incline_neuron_it_does_not_follow():
     with pytest.raises(ValueError, match="needs tau_incline = 0"):
         BipedFlow(built, Genome(tau_incline=0.5))
     BipedFlow(built, Genome())  # the study's instantaneous reading is analysed
+
+
+def _sequence(pattern, n=16, decay=0.0):
+    """n + 1 iterates of a 2-d motion that cycles through ``pattern`` (points), plus a
+    transient decaying by ``decay`` per return."""
+    pattern = np.asarray(pattern, dtype=float)
+    return np.array([pattern[i % len(pattern)] + decay ** i * np.array([1.0, -1.0])
+                     for i in range(n + 1)])
+
+
+@pytest.mark.parametrize("pattern, expected", [
+    ([[1.0, 2.0]], 1),
+    ([[1.0, 2.0], [1.3, 1.8]], 2),
+    ([[0.0, 0.0], [0.5, 0.1], [0.2, 0.9]], 3),
+])
+def test_pattern_returns_finds_the_period(pattern, expected):
+    k, errors = pattern_returns(_sequence(pattern, decay=0.5), np.ones(2))
+    assert k == expected
+    # By hand: the tail is iterates 9 ... 16, so a multiple k of the period leaves the
+    # transient's e_k = 0.5**(9 - k) - 0.5**9 (at iterate 9); a period-2 motion's e_1 is its
+    # x jump, 0.3, plus the transient's 0.5**10 at iterate 10 (x_10 - x_9 = -0.3 - 0.5**10).
+    transient = [0.5 ** (9 - k) - 0.5 ** 9 for k in (1, 2, 3, 4)]
+    if expected == 1:
+        np.testing.assert_allclose(errors, transient, rtol=1e-12)
+    if expected == 2:
+        np.testing.assert_allclose(errors[1::2], transient[1::2], rtol=1e-12)
+        assert errors[0] == pytest.approx(0.3 + 0.5 ** 10, rel=1e-12)
+
+
+def test_pattern_returns_needs_enough_iterates():
+    with pytest.raises(ValueError, match="need at least 12 iterates"):
+        pattern_returns(np.zeros((5, 2)), np.ones(2))

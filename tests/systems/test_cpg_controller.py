@@ -168,6 +168,9 @@ CASES = [
     # The incline neuron leaking and offset: its state is part of both controllers.
     ("neuromodulated", dict(kind="slope", slope_deg=5.0),
      ACTIVE_NM | dict(tau_incline=0.4, incline_offset=0.05), TrialConfig(duration=2.0)),
+    # The neuron reading the ground incline: the ground sensor's state is in both too.
+    ("neuromodulated", dict(kind="slope", slope_deg=-5.0),
+     ACTIVE_NM | dict(incline_source=1, tau_incline=0.2), TrialConfig(duration=2.0)),
 ]
 
 
@@ -190,3 +193,6 @@ def test_fused_equals_parts_bit_for_bit(controller, terrain, genes, trial, examp
     if genes.get("tau_incline"):  # the neuron's reading is not the incline
         assert np.all(parts.logs["incline_reading"] != parts.logs["incline"])
         assert math.isfinite(parts.distance_m)
+    if genes.get("incline_source") == 1:  # it reads the ground: -5 deg is +0.087 rad
+        np.testing.assert_allclose(parts.logs["incline_reading"],
+                                   np.radians(5.0), atol=np.radians(0.5))

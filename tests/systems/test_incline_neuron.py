@@ -74,3 +74,18 @@ def test_bad_parameters_raise(kwargs, message):
 def test_bad_period_raises():
     with pytest.raises(ValueError, match="period must be > 0 s"):
         InclineNeuron(params=InclineNeuronParams(), period=0.0)
+
+
+def test_source_1_reads_the_ground_incline_input():
+    dut = InclineNeuron(params=InclineNeuronParams(offset=0.05, source=1), period=PERIOD)
+    context = dut.CreateDefaultContext()
+    dut.get_incline_input_port().FixValue(context, [0.4])
+    dut.get_ground_incline_input_port().FixValue(context, [-0.08])
+    np.testing.assert_allclose(dut.get_reading_output_port().Eval(context), [-0.08 - 0.05],
+                               rtol=1e-15)
+
+
+@pytest.mark.parametrize("source", [2, -1, True])
+def test_bad_source_raises(source):
+    with pytest.raises(ValueError, match="source must be 0 .body. or 1 .ground."):
+        InclineNeuronParams(source=source)
