@@ -15,6 +15,5 @@ bits: 10
 duration: 30.0
 fall_pitch_deg: 0.0
 evolve_base: true
-slope_deg: 5.0
 graded_step_deg: 1.0
 pass_distance: 3.0

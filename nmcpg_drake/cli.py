@@ -167,19 +167,14 @@ def _add_evolve(sub):
     p.add_argument("--base-mutation-rate", type=_rate,
                    help="with --evolve-base: the stage-1 genes' own mutation rate, per gene "
                         "(default: --mutation-rate)")
-    p.add_argument("--include-flat", action="store_const", const=True,
-                   help="stage 2 / monolithic: flat ground is a third trial of the fitness, "
-                        "D_flat x D_up x D_down (our option)")
     _add_run_options(p)
     p.add_argument("--from", dest="from_dir", type=_input_dir,
                    help="stage-1 run folder: its last population starts stage 2 and the "
                         "monolithic baseline (required), or another stage-1 run (optional)")
-    p.add_argument("--slope-deg", type=_real(0.0, 30.0, lo_open=True),
-                   help="stage 2 / monolithic: walk +- this slope, deg (default 5, the study's)")
     p.add_argument("--recurrence-scale", type=_real(0.0, 1e6),
                    help="> 0: each trial's distance divided by 1 + P / this, P the walk's "
                         "recurrence error (0: periodic; ours); default 0: off")
-    p.add_argument("--graded-step-deg", type=_real(0.0, 30.0),
+    p.add_argument("--graded-step-deg", type=_real(0.0, 5.0),
                    help="> 0: stage 2 / monolithic use the graded fitness (ours): flat, then "
                         "+-step, +-2 step, ... up to +-slope, in order until the first level "
                         "not passed; fitness = levels passed + that level's credit")

@@ -187,24 +187,24 @@ def test_evolve_graded_stage2_end_to_end(tmp_path):
     shipped = REPO / "configs" / "stage2_graded.yaml"
     config = yaml_load_typed(schema=EvolutionConfig, filename=str(shipped))
     config.validate()
-    assert (config.graded_step_deg, config.slope_deg, config.pass_distance) == (1.0, 5.0, 3.0)
+    assert (config.graded_step_deg, config.pass_distance) == (1.0, 3.0)
     common = ["--population", "4", "--generations", "1", "--duration", "0.5", "--seed", "2",
               "--workers", "1", "--no-progress"]
     out = nmcpg("evolve", "--stage", "1", *common, "--out", tmp_path / "s1")
     assert out.returncode == 0, out.stderr
-    out = nmcpg("evolve", "--stage", "2", *common, "--slope-deg", "2", "--graded-step-deg",
-                "1", "--pass-distance", "0.05", "--graded-time-share", "0.3",
+    out = nmcpg("evolve", "--stage", "2", *common, "--graded-step-deg",
+                "2.5", "--pass-distance", "0.05", "--graded-time-share", "0.3",
                 "--from", tmp_path / "s1", "--out", tmp_path / "s2")
     assert out.returncode == 0, out.stderr
     saved = json.loads((tmp_path / "s2" / "checkpoint.json").read_text())
-    assert saved["config"]["graded_step_deg"] == 1.0
+    assert saved["config"]["graded_step_deg"] == 2.5
     assert saved["config"]["pass_distance"] == 0.05
     assert saved["config"]["graded_time_share"] == 0.3
     champion = json.loads((tmp_path / "s2" / "champion.json").read_text())
     trials = champion["metadata"]["trials"]
     # The champion's levels, walked in order until the first not passed, and its fitness
     # recomputed from them.
-    order = ["flat +0", "slope +1", "slope -1", "slope +2", "slope -2"]
+    order = ["flat +0", "slope +2.5", "slope -2.5", "slope +5", "slope -5"]
     assert [t["terrain"] for t in trials] == order[:len(trials)]
     from nmcpg_drake.evolve.evaluation import graded_fitness
     assert champion["metadata"]["fitness"] == pytest.approx(
@@ -212,13 +212,13 @@ def test_evolve_graded_stage2_end_to_end(tmp_path):
     assert max(saved["fitness"]) == pytest.approx(champion["metadata"]["fitness"])
     out = nmcpg("evolve", "--stage", "2", *common, "--graded-step-deg", "7",
                 "--from", tmp_path / "s1", "--out", tmp_path / "bad")
-    assert out.returncode == 2 and "graded_step_deg must be in" in out.stderr
+    assert out.returncode == 2 and "--graded-step-deg: must be in [0, 5]" in out.stderr
     out = nmcpg("evolve", "--stage", "2", *common, "--graded-step-deg", "1",
                 "--graded-time-share", "1.5", "--from", tmp_path / "s1", "--out", tmp_path / "bad")
     assert out.returncode == 2 and "--graded-time-share: must be in [0, 1)" in out.stderr
     # Two starts per level: every level's trials from each, the fitness their mean.
-    out = nmcpg("evolve", "--stage", "2", *common, "--slope-deg", "2", "--graded-step-deg",
-                "1", "--pass-distance", "0.05", "--start-speeds", "0.2,0.4",
+    out = nmcpg("evolve", "--stage", "2", *common, "--graded-step-deg",
+                "2.5", "--pass-distance", "0.05", "--start-speeds", "0.2,0.4",
                 "--from", tmp_path / "s1", "--out", tmp_path / "starts")
     assert out.returncode == 0, out.stderr
     champion = json.loads((tmp_path / "starts" / "champion.json").read_text())

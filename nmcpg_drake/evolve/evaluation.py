@@ -33,16 +33,10 @@ STAGE_TERRAINS["monolithic"] = STAGE_TERRAINS[2]
 STAGE_SLOPE_DEG = 5.0  # deg, the study's slopes
 
 
-def stage_terrains(stage, slope_deg: float = STAGE_SLOPE_DEG, include_flat: bool = False
-                   ) -> tuple:
+def stage_terrains(stage) -> tuple:
     """The terrains of a stage's fitness: stage 1 on flat ground; stages 2 and monolithic
-    on +-slope_deg, after flat ground when ``include_flat``."""
-    if stage == 1:
-        return STAGE_TERRAINS[1]
-    slopes = STAGE_TERRAINS[stage] if slope_deg == STAGE_SLOPE_DEG else (
-        TerrainConfig(kind="slope", slope_deg=slope_deg),
-        TerrainConfig(kind="slope", slope_deg=-slope_deg))
-    return (STAGE_TERRAINS[1] + slopes) if include_flat else slopes
+    on +-5 deg (another set of terrains is the level fitness's, ``levels``)."""
+    return STAGE_TERRAINS[stage]
 
 
 def graded_terrains(slope_deg: float, step_deg: float) -> tuple:
@@ -114,10 +108,8 @@ class FitnessTask:
     duration: float  # s, trial length, > 0
     fall_pitch: float = 0.0  # rad, torso beyond this from the vertical is a fall; 0: off
     recurrence_scale: float = 0.0  # 1, >= 0; 0: off (the study's fitness)
-    slope_deg: float = STAGE_SLOPE_DEG  # deg, stages 2 and monolithic walk +- this
-    include_flat: bool = False  # stages 2 and monolithic: flat ground is a trial too
     graded_step_deg: float = 0.0  # deg, > 0: the graded fitness over graded_terrains
-    #                               (slope_deg, this); 0: off (the product of distances)
+    #                               (5 deg, this); 0: off (the product of distances)
     pass_distance: float = 3.0  # m, > 0: a graded level's pass distance
     graded_time_share: float = 0.0  # 1, [0, 1): the part of a failed level's credit that
     #                                 lasting alone earns (trial_score's time_share)
@@ -145,8 +137,8 @@ class FitnessTask:
         if self.levels:
             return level_terrains(self.levels)
         if self.graded_step_deg > 0:
-            return graded_terrains(self.slope_deg, self.graded_step_deg)
-        return stage_terrains(self.stage, self.slope_deg, self.include_flat)
+            return graded_terrains(STAGE_SLOPE_DEG, self.graded_step_deg)
+        return stage_terrains(self.stage)
 
 
 LEVEL_COMBINES = {"sum": sum, "product": math.prod}  # FitnessTask.level_combine

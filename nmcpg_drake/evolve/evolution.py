@@ -39,7 +39,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .evaluation import FitnessTask
+from .evaluation import STAGE_SLOPE_DEG, FitnessTask
 from .racing import race
 from ..model.genome import (BITS_PER_GENE, Genome, atomic_write_text, chromosome_length,
                             decode, save_genome, stage_genes)
@@ -77,13 +77,9 @@ class EvolutionConfig:
     recurrence_scale: float = 0.0  # 1, >= 0; > 0: each trial's distance is divided by
     #                 1 + P / recurrence_scale, P its gait's recurrence error (0: periodic;
     #                 ours, for a walk that is a limit cycle); 0: off, the study's fitness
-    slope_deg: float = 5.0  # deg, (0, 30]: stage 2 and monolithic walk +- this (the study:
-    #                         5; a gentler one is ours, a step of a curriculum)
-    include_flat: bool = False  # stage 2 / monolithic: flat ground is a third trial of the
-    #                             fitness, D_flat x D_up x D_down (ours: keep the flat gait)
-    graded_step_deg: float = 0.0  # deg, [0, slope_deg]; > 0: stage 2 / monolithic use the
+    graded_step_deg: float = 0.0  # deg, [0, 5]; > 0: stage 2 / monolithic use the
     #                 graded fitness (ours): flat ground, then +-step, +-2 step, ... up to
-    #                 +-slope_deg, walked in that order until the first level not passed
+    #                 +-5 deg, walked in that order until the first level not passed
     #                 (a fall, or under pass_distance); fitness = levels passed + that
     #                 level's credit; 0: off
     pass_distance: float = 3.0  # m, > 0: a graded level's pass distance (#3's must-show)
@@ -119,9 +115,8 @@ class EvolutionConfig:
             raise ValueError(f"duration must be > 0 s, got {self.duration}")
         if not 0 <= self.fall_pitch_deg <= 90:
             raise ValueError(f"fall_pitch_deg must be in [0, 90], got {self.fall_pitch_deg}")
-        for name in ("evolve_base", "include_flat"):
-            if getattr(self, name) and self.stage == "1":
-                raise ValueError(f"{name} applies to stage 2 and monolithic runs only")
+        if self.evolve_base and self.stage == "1":
+            raise ValueError("evolve_base applies to stage 2 and monolithic runs only")
         if self.base_mutation_rate >= 0:
             if self.base_mutation_rate > 1:
                 raise ValueError(f"base_mutation_rate must be in [0, 1] (or < 0: "
@@ -130,18 +125,15 @@ class EvolutionConfig:
                 raise ValueError("base_mutation_rate applies with evolve_base only")
         if not self.recurrence_scale >= 0:
             raise ValueError(f"recurrence_scale must be >= 0, got {self.recurrence_scale}")
-        if not 0 < self.slope_deg <= 30:
-            raise ValueError(f"slope_deg must be in (0, 30], got {self.slope_deg}")
-        if not 0 <= self.graded_step_deg <= self.slope_deg:
-            raise ValueError(f"graded_step_deg must be in [0, slope_deg = {self.slope_deg}], "
-                             f"got {self.graded_step_deg}")
+        if not 0 <= self.graded_step_deg <= STAGE_SLOPE_DEG:
+            raise ValueError(f"graded_step_deg must be in [0, {STAGE_SLOPE_DEG:g}] deg, got "
+                             f"{self.graded_step_deg}")
         if self.graded_step_deg > 0:
             if self.stage == "1":
                 raise ValueError("graded_step_deg applies to stage 2 and monolithic runs only")
-            for name in ("include_flat", "recurrence_scale"):
-                if getattr(self, name):
-                    raise ValueError(f"the graded fitness (graded_step_deg > 0) has its own "
-                                     f"terms: {name} must be off")
+            if self.recurrence_scale:
+                raise ValueError("the graded fitness (graded_step_deg > 0) has its own "
+                                 "terms: recurrence_scale must be off")
         if not self.pass_distance > 0:
             raise ValueError(f"pass_distance must be > 0 m, got {self.pass_distance}")
         if not 0 <= self.graded_time_share < 1:
@@ -156,7 +148,7 @@ class EvolutionConfig:
         if self.levels:
             if not all(math.isfinite(d) and -30 <= d <= 30 for d in self.levels):
                 raise ValueError(f"levels must each be in [-30, 30] deg, got {self.levels}")
-            for name in ("graded_step_deg", "include_flat", "recurrence_scale"):
+            for name in ("graded_step_deg", "recurrence_scale"):
                 if getattr(self, name):
                     raise ValueError(f"the level fitness (levels) has its own terms: {name} "
                                      f"must be off")
@@ -278,8 +270,7 @@ class Evolution:
             genome=self.genome(ind).to_dict(), controller=cfg.controller,
             stage=cfg.stage_key, duration=cfg.duration,
             fall_pitch=math.radians(cfg.fall_pitch_deg),
-            recurrence_scale=cfg.recurrence_scale, slope_deg=cfg.slope_deg,
-            include_flat=cfg.include_flat, graded_step_deg=cfg.graded_step_deg,
+            recurrence_scale=cfg.recurrence_scale, graded_step_deg=cfg.graded_step_deg,
             pass_distance=cfg.pass_distance, graded_time_share=cfg.graded_time_share,
             start_speeds=tuple(cfg.start_speeds), levels=tuple(cfg.levels),
             level_combine=cfg.level_combine)
@@ -439,7 +430,7 @@ def evaluate_cached(evaluator, cache: dict, keys, items, task
 
 # Options that no kept run used, retired, with the value that meant "off": a checkpoint
 # that holds one at that value resumes; one that used it does not.
-RETIRED_FIELDS = {"survival_exponent": 0.0}
+RETIRED_FIELDS = {"survival_exponent": 0.0, "include_flat": False, "slope_deg": 5.0}
 
 
 def open_checkpoint(out_dir, config, *, resume: bool, extend: str) -> dict | None:

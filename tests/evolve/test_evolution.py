@@ -215,14 +215,18 @@ def test_stage1_seeded_from_another_run_with_recurrence_fitness(tmp_path, refere
     assert scaled == pytest.approx(plain / 101.0)
 
 
-def test_a_checkpoint_with_a_retired_option_resumes_only_if_it_was_off(tmp_path, reference):
+@pytest.mark.parametrize("field, off, on", [("survival_exponent", 0.0, 2.0),
+                                            ("include_flat", False, True),
+                                            ("slope_deg", 5.0, 2.0)])
+def test_a_checkpoint_with_a_retired_option_resumes_only_if_it_was_off(tmp_path, reference,
+                                                                      field, off, on):
     tmp, _ = reference
     import shutil
-    for value, resumes in ((0.0, True), (2.0, False)):
-        run = tmp_path / f"retired_{value:g}"
+    for value, resumes in ((off, True), (on, False)):
+        run = tmp_path / f"retired_{value}"
         shutil.copytree(tmp / "ref", run)
         state = json.loads((run / "checkpoint.json").read_text())
-        state["config"]["survival_exponent"] = value
+        state["config"][field] = value
         (run / "checkpoint.json").write_text(json.dumps(state))
         evolution = Evolution(EvolutionConfig(**dict(SMALL, generations=4)), out_dir=run,
                               evaluator=SerialEvaluator())
@@ -230,33 +234,15 @@ def test_a_checkpoint_with_a_retired_option_resumes_only_if_it_was_off(tmp_path,
             evolution.run(resume=True, progress=False)
             assert len(read_history(run / "history.csv")) == 4
         else:
-            with pytest.raises(ValueError, match="survival_exponent, an option retired"):
+            with pytest.raises(ValueError, match=f"{field}, an option retired"):
                 evolution.run(resume=True, progress=False)
 
 
-def test_stage_terrains_follow_the_slope():
+def test_stage_terrains_are_the_studys():
     from nmcpg_drake.evolve.evaluation import stage_terrains
     assert [t.slope_deg for t in stage_terrains(2)] == [5.0, -5.0]
-    assert [t.slope_deg for t in stage_terrains("monolithic", 2.0)] == [2.0, -2.0]
-    assert [t.kind for t in stage_terrains(1, 2.0)] == ["flat"]
-    assert [(t.kind, t.slope_deg) for t in stage_terrains(2, 3.0, include_flat=True)] == [
-        ("flat", 0.0), ("slope", 3.0), ("slope", -3.0)]
-
-
-def test_include_flat_multiplies_in_the_flat_distance():
-    # runs/curriculum_2deg's champion: it walks up and down 2 deg and on flat ground.
-    walker = load_genome(DATA / "slope_walker_2deg.json").genome.to_dict()
-    task = FitnessTask(genome=walker, controller="neuromodulated", stage=2, duration=1.5,
-                       slope_deg=2.0)
-    slopes, details = evaluate_task(task)
-    flat = evaluate_task(dataclasses.replace(task, stage=1))[0]
-    both, both_details = evaluate_task(dataclasses.replace(task, include_flat=True))
-    assert [t["terrain"] for t in both_details["trials"]] == ["flat +0", "slope +2",
-                                                             "slope -2"]
-    assert slopes > 0 and flat > 0
-    assert both == pytest.approx(slopes * flat, rel=1e-12)
-    with pytest.raises(ValueError, match="slope_deg must be in"):
-        EvolutionConfig(stage="2", slope_deg=0.0).validate()
+    assert [t.slope_deg for t in stage_terrains("monolithic")] == [5.0, -5.0]
+    assert [t.kind for t in stage_terrains(1)] == ["flat"]
 
 
 def test_graded_terrains_climb_in_steps_up_to_the_slope():
@@ -297,19 +283,17 @@ def test_graded_fitness_by_hand():
 
 
 def test_graded_fitness_walks_the_levels_until_the_first_not_passed():
-    # runs/curriculum_2deg's champion walks 1.5 s on flat ground and +-1, +-2 deg.
+    # runs/curriculum_2deg's champion, 1.5 s on flat ground and +-2.5, +-5 deg.
     walker = load_genome(DATA / "slope_walker_2deg.json").genome.to_dict()
     task = FitnessTask(genome=walker, controller="neuromodulated", stage=2, duration=1.5,
-                       slope_deg=2.0, graded_step_deg=1.0, pass_distance=0.3)
+                       graded_step_deg=2.5, pass_distance=0.3)
     fitness, details = evaluate_task(task)
-    # The oracle: the same genome's trials one by one through the product fitness.
-    distances = []
-    for terrains in ((1, 0.0), (2, 1.0), (2, 2.0)):
-        stage, slope = terrains
-        plain = FitnessTask(genome=walker, controller="neuromodulated", stage=stage,
-                            duration=1.5, slope_deg=slope if slope else 5.0)
-        for trial in evaluate_task(plain)[1]["trials"]:
-            distances.append((trial["distance_m"], trial["fell"], trial["sim_time_s"]))
+    # The oracle: the same genome's trials on each level, every one walked (the level
+    # fitness), then graded by hand.
+    levels = FitnessTask(genome=walker, controller="neuromodulated", stage=2, duration=1.5,
+                         levels=(0.0, 2.5, -2.5, 5.0, -5.0))
+    distances = [(t["distance_m"], t["fell"], t["sim_time_s"])
+                 for t in evaluate_task(levels)[1]["trials"]]
     expected, walked = 0.0, 0
     for distance, fell, time_s in distances:
         walked += 1
@@ -321,11 +305,11 @@ def test_graded_fitness_walks_the_levels_until_the_first_not_passed():
         expected += 1 - 0.3 / min(d for d, _, _ in distances)
     assert len(details["trials"]) == walked
     assert [t["terrain"] for t in details["trials"]] == [
-        "flat +0", "slope +1", "slope -1", "slope +2", "slope -2"][:walked]
+        "flat +0", "slope +2.5", "slope -2.5", "slope +5", "slope -5"][:walked]
     assert fitness == pytest.approx(expected, rel=1e-12)
     assert fitness > 1  # it passes flat ground at least
-    with pytest.raises(ValueError, match="graded fitness .* include_flat must be off"):
-        EvolutionConfig(stage="2", graded_step_deg=1.0, include_flat=True).validate()
+    with pytest.raises(ValueError, match="graded fitness .* recurrence_scale must be off"):
+        EvolutionConfig(stage="2", graded_step_deg=1.0, recurrence_scale=0.1).validate()
     with pytest.raises(ValueError, match="graded_step_deg must be in"):
         EvolutionConfig(stage="2", graded_step_deg=6.0).validate()
     with pytest.raises(ValueError, match="applies to stage 2"):
@@ -343,8 +327,8 @@ def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference)
     import shutil
     shutil.copytree(tmp / "ref", tmp_path / "old")
     state = json.loads((tmp_path / "old" / "checkpoint.json").read_text())
-    for field in ("evolve_base", "recurrence_scale", "slope_deg",
-                  "include_flat", "graded_step_deg", "pass_distance", "graded_time_share",
+    for field in ("evolve_base", "recurrence_scale", "graded_step_deg", "pass_distance",
+                  "graded_time_share",
                   "start_speeds", "base_mutation_rate"):
         state["config"].pop(field)
     (tmp_path / "old" / "checkpoint.json").write_text(json.dumps(state))
@@ -365,8 +349,6 @@ def test_bad_config_raises():
         EvolutionConfig(fall_pitch_deg=120).validate()
     with pytest.raises(ValueError, match="evolve_base applies to stage 2"):
         EvolutionConfig(stage="1", evolve_base=True).validate()
-    with pytest.raises(ValueError, match="include_flat applies to stage 2"):
-        EvolutionConfig(stage="1", include_flat=True).validate()
     with pytest.raises(ValueError, match="recurrence_scale must be >= 0"):
         EvolutionConfig(recurrence_scale=-1.0).validate()
     with pytest.raises(ValueError, match="levels must each be in"):
