@@ -118,6 +118,7 @@ class FitnessTask:
     levels: tuple = ()  # deg, each in [-30, 30], 0 flat ground: the level-sum fitness (ours),
     #                     the sum of every level's trial_score, all walked; (): off
     level_combine: str = "sum"  # "sum" or "product" of the levels' trial_scores
+    torso_axis: str = "lateral"  # the plant's torso joint axis (biped.TORSO_AXES)
     only: tuple = ()  # level fitness only: walk just these scenarios, (start index,
     #                   level index) pairs, and return their trials (racing.py); (): all
 
@@ -204,8 +205,10 @@ def _walk(task: FitnessTask, terrain: TerrainConfig, speed: float) -> tuple[dict
     """(trial, completed) of the task's genome on ``terrain`` from ``speed``: the trial's
     summary with its terrain's label, or, where running it raised (one bad individual never
     stops a run), a failed trial with the reason, and completed False."""
+    from ..model.biped import PlantConfig
     try:
-        result = trial_runner(task.controller, terrain).run(Genome(**task.genome), TrialConfig(
+        runner = trial_runner(task.controller, terrain, PlantConfig(torso_axis=task.torso_axis))
+        result = runner.run(Genome(**task.genome), TrialConfig(
             duration=task.duration, fall_pitch=task.fall_pitch, forward_velocity=speed))
     except Exception as e:
         return {"terrain": terrain.kind, "failed": True,

@@ -92,6 +92,9 @@ class EvolutionConfig:
     #                 graded_time_share) in [0, 1], combined by level_combine per start, the
     #                 mean over starts; evaluated by racing (racing.py); []: off
     level_combine: str = "product"  # "sum" or "product" of the levels' scores
+    torso_axis: str = "lateral"  # the plant's torso joint axis, biped.TORSO_AXES: "lateral"
+    #                 (ours: it pitches in the sagittal plane) or "forward" (the study's:
+    #                 it rolls, out of the plane)
     start_speeds: list[float] = dataclasses.field(default_factory=list)  # m/s, each in
     #                 [0, 2]: every trial is walked from each of these initial speeds and
     #                 the fitness is the mean over them (ours: a walk that passes by the
@@ -152,6 +155,10 @@ class EvolutionConfig:
                 if getattr(self, name):
                     raise ValueError(f"the level fitness (levels) has its own terms: {name} "
                                      f"must be off")
+        from ..model.biped import TORSO_AXES
+        if self.torso_axis not in TORSO_AXES:
+            raise ValueError(f"unknown torso_axis {self.torso_axis!r}; choose one of "
+                             f"{', '.join(TORSO_AXES)}")
         if not all(math.isfinite(v) and 0 <= v <= 2 for v in self.start_speeds):
             raise ValueError(f"start_speeds must each be in [0, 2] m/s, got "
                              f"{list(self.start_speeds)}")
@@ -273,7 +280,7 @@ class Evolution:
             recurrence_scale=cfg.recurrence_scale, graded_step_deg=cfg.graded_step_deg,
             pass_distance=cfg.pass_distance, graded_time_share=cfg.graded_time_share,
             start_speeds=tuple(cfg.start_speeds), levels=tuple(cfg.levels),
-            level_combine=cfg.level_combine)
+            level_combine=cfg.level_combine, torso_axis=cfg.torso_axis)
 
     def _evaluate(self, population) -> tuple[np.ndarray, list, int]:
         """(fitness, details, fresh simulations) of a population, every individual in
@@ -398,17 +405,18 @@ class Evolution:
                     "commit": self._commits[0],
                     "resumed_at_commits": self._commits[1:], "config": dataclasses.asdict(cfg),
                     "from": str(self.from_dir) if self.from_dir else None,
-                    "numerics": _numerics()}
+                    "numerics": _numerics(cfg.torso_axis)}
         save_genome(self.out_dir / CHAMPION_NAME, self.genome(_str_to_bits(best["bits"])),
                     controller=cfg.controller, metadata=metadata)
 
 
-def _numerics() -> dict:
-    """The trial numerics evaluation runs with (its diagram's defaults)."""
+def _numerics(torso_axis: str = "lateral") -> dict:
+    """The trial numerics evaluation runs with (its diagram's defaults, with the torso
+    axis a run chose)."""
     from ..model.biped import PlantConfig
     from ..builder import ControllerConfig
     controller = ControllerConfig()
-    return {**PlantConfig().numerics(),
+    return {**PlantConfig(torso_axis=torso_axis).numerics(),
             "control_period_s": controller.control_period,
             "cpg_substeps": controller.cpg_substeps}
 

@@ -174,7 +174,8 @@ class Refinement:
         return FitnessTask(genome=genome.to_dict(), controller=self.start.controller,
                            stage=2, duration=cfg.duration, levels=tuple(cfg.levels),
                            pass_distance=cfg.pass_distance, graded_time_share=cfg.time_share,
-                           start_speeds=tuple(cfg.start_speeds), level_combine=cfg.combine)
+                           start_speeds=tuple(cfg.start_speeds), level_combine=cfg.combine,
+                           torso_axis=self.start.plant_config.torso_axis)
 
     def _evaluate(self, genomes) -> tuple[np.ndarray, list, int]:
         return evaluate_cached(self.evaluator, self._cache, [self._key(g) for g in genomes],
@@ -255,6 +256,7 @@ class Refinement:
                     "trials": best["details"].get("trials", []),
                     "start_fitness": best["details"].get("start_fitness", []),
                     "commit": self._commits[0], "resumed_at_commits": self._commits[1:],
-                    "config": dataclasses.asdict(cfg), "numerics": _numerics()}
+                    "config": dataclasses.asdict(cfg),
+                    "numerics": _numerics(self.start.plant_config.torso_axis)}
         save_genome(self.out_dir / CHAMPION_NAME, Genome(**best["genome"]),
                     controller=self.start.controller, metadata=metadata)

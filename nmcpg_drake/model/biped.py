@@ -60,6 +60,12 @@ SOLE_LAYOUTS = {
 }
 SOLE_Z_M = -0.04  # m, the sole spheres' centre height in the foot's frame
 
+# The torso joint's axis in the waist's frame: "lateral" (the URDF's; the torso pitches in
+# the sagittal plane, a top-heavy pendulum the CPG must balance) or "forward" (the torso
+# rolls out of the sagittal plane, as the study's does, Fig 2's caption: in the plane the
+# upper body is then rigid with the waist).
+TORSO_AXES = {"lateral": "0 -1 0", "forward": "1 0 0"}
+
 
 @dataclasses.dataclass(kw_only=True)
 class PlantConfig:
@@ -72,6 +78,7 @@ class PlantConfig:
     contact_approximation: str = "lagged"  # Drake's discrete contact approximation
     penetration_allowance: float = 0.002  # m, sets point-contact stiffness, (0, 0.05]
     sole_contacts: str = "heel_toe"  # one of SOLE_LAYOUTS
+    torso_axis: str = "lateral"  # one of TORSO_AXES: the torso joint's axis
     base: str = "planar"  # one of BASE_MOBILITIES
 
     def numerics(self) -> dict:
@@ -92,7 +99,8 @@ class PlantConfig:
 _NUMERICS_FIELDS = {"plant_time_step_s": ("time_step", float),
                     "contact_approximation": ("contact_approximation", str),
                     "penetration_allowance_m": ("penetration_allowance", float),
-                    "sole_contacts": ("sole_contacts", str)}
+                    "sole_contacts": ("sole_contacts", str),
+                    "torso_axis": ("torso_axis", str)}
 
 
 # The numerics every genome until 2026-12-15 was evolved on (the bench times both).
@@ -183,9 +191,17 @@ class Biped:
 _SOLE_RE = re.compile(r"\s*<collision name=\"sole_\d+\">.*?</collision>", re.S)
 
 
-def _urdf_with_soles(layout) -> str:
-    """The URDF's text with each foot's sole spheres replaced by ``layout``'s."""
-    text = urdf_path().read_text()
+_TORSO_AXIS_RE = re.compile(
+    r'(<joint name="torso_joint" type=(?:(?!</joint>).)*?<axis xyz=")[^"]*(")', re.S)
+
+
+def _urdf_text(layout, torso_axis: str) -> str:
+    """The URDF's text with each foot's sole spheres replaced by ``layout``'s and the torso
+    joint's axis by ``TORSO_AXES[torso_axis]``."""
+    text, count = re.subn(_TORSO_AXIS_RE, rf"\g<1>{TORSO_AXES[torso_axis]}\g<2>",
+                          urdf_path().read_text())
+    if count != 1:
+        raise ValueError(f"{urdf_path()}: expected one torso joint axis, found {count}")
     spheres = "".join(
         f'\n    <collision name="sole_{i}">\n      <origin xyz="{x:g} {y:g} {SOLE_Z_M:g}"/>'
         f'\n      <geometry><sphere radius="{SOLE_SPHERE_RADIUS_M:g}"/></geometry>'
@@ -212,13 +228,16 @@ def add_biped(builder, *, terrain: Terrain, config: PlantConfig = PlantConfig())
     if config.sole_contacts not in SOLE_LAYOUTS:
         raise ValueError(f"unknown sole_contacts {config.sole_contacts!r}; choose one of "
                          f"{', '.join(SOLE_LAYOUTS)}")
+    if config.torso_axis not in TORSO_AXES:
+        raise ValueError(f"unknown torso_axis {config.torso_axis!r}; choose one of "
+                         f"{', '.join(TORSO_AXES)}")
     plant, scene_graph = AddMultibodyPlant(
         MultibodyPlantConfig(time_step=config.time_step,
                              discrete_contact_approximation=config.contact_approximation,
                              penetration_allowance=config.penetration_allowance),
         builder)
     layout = SOLE_LAYOUTS[config.sole_contacts]
-    Parser(plant).AddModelsFromString(_urdf_with_soles(layout), "urdf")
+    Parser(plant).AddModelsFromString(_urdf_text(layout, config.torso_axis), "urdf")
     terrain.add_to_plant(plant)
     waist = plant.GetBodyByName("waist")
     if config.base == "planar":

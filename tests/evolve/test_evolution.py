@@ -406,3 +406,29 @@ def test_workers_exit_when_the_run_is_killed(tmp_path):
         raise AssertionError("the worker outlived its killed run by 10 s")
     finally:
         run.kill()
+
+
+def test_the_torso_axis_is_the_plant_the_fitness_walks(tmp_path):
+    """A run's torso axis reaches its trials and its champion's numerics record."""
+    stage1 = load_genome(REPO / "models" / "genomes" / "stage1.json").genome.to_dict()
+    task = FitnessTask(genome=stage1, controller="neuromodulated", stage=1, duration=3.0)
+    lateral, details = evaluate_task(task)
+    forward = evaluate_task(dataclasses.replace(task, torso_axis="forward"))[0]
+    # The oracle: the same trial walked by hand on each plant.
+    from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
+    from nmcpg_drake.model.biped import PlantConfig
+    from nmcpg_drake.trial import TrialConfig, TrialRunner
+    for axis, fitness in (("lateral", lateral), ("forward", forward)):
+        built = CpgBipedDiagram(plant_config=PlantConfig(torso_axis=axis),
+                                controller_config=ControllerConfig(fused=True, log_period=0))
+        result = TrialRunner(built).run(Genome(**stage1), TrialConfig(duration=3.0))
+        assert fitness == pytest.approx(max(0.0, result.distance_m), rel=1e-12)
+    assert lateral != forward
+    config = EvolutionConfig(population=4, generations=1, duration=0.5, seed=3,
+                             torso_axis="forward")
+    Evolution(config, out_dir=tmp_path / "forward", evaluator=SerialEvaluator()).run(
+        progress=False)
+    champion = load_genome(tmp_path / "forward" / "champion.json")
+    assert champion.plant_config.torso_axis == "forward"
+    with pytest.raises(ValueError, match="unknown torso_axis 'up'"):
+        EvolutionConfig(torso_axis="up").validate()

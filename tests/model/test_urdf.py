@@ -130,3 +130,30 @@ def test_numerics_round_trip_and_what_a_genome_file_reads():
     with pytest.raises(GenomeError, match="bad numerics"):
         GenomeFile(genome=Genome(),
                    metadata={"numerics": {"plant_time_step_s": "fast"}}).plant_config
+
+
+def test_torso_axis_lateral_pitches_in_the_plane_and_forward_rolls_out_of_it():
+    """The torso joint's axis: the URDF's lateral one (the torso pitches, and so does the
+    incline the torso reads), or the forward one (the study's: the torso rolls, and in the
+    sagittal plane the upper body is rigid with the waist)."""
+    from nmcpg_drake.model.biped import TORSO_AXES
+    from nmcpg_drake.systems.incline_sensor import planar_pitch_map
+    torso_q = None
+    for axis, expected in (("lateral", [0.0, -1.0, 0.0]), ("forward", [1.0, 0.0, 0.0])):
+        biped = add_biped(DiagramBuilder(), terrain=Terrain(segments=[(10.0, 0.0)]),
+                          config=PlantConfig(torso_axis=axis))
+        joint = biped.plant.GetJointByName("torso_joint")
+        np.testing.assert_allclose(joint.revolute_axis(), expected)
+        assert np.array_equal(TORSO_AXES[axis].split(), [f"{v:g}" for v in expected])
+        # The torso's pitch is the waist's plus the torso joint's (lateral: its angle
+        # counts, with the sign of its -y axis) or the waist's alone (forward).
+        row = planar_pitch_map(biped.plant, biped.torso)
+        torso_q = joint.position_start()
+        assert row[torso_q] == (-1.0 if axis == "lateral" else 0.0)
+        assert row[2] == 1.0  # the base's pitch
+    with pytest.raises(ValueError, match="unknown torso_axis 'up'"):
+        add_biped(DiagramBuilder(), terrain=Terrain(segments=[(10.0, 0.0)]),
+                  config=PlantConfig(torso_axis="up"))
+    # A genome file records the axis; a file without it was made with the lateral one.
+    assert PlantConfig.from_numerics({"torso_axis": "forward"}).torso_axis == "forward"
+    assert PlantConfig.from_numerics({}).torso_axis == "lateral"
