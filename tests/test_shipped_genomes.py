@@ -14,9 +14,11 @@ pytestmark = pytest.mark.skipif(
     reason="no shipped stage-1 genome")
 
 
-def test_stage1_walks_flat_ground_with_alternating_steps():
+@pytest.mark.parametrize("speed", ["0.25", "0.275", "0.3", "0.325", "0.35"])
+def test_stage1_walks_flat_ground_with_alternating_steps(speed):
+    # Issue #22: from each of five start speeds (its evolution walked 0.25, 0.30, 0.35).
     out = nmcpg("simulate", "stage1", "--terrain", "flat", "--duration", "30", "--gait",
-                "--json")
+                "--initial-speed", speed, "--json")
     assert out.returncode == 0, out.stderr
     result = json.loads(out.stdout)
     assert not result["fell"] and result["sim_time_s"] == pytest.approx(30.0)
@@ -40,6 +42,9 @@ def test_stage1_gait_is_a_periodic_orbit():
               for key in ("floquet_multipliers", "floquet_multipliers_check")]
     np.testing.assert_allclose(moduli[0], moduli[1], rtol=1e-2)
     assert result["orbitally_stable"] == (result["max_abs_multiplier"] < 1.0)
+    # Issue #22: the walk repeats every two strides (the analysis finds that itself), and
+    # that cycle is orbitally stable.
+    assert result["returns"] == 2 and result["orbitally_stable"]
     # Perturbations of the orbit were followed, and the verdict on them is consistent.
     growth = result["perturbation_growth"]
     assert [row["amplitude"] for row in growth] == [1e-6, 1e-5, 1e-4, 1e-3]
