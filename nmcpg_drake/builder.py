@@ -47,10 +47,10 @@ from .systems.cpg_controller import CpgController
 from .systems.diffuser import NUM_NMS, NeuromodulatorDiffuser
 from .systems.foot_contact import FootContactSensor
 from .model.genome import CONTROLLERS, Genome
+from .systems.ground_incline import GroundInclineSensor, foot_pitch_maps
 from .systems.hip_feedback import HipFeedback
 from .systems.incline_feedback import InclineFeedback
 from .systems.incline_neuron import InclineNeuron
-from .systems.ground_incline import GroundInclineSensor, foot_pitch_maps
 from .systems.incline_sensor import InclineSensor, planar_pitch_map
 from .systems.matsuoka import MatsuokaCpg
 from .model.network import HIP_L, HIP_R, NUM_NEURONS, ext, flex
@@ -110,6 +110,10 @@ class CpgBipedDiagram:
         builder = DiagramBuilder()
         self.biped = biped = add_biped(builder, terrain=terrain, config=plant_config)
         plant = biped.plant
+        # The feet's pitch maps of the ground incline sensor (planar base), else None (no
+        # ground incline: a genome with incline_source 1 is then refused).
+        self._foot_maps = (None if self._pitch_map() is None
+                           else foot_pitch_maps(plant, biped.feet))
         params = self.params_for(genome)
         if cc.fused:
             if not cc.discrete or cc.use_cocontraction:
@@ -182,10 +186,9 @@ class CpgBipedDiagram:
             diffuser = add("diffuser", NeuromodulatorDiffuser(params=params.diffuser))
             self.systems.update(incline_neuron=neuron, diffuser=diffuser)
             connect(incline.get_incline_output_port(), neuron.get_incline_input_port())
-            foot_maps = self._foot_maps()
-            if foot_maps is not None:
+            if self._foot_maps is not None:
                 ground = add("ground_incline", GroundInclineSensor(
-                    foot_maps=foot_maps, period=cc.control_period))
+                    foot_maps=self._foot_maps, period=cc.control_period))
                 self.systems["ground_incline"] = ground
                 connect(plant.get_state_output_port(), ground.get_plant_state_input_port())
                 connect(ground.get_ground_incline_output_port(),
@@ -223,7 +226,7 @@ class CpgBipedDiagram:
             initial_state=INITIAL_CPG_STATE, num_plant_states=plant.num_multibody_states(),
             hip_position_indices=biped.joint_position_indices[[HIP_L, HIP_R]],
             incline_body_index=int(plant.GetBodyByName(cc.incline_body).index()),
-            pitch_map=self._pitch_map(), foot_maps=self._foot_maps()))
+            pitch_map=self._pitch_map(), foot_maps=self._foot_maps))
         builder.Connect(plant.get_state_output_port(), controller.get_plant_state_input_port())
         if controller.get_body_poses_input_port() is not None:
             builder.Connect(plant.get_body_poses_output_port(),
@@ -237,21 +240,13 @@ class CpgBipedDiagram:
             concentrations=controller if neuromodulated else None,
             reading=controller.get_incline_reading_output_port() if neuromodulated else None,
             ground=(controller.get_ground_incline_output_port()
-                    if neuromodulated and self._foot_maps() is not None else None))
+                    if neuromodulated and self._foot_maps is not None else None))
 
     def _pitch_map(self):
         """The incline read from the plant state where the base allows (planar), else None
         (the incline sensor then reads the body's pose)."""
         plant = self.biped.plant
         return planar_pitch_map(plant, plant.GetBodyByName(self.controller_config.incline_body))
-
-    def _foot_maps(self):
-        """The feet's pitch maps of the ground incline sensor (planar base), else None (no
-        ground incline: a genome with incline_source 1 is then refused)."""
-        if not hasattr(self, "_feet_maps"):
-            self._feet_maps = (None if self._pitch_map() is None
-                               else foot_pitch_maps(self.biped.plant, self.biped.feet))
-        return self._feet_maps
 
     @staticmethod
     def _log_sources(cpg, *, weights, incline, torques, concentrations, reading,
@@ -286,7 +281,7 @@ class CpgBipedDiagram:
         ``hip_default_weights`` as in ``controller.controller_params``)."""
         params = self.params_for(genome, knockout=knockout,
                                  hip_default_weights=hip_default_weights)
-        if params.incline_neuron.source == 1 and self._foot_maps() is None:
+        if params.incline_neuron.source == 1 and self._foot_maps is None:
             raise ValueError("incline_source 1 (the ground incline) needs the planar base")
         if self.controller_config.fused:
             controller = self.systems["controller"]

@@ -113,7 +113,8 @@ class Genome:
             value = getattr(self, field.name)
             lo, hi = field.metadata["range"]
             if field.name in INTEGER_GENES:
-                if isinstance(value, bool) or value not in range(lo, hi + 1):
+                if not isinstance(value, int) or isinstance(value, bool) or not (
+                        lo <= value <= hi):
                     raise GenomeError(f"{field.name} must be one of "
                                       f"{', '.join(map(str, range(lo, hi + 1)))}, got {value!r}")
                 continue

@@ -38,6 +38,7 @@ def test_json_round_trip(tmp_path):
     (lambda d: d["parameters"].update(signal=0.5), "signal must be one of -1, 0, 1"),
     (lambda d: d["parameters"].update(incline_source=2), "incline_source must be one of 0, 1"),
     (lambda d: d["parameters"].update(incline_source=True), "incline_source must be one of"),
+    (lambda d: d["parameters"].update(incline_source=1.0), "incline_source must be one of"),
     (lambda d: d.update(version=99), "unsupported genome version"),
     (lambda d: d.update(format="other"), "not a genome file"),
     (lambda d: d.update(controller="pid"), "unknown controller"),
