@@ -55,3 +55,15 @@ def test_report_loads_in_a_browser(tmp_path):
     assert len(report["distances"]) == 12  # 3 genomes x 4 terrains
     assert len(report["starts"]) == 7 * 5  # stage1 flat, the others on 3 terrains; 5 speeds
     assert {r["initial_speed_mps"] for r in report["starts"]} == {0.25, 0.275, 0.3, 0.325, 0.35}
+    # Each start's steps, and for a neuromodulated genome its NMs' share (4-s quick trials:
+    # under the 5-s settling time, so none) and the hip weights.
+    for row in report["starts"]:
+        assert row["steps_left"] >= 0 and row["steps_right"] >= 0
+        if row["genome"] != "monolithic":
+            assert "hip_weight_modulated_share" in row and "mean_hip_weights" in row
+        else:
+            assert "hip_weight_modulated_share" not in row
+    stage1 = [r for r in report["starts"] if r["genome"] == "stage1"]
+    # In 4 s stage 1 makes 3-5 steps from every start, alternating.
+    assert all(not r["fell"] and r["steps_left"] + r["steps_right"] >= 3
+               and r["alternation"] == 1.0 for r in stage1)
