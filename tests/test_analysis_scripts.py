@@ -61,7 +61,8 @@ def test_incline_reading_short(tmp_path):
 
 @pytest.mark.parametrize("name", ["flat_gait", "slope_gait", "compound_course", "knockout",
                                   "push_recovery", "robustness_maps", "incline_reading",
-                                  "floquet_sensitivity", "modulation_reach", "gene_sweep"])
+                                  "floquet_sensitivity", "modulation_reach", "gene_sweep",
+                                  "start_posture"])
 def test_bad_genome_exits_2(tmp_path, name):
     flag = "--genomes" if name in ("push_recovery", "robustness_maps") else "--genome"
     out = script(name, flag, tmp_path / "missing.json", "--out", tmp_path)
@@ -202,3 +203,22 @@ def test_gene_sweep_short(tmp_path):
         out = script("gene_sweep", *args, "--out", tmp_path)
         assert out.returncode == 2 and message in out.stderr
         assert len(out.stderr.strip().splitlines()) == 1
+
+
+def test_start_posture_short(tmp_path):
+    out = script("start_posture", "--genome", "stage1", "--slopes", "0,-5", "--duration", "1",
+                 "--run-up", "0.5", "--out", tmp_path)
+    assert out.returncode == 0, out.stderr
+    data = json.loads((tmp_path / "start_posture.json").read_text())
+    flat, down = data["slopes"]
+    # By hand: the rear shank leans 0.3 rad from the vertical, the front one 0.1 (thighs
+    # +-0.2, knees bent 0.1), so on flat ground the rear sole is 0.47 m x (cos 0.1 - cos
+    # 0.3) higher than the front one, which is placed 0.5 mm above the ground.
+    expected = 0.5 + 1000 * 0.47 * (np.cos(0.1) - np.cos(0.3))
+    np.testing.assert_allclose(flat["clearance_mm"], [0.5, expected], atol=1e-6)
+    assert flat["stands_on"] == "left (front)"
+    # Down 5 deg the ground under the front foot drops more than that: it stands on the rear.
+    assert down["stands_on"] == "right (rear)" and down["clearance_mm"][1] == pytest.approx(0.5)
+    assert set(flat) >= {"start", "run_up"}
+    out = script("start_posture", "--run-up", "0", "--out", tmp_path)
+    assert out.returncode == 2 and "--run-up must be > 0" in out.stderr

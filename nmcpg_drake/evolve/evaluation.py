@@ -115,6 +115,8 @@ class FitnessTask:
     #                                 lasting alone earns (trial_score's time_share)
     start_speeds: tuple = ()  # m/s, the initial speeds each terrain is walked from, the
     #                           fitness their mean; (): TrialConfig's one default speed
+    start_step_angles: tuple = ()  # rad, each in (0, 0.5]: the initial hip splits each
+    #                 speed is walked from too (every pair a start); (): TrialConfig's one
     levels: tuple = ()  # deg, each in [-30, 30], 0 flat ground: the level-sum fitness (ours),
     #                     the sum of every level's trial_score, all walked; (): off
     level_combine: str = "sum"  # "sum" or "product" of the levels' trial_scores
@@ -123,14 +125,18 @@ class FitnessTask:
     #                   level index) pairs, and return their trials (racing.py); (): all
 
     @property
-    def speeds(self) -> tuple:
-        """The start speeds, m/s (the one default speed when none are given)."""
-        return tuple(map(float, self.start_speeds or (TrialConfig().forward_velocity,)))
+    def starts(self) -> tuple:
+        """The starts, (speed m/s, hip split rad) pairs: each step angle with each speed
+        (the one default of either where none are given)."""
+        default = TrialConfig()
+        speeds = self.start_speeds or (default.forward_velocity,)
+        angles = self.start_step_angles or (default.step_angle,)
+        return tuple((float(v), float(a)) for a in angles for v in speeds)
 
     @property
     def scenarios(self) -> tuple:
         """Every (start index, terrain index) pair the fitness walks, in canonical order."""
-        return tuple((s, k) for s in range(len(self.speeds))
+        return tuple((s, k) for s in range(len(self.starts))
                      for k in range(len(self.terrains)))
 
     @property
@@ -181,9 +187,10 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
     doubling it on the best: a level is traded for another only at that ratio, never at
     par (runs/refine_prod_down shows such a trade still happens).
 
-    With ``start_speeds`` each speed is a start of its own: the trials above are walked
-    from each, and the fitness is the mean of the starts' fitnesses (details: every trial,
-    with its ``start_speed``, and ``start_fitness``)."""
+    With ``start_speeds`` (and ``start_step_angles``) each speed (with each hip split) is a
+    start of its own: the trials above are walked from each, and the fitness is the mean of
+    the starts' fitnesses (details: every trial, with its ``start_speed`` and
+    ``start_step_angle``, and ``start_fitness``)."""
     if task.levels:
         keys = task.only or task.scenarios
         trials = {key: _level_trial(task, key) for key in keys}
@@ -194,22 +201,30 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
     if task.only:
         raise ValueError("FitnessTask.only applies to the level fitness (levels) only")
     details = {"trials": [], "start_fitness": []}
-    for speed in task.speeds:
-        fitness, trials = _evaluate_start(task, speed)
+    for start in task.starts:
+        fitness, trials = _evaluate_start(task, start)
         details["start_fitness"].append(fitness)
-        details["trials"] += [dict(trial, start_speed=speed) for trial in trials]
+        details["trials"] += [_labelled(trial, start) for trial in trials]
     return float(np.mean(details["start_fitness"])), details
 
 
-def _walk(task: FitnessTask, terrain: TerrainConfig, speed: float) -> tuple[dict, bool]:
-    """(trial, completed) of the task's genome on ``terrain`` from ``speed``: the trial's
+def _labelled(trial: dict, start: tuple) -> dict:
+    """A trial's summary with its start: ``start_speed``, and ``start_step_angle``."""
+    return dict(trial, start_speed=start[0], start_step_angle=start[1])
+
+
+def _walk(task: FitnessTask, terrain: TerrainConfig, start: tuple) -> tuple[dict, bool]:
+    """(trial, completed) of the task's genome on ``terrain`` from ``start`` (speed m/s,
+    hip split rad): the trial's
     summary with its terrain's label, or, where running it raised (one bad individual never
     stops a run), a failed trial with the reason, and completed False."""
     from ..model.biped import PlantConfig
     try:
         runner = trial_runner(task.controller, terrain, PlantConfig(torso_axis=task.torso_axis))
+        speed, step_angle = start
         result = runner.run(Genome(**task.genome), TrialConfig(
-            duration=task.duration, fall_pitch=task.fall_pitch, forward_velocity=speed))
+            duration=task.duration, fall_pitch=task.fall_pitch, forward_velocity=speed,
+            step_angle=step_angle))
     except Exception as e:
         return {"terrain": terrain.kind, "failed": True,
                 "failure_reason": f"{type(e).__name__}: {e}"}, False
@@ -219,8 +234,8 @@ def _walk(task: FitnessTask, terrain: TerrainConfig, speed: float) -> tuple[dict
 def _level_trial(task: FitnessTask, key) -> dict:
     """The trial of one scenario of a level fitness: start ``key[0]``, level ``key[1]``."""
     start, level = key
-    speed = task.speeds[start]
-    return dict(_walk(task, task.terrains[level], speed)[0], start_speed=speed)
+    return _labelled(_walk(task, task.terrains[level], task.starts[start])[0],
+                     task.starts[start])
 
 
 def level_score(task: FitnessTask, trial: dict) -> float:
@@ -238,7 +253,7 @@ def level_start_values(task: FitnessTask, trials: dict) -> tuple[list, list]:
     with a level that scored 0, has both equal to its fitness."""
     combine = LEVEL_COMBINES[task.level_combine]
     lows, highs = [], []
-    for s in range(len(task.speeds)):
+    for s in range(len(task.starts)):
         scores = [level_score(task, trials[(s, k)]) for k in range(len(task.terrains))
                   if (s, k) in trials]
         unwalked = len(task.terrains) - len(scores)
@@ -269,14 +284,14 @@ def level_fitness(task: FitnessTask, trials: dict) -> tuple[float, dict]:
     return float(np.mean(lows)), details
 
 
-def _evaluate_start(task: FitnessTask, speed: float) -> tuple[float, list]:
-    """(fitness, trials) of one start (see :func:`evaluate_task`)."""
+def _evaluate_start(task: FitnessTask, start: tuple) -> tuple[float, list]:
+    """(fitness, trials) of one start, (speed, hip split) (see :func:`evaluate_task`)."""
     fitness = 1.0
     trials = []
     duration = task.duration
     graded = task.graded_step_deg > 0
     for terrain in task.terrains:
-        trial, completed = _walk(task, terrain, speed)
+        trial, completed = _walk(task, terrain, start)
         trials.append(trial)
         if not completed:
             if graded:

@@ -95,6 +95,10 @@ class EvolutionConfig:
     torso_axis: str = "lateral"  # the plant's torso joint axis, biped.TORSO_AXES: "lateral"
     #                 (ours: it pitches in the sagittal plane) or "forward" (the study's:
     #                 it rolls, out of the plane)
+    start_step_angles: list[float] = dataclasses.field(default_factory=list)  # rad, each
+    #                 in (0, 0.5]: every trial is also walked from each of these initial
+    #                 hip splits, with each start speed (ours: a start posture evolution
+    #                 did not fit to); []: the one default split, 0.2 rad
     start_speeds: list[float] = dataclasses.field(default_factory=list)  # m/s, each in
     #                 [0, 2]: every trial is walked from each of these initial speeds and
     #                 the fitness is the mean over them (ours: a walk that passes by the
@@ -159,6 +163,9 @@ class EvolutionConfig:
         if self.torso_axis not in TORSO_AXES:
             raise ValueError(f"unknown torso_axis {self.torso_axis!r}; choose one of "
                              f"{', '.join(TORSO_AXES)}")
+        if not all(math.isfinite(a) and 0 < a <= 0.5 for a in self.start_step_angles):
+            raise ValueError(f"start_step_angles must each be in (0, 0.5] rad, got "
+                             f"{list(self.start_step_angles)}")
         if not all(math.isfinite(v) and 0 <= v <= 2 for v in self.start_speeds):
             raise ValueError(f"start_speeds must each be in [0, 2] m/s, got "
                              f"{list(self.start_speeds)}")
@@ -279,7 +286,8 @@ class Evolution:
             fall_pitch=math.radians(cfg.fall_pitch_deg),
             recurrence_scale=cfg.recurrence_scale, graded_step_deg=cfg.graded_step_deg,
             pass_distance=cfg.pass_distance, graded_time_share=cfg.graded_time_share,
-            start_speeds=tuple(cfg.start_speeds), levels=tuple(cfg.levels),
+            start_speeds=tuple(cfg.start_speeds),
+            start_step_angles=tuple(cfg.start_step_angles), levels=tuple(cfg.levels),
             level_combine=cfg.level_combine, torso_axis=cfg.torso_axis)
 
     def _evaluate(self, population) -> tuple[np.ndarray, list, int]:

@@ -64,7 +64,7 @@ def _next_level(task, walked) -> tuple:
     lows, highs = level_start_values(task, walked)
     decided = {s for s, (low, high) in enumerate(zip(lows, highs)) if low == high}
     for k in range(len(task.terrains)):
-        keys = tuple((s, k) for s in range(len(task.speeds))
+        keys = tuple((s, k) for s in range(len(task.starts))
                      if s not in decided and (s, k) not in walked)
         if keys:
             return keys

@@ -3,6 +3,7 @@
 import dataclasses
 import json
 
+import numpy as np
 import pytest
 
 from nmcpg_drake.evolve.evaluation import (DaskEvaluator, FitnessTask, LocalEvaluator,
@@ -129,6 +130,18 @@ def test_start_speeds_fitness_is_the_mean_over_starts():
     assert default == max(0.0, runner.run(walker, TrialConfig(duration=1.0)).distance_m)
     with pytest.raises(ValueError, match=r"start_speeds must each be in \[0, 2\] m/s"):
         EvolutionConfig(start_speeds=[0.3, 2.5]).validate()
+    # Step angles: every (speed, split) pair a start, splits outer.
+    both = FitnessTask(**task, start_speeds=(0.2, 0.45), start_step_angles=(0.15, 0.25))
+    assert both.starts == ((0.2, 0.15), (0.45, 0.15), (0.2, 0.25), (0.45, 0.25))
+    fitness, details = evaluate_task(both)
+    expected = [max(0.0, runner.run(walker, TrialConfig(
+        duration=1.0, forward_velocity=v, step_angle=a)).distance_m) for v, a in both.starts]
+    assert details["start_fitness"] == expected
+    assert fitness == pytest.approx(np.mean(expected), rel=1e-15)
+    assert [(t["start_speed"], t["start_step_angle"]) for t in details["trials"]] == list(
+        both.starts)
+    with pytest.raises(ValueError, match=r"start_step_angles must each be in \(0, 0.5\]"):
+        EvolutionConfig(start_step_angles=[0.0]).validate()
 
 
 def test_stage2_and_monolithic_start_from_stage1(tmp_path, reference):
