@@ -38,18 +38,20 @@ _NO_NEUROMODULATORS = np.zeros(NUM_NMS)
 
 
 @numba.njit(cache=True)
-def _controller_update(x, r, hip_joint_angles, incline, ground, neuromodulated, h, substeps,
+def _controller_update(x, r, g, plant_state, foot_maps, still_rate, still_periods,
+                       hip_joint_angles, incline, neuromodulated, h, substeps,
                        alpha, offset, source, hip_gain, signal, w_e, w_f, posture_gain,
                        thresholds, concentrations, knockout, default_weights, receptors,
                        weights, b, bias, tau_r, tau_a, gains, effort_limits, cocontraction):
     """One control update (compiled), made of the parts' own kernels in the diagram's
     order from the sensed hip angles, incline and ground incline: feedback, the incline
-    neuron's reading (of the incline, or with source 1 of the ground incline), diffusion,
-    synapses, the CPG's RK4 steps, then the torques of the new CPG state. Returns (x,
-    torques, the incline neuron's state r)."""
+    neuron's reading (of the incline, or with source 1 of the ground incline g[0] held in
+    its state), diffusion, synapses, the CPG's RK4 steps, then the torques of the new CPG
+    state, and the ground incline sensor's next state (kept as is without foot maps: a
+    (2, 0) array). Returns (x, torques, the incline neuron's state r, the ground state)."""
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
             + _incline_feedback(incline, signal, w_e, w_f, posture_gain))
-    reading, r = _incline_reading(r, ground if source == 1 else incline, alpha, offset)
+    reading, r = _incline_reading(r, g[0] if source == 1 else incline, alpha, offset)
     if neuromodulated:
         c = _diffused_concentrations(reading, thresholds, concentrations, knockout)
     else:
@@ -58,7 +60,9 @@ def _controller_update(x, r, hip_joint_angles, incline, ground, neuromodulated, 
     x = _rk4_advance(x, feed, w_ext, weights, b, bias, tau_r, tau_a, h, substeps)
     torques = _antagonistic_torques(np.maximum(x[:NUM_NEURONS], 0.0), gains, effort_limits,
                                     cocontraction, _NO_ANGLES, False)
-    return x, torques, r
+    if foot_maps.shape[1] > 0:
+        g = _ground_incline_update(g, plant_state, foot_maps, still_rate, still_periods)
+    return x, torques, r, g
 
 
 def _kernel_args(params: ControllerParams) -> tuple:
@@ -163,6 +167,8 @@ class CpgController(ParamsMixin, LeafSystem):
         self._torques_index = self.DeclareDiscreteState(NUM_OSCILLATORS)
         self._neuron_index = self.DeclareDiscreteState(1)
         self._foot_maps = None if foot_maps is None else np.asarray(foot_maps, dtype=float)
+        self._kernel_foot_maps = (np.zeros((2, 0)) if self._foot_maps is None
+                                  else self._foot_maps)
         self._ground = GroundInclineParams()
         self._ground_index = self.DeclareDiscreteState(3)
         self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._discrete_update)
@@ -266,19 +272,17 @@ class CpgController(ParamsMixin, LeafSystem):
         incline = (state_pitch(plant_state, self._pitch_map) if self._poses_input is None
                    else pitch(self._poses_input.Eval(context)[self._incline_body]))
         params = self.get_params(context)
-        g = context.get_discrete_state(self._ground_index).value()
-        x, torques, r = _controller_update(
+        x, torques, r, g = _controller_update(
             context.get_discrete_state(self._state_index).value(),
             context.get_discrete_state(self._neuron_index).GetAtIndex(0),
-            plant_state[self._hip_q], incline, g[0], self._neuromodulated, self._h,
+            context.get_discrete_state(self._ground_index).value(), plant_state,
+            self._kernel_foot_maps, self._ground.still_rate, self._ground.still_periods,
+            plant_state[self._hip_q], incline, self._neuromodulated, self._h,
             self._substeps, *self._neuron_args(params), *_kernel_args(params))
         discrete_state.set_value(self._state_index, x)
         discrete_state.set_value(self._torques_index, torques)
         discrete_state.get_mutable_vector(self._neuron_index).SetAtIndex(0, r)
-        if self._foot_maps is not None:
-            discrete_state.set_value(self._ground_index, _ground_incline_update(
-                g, plant_state, self._foot_maps, self._ground.still_rate,
-                self._ground.still_periods))
+        discrete_state.set_value(self._ground_index, g)
 
     @staticmethod
     def _torques(x, params: ControllerParams) -> np.ndarray:
