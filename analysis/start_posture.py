@@ -14,11 +14,8 @@ on the slope and, after ``run_up`` m of flat ground, onto it. Writes OUT/start_p
 import dataclasses
 from pathlib import Path
 
-import numpy as np
-
 from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
 from nmcpg_drake.experiments import load, parse_slopes, script_main, slope_terrain, write_json
-from nmcpg_drake.model.biped import SOLE_SPHERE_RADIUS_M
 from nmcpg_drake.model.genome import Genome
 from nmcpg_drake.model.terrain import TerrainConfig
 from nmcpg_drake.trial import TrialConfig, TrialRunner
@@ -33,20 +30,12 @@ class Config:
     out: str = "out/analysis"
 
 
-def start_clearances(built) -> list:
-    """Each foot's lowest sole sphere above the ground at a trial's start (m; left, right):
-    the pose does not depend on the genome."""
-    runner = TrialRunner(built)
+def start_clearances(runner) -> list:
+    """Each foot's lowest sole sphere above the ground at a trial's start (m; left, right),
+    on ``runner``'s diagram: the pose does not depend on the genome."""
     runner.reset(Genome(), TrialConfig())
-    biped = built.biped
-    plant = biped.plant
-    context = plant.GetMyContextFromRoot(runner.context)
-    out = []
-    for foot in biped.feet:
-        p = plant.CalcPointsPositions(context, foot.body_frame(), biped.sole_points,
-                                      plant.world_frame())
-        out.append(float(np.min(p[2] - SOLE_SPHERE_RADIUS_M - biped.terrain.height(p[0]))))
-    return out
+    biped = runner.built.biped
+    return biped.sole_clearances(biped.plant.GetMyContextFromRoot(runner.context))
 
 
 def run(*, config: Config) -> dict:
@@ -66,12 +55,12 @@ def run(*, config: Config) -> dict:
                                     plant_config=genome_file.plant_config,
                                     controller_config=ControllerConfig(log_period=0.0,
                                                                        fused=True))
+            runner = TrialRunner(built)
             if label == "start":
-                left, right = start_clearances(built)
+                left, right = start_clearances(runner)
                 rows["clearance_mm"] = [1000 * left, 1000 * right]
                 rows["stands_on"] = "left (front)" if left < right else "right (rear)"
-            result = TrialRunner(built).run(genome_file.genome,
-                                            TrialConfig(duration=config.duration))
+            result = runner.run(genome_file.genome, TrialConfig(duration=config.duration))
             rows[label] = {"distance_m": result.distance_m, "fell": result.fell,
                            "fall_time_s": result.fall_time_s}
         summary["slopes"].append({"slope_deg": slope, **rows})

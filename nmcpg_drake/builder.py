@@ -112,8 +112,8 @@ class CpgBipedDiagram:
         plant = biped.plant
         # The feet's pitch maps of the ground incline sensor (planar base), else None (no
         # ground incline: a genome with incline_source 1 is then refused).
-        self._foot_maps = (None if self._pitch_map() is None
-                           else foot_pitch_maps(plant, biped.feet))
+        self._foot_maps = (foot_pitch_maps(plant, biped.feet) if biped.base == "planar"
+                           else None)
         params = self.params_for(genome)
         if cc.fused:
             if not cc.discrete or cc.use_cocontraction:

@@ -152,6 +152,17 @@ class Biped:
             spring.SetStiffness(plant_context, k)
             joint.SetDamping(plant_context, d)
 
+    def sole_clearances(self, plant_context) -> list:
+        """Each foot's (``feet`` order) lowest sole sphere above the ground under it (m;
+        negative: in the ground), in the plant context's configuration."""
+        plant = self.plant
+        out = []
+        for foot in self.feet:
+            p = plant.CalcPointsPositions(plant_context, foot.body_frame(), self.sole_points,
+                                          plant.world_frame())
+            out.append(float(np.min(p[2] - SOLE_SPHERE_RADIUS_M - self.terrain.height(p[0]))))
+        return out
+
     def set_pose(self, context, *, joint_angles, pitch=0.0, forward_velocity=0.0,
                  clearance=0.0005) -> None:
         """Places the robot at x = 0 with the given joint angles (rad, JOINTS order), base
@@ -169,13 +180,7 @@ class Biped:
         q[self.joint_position_indices] = joint_angles
         plant.SetPositions(plant_context, q)
         plant.SetVelocities(plant_context, v)
-        world = plant.world_frame()
-        lift = -np.inf
-        for foot in self.feet:
-            p = plant.CalcPointsPositions(plant_context, foot.body_frame(), self.sole_points,
-                                          world)
-            lift = max(lift, np.max(self.terrain.height(p[0]) + SOLE_SPHERE_RADIUS_M - p[2]))
-        lift += clearance
+        lift = -min(self.sole_clearances(plant_context)) + clearance
         slope = float(self.terrain.slope_at(0.0))
         vx, vz = forward_velocity * np.cos(slope), forward_velocity * np.sin(slope)
         if self.base == "planar":

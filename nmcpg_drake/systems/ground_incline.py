@@ -14,7 +14,8 @@ control period P:
 
 with pitch positive leaning forward, as the incline sensor's: a foot standing on an uphill
 of a degrees reads -a, on a downhill +a. Before its initialization event the reading is the
-two feet's mean pitch (a trial starts with both soles on the ground), and the event sets
+two feet's mean pitch (a trial starts with both soles parallel to the ground, though one
+foot may be lifted: ``analysis/start_posture.py``), and the event sets
 the state to it, so a system initialized alongside (the incline neuron) reads the same.
 """
 
