@@ -2,15 +2,18 @@
 
 Signal flow (neuromodulated controller)::
 
-    plant.state ------> HipFeedback ---------------------------+
-    plant.state ------> InclineSensor -+-> InclineFeedback ----+-> Adder -> cpg.feedback
-                                       +-> NeuromodulatorDiffuser -> ReceptorSynapses
-                                                                  -> cpg.external_weights
-    cpg.y ------------> AntagonisticActuator -> plant.actuation
+    plant.state ---> HipFeedback ------------------------------------+
+    plant.state ---> InclineSensor -+--------------> InclineFeedback -+-> Adder -> cpg.feedback
+    plant.state ---> GroundIncline -+-> InclineNeuron -+--^ (reading)
+                                                       +-> NeuromodulatorDiffuser
+                                        -> ReceptorSynapses -> cpg.external_weights
+    cpg.y ---------> AntagonisticActuator -> plant.actuation
 
-InclineFeedback carries the torso posture reflex in both controllers and, in the monolithic
-baseline, the fixed incline feedback to the hips (eqs 9-10); the baseline replaces the
-diffuser by a zero concentration source, so its synapses pass w_d unchanged.
+InclineFeedback carries the torso posture reflex (from the torso's pitch) in both
+controllers and, in the monolithic baseline, the fixed incline feedback to the hips (eqs
+9-10) from the incline neuron's reading, the one the neuromodulated controller's NMs are
+diffused from; the baseline replaces the diffuser by a zero concentration source, so its
+synapses pass w_d unchanged.
 
 The CPG is discrete by default (the fast path): it samples its inputs once per control
 period; the actuator's torques depend on the CPG state alone, so they are held between
@@ -180,19 +183,23 @@ class CpgBipedDiagram:
         connect(hip_feedback.get_feedback_output_port(), feedback_sum.get_input_port(0))
         connect(incline_feedback.get_feedback_output_port(), feedback_sum.get_input_port(1))
         connect(feedback_sum.get_output_port(), cpg.get_feedback_input_port())
+        # The incline sensory neuron, in both controllers: the NMs are diffused from its
+        # reading, and the baseline's fixed hip feedback is fed with it.
+        neuron = add("incline_neuron", InclineNeuron(params=params.incline_neuron,
+                                                     period=cc.control_period))
+        self.systems["incline_neuron"] = neuron
+        connect(incline.get_incline_output_port(), neuron.get_incline_input_port())
+        if self._foot_maps is not None:
+            ground = add("ground_incline", GroundInclineSensor(
+                foot_maps=self._foot_maps, period=cc.control_period))
+            self.systems["ground_incline"] = ground
+            connect(plant.get_state_output_port(), ground.get_plant_state_input_port())
+            connect(ground.get_ground_incline_output_port(),
+                    neuron.get_ground_incline_input_port())
+        connect(neuron.get_reading_output_port(), incline_feedback.get_reading_input_port())
         if self.controller == "neuromodulated":
-            neuron = add("incline_neuron", InclineNeuron(params=params.incline_neuron,
-                                                         period=cc.control_period))
             diffuser = add("diffuser", NeuromodulatorDiffuser(params=params.diffuser))
-            self.systems.update(incline_neuron=neuron, diffuser=diffuser)
-            connect(incline.get_incline_output_port(), neuron.get_incline_input_port())
-            if self._foot_maps is not None:
-                ground = add("ground_incline", GroundInclineSensor(
-                    foot_maps=self._foot_maps, period=cc.control_period))
-                self.systems["ground_incline"] = ground
-                connect(plant.get_state_output_port(), ground.get_plant_state_input_port())
-                connect(ground.get_ground_incline_output_port(),
-                        neuron.get_ground_incline_input_port())
+            self.systems["diffuser"] = diffuser
             connect(neuron.get_reading_output_port(), diffuser.get_incline_input_port())
             connect(diffuser.get_concentrations_output_port(),
                     synapses.get_concentrations_input_port())
@@ -213,7 +220,7 @@ class CpgBipedDiagram:
         return self._log_sources(
             cpg, weights=synapses, incline=incline, torques=actuator,
             concentrations=diffuser if neuromodulated else None,
-            reading=neuron.get_reading_output_port() if neuromodulated else None,
+            reading=neuron.get_reading_output_port(),
             ground=None if ground is None else ground.get_ground_incline_output_port())
 
     def _add_fused(self, builder, params) -> dict:
@@ -238,9 +245,9 @@ class CpgBipedDiagram:
         return self._log_sources(
             controller, weights=controller, incline=controller, torques=controller,
             concentrations=controller if neuromodulated else None,
-            reading=controller.get_incline_reading_output_port() if neuromodulated else None,
+            reading=controller.get_incline_reading_output_port(),
             ground=(controller.get_ground_incline_output_port()
-                    if neuromodulated and self._foot_maps is not None else None))
+                    if self._foot_maps is not None else None))
 
     def _pitch_map(self):
         """The incline read from the plant state where the base allows (planar), else None
@@ -257,9 +264,10 @@ class CpgBipedDiagram:
                        weights=weights.get_weights_output_port(),
                        incline=incline.get_incline_output_port(),
                        torques=torques.get_torques_output_port())
+        sources["incline_reading"] = reading  # the incline neuron's: what the NMs or the
+        #                                       baseline's hip feedback read
         if concentrations is not None:
             sources["concentrations"] = concentrations.get_concentrations_output_port()
-            sources["incline_reading"] = reading  # what the diffuser reads
         if ground is not None:
             sources["ground_incline"] = ground  # the ground incline sensor's reading
         return sources

@@ -29,6 +29,8 @@ def test_every_leaf_system_is_wired():
                            controller_config=ControllerConfig(log_period=0.0))
     dot = mono.diagram.GetGraphvizString(max_depth=1)
     assert "InclineFeedback" in dot and "NeuromodulatorDiffuser" not in dot
+    # The baseline's hip feedback reads the same incline neuron (and ground sensor).
+    assert "InclineNeuron" in dot and "GroundInclineSensor" in dot
     assert "InclineFeedback" in built.diagram.GetGraphvizString(max_depth=1)
 
 
@@ -187,3 +189,27 @@ def test_failed_simulation_is_a_failure_not_a_distance(genome_file, reason):
     result = TrialRunner(built).run(genome, TrialConfig(duration=5.0))
     assert result.failed and reason in result.failure_reason
     assert result.distance_m == 0.0 and result.sim_time_s < 5.0
+
+
+@pytest.mark.parametrize("source", [0, 1])
+def test_monolithic_hip_feedback_reads_the_incline_neuron(source):
+    """The baseline's eqs 9-10 are fed with the incline neuron's reading: with source 1
+    the ground's incline (on -5 deg, +5 deg, what the start stands on), with 0 the torso's
+    pitch; the torso's posture reflex reads the torso's pitch either way."""
+    built = CpgBipedDiagram(controller="monolithic",
+                            terrain=TerrainConfig(kind="slope", slope_deg=-5.0),
+                            controller_config=ControllerConfig(log_period=0.0))
+    runner = TrialRunner(built)
+    genome = Genome(signal=1, w_e=2.0, w_f=3.0, posture_gain=1.5, incline_source=source)
+    runner.reset(genome, TrialConfig())
+    runner.simulator.Initialize()  # the neuron's state is set to its input
+    context = runner.context
+    feedback = built.systems["incline_feedback"]
+    torso = built.systems["incline_sensor"].get_incline_output_port().Eval(
+        built.systems["incline_sensor"].GetMyContextFromRoot(context))[0]
+    feed = feedback.get_feedback_output_port().Eval(feedback.GetMyContextFromRoot(context))
+    reading = np.radians(5.0) if source == 1 else torso
+    assert abs(torso - np.radians(5.0)) > 0.01  # the two readings differ at the start
+    np.testing.assert_allclose(feed[[2, 4]], 2.0 * reading, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(feed[[3, 5]], -3.0 * reading, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(feed[[0, 1]], [1.5 * torso, -1.5 * torso], rtol=1e-12)

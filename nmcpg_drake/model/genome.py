@@ -45,8 +45,14 @@ INTEGER_GENES = ("signal", "incline_source")
 
 
 def _gene(default, lo, hi, unit, stage, doc):
+    """A gene's field; ``stage`` is the stage (1, 2, "monolithic") that evolves it, or a
+    tuple of them (the incline neuron's genes: both controllers read through it)."""
+    stages = stage if isinstance(stage, tuple) else (stage,)
     return dataclasses.field(default=default, metadata=dict(
-        range=(lo, hi), unit=unit, stage=stage, doc=doc))
+        range=(lo, hi), unit=unit, stage=stages, doc=doc))
+
+
+_SENSING = (2, "monolithic")  # the stages that evolve the incline neuron's genes
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
@@ -98,11 +104,14 @@ class Genome:
     c_nm4: float = _gene(0.0, -1.5, 4.0, "1", 2, "NM4 concentration")
     # The incline sensory neuron's own dynamics (ours, since 2026-12-15; 0 and 0 are the
     # study's instantaneous reading): a leak of this time constant, then this offset.
-    tau_incline: float = _gene(0.0, 0.0, 2.0, "s", 2, "incline neuron time constant")
-    incline_offset: float = _gene(0.0, -0.6, 0.6, "rad", 2, "incline neuron offset")
+    # Evolved by stage 2 (the NMs read it) and, since 2026-12-16, by the monolithic
+    # baseline too (its fixed hip feedback reads it), so both sense alike.
+    tau_incline: float = _gene(0.0, 0.0, 2.0, "s", _SENSING, "incline neuron time constant")
+    incline_offset: float = _gene(0.0, -0.6, 0.6, "rad", _SENSING, "incline neuron offset")
     # What the incline neuron reads (ours, since 2026-12-15): 0 the torso's pitch (the
     # study's), 1 the ground's incline under a still foot (systems/ground_incline.py).
-    incline_source: int = _gene(0, 0, 1, "1", 2, "incline neuron input: 0 torso, 1 ground")
+    incline_source: int = _gene(0, 0, 1, "1", _SENSING,
+                                "incline neuron input: 0 torso, 1 ground")
     # The monolithic baseline (SPEC eqs 9-10).
     signal: int = _gene(0, -1, 1, "1", "monolithic", "incline feedback sign {-1, 0, 1}")
     w_e: float = _gene(0.0, 0.0, 20.0, "1/rad", "monolithic", "incline -> hip extensors")
@@ -140,7 +149,7 @@ ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0}
 
 def stage_genes(stage) -> tuple[str, ...]:
     """Names of the genes a stage evolves: 1, 2 or "monolithic"."""
-    names = tuple(f.name for f in GENES if f.metadata["stage"] == stage)
+    names = tuple(f.name for f in GENES if stage in f.metadata["stage"])
     if not names:
         raise ValueError(f"unknown stage {stage!r}")
     return names

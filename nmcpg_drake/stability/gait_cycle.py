@@ -49,8 +49,7 @@ class BipedFlow(DrakeFlow):
                              "is then a cyclic coordinate)")
         if not clearance >= 0:
             raise ValueError(f"section clearance must be >= 0 m, got {clearance}")
-        if built.controller == "neuromodulated" and (genome.tau_incline > 0
-                                                     or genome.incline_source == 1):
+        if genome.tau_incline > 0 or genome.incline_source == 1:  # either controller
             raise ValueError("the limit-cycle analysis does not include the incline neuron's "
                              "or the ground incline's state yet: it needs tau_incline = 0 "
                              "and incline_source 0")

@@ -44,14 +44,14 @@ def _controller_update(x, r, g, plant_state, foot_maps, still_rate, still_period
                        thresholds, concentrations, knockout, default_weights, receptors,
                        weights, b, bias, tau_r, tau_a, gains, effort_limits, cocontraction):
     """One control update (compiled), made of the parts' own kernels in the diagram's
-    order from the sensed hip angles, incline and ground incline: feedback, the incline
-    neuron's reading (of the incline, or with source 1 of the ground incline g[0] held in
-    its state), diffusion, synapses, the CPG's RK4 steps, then the torques of the new CPG
+    order from the sensed hip angles, incline and ground incline: the incline neuron's
+    reading (of the incline, or with source 1 of the ground incline g[0] held in its
+    state), feedback (the hips' fixed incline feedback from the reading), diffusion, synapses, the CPG's RK4 steps, then the torques of the new CPG
     state, and the ground incline sensor's next state (kept as is without foot maps: a
     (2, 0) array). Returns (x, torques, the incline neuron's state r, the ground state)."""
-    feed = (_hip_feedback(hip_joint_angles, hip_gain)
-            + _incline_feedback(incline, signal, w_e, w_f, posture_gain))
     reading, r = _incline_reading(r, g[0] if source == 1 else incline, alpha, offset)
+    feed = (_hip_feedback(hip_joint_angles, hip_gain)
+            + _incline_feedback(incline, reading, signal, w_e, w_f, posture_gain))
     if neuromodulated:
         c = _diffused_concentrations(reading, thresholds, concentrations, knockout)
     else:
@@ -114,7 +114,8 @@ class CpgController(ParamsMixin, LeafSystem):
       state (28): [u (14); f (14)] (1).
       incline (1): [0] the incline sensor's reading (rad), from the current inputs.
       incline_reading (1): [0] the incline neuron's reading (rad), what the NMs are
-        diffused from (``incline_neuron.InclineNeuron``: the incline itself with tau = 0,
+        diffused from and the monolithic baseline's hip feedback reads
+        (``incline_neuron.InclineNeuron``: the incline itself with tau = 0,
         offset = 0 and source 0), from the current inputs and the neuron's state.
       ground_incline (1): [0] the ground incline sensor's held reading (rad, positive on a
         downhill; ``ground_incline.GroundInclineSensor``), from the state (0 without

@@ -1,5 +1,6 @@
-"""Fixed incline feedback: the monolithic baseline's to the hips (SPEC eqs 9-10), and a
-posture reflex to the torso oscillator (ours, in both controllers)."""
+"""Fixed incline feedback: the monolithic baseline's to the hips (SPEC eqs 9-10), from the
+incline sensory neuron's reading, and a posture reflex to the torso oscillator from the
+torso's pitch (ours, in both controllers)."""
 
 from __future__ import annotations
 
@@ -38,25 +39,30 @@ class InclineFeedbackParams:
 class InclineFeedback(ParamsMixin, LeafSystem):
     """Feedback of the incline reading to the hip and torso oscillators.
 
-    Hips (the baseline, eqs 9-10): feed_Ie = +signal w_e incline to each hip extensor,
-    feed_If = -signal w_f incline to each flexor. In the baseline this is the drop-in
-    alternative to the diffuser and receptor synapses; the neuromodulated controller has
-    signal = 0.
+    Hips (the baseline, eqs 9-10): feed_Ie = +signal w_e y to each hip extensor,
+    feed_If = -signal w_f y to each flexor, y the incline sensory neuron's reading (what
+    the neuromodulated controller's NMs are diffused from: the torso's pitch, or the
+    ground's incline, through the neuron's own dynamics; ``incline_neuron``). In the
+    baseline this is the drop-in alternative to the diffuser and receptor synapses; the
+    neuromodulated controller has signal = 0.
 
     Torso (our posture reflex; the study is silent): +k_p incline to the torso extensor,
-    -k_p incline to its flexor, so leaning forward drives the torso back (torso extension
-    leans it back). Its output is added to the hip feedback.
+    -k_p incline to its flexor, the incline the torso's own pitch, so leaning forward
+    drives the torso back (torso extension leans it back). Its output is added to the hip
+    feedback.
 
     .. pydrake_system::
 
         name: InclineFeedback
         input_ports:
         - incline
+        - reading
         output_ports:
         - feedback
 
     Input ports:
-      incline (1): [0] incline reading (rad).
+      incline (1): [0] the incline sensor's reading, the torso's pitch (rad).
+      reading (1): [0] the incline sensory neuron's reading y (rad).
 
     Output ports:
       feedback (14): feed per neuron (1); zero except the hip and torso neurons.
@@ -66,17 +72,22 @@ class InclineFeedback(ParamsMixin, LeafSystem):
         super().__init__()
         self._declare_params(params)
         self._incline_input = self.DeclareVectorInputPort("incline", 1)
+        self._reading_input = self.DeclareVectorInputPort("reading", 1)
         self._feedback_output = self.DeclareVectorOutputPort(
             "feedback", NUM_NEURONS, self._calc_feedback)
 
     def get_incline_input_port(self):
         return self._incline_input
 
+    def get_reading_input_port(self):
+        return self._reading_input
+
     def get_feedback_output_port(self):
         return self._feedback_output
 
     def _calc_feedback(self, context, output):
         output.SetFromVector(incline_feedback(self._incline_input.Eval(context)[0],
+                                              self._reading_input.Eval(context)[0],
                                               self.get_params(context)))
 
 
@@ -88,17 +99,20 @@ _TORSO_EXT, _TORSO_FLEX = ext(TORSO), flex(TORSO)
 
 
 @numba.njit(cache=True)
-def _incline_feedback(incline, signal, w_e, w_f, posture_gain):
-    """Eqs 9-10 and the posture reflex (compiled): feed (14) from the incline (rad)."""
+def _incline_feedback(incline, reading, signal, w_e, w_f, posture_gain):
+    """Eqs 9-10 from the incline neuron's reading and the posture reflex from the incline
+    (compiled, both rad): feed (14)."""
     feed = np.zeros(NUM_NEURONS)
     for k in range(_HIP_EXT.shape[0]):
-        feed[_HIP_EXT[k]] = signal * w_e * incline
-        feed[_HIP_FLEX[k]] = -signal * w_f * incline
+        feed[_HIP_EXT[k]] = signal * w_e * reading
+        feed[_HIP_FLEX[k]] = -signal * w_f * reading
     feed[_TORSO_EXT] = posture_gain * incline
     feed[_TORSO_FLEX] = -posture_gain * incline
     return feed
 
 
-def incline_feedback(incline: float, params: InclineFeedbackParams) -> np.ndarray:
-    """feed (14) to the hip and torso neurons from the incline reading (rad)."""
-    return _incline_feedback(float(incline), *params.kernel_args)
+def incline_feedback(incline: float, reading: float, params: InclineFeedbackParams
+                     ) -> np.ndarray:
+    """feed (14) to the hip neurons from the incline neuron's ``reading`` and to the torso
+    neurons from the ``incline`` (the torso's pitch), both rad."""
+    return _incline_feedback(float(incline), float(reading), *params.kernel_args)

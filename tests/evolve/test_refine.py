@@ -83,7 +83,9 @@ def test_refined_genes_by_controller():
     assert refined_genes("all", "neuromodulated") == stage_genes(1) + nm_genes
     assert refined_genes("2", "neuromodulated") == nm_genes
     assert "signal" not in refined_genes("all", "monolithic")
-    assert set(refined_genes("all", "monolithic")) == set(stage_genes(1)) | {"w_e", "w_f"}
+    # The baseline refines the incline neuron's real genes too: it reads through it.
+    assert set(refined_genes("all", "monolithic")) == set(stage_genes(1)) | {
+        "tau_incline", "incline_offset", "w_e", "w_f"}
 
 
 def test_same_seed_same_history(tmp_path, start, reference):

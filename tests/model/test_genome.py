@@ -12,13 +12,18 @@ from nmcpg_drake.model.genome import (BITS_PER_GENE, GENE_NAMES, GENES, Genome, 
 def test_every_field_has_range_unit_stage():
     for field in GENES:
         lo, hi = field.metadata["range"]
-        assert lo < hi and field.metadata["unit"] and field.metadata["stage"] in (
-            1, 2, "monolithic")
+        stages = field.metadata["stage"]
+        assert lo < hi and field.metadata["unit"] and stages and set(stages) <= {
+            1, 2, "monolithic"}
     assert gene_range("tau_r") == (0.01, 0.075) and gene_range("tau_a") == (0.04, 0.75)
     assert gene_range("b") == (1.25, 2.0) and gene_range("bias") == (0.0, 5.0)
     assert gene_range("theta_nm3") == (-1.0, 0.0) and gene_range("c_nm2") == (-1.5, 4.0)
     assert set(stage_genes(2)) == {f"theta_nm{k}" for k in range(1, 5)} | {
         f"c_nm{k}" for k in range(1, 5)} | {"tau_incline", "incline_offset", "incline_source"}
+    # The baseline's fixed feedback reads the same incline neuron, so it evolves it too.
+    assert stage_genes("monolithic") == ("tau_incline", "incline_offset", "incline_source",
+                                         "signal", "w_e", "w_f")
+    assert not set(stage_genes(1)) & (set(stage_genes(2)) | set(stage_genes("monolithic")))
 
 
 def test_json_round_trip(tmp_path):

@@ -171,6 +171,10 @@ CASES = [
     # The neuron reading the ground incline: the ground sensor's state is in both too.
     ("neuromodulated", dict(kind="slope", slope_deg=-5.0),
      ACTIVE_NM | dict(incline_source=1, tau_incline=0.2), TrialConfig(duration=2.0)),
+    # The baseline's fixed hip feedback reading the ground through the same neuron.
+    ("monolithic", dict(kind="slope", slope_deg=-5.0),
+     dict(signal=-1, w_e=8.0, w_f=3.0, incline_source=1, tau_incline=0.2),
+     TrialConfig(duration=2.0)),
 ]
 
 

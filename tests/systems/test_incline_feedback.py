@@ -5,13 +5,16 @@ from nmcpg_drake.systems.incline_feedback import InclineFeedback, InclineFeedbac
 
 
 @pytest.mark.parametrize("signal", [-1, 0, 1])
-def test_eqs_9_10(signal):
-    dut = InclineFeedback(params=InclineFeedbackParams(signal=signal, w_e=3.0, w_f=5.0))
+def test_eqs_9_10_from_the_reading_and_the_reflex_from_the_incline(signal):
+    dut = InclineFeedback(params=InclineFeedbackParams(signal=signal, w_e=3.0, w_f=5.0,
+                                                       posture_gain=2.0))
     context = dut.CreateDefaultContext()
-    dut.get_incline_input_port().FixValue(context, [0.1])
+    dut.get_incline_input_port().FixValue(context, [0.1])  # the torso's pitch
+    dut.get_reading_input_port().FixValue(context, [-0.04])  # the incline neuron's
     expected = np.zeros(14)
-    expected[[2, 4]] = signal * 3.0 * 0.1
-    expected[[3, 5]] = -signal * 5.0 * 0.1
+    expected[[2, 4]] = signal * 3.0 * -0.04  # hip extensors (eq 9), from the reading
+    expected[[3, 5]] = -signal * 5.0 * -0.04  # hip flexors (eq 10)
+    expected[0], expected[1] = 2.0 * 0.1, -2.0 * 0.1  # torso ext / flex, from the incline
     np.testing.assert_allclose(dut.get_feedback_output_port().Eval(context), expected)
 
 
