@@ -2,7 +2,7 @@
 
 Runs what is cheap (the ``analysis/`` scripts on the shipped genomes), reuses stored results
 of what is not (the neuromodulated-vs-monolithic comparison runs under
-``runs/comparison/``), and writes OUT/index.html with every figure inlined, the tables,
+``runs/comparison_ground/``), and writes OUT/index.html with every figure inlined, the tables,
 links to the Meshcat replays and the genomes' metadata.
 """
 
@@ -29,8 +29,10 @@ def _analysis_module(name):
 
 
 def comparison_groups(root=None) -> dict:
-    """Stored comparison histories: runs/comparison/{neuromodulated,monolithic}_*/history.csv."""
-    root = Path(root) if root else models_dir().parent / "runs" / "comparison"
+    """Stored comparison histories:
+    runs/comparison_ground/{neuromodulated,monolithic}_*/history.csv (configs/
+    comparison_ground.yaml: one fitness and budget for both, on the chosen numerics)."""
+    root = Path(root) if root else models_dir().parent / "runs" / "comparison_ground"
     groups = {}
     for label in ("neuromodulated", "monolithic"):
         runs = [read_history(p / "history.csv") for p in sorted(root.glob(f"{label}_*"))
@@ -38,6 +40,19 @@ def comparison_groups(root=None) -> dict:
         if runs:
             groups[label] = runs
     return groups
+
+
+def comparison_test(groups: dict) -> dict | None:
+    """The two-sided Mann-Whitney U test (scipy) of the neuromodulated runs' final best
+    fitness against the monolithic runs': {"u", "p_value", "n"}; None without both."""
+    if not {"neuromodulated", "monolithic"} <= set(groups):
+        return None
+    from scipy.stats import mannwhitneyu
+    finals = [[run[-1]["best"] for run in groups[label]]
+              for label in ("neuromodulated", "monolithic")]
+    result = mannwhitneyu(*finals, alternative="two-sided")
+    return {"u": float(result.statistic), "p_value": float(result.pvalue),
+            "n": [len(f) for f in finals]}
 
 
 def _terrains() -> dict:
@@ -82,7 +97,8 @@ CAPTIONS = {
     "course and after a push, against the intact controller. A knock-out that changes "
     "nothing means that neuromodulator plays no part.",
     "comparison.png": "Best fitness over generations, mean and +-1 sd over the stored runs "
-    "of each controller: neuromodulated against the monolithic baseline.",
+    "of each controller (runs/comparison_ground: the same fitness, budget and sensor for "
+    "both): neuromodulated against the monolithic baseline.",
 }
 
 
@@ -251,13 +267,19 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
             final.append({"controller": label, "runs": len(runs), "generations": len(runs[0]),
                           "final_best_mean": mean, "final_best_sd": sd})
         results["comparison"] = final
+        test = comparison_test(groups)
+        results["comparison_test"] = test
+        note = ("" if test is None else
+                f"<p>Final best of each run, two-sided Mann-Whitney U test: U = "
+                f"{test['u']:g}, p = {test['p_value']:.3g} ({test['n'][0]} against "
+                f"{test['n'][1]} runs).</p>")
         sections.append("<h2>6. Neuromodulated vs monolithic</h2>"
                         + _table(final, ["controller", "runs", "generations", "final_best_mean",
                                          "final_best_sd"])
-                        + _img(out / "comparison.png"))
+                        + note + _img(out / "comparison.png"))
     else:
         sections.append("<h2>6. Neuromodulated vs monolithic</h2><p>No stored comparison runs "
-                        "under runs/comparison/ yet.</p>")
+                        "under runs/comparison_ground/ yet.</p>")
     sections.append("<h2>Timings</h2>" + _table(
         [{"experiment": k, "wall_s": v} for k, v in timings.items()], ["experiment", "wall_s"]))
     contents = _contents(sections)

@@ -67,3 +67,23 @@ def test_report_loads_in_a_browser(tmp_path):
     # In 4 s stage 1 makes 3-5 steps from every start, alternating.
     assert all(not r["fell"] and r["steps_left"] + r["steps_right"] >= 3
                and r["alternation"] == 1.0 for r in stage1)
+
+
+def test_comparison_groups_and_test_by_hand(tmp_path):
+    from nmcpg_drake.report import comparison_groups, comparison_test
+    finals = {"neuromodulated": [3.0, 4.0, 5.0], "monolithic": [1.0, 2.0]}
+    for label, values in finals.items():
+        for seed, value in enumerate(values):
+            run = tmp_path / f"{label}_s{seed}"
+            run.mkdir()
+            (run / "history.csv").write_text(
+                "generation,best,mean,std,wall_time_s,evaluations\n"
+                f"0,0.5,0.1,0.1,1.0,4\n1,{value},0.2,0.1,1.0,4\n")
+    (tmp_path / "notes").mkdir()  # neither label: ignored
+    groups = comparison_groups(tmp_path)
+    assert sorted(groups) == ["monolithic", "neuromodulated"]
+    assert [run[-1]["best"] for run in groups["neuromodulated"]] == [3.0, 4.0, 5.0]
+    # Every neuromodulated final above every monolithic one: U = 3 x 2 = 6, and exactly
+    # 1 of the C(5, 2) = 10 equally likely rankings is as extreme on each side: p = 0.2.
+    assert comparison_test(groups) == {"u": 6.0, "p_value": pytest.approx(0.2), "n": [3, 2]}
+    assert comparison_test({"monolithic": groups["monolithic"]}) is None

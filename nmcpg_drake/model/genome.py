@@ -104,7 +104,7 @@ class Genome:
     c_nm4: float = _gene(0.0, -1.5, 4.0, "1", 2, "NM4 concentration")
     # The incline sensory neuron's own dynamics (ours, since 2026-12-15; 0 and 0 are the
     # study's instantaneous reading): a leak of this time constant, then this offset.
-    # Evolved by stage 2 (the NMs read it) and, since 2026-12-16, by the monolithic
+    # Evolved by stage 2 (the NMs read it) and, since 2026-12-15, by the monolithic
     # baseline too (its fixed hip feedback reads it), so both sense alike.
     tau_incline: float = _gene(0.0, 0.0, 2.0, "s", _SENSING, "incline neuron time constant")
     incline_offset: float = _gene(0.0, -0.6, 0.6, "rad", _SENSING, "incline neuron offset")
