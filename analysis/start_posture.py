@@ -14,11 +14,11 @@ on the slope and, after ``run_up`` m of flat ground, onto it. Writes OUT/start_p
 import dataclasses
 from pathlib import Path
 
-from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
+from nmcpg_drake.evolve.evaluation import trial_runner
 from nmcpg_drake.experiments import load, parse_slopes, script_main, slope_terrain, write_json
 from nmcpg_drake.model.genome import Genome
 from nmcpg_drake.model.terrain import TerrainConfig
-from nmcpg_drake.trial import TrialConfig, TrialRunner
+from nmcpg_drake.trial import TrialConfig
 
 
 @dataclasses.dataclass(kw_only=True)
@@ -51,11 +51,7 @@ def run(*, config: Config) -> dict:
         for label, terrain in (("start", slope_terrain(slope)),
                                ("run_up", TerrainConfig(kind="compound", segments=[
                                    (config.run_up, 0.0), (40.0, slope)]))):
-            built = CpgBipedDiagram(controller=genome_file.controller, terrain=terrain,
-                                    plant_config=genome_file.plant_config,
-                                    controller_config=ControllerConfig(log_period=0.0,
-                                                                       fused=True))
-            runner = TrialRunner(built)
+            runner = trial_runner(genome_file.controller, terrain, genome_file.plant_config)
             if label == "start":
                 left, right = start_clearances(runner)
                 rows["clearance_mm"] = [1000 * left, 1000 * right]

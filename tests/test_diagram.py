@@ -205,8 +205,8 @@ def test_monolithic_hip_feedback_reads_the_incline_neuron(source):
     runner.simulator.Initialize()  # the neuron's state is set to its input
     context = runner.context
     feedback = built.systems["incline_feedback"]
-    torso = built.systems["incline_sensor"].get_incline_output_port().Eval(
-        built.systems["incline_sensor"].GetMyContextFromRoot(context))[0]
+    sensor = built.systems["incline_sensor"]
+    torso = sensor.get_incline_output_port().Eval(sensor.GetMyContextFromRoot(context))[0]
     feed = feedback.get_feedback_output_port().Eval(feedback.GetMyContextFromRoot(context))
     reading = np.radians(5.0) if source == 1 else torso
     assert abs(torso - np.radians(5.0)) > 0.01  # the two readings differ at the start

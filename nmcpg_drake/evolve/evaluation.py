@@ -215,9 +215,9 @@ def _labelled(trial: dict, start: tuple) -> dict:
 
 def _walk(task: FitnessTask, terrain: TerrainConfig, start: tuple) -> tuple[dict, bool]:
     """(trial, completed) of the task's genome on ``terrain`` from ``start`` (speed m/s,
-    hip split rad): the trial's
-    summary with its terrain's label, or, where running it raised (one bad individual never
-    stops a run), a failed trial with the reason, and completed False."""
+    hip split rad): the trial's summary with its terrain's label, or, where running it
+    raised (one bad individual never stops a run), a failed trial with the reason, and
+    completed False."""
     from ..model.biped import PlantConfig
     try:
         runner = trial_runner(task.controller, terrain, PlantConfig(torso_axis=task.torso_axis))
@@ -233,9 +233,8 @@ def _walk(task: FitnessTask, terrain: TerrainConfig, start: tuple) -> tuple[dict
 
 def _level_trial(task: FitnessTask, key) -> dict:
     """The trial of one scenario of a level fitness: start ``key[0]``, level ``key[1]``."""
-    start, level = key
-    return _labelled(_walk(task, task.terrains[level], task.starts[start])[0],
-                     task.starts[start])
+    start = task.starts[key[0]]
+    return _labelled(_walk(task, task.terrains[key[1]], start)[0], start)
 
 
 def level_score(task: FitnessTask, trial: dict) -> float:

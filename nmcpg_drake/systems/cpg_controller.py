@@ -46,9 +46,10 @@ def _controller_update(x, r, g, plant_state, foot_maps, still_rate, still_period
     """One control update (compiled), made of the parts' own kernels in the diagram's
     order from the sensed hip angles, incline and ground incline: the incline neuron's
     reading (of the incline, or with source 1 of the ground incline g[0] held in its
-    state), feedback (the hips' fixed incline feedback from the reading), diffusion, synapses, the CPG's RK4 steps, then the torques of the new CPG
-    state, and the ground incline sensor's next state (kept as is without foot maps: a
-    (2, 0) array). Returns (x, torques, the incline neuron's state r, the ground state)."""
+    state), feedback (the hips' fixed incline feedback from the reading), diffusion,
+    synapses, the CPG's RK4 steps, then the torques of the new CPG state, and the ground
+    incline sensor's next state (kept as is without foot maps: a (2, 0) array). Returns
+    (x, torques, the incline neuron's state r, the ground state)."""
     reading, r = _incline_reading(r, g[0] if source == 1 else incline, alpha, offset)
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
             + _incline_feedback(incline, reading, signal, w_e, w_f, posture_gain))
