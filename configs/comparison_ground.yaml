@@ -21,8 +21,12 @@ duration: 30.0
 fall_pitch_deg: 0.0
 evolve_base: true
 base_mutation_rate: 0.02
-levels: [0.0, 5.0, -5.0]
-level_combine: product
-pass_distance: 3.0
-graded_time_share: 0.05
-start_speeds: [0.30]
+fitness:
+  scenarios:
+    - {slope_deg: 0.0, speed: 0.30}
+    - {slope_deg: 5.0, speed: 0.30}
+    - {slope_deg: -5.0, speed: 0.30}
+  score: level
+  aggregate: product
+  pass_distance: 3.0
+  time_share: 0.05

@@ -13,4 +13,3 @@ duration: 30.0
 levels: [0.0, 2.0, -2.0, 3.5, -3.5, 5.0, -5.0]
 pass_distance: 3.0
 time_share: 0.5
-start_speeds: []

@@ -13,4 +13,5 @@ seed: 5
 bits: 10
 duration: 30.0
 fall_pitch_deg: 0.0
-recurrence_scale: 0.01
+fitness:
+  recurrence_scale: 0.01

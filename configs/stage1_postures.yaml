@@ -16,6 +16,13 @@ seed: 61
 bits: 10
 duration: 30.0
 fall_pitch_deg: 0.0
-recurrence_scale: 0.01
-start_speeds: [0.25, 0.35]
-start_step_angles: [0.15, 0.20, 0.25]
+fitness:
+  scenarios:
+    - {speed: 0.25, step_angle: 0.15}
+    - {speed: 0.35, step_angle: 0.15}
+    - {speed: 0.25, step_angle: 0.20}
+    - {speed: 0.35, step_angle: 0.20}
+    - {speed: 0.25, step_angle: 0.25}
+    - {speed: 0.35, step_angle: 0.25}
+  aggregate: mean
+  recurrence_scale: 0.01

@@ -14,6 +14,11 @@ seed: 21
 bits: 10
 duration: 30.0
 fall_pitch_deg: 0.0
-recurrence_scale: 0.01
-start_speeds: [0.25, 0.30, 0.35]
+fitness:
+  scenarios:
+    - {speed: 0.25}
+    - {speed: 0.30}
+    - {speed: 0.35}
+  aggregate: mean
+  recurrence_scale: 0.01
 torso_axis: forward

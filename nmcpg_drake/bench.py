@@ -38,6 +38,7 @@ from pydrake.trajectories import PiecewisePolynomial
 from .model.biped import REFERENCE_PLANT, PlantConfig, add_biped
 from .builder import ControllerConfig, CpgBipedDiagram
 from .evolve.evaluation import FitnessTask, LocalEvaluator
+from .evolve.fitness import FitnessConfig, Scenario
 from .evolve.evolution import Evolution, EvolutionConfig
 from .model.genome import Genome
 from .model.terrain import Terrain, TerrainConfig
@@ -272,8 +273,8 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
         evaluator = LocalEvaluator(workers)
         scratch = tempfile.TemporaryDirectory(prefix=f"nmcpg_bench_{workers}_")
         try:
-            warm = FitnessTask(genome=Genome().to_dict(), controller="neuromodulated", stage=1,
-                               duration=0.1)
+            warm = FitnessTask(genome=Genome().to_dict(), controller="neuromodulated",
+                               duration=0.1, fitness=FitnessConfig(), scenarios=(Scenario(),))
             evaluator.map([warm] * workers)  # each worker builds its diagram first
             evolution = Evolution(EvolutionConfig(population=config.generation_size,
                                                   generations=1, seed=config.seed,
@@ -281,6 +282,7 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
                                   out_dir=scratch.name, evaluator=evaluator)
             start = time.perf_counter()
             population = evolution._initial_population(np.random.default_rng(config.seed))
+            evolution.begin_generation(0)
             fitness, _, evaluations = evolution._evaluate(population)
             wall = time.perf_counter() - start
         finally:
@@ -322,15 +324,18 @@ def racing_generation(config: BenchConfig, *, workers: int) -> dict:
     from .resources import models_dir
     seed_run = models_dir().parent / "runs" / "stage1_periodic"
     from_dir = seed_run if (seed_run / "checkpoint.json").exists() else None
+    fitness = FitnessConfig(
+        scenarios=[Scenario(slope_deg=d, speed=v) for d in RACING_LEVELS
+                   for v in RACING_START_SPEEDS], score="level", aggregate="product")
     evo_config = EvolutionConfig(
         stage="2" if from_dir else "1", population=config.generation_size, generations=1,
-        seed=config.seed, duration=config.duration, levels=list(RACING_LEVELS),
-        level_combine="product", start_speeds=list(RACING_START_SPEEDS))
+        seed=config.seed, duration=config.duration, fitness=fitness)
     evaluator = LocalEvaluator(workers)
     scratch = tempfile.TemporaryDirectory(prefix="nmcpg_bench_racing_")
     try:
         warm = FitnessTask(genome=Genome().to_dict(), controller=evo_config.controller,
-                           stage=1, duration=0.1, levels=RACING_LEVELS)
+                           duration=0.1, fitness=fitness,
+                           scenarios=tuple(Scenario(slope_deg=d) for d in RACING_LEVELS))
         evaluator.map([warm] * workers)  # each worker builds its diagrams first
         row = {"population": config.generation_size, "workers": workers,
                "levels_deg": list(RACING_LEVELS), "start_speeds": list(RACING_START_SPEEDS),
@@ -341,12 +346,13 @@ def racing_generation(config: BenchConfig, *, workers: int) -> dict:
                                   from_dir=from_dir, race=mode == "raced")
             rng = np.random.default_rng(config.seed)
             population = evolution._initial_population(rng)
+            evolution.begin_generation(0)
             start = time.perf_counter()
             if mode == "full":
-                fitness, _, evaluations = evolution._evaluate(population)
-                trials = evaluations * len(RACING_LEVELS) * len(RACING_START_SPEEDS)
+                values, details, _ = evolution._evaluate(population)
+                trials = sum(len(d["trials"]) for d in details)
                 row["full"] = {"wall_s": time.perf_counter() - start, "trials": trials,
-                               "best": float(fitness.max())}
+                               "best": float(values.max())}
             else:
                 plan = evolution.selection_plan(rng, population)
                 values, exact, _, counts = evolution._race(population, plan)
@@ -360,7 +366,8 @@ def racing_generation(config: BenchConfig, *, workers: int) -> dict:
         scratch.cleanup()
     full, raced = row["full"], row["raced"]
     row["wall_share"] = raced["wall_s"] / full["wall_s"]
-    row["skipped_share"] = raced["trials_skipped"] / max(full["trials"], 1)
+    # The share of the full evaluation's trials (which stops at a product's zero) saved.
+    row["skipped_share"] = 1.0 - raced["trials"] / max(full["trials"], 1)
     row["trials_per_core_second"] = full["trials"] / (full["wall_s"] * workers)
     row["same_best"] = raced["best"] == full["best"]
     return row

@@ -146,7 +146,8 @@ def _add_evolve(sub):
                        description="Evolve CPG genomes with the binary GA; writes "
                                    "DIR/history.csv, DIR/checkpoint.json, DIR/champion.json.")
     p.add_argument("--config", metavar="FILE.yaml", type=_config_file,
-                   help="an EvolutionConfig as YAML (Drake's yaml_load_typed); the flags "
+                   help="an EvolutionConfig as YAML (Drake's yaml_load_typed; its fitness, "
+                        "scenarios, score and aggregate, is set there only); the flags "
                         "below override its fields")
     p.add_argument("--stage", choices=("1", "2", "monolithic"))
     p.add_argument("--population", type=_count(4), help="default 100, >= 4")
@@ -171,30 +172,6 @@ def _add_evolve(sub):
     p.add_argument("--from", dest="from_dir", type=_input_dir,
                    help="stage-1 run folder: its last population starts stage 2 and the "
                         "monolithic baseline (required), or another stage-1 run (optional)")
-    p.add_argument("--recurrence-scale", type=_real(0.0, 1e6),
-                   help="> 0: each trial's distance divided by 1 + P / this, P the walk's "
-                        "recurrence error (0: periodic; ours); default 0: off")
-    p.add_argument("--graded-step-deg", type=_real(0.0, 5.0),
-                   help="> 0: stage 2 / monolithic use the graded fitness (ours): flat, then "
-                        "+-step, +-2 step, ... up to +-slope, in order until the first level "
-                        "not passed; fitness = levels passed + that level's credit")
-    p.add_argument("--pass-distance", type=_real(0.0, 1000.0, lo_open=True),
-                   help="graded fitness: a level's pass distance, m (default 3)")
-    p.add_argument("--graded-time-share", type=_share,
-                   help="graded fitness: the part of the failed level's credit, [0, 1), that "
-                        "lasting alone earns (default 0: time x distance)")
-    p.add_argument("--levels", type=_levels, metavar="DEG,DEG,...",
-                   help="the level fitness (ours): walk each slope, deg, 0 flat ground, "
-                        "from every start, each scoring time x distance credit "
-                        "(--pass-distance, --graded-time-share) in [0, 1]; evaluated by "
-                        "racing (only what selection needs)")
-    p.add_argument("--level-combine", choices=("sum", "product"),
-                   help="the level fitness: the levels' scores summed or multiplied "
-                        "(default product)")
-    p.add_argument("--start-speeds", type=_speeds, metavar="V,V,...",
-                   help="walk every trial from each of these initial speeds, m/s, the "
-                        f"fitness their mean (ours; default: the one speed "
-                        f"{DEFAULT_INITIAL_SPEED})")
     p.set_defaults(func=_evolve)
 
 
@@ -211,7 +188,6 @@ def _float_list(flag: str, unit: str, element):
     return parse
 
 
-_speeds = _float_list("--start-speeds", "m/s", _speed)
 _levels = _float_list("--levels", "deg", _real(-30.0, 30.0))
 
 
@@ -269,10 +245,6 @@ def _add_refine(sub):
                    help="the part of a level's credit that lasting earns, [0, 1) (default 0.5)")
     p.add_argument("--combine", choices=("sum", "product"),  # refine.COMBINES
                    help="the levels' scores summed (default) or multiplied")
-    p.add_argument("--start-speeds", type=_speeds, metavar="V,V,...",
-                   help="walk every level from each of these initial speeds, m/s, the "
-                        "fitness their mean (default: the one speed "
-                        f"{DEFAULT_INITIAL_SPEED})")
     _add_run_options(p)
     p.set_defaults(func=_refine)
 

@@ -20,7 +20,11 @@ Scheme (documented choices; the study gives only its rates):
   a rate of their own, ``base_mutation_rate`` (ours: an evolved gait can lose its levels to
   any one mutation of its stage-1 genes, while the few NM genes still want searching).
 * One ``numpy.random.Generator`` seeded from ``seed`` drives all of it, so a seed fixes the
-  result. Fitness is cached by chromosome within a run (trials are deterministic).
+  result. Fitness is cached by chromosome within a run (trials are deterministic), or
+  within a generation when the fitness draws its scenarios anew each generation.
+* Fitness: a :class:`.fitness.FitnessConfig`, scenarios, score and aggregate (the study's
+  by default). The champion is the fittest individual of the run, or, with validation
+  scenarios, the best on them of every generation's elites.
 * After every generation an atomically written JSON checkpoint holds the population, its
   fitness, the generator's state and the history; ``resume`` continues from it to exactly
   the result of an uninterrupted run (``generations`` may be raised on resume, to extend a
@@ -39,7 +43,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .evaluation import STAGE_SLOPE_DEG, FitnessTask
+from .evaluation import FitnessTask
+from .fitness import FitnessConfig
 from .racing import race
 from ..model.genome import (BITS_PER_GENE, Genome, atomic_write_text, chromosome_length,
                             decode, save_genome, stage_genes)
@@ -52,6 +57,9 @@ HISTORY_FIELDS = ("generation", "best", "mean", "std", "wall_time_s", "evaluatio
 # A raced run's history also counts its trials: walked, and skipped by racing. Its mean
 # and std are then over each individual's value, exact or (undecided) an upper bound.
 RACING_FIELDS = ("trials", "trials_skipped")
+# With validation scenarios, the best of the generation's elites on them (the champion's
+# choice: the best over generations).
+VALIDATION_FIELDS = ("validation",)
 
 
 @dataclasses.dataclass(kw_only=True)
@@ -74,35 +82,12 @@ class EvolutionConfig:
     #                            the study evolves only the stage's own genes)
     base_mutation_rate: float = -1.0  # per stage-1 gene of a child with evolve_base, [0, 1];
     #                                   < 0: mutation_rate, as every other gene
-    recurrence_scale: float = 0.0  # 1, >= 0; > 0: each trial's distance is divided by
-    #                 1 + P / recurrence_scale, P its gait's recurrence error (0: periodic;
-    #                 ours, for a walk that is a limit cycle); 0: off, the study's fitness
-    graded_step_deg: float = 0.0  # deg, [0, 5]; > 0: stage 2 / monolithic use the
-    #                 graded fitness (ours): flat ground, then +-step, +-2 step, ... up to
-    #                 +-5 deg, walked in that order until the first level not passed
-    #                 (a fall, or under pass_distance); fitness = levels passed + that
-    #                 level's credit; 0: off
-    pass_distance: float = 3.0  # m, > 0: a graded level's pass distance (#3's must-show)
-    graded_time_share: float = 0.0  # 1, [0, 1): graded fitness: the part of the failed
-    #                 level's credit that lasting alone earns, (t / duration) x (share +
-    #                 (1 - share) x distance / pass_distance); 0: time x distance
-    levels: list[float] = dataclasses.field(default_factory=list)  # deg, each in [-30,
-    #                 30], 0 flat ground: the level fitness (ours, as nmcpg refine's): every
-    #                 level walked from every start, each scoring trial_score (pass_distance,
-    #                 graded_time_share) in [0, 1], combined by level_combine per start, the
-    #                 mean over starts; evaluated by racing (racing.py); []: off
-    level_combine: str = "product"  # "sum" or "product" of the levels' scores
+    fitness: FitnessConfig = dataclasses.field(default_factory=FitnessConfig)  # its
+    #                 scenarios, score and aggregate (fitness.py); the default is the
+    #                 study's fitness of the stage
     torso_axis: str = "lateral"  # the plant's torso joint axis, biped.TORSO_AXES: "lateral"
     #                 (ours: it pitches in the sagittal plane) or "forward" (the study's:
     #                 it rolls, out of the plane)
-    start_step_angles: list[float] = dataclasses.field(default_factory=list)  # rad, each
-    #                 in (0, 0.5]: every trial is also walked from each of these initial
-    #                 hip splits, with each start speed (ours: a start posture evolution
-    #                 did not fit to); []: the one default split, 0.2 rad
-    start_speeds: list[float] = dataclasses.field(default_factory=list)  # m/s, each in
-    #                 [0, 2]: every trial is walked from each of these initial speeds and
-    #                 the fitness is the mean over them (ours: a walk that passes by the
-    #                 luck of one start scores less); []: the one default speed, 0.3 m/s
 
     def validate(self) -> None:
         if self.stage not in STAGES:
@@ -130,45 +115,11 @@ class EvolutionConfig:
                                  f"mutation_rate), got {self.base_mutation_rate}")
             if not self.evolve_base:
                 raise ValueError("base_mutation_rate applies with evolve_base only")
-        if not self.recurrence_scale >= 0:
-            raise ValueError(f"recurrence_scale must be >= 0, got {self.recurrence_scale}")
-        if not 0 <= self.graded_step_deg <= STAGE_SLOPE_DEG:
-            raise ValueError(f"graded_step_deg must be in [0, {STAGE_SLOPE_DEG:g}] deg, got "
-                             f"{self.graded_step_deg}")
-        if self.graded_step_deg > 0:
-            if self.stage == "1":
-                raise ValueError("graded_step_deg applies to stage 2 and monolithic runs only")
-            if self.recurrence_scale:
-                raise ValueError("the graded fitness (graded_step_deg > 0) has its own "
-                                 "terms: recurrence_scale must be off")
-        if not self.pass_distance > 0:
-            raise ValueError(f"pass_distance must be > 0 m, got {self.pass_distance}")
-        if not 0 <= self.graded_time_share < 1:
-            raise ValueError(f"graded_time_share must be in [0, 1), got "
-                             f"{self.graded_time_share}")
-        if self.graded_time_share and not (self.graded_step_deg > 0 or self.levels):
-            raise ValueError("graded_time_share applies to the graded and level fitnesses "
-                             "only (graded_step_deg > 0 or levels)")
-        if self.level_combine not in ("sum", "product"):
-            raise ValueError(f"level_combine must be sum or product, got "
-                             f"{self.level_combine!r}")
-        if self.levels:
-            if not all(math.isfinite(d) and -30 <= d <= 30 for d in self.levels):
-                raise ValueError(f"levels must each be in [-30, 30] deg, got {self.levels}")
-            for name in ("graded_step_deg", "recurrence_scale"):
-                if getattr(self, name):
-                    raise ValueError(f"the level fitness (levels) has its own terms: {name} "
-                                     f"must be off")
+        self.fitness.validate()
         from ..model.biped import TORSO_AXES
         if self.torso_axis not in TORSO_AXES:
             raise ValueError(f"unknown torso_axis {self.torso_axis!r}; choose one of "
                              f"{', '.join(TORSO_AXES)}")
-        if not all(math.isfinite(a) and 0 < a <= 0.5 for a in self.start_step_angles):
-            raise ValueError(f"start_step_angles must each be in (0, 0.5] rad, got "
-                             f"{list(self.start_step_angles)}")
-        if not all(math.isfinite(v) and 0 <= v <= 2 for v in self.start_speeds):
-            raise ValueError(f"start_speeds must each be in [0, 2] m/s, got "
-                             f"{list(self.start_speeds)}")
 
     @property
     def stage_key(self):
@@ -209,11 +160,15 @@ class Evolution:
         self.from_dir = Path(from_dir) if from_dir is not None else None
         if config.stage != "1" and self.from_dir is None:
             raise ValueError(f"stage {config.stage} starts from a stage-1 run: give from_dir")
+        # Fitness by chromosome: for the whole run, or, with a draw, for one generation
+        # (its scenarios); the validation's for the whole run.
         self._cache: dict[bytes, tuple[float, dict]] = {}
+        self._validation_cache: dict[bytes, tuple[float, dict]] = {}
         self._commits = [_git_commit()]  # the code a run started (and each resume) with
-        # The level fitness is raced (racing.py); race=False evaluates every individual in
+        # A bounded score is raced (racing.py); race=False evaluates every individual in
         # full (the same choices, by construction: tests compare the two).
-        self.racing = bool(config.levels) and race
+        self.racing = config.fitness.bounded and race
+        self.scenarios = ()  # the scenarios of the generation being evaluated
         self.selections: list = []  # per generation made: its elites' and parents' indices
 
     # ------------------------------------------------------------------ genomes
@@ -278,23 +233,39 @@ class Evolution:
         return np.array(children, dtype=np.uint8)
 
     # -------------------------------------------------------------- evaluation
-    def _task(self, ind) -> FitnessTask:
+    def _task(self, ind, scenarios=None) -> FitnessTask:
+        """The evaluation of ``ind`` on ``scenarios`` (default: this generation's)."""
         cfg = self.config
         return FitnessTask(
             genome=self.genome(ind).to_dict(), controller=cfg.controller,
-            stage=cfg.stage_key, duration=cfg.duration,
-            fall_pitch=math.radians(cfg.fall_pitch_deg),
-            recurrence_scale=cfg.recurrence_scale, graded_step_deg=cfg.graded_step_deg,
-            pass_distance=cfg.pass_distance, graded_time_share=cfg.graded_time_share,
-            start_speeds=tuple(cfg.start_speeds),
-            start_step_angles=tuple(cfg.start_step_angles), levels=tuple(cfg.levels),
-            level_combine=cfg.level_combine, torso_axis=cfg.torso_axis)
+            duration=cfg.duration, fitness=cfg.fitness,
+            scenarios=self.scenarios if scenarios is None else tuple(scenarios),
+            fall_pitch=math.radians(cfg.fall_pitch_deg), torso_axis=cfg.torso_axis)
+
+    def _validation(self, population, fitness) -> tuple[float, int, dict]:
+        """(value, index, details) of the best of this generation's elites (its
+        ``elite`` fittest, at least one) on the validation scenarios."""
+        cfg = self.config
+        top = np.argsort(-fitness, kind="stable")[:max(1, cfg.elite)]
+        values, details, _ = evaluate_cached(
+            self.evaluator, self._validation_cache, [bytes(population[i]) for i in top],
+            [population[i] for i in top],
+            lambda ind: self._task(ind, cfg.fitness.validation))
+        j = int(np.argmax(values))
+        return float(values[j]), int(top[j]), details[j]
 
     def _evaluate(self, population) -> tuple[np.ndarray, list, int]:
         """(fitness, details, fresh simulations) of a population, every individual in
         full."""
         return evaluate_cached(self.evaluator, self._cache,
                                [bytes(ind) for ind in population], population, self._task)
+
+    def begin_generation(self, generation: int) -> None:
+        """Sets the scenarios ``generation`` walks; a draw's new ones void the cache."""
+        cfg = self.config
+        self.scenarios = cfg.fitness.generation_scenarios(cfg.stage_key, cfg.seed, generation)
+        if cfg.fitness.draw.count:
+            self._cache = {}
 
     def selection_plan(self, rng, population) -> list:
         """The individuals each tournament of the next generation compares: drawn on a
@@ -346,10 +317,11 @@ class Evolution:
             generation = state["generation"]
             self._commits = state.get("commits", []) + self._commits
             # Fitness is deterministic: the last population's exact scores seed the cache
-            # (a raced one's undecided values are upper bounds, not scores).
+            # (a raced one's undecided values are upper bounds, not scores), unless the
+            # next generation draws other scenarios.
             exact = state.get("exact", [True] * len(fitness))
             for ind, value, is_exact in zip(population, fitness, exact):
-                if is_exact:
+                if is_exact and not cfg.fitness.draw.count:
                     self._cache.setdefault(bytes(ind), (float(value), {}))
         else:
             rng = np.random.default_rng(cfg.seed)
@@ -363,6 +335,7 @@ class Evolution:
                 if generation > 0:
                     population = self._next_generation(rng, population, fitness)
                 start = time.perf_counter()
+                self.begin_generation(generation)
                 counts = {}
                 if self.racing:
                     # The next generation's tournaments, even after the last generation:
@@ -373,11 +346,15 @@ class Evolution:
                 else:
                     fitness, details, evaluations = self._evaluate(population)
                     exact = np.ones(len(population), dtype=bool)
-                wall = time.perf_counter() - start
                 i = int(np.argmax(fitness))
-                if best is None or fitness[i] > best["fitness"]:
-                    best = {"fitness": float(fitness[i]), "generation": generation,
-                            "bits": _bits_to_str(population[i]), "details": details[i]}
+                value, chosen = float(fitness[i]), details[i]
+                if cfg.fitness.validation:
+                    value, i, chosen = self._validation(population, fitness)
+                    counts["validation"] = value
+                wall = time.perf_counter() - start
+                if best is None or value > best["fitness"]:
+                    best = {"fitness": value, "generation": generation,
+                            "bits": _bits_to_str(population[i]), "details": chosen}
                 history.append({"generation": generation, "best": float(fitness.max()),
                                 "mean": float(fitness.mean()), "std": float(fitness.std()),
                                 "wall_time_s": round(wall, 3), "evaluations": evaluations,
@@ -393,6 +370,7 @@ class Evolution:
         return {"best": best, "history": history}
 
     def _write(self, generation, population, fitness, rng, history, best, exact) -> None:
+        cfg = self.config
         state = {"config": dataclasses.asdict(self.config), "generation": generation,
                  "population": [_bits_to_str(ind) for ind in population],
                  "fitness": [float(f) for f in fitness],
@@ -401,15 +379,16 @@ class Evolution:
                  "from_dir": str(self.from_dir) if self.from_dir else None}
         atomic_write_text(self.out_dir / CHECKPOINT_NAME, json.dumps(state))
         write_history(self.out_dir, history,
-                      HISTORY_FIELDS + (RACING_FIELDS if self.racing else ()))
-        cfg = self.config
+                      HISTORY_FIELDS + (RACING_FIELDS if self.racing else ())
+                      + (VALIDATION_FIELDS if cfg.fitness.validation else ()))
         metadata = {"command": self.command, "stage": cfg.stage, "seed": cfg.seed,
                     "population": cfg.population, "generations": cfg.generations,
                     "generations_done": generation + 1, "crossover_rate": cfg.crossover_rate,
                     "mutation_rate": cfg.mutation_rate, "trial_duration_s": cfg.duration,
                     "fitness": best["fitness"], "found_in_generation": best["generation"],
                     "trials": best["details"].get("trials", []),
-                    "start_fitness": best["details"].get("start_fitness", []),
+                    "scores": best["details"].get("scores", []),
+                    "chosen_on": "validation" if cfg.fitness.validation else "fitness",
                     "commit": self._commits[0],
                     "resumed_at_commits": self._commits[1:], "config": dataclasses.asdict(cfg),
                     "from": str(self.from_dir) if self.from_dir else None,
@@ -446,7 +425,11 @@ def evaluate_cached(evaluator, cache: dict, keys, items, task
 
 # Options that no kept run used, retired, with the value that meant "off": a checkpoint
 # that holds one at that value resumes; one that used it does not.
-RETIRED_FIELDS = {"survival_exponent": 0.0, "include_flat": False, "slope_deg": 5.0}
+RETIRED_FIELDS = {"survival_exponent": 0.0, "include_flat": False, "slope_deg": 5.0,
+                  # 2026-12-17: replaced by the fitness over scenarios (fitness.py)
+                  "recurrence_scale": 0.0, "graded_step_deg": 0.0, "pass_distance": 3.0,
+                  "graded_time_share": 0.0, "levels": [], "level_combine": "product",
+                  "start_step_angles": [], "start_speeds": []}
 
 
 def open_checkpoint(out_dir, config, *, resume: bool, extend: str) -> dict | None:
@@ -468,9 +451,9 @@ def open_checkpoint(out_dir, config, *, resume: bool, extend: str) -> dict | Non
     saved = dict(dataclasses.asdict(type(config)()))
     stored = dict(state["config"])
     for field, off in RETIRED_FIELDS.items():
-        if field in stored and stored.pop(field) != off:
-            raise ValueError(f"--resume: {path} was written with {field}, an option retired "
-                             f"on 2026-12-15; resume it with the commit in its history")
+        if field in stored and field not in saved and stored.pop(field) != off:
+            raise ValueError(f"--resume: {path} was written with {field}, an option since "
+                             f"retired; resume it with the commit in its history")
     saved.update(stored, **{extend: getattr(config, extend)})
     if saved != dataclasses.asdict(config):
         raise ValueError(f"--resume: {path} was written with another configuration "

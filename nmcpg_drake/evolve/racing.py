@@ -6,12 +6,12 @@ tournament compares, and every crossover and mutation draw, do not depend on fit
 they are drawn first, on a copy of the generator (:meth:`Evolution.selection_plan`), and
 only what decides those choices is evaluated.
 
-A level fitness (every scenario, a start and a level, scores a bounded ``trial_score`` in
-[0, 1]; the scores summed or multiplied per start, the mean over starts) gives an
-individual walked on some of its scenarios an interval of the fitness it can still have
-(``evaluation.level_start_values``): a start whose product has a zero is decided at once.
-Racing walks scenarios in rounds, each round those of every individual whose interval
-still leaves a choice open, until every choice is decided:
+A fitness of bounded scores (the "level" score: every scenario scores in [0, 1]; the scores
+aggregated by product, mean, sum or minimum) gives an individual walked on some of its
+scenarios an interval of the fitness it can still have (``FitnessConfig.bounds``): a
+product's zero decides it at once. Racing walks scenarios in rounds, in each round the next
+scenario of every individual whose interval still leaves a choice open, until every choice
+is decided:
 
 * the elites: the individuals of the highest upper bound are the next elites once their
   fitness is exact, since no other can then rank above them (ties among exact values the
@@ -25,11 +25,10 @@ makes the same choices, so a checkpoint holds them (with which are exact) and a 
 continues identically. A history's ``mean`` and ``std`` are then over those values, not
 over full fitnesses; its ``best`` is exact.
 
-A round walks, for each undecided individual, its next level at every start not yet
-decided: levels in the order the fitness lists them, so list the most discriminating
-first (the one most individuals fail: e.g. ``levels: [5, -5, 0]``, uphill first, where
-most gaits make no headway and score 0). A level walked at every start at once keeps the
-workers busy, and costs nothing extra: the mean over starts needs each start decided.
+A round walks each undecided individual's next scenario, in the order the fitness lists
+them, so list the most discriminating first (the one most individuals fail: e.g. +5 deg
+before flat ground, where most gaits make no headway and score 0); a draw is listed
+steepest first.
 """
 
 from __future__ import annotations
@@ -38,7 +37,7 @@ import dataclasses
 
 import numpy as np
 
-from .evaluation import level_fitness, level_start_values
+from .evaluation import fitness_of_trials
 
 
 @dataclasses.dataclass
@@ -47,39 +46,30 @@ class RaceResult:
     exact: np.ndarray  # bool, the value is the individual's full fitness
     details: list  # per individual: full details where exact, else the partial trials
     trials: int  # trials walked
-    trials_full: int  # trials a full evaluation walks (the individuals not cached)
+    trials_full: int  # every scenario of every individual not cached
 
 
 def _bounds(task, trials) -> tuple[float, bool]:
-    """The upper bound of an individual's fitness, and whether its fitness is decided
-    (every start's interval closed: a mean of intervals can round to a point while one of
-    them is still open, so each start is checked)."""
-    lows, highs = level_start_values(task, trials)
-    return float(np.mean(highs)), lows == highs
+    """The upper bound of an individual's fitness, and whether its fitness is decided."""
+    scores = [task.fitness.trial_score(trial, task.duration) for trial in trials.values()]
+    low, high = task.fitness.bounds(scores, len(task.scenarios) - len(trials))
+    return high, low == high
 
 
-def _next_level(task, walked) -> tuple:
-    """The scenarios of an individual's next round: its first level (in the task's order)
-    not yet walked at every start, at each start not yet decided (a product's zero)."""
-    lows, highs = level_start_values(task, walked)
-    decided = {s for s, (low, high) in enumerate(zip(lows, highs)) if low == high}
-    for k in range(len(task.terrains)):
-        keys = tuple((s, k) for s in range(len(task.starts))
-                     if s not in decided and (s, k) not in walked)
-        if keys:
-            return keys
-    raise AssertionError("an undecided individual has a scenario left")
+def _next_scenario(task, walked) -> int:
+    """The index of an individual's first scenario (in the task's order) not walked."""
+    return next(i for i in range(len(task.scenarios)) if i not in walked)
 
 
 def race(evaluator, tasks: list, *, tournaments: list, elite: int,
          known: dict | None = None) -> RaceResult:
-    """Evaluates ``tasks`` (level-fitness FitnessTasks, one per individual) as far as the
+    """Evaluates ``tasks`` (FitnessTasks of a bounded score, one per individual) as far as the
     choices need: ``elite`` (>= 1: the best is always decided) best in order, and the
     winner of each of ``tournaments`` (lists of individual indices). ``known``: index ->
     (fitness, details) already known exactly (the cache)."""
     n = len(tasks)
     known = dict(known or {})
-    walked = [dict() for _ in range(n)]  # (start, level) -> trial
+    walked = [dict() for _ in range(n)]  # scenario index -> trial
     high = np.full(n, np.inf)
     exact = np.zeros(n, dtype=bool)
     details: list = [None] * n
@@ -121,7 +111,7 @@ def race(evaluator, tasks: list, *, tournaments: list, elite: int,
             break
         batch, chosen_keys = [], []
         for i in need:
-            chosen = _next_level(tasks[i], walked[i])
+            chosen = (_next_scenario(tasks[i], walked[i]),)
             batch.append(dataclasses.replace(tasks[i], only=chosen))
             chosen_keys.append((i, chosen))
         for (i, chosen), (_, partial) in zip(chosen_keys, evaluator.map(batch)):
@@ -131,11 +121,11 @@ def race(evaluator, tasks: list, *, tournaments: list, elite: int,
             trials += len(chosen)
             high[i], decided = _bounds(task, walked[i])
             if decided:
-                high[i], details[i] = level_fitness(task, walked[i])
+                high[i], details[i] = fitness_of_trials(task, walked[i])
                 exact[i] = True
     for i in range(n):
         if details[i] is None:
-            details[i] = {"trials": [walked[i][key] for key in tasks[i].scenarios
-                                     if key in walked[i]], "partial": True}
+            details[i] = {"trials": [walked[i][k] for k in sorted(walked[i])],
+                          "partial": True}
     return RaceResult(values=high.copy(), exact=exact, details=details, trials=trials,
                       trials_full=trials_full)

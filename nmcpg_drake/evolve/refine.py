@@ -15,8 +15,8 @@ Scheme (documented choices):
   GA's. The other genes, and the discrete ``signal``, keep the start genome's values.
 * Start: the mean is the start genome; ``sigma`` is the initial step, as a fraction of
   each gene's range.
-* Fitness: the level-sum fitness (:func:`.evaluation.evaluate_task` with ``levels``):
-  every level of ``levels`` is walked and scores (time walked / duration) x (time_share
+* Fitness: a fitness over scenarios (:mod:`.fitness`), one per slope of ``levels``
+  from TrialConfig's start, of the "level" score: every level is walked and scores (time walked / duration) x (time_share
   + (1 - time_share) x the distance as a fraction of ``pass_distance``), and the scores
   are summed (``combine`` "sum": a genome that passes every level scores ``len(levels)``)
   or multiplied ("product": it scores 1, and a loss on one level is paid for only by a
@@ -45,7 +45,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .evaluation import LEVEL_COMBINES, FitnessTask
+from .evaluation import FitnessTask
+from .fitness import FitnessConfig, Scenario
 from ..model.genome import (ADDED_GENES, BITS_PER_GENE, INTEGER_GENES, Genome, GenomeFile,
                             atomic_write_text, gene_range, quantize, save_genome, stage_genes)
 from .evolution import (CHAMPION_NAME, CHECKPOINT_NAME, _git_commit, _numerics,
@@ -53,7 +54,7 @@ from .evolution import (CHAMPION_NAME, CHECKPOINT_NAME, _git_commit, _numerics,
 
 REFINE_FIELDS = ("generation", "best", "mean", "std", "wall_time_s", "evaluations", "sigma")
 GENE_SETS = ("all", "1", "2", "monolithic")
-COMBINES = tuple(LEVEL_COMBINES)
+COMBINES = ("sum", "product")  # the fitness aggregates a refinement may use
 
 
 @dataclasses.dataclass(kw_only=True)
@@ -75,8 +76,13 @@ class RefineConfig:
     time_share: float = 0.5  # 1, [0, 1): the part of a level's credit that lasting earns
     combine: str = "sum"  # one of COMBINES: the levels' scores summed (best: the number
     #                       of levels) or multiplied (best: 1)
-    start_speeds: list[float] = dataclasses.field(default_factory=list)  # m/s, each in
-    #   (0, 2]: every level is walked from each, the fitness their mean; []: 0.3 only
+
+    @property
+    def fitness(self) -> FitnessConfig:
+        """The refinement's fitness: its levels' scenarios, the level score, combined."""
+        return FitnessConfig(scenarios=[Scenario(slope_deg=float(d)) for d in self.levels],
+                             score="level", aggregate=self.combine,
+                             pass_distance=self.pass_distance, time_share=self.time_share)
 
     @property
     def best_fitness(self) -> float:
@@ -102,16 +108,10 @@ class RefineConfig:
         for deg in self.levels:
             if not (math.isfinite(deg) and -30 <= deg <= 30):
                 raise ValueError(f"each level must be a slope in [-30, 30] deg, got {deg}")
-        if not (math.isfinite(self.pass_distance) and self.pass_distance > 0):
-            raise ValueError(f"pass_distance must be > 0 m, got {self.pass_distance}")
-        if not 0 <= self.time_share < 1:
-            raise ValueError(f"time_share must be in [0, 1), got {self.time_share}")
         if self.combine not in COMBINES:
             raise ValueError(f"combine must be one of {', '.join(COMBINES)}, got "
                              f"{self.combine!r}")
-        for v in self.start_speeds:
-            if not (math.isfinite(v) and 0 < v <= 2):
-                raise ValueError(f"each start speed must be in (0, 2] m/s, got {v}")
+        self.fitness.validate()
 
 
 def refined_genes(genes: str, controller: str) -> tuple[str, ...]:
@@ -171,10 +171,10 @@ class Refinement:
     # -------------------------------------------------------------- evaluation
     def _task(self, genome: Genome) -> FitnessTask:
         cfg = self.config
+        fitness = cfg.fitness
         return FitnessTask(genome=genome.to_dict(), controller=self.start.controller,
-                           stage=2, duration=cfg.duration, levels=tuple(cfg.levels),
-                           pass_distance=cfg.pass_distance, graded_time_share=cfg.time_share,
-                           start_speeds=tuple(cfg.start_speeds), level_combine=cfg.combine,
+                           duration=cfg.duration, fitness=fitness,
+                           scenarios=tuple(fitness.scenarios),
                            torso_axis=self.start.plant_config.torso_axis)
 
     def _evaluate(self, genomes) -> tuple[np.ndarray, list, int]:
@@ -254,7 +254,7 @@ class Refinement:
                     "trial_duration_s": cfg.duration, "fitness": best["fitness"],
                     "found_in_generation": best["generation"],
                     "trials": best["details"].get("trials", []),
-                    "start_fitness": best["details"].get("start_fitness", []),
+                    "scores": best["details"].get("scores", []),
                     "commit": self._commits[0], "resumed_at_commits": self._commits[1:],
                     "config": dataclasses.asdict(cfg),
                     "numerics": _numerics(self.start.plant_config.torso_axis)}

@@ -1,0 +1,206 @@
+"""Fitness over scenarios: one abstraction for every fitness a run or a refinement uses.
+
+A *scenario* is what one trial walks: a terrain (a uniform slope; 0 deg is flat ground), a
+start (forward speed and hip split) and an optional push. A *fitness* is a set of
+scenarios, a score per trial and an aggregate of the scores (:class:`FitnessConfig`):
+
+* scenarios: ``scenarios``, walked by every individual of every generation, and
+  ``draw.count`` more drawn anew each generation from ``draw``'s ranges: one draw for the
+  whole generation, made from the run's seed and the generation's number (so a resume
+  draws the same), the steepest first. With neither, the stage's own: the study's flat
+  ground for stage 1, +5 and -5 deg for stage 2 and the monolithic baseline.
+* score: ``"distance"``, the metres walked (the study's D, >= 0), or ``"level"``,
+  :func:`trial_score` in [0, 1] (time walked x distance credit). Either is divided by
+  1 + P / ``recurrence_scale`` when that is > 0, P the trial's recurrence error (0: a
+  periodic walk, 1: a fall). A simulation that failed scores 0.
+* aggregate: ``"product"`` (the study's D_up x D_down), ``"mean"``, ``"sum"`` or ``"min"``.
+* validation: scenarios the champion is chosen on. Fitness values on different draws
+  are not comparable, so a fitness with a draw needs them: each generation's elites are
+  walked on them, scored and aggregated alike, and the champion is the best there.
+
+The study's stage-1 fitness is the default (``FitnessConfig()`` on stage 1: flat ground,
+distance, product), its stage-2 fitness the default on stage 2.
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+
+from ..model.terrain import TerrainConfig
+
+SCORES = ("distance", "level")
+AGGREGATES = {"product": math.prod, "mean": lambda s: sum(s) / len(s), "sum": sum, "min": min}
+MAX_SLOPE_DEG = 30.0  # deg, the steepest scenario
+MAX_START_SPEED = 2.0  # m/s
+STUDY_SLOPE_DEG = 5.0  # deg, the study's stage-2 slopes
+_DRAW_STREAM = 0x5CE7A  # the draw's own random stream, apart from the GA's
+
+
+@dataclasses.dataclass(kw_only=True)
+class Scenario:
+    """One trial's conditions."""
+
+    slope_deg: float = 0.0  # deg, [-30, 30], uphill +; 0: flat ground
+    speed: float = 0.3  # m/s, [0, 2], the start's forward speed (TrialConfig's default)
+    step_angle: float = 0.2  # rad, (0, 0.5], the start's hip split (TrialConfig's default)
+    push_force: float = 0.0  # N, [-500, 500], on the waist, + forward, over PushConfig's
+    #                          window (4.05-4.8 s); 0: no push
+
+    def validate(self) -> None:
+        checks = (("slope_deg", -MAX_SLOPE_DEG, MAX_SLOPE_DEG, "deg"),
+                  ("speed", 0.0, MAX_START_SPEED, "m/s"),
+                  ("push_force", -500.0, 500.0, "N"))
+        for name, lo, hi, unit in checks:
+            value = getattr(self, name)
+            if not (math.isfinite(value) and lo <= value <= hi):
+                raise ValueError(f"scenario {name} must be in [{lo:g}, {hi:g}] {unit}, got "
+                                 f"{value}")
+        if not (math.isfinite(self.step_angle) and 0 < self.step_angle <= 0.5):
+            raise ValueError(f"scenario step_angle must be in (0, 0.5] rad, got "
+                             f"{self.step_angle}")
+
+    def terrain(self) -> TerrainConfig:
+        if self.slope_deg == 0:
+            return TerrainConfig(kind="flat")
+        return TerrainConfig(kind="slope", slope_deg=float(self.slope_deg))
+
+    def label(self) -> dict:
+        """The scenario's fields, as a trial's summary carries them."""
+        return {"slope_deg": self.slope_deg, "start_speed": self.speed,
+                "start_step_angle": self.step_angle, "push_force": self.push_force}
+
+
+@dataclasses.dataclass(kw_only=True)
+class ScenarioDraw:
+    """Scenarios drawn anew each generation, each value uniform in its [low, high]."""
+
+    count: int = 0  # scenarios per generation, >= 0; 0: none
+    slope_deg: list[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0])  # deg
+    speed: list[float] = dataclasses.field(default_factory=lambda: [0.3, 0.3])  # m/s
+    step_angle: list[float] = dataclasses.field(default_factory=lambda: [0.2, 0.2])  # rad
+
+    def validate(self) -> None:
+        if self.count < 0:
+            raise ValueError(f"draw count must be >= 0, got {self.count}")
+        for name in ("slope_deg", "speed", "step_angle"):
+            bounds = getattr(self, name)
+            if len(bounds) != 2 or not bounds[0] <= bounds[1]:
+                raise ValueError(f"draw {name} must be [low, high] with low <= high, got "
+                                 f"{list(bounds)}")
+            for value in bounds:  # both ends must be scenarios of their own
+                Scenario(**{name: value}).validate()
+
+    def scenarios(self, seed: int, generation: int) -> list[Scenario]:
+        """This generation's draw, from ``seed`` and ``generation`` alone (the steepest
+        first; values rounded to 0.01 deg, 0.001 m/s and 0.001 rad)."""
+        if self.count == 0:
+            return []
+        rng = np.random.default_rng([int(seed), int(generation), _DRAW_STREAM])
+        drawn = [Scenario(slope_deg=round(float(rng.uniform(*self.slope_deg)), 2),
+                          speed=round(float(rng.uniform(*self.speed)), 3),
+                          step_angle=round(float(rng.uniform(*self.step_angle)), 3))
+                 for _ in range(self.count)]
+        return sorted(drawn, key=lambda s: -abs(s.slope_deg))
+
+
+@dataclasses.dataclass(kw_only=True)
+class FitnessConfig:
+    """A fitness: its scenarios, score and aggregate (see the module's docstring)."""
+
+    scenarios: list[Scenario] = dataclasses.field(default_factory=list)  # walked every
+    #                 generation, in this order (racing walks them so: the most telling
+    #                 first); [] with no draw: the stage's own
+    draw: ScenarioDraw = dataclasses.field(default_factory=ScenarioDraw)  # drawn anew
+    validation: list[Scenario] = dataclasses.field(default_factory=list)  # the champion's
+    #                 choice; required with a draw; []: the champion is the fittest
+    score: str = "distance"  # one of SCORES
+    aggregate: str = "product"  # one of AGGREGATES
+    pass_distance: float = 3.0  # m, > 0: "level" score's full distance credit
+    time_share: float = 0.0  # 1, [0, 1): "level" score's part that lasting alone earns
+    recurrence_scale: float = 0.0  # 1, >= 0; > 0: each score divided by 1 + P / this
+
+    def validate(self) -> None:
+        if self.score not in SCORES:
+            raise ValueError(f"unknown fitness score {self.score!r}; choose one of "
+                             f"{', '.join(SCORES)}")
+        if self.aggregate not in AGGREGATES:
+            raise ValueError(f"unknown fitness aggregate {self.aggregate!r}; choose one of "
+                             f"{', '.join(AGGREGATES)}")
+        for scenario in self.scenarios + self.validation:
+            scenario.validate()
+        self.draw.validate()
+        if self.draw.count and not self.validation:
+            raise ValueError("a fitness with a draw needs validation scenarios (the champion "
+                             "is chosen on them)")
+        if not (math.isfinite(self.pass_distance) and self.pass_distance > 0):
+            raise ValueError(f"pass_distance must be > 0 m, got {self.pass_distance}")
+        if not 0 <= self.time_share < 1:
+            raise ValueError(f"time_share must be in [0, 1), got {self.time_share}")
+        if self.score == "distance" and self.time_share:
+            raise ValueError("time_share applies to the level score only")
+        if not (math.isfinite(self.recurrence_scale) and self.recurrence_scale >= 0):
+            raise ValueError(f"recurrence_scale must be >= 0, got {self.recurrence_scale}")
+
+    @property
+    def bounded(self) -> bool:
+        """Every score is in [0, 1], so a partly walked individual has bounds (racing)."""
+        return self.score == "level"
+
+    def generation_scenarios(self, stage, seed: int, generation: int) -> tuple:
+        """The scenarios every individual of ``generation`` walks: the fixed ones (or,
+        with no draw either, the stage's own), then that generation's draw."""
+        fixed = list(self.scenarios)
+        if not fixed and not self.draw.count:
+            fixed = stage_scenarios(stage)
+        return tuple(fixed + self.draw.scenarios(seed, generation))
+
+    def trial_score(self, trial: dict, duration: float) -> float:
+        """One trial's score (module docstring); 0 for a failed simulation."""
+        if trial.get("failed"):
+            return 0.0
+        if self.score == "distance":
+            value = max(0.0, trial["distance_m"])
+        else:
+            value = trial_score(trial["distance_m"], trial["sim_time_s"], duration,
+                                self.pass_distance, self.time_share)
+        if self.recurrence_scale > 0:
+            value /= 1.0 + trial["recurrence"] / self.recurrence_scale
+        return float(value)
+
+    def combine(self, scores) -> float:
+        return float(AGGREGATES[self.aggregate](list(scores)))
+
+    def bounds(self, scores, unwalked: int) -> tuple[float, float]:
+        """The lowest and highest fitness an individual can still have, its ``scores``
+        known and ``unwalked`` scenarios to go (bounded scores only: each counted at 0 and
+        at 1). Equal once it is decided: all walked, or a product's (or min's) zero."""
+        if not self.bounded:
+            raise ValueError("only a bounded (level) score has bounds")
+        scores = list(scores)
+        return (self.combine(scores + [0.0] * unwalked),
+                self.combine(scores + [1.0] * unwalked))
+
+    def decided_early(self, score: float) -> bool:
+        """A score that fixes the fitness whatever the other scenarios give: 0 under a
+        product or a minimum of non-negative scores."""
+        return score == 0.0 and self.aggregate in ("product", "min")
+
+
+def stage_scenarios(stage) -> list[Scenario]:
+    """The study's scenarios of a stage: flat ground (stage 1), or +5 and -5 deg (stage 2
+    and the monolithic baseline), from TrialConfig's start."""
+    if stage in (1, "1"):
+        return [Scenario()]
+    return [Scenario(slope_deg=STUDY_SLOPE_DEG), Scenario(slope_deg=-STUDY_SLOPE_DEG)]
+
+
+def trial_score(distance_m: float, time_s: float, duration: float, pass_distance: float,
+                time_share: float = 0.0) -> float:
+    """A level trial's credit in [0, 1]: (time walked / duration) x (time_share + (1 -
+    time_share) x the distance as a fraction of ``pass_distance``), the fractions clipped
+    to [0, 1]; 1 only for a trial that lasted and went far enough. time_share in [0, 1) is
+    the part of the credit that lasting alone earns (0: time x distance)."""
+    time_part = min(1.0, max(0.0, time_s / duration))
+    distance_part = min(1.0, max(0.0, distance_m / pass_distance))
+    return time_part * (time_share + (1.0 - time_share) * distance_part)
