@@ -5,7 +5,7 @@ gene as evolved.
 The grid is ``points`` values over [value - span x range, value + span x range], clipped to
 the gene's range, plus the genome's own value. Each value is walked ``duration`` s on each
 slope (0: flat ground). A value *passes* a slope as a graded level does
-(``evaluation.level_passed``: no fall, at least ``pass_distance`` m). Per slope the JSON
+(``fitness.level_passed``: no fall, at least ``pass_distance`` m). Per slope the JSON
 gives the values that pass and the *margin*: the distance from the genome's value to the
 nearest grid value that does not pass (0 when the genome itself does not pass there), so a
 gait whose margin is one grid step hangs on that gene's exact value. Writes OUT/gene_sweep.json
@@ -21,7 +21,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from nmcpg_drake.evolve.evaluation import level_passed, trial_runner  # noqa: E402
+from nmcpg_drake.evolve.evaluation import trial_runner  # noqa: E402
+from nmcpg_drake.evolve.fitness import level_passed  # noqa: E402
 from nmcpg_drake.experiments import (load, parse_slopes, script_main, slope_terrain,  # noqa: E402
                                      write_results)
 from nmcpg_drake.model.genome import GENE_NAMES, gene_range  # noqa: E402

@@ -26,7 +26,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from nmcpg_drake.evolve.evaluation import level_passed, trial_runner  # noqa: E402
+from nmcpg_drake.evolve.evaluation import trial_runner  # noqa: E402
+from nmcpg_drake.evolve.fitness import level_passed  # noqa: E402
 from nmcpg_drake.experiments import (load, parse_slopes, script_main, slope_terrain,  # noqa: E402
                                      write_results)
 from nmcpg_drake.model.genome import gene_range  # noqa: E402

@@ -102,8 +102,6 @@ CASES = [
      "[0, "),
     ("evolve-workers-0", ["evolve", "--stage", "1", "--workers", "0", "--out", "{tmp}/e"],
      "[1, 1024]"),
-    ("evolve-start-speeds-nan", ["evolve", "--stage", "1", "--start-speeds", "0.3,nan",
-                                 "--out", "{tmp}/e"], "finite"),
     ("evolve-binary-config", ["evolve", "--config", "{binary_yaml}", "--out", "{tmp}/e"],
      "binary"),
     ("evolve-config-missing", ["evolve", "--config", "{tmp}/nope.yaml", "--out", "{tmp}/e"],

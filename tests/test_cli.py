@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from nmcpg_drake.evolve.evaluation import trial_score
+from nmcpg_drake.evolve.fitness import trial_score
 from nmcpg_drake.resources import genome_path
 from tests import REPO
 
@@ -181,61 +181,46 @@ def test_shipped_study_config_loads():
     assert (config.population, config.generations) == (100, 200)
 
 
-def test_evolve_graded_stage2_end_to_end(tmp_path):
-    from pydrake.common.yaml import yaml_load_typed
-    from nmcpg_drake.evolve.evolution import EvolutionConfig
-    shipped = REPO / "configs" / "stage2_graded.yaml"
-    config = yaml_load_typed(schema=EvolutionConfig, filename=str(shipped))
-    config.validate()
-    assert (config.graded_step_deg, config.pass_distance) == (1.0, 3.0)
-    common = ["--population", "4", "--generations", "1", "--duration", "0.5", "--seed", "2",
+def test_evolve_a_drawn_fitness_end_to_end(tmp_path):
+    """A stage 2 on scenarios drawn each generation, its champion chosen on validation."""
+    common = ["--population", "4", "--generations", "2", "--duration", "0.5", "--seed", "2",
               "--workers", "1", "--no-progress"]
     out = nmcpg("evolve", "--stage", "1", *common, "--out", tmp_path / "s1")
     assert out.returncode == 0, out.stderr
-    out = nmcpg("evolve", "--stage", "2", *common, "--graded-step-deg",
-                "2.5", "--pass-distance", "0.05", "--graded-time-share", "0.3",
-                "--from", tmp_path / "s1", "--out", tmp_path / "s2")
+    config = tmp_path / "drawn.yaml"
+    config.write_text('stage: "2"\n'
+                      "fitness:\n"
+                      "  draw: {count: 2, slope_deg: [-5.0, 5.0], speed: [0.25, 0.35]}\n"
+                      "  validation: [{slope_deg: 5.0}, {slope_deg: -5.0, speed: 0.25}]\n"
+                      "  score: level\n"
+                      "  aggregate: product\n"
+                      "  pass_distance: 0.05\n"
+                      "  time_share: 0.3\n")
+    out = nmcpg("evolve", "--config", config, *common, "--from", tmp_path / "s1",
+                "--out", tmp_path / "s2")
     assert out.returncode == 0, out.stderr
     saved = json.loads((tmp_path / "s2" / "checkpoint.json").read_text())
-    assert saved["config"]["graded_step_deg"] == 2.5
-    assert saved["config"]["pass_distance"] == 0.05
-    assert saved["config"]["graded_time_share"] == 0.3
+    assert saved["config"]["fitness"]["draw"]["count"] == 2
     champion = json.loads((tmp_path / "s2" / "champion.json").read_text())
-    trials = champion["metadata"]["trials"]
-    # The champion's levels, walked in order until the first not passed, and its fitness
-    # recomputed from them.
-    order = ["flat +0", "slope +2.5", "slope -2.5", "slope +5", "slope -5"]
-    assert [t["terrain"] for t in trials] == order[:len(trials)]
-    from nmcpg_drake.evolve.evaluation import graded_fitness
-    assert champion["metadata"]["fitness"] == pytest.approx(
-        graded_fitness(trials, duration=0.5, pass_distance=0.05, time_share=0.3))
-    assert max(saved["fitness"]) == pytest.approx(champion["metadata"]["fitness"])
-    out = nmcpg("evolve", "--stage", "2", *common, "--graded-step-deg", "7",
-                "--from", tmp_path / "s1", "--out", tmp_path / "bad")
-    assert out.returncode == 2 and "--graded-step-deg: must be in [0, 5]" in out.stderr
-    out = nmcpg("evolve", "--stage", "2", *common, "--graded-step-deg", "1",
-                "--graded-time-share", "1.5", "--from", tmp_path / "s1", "--out", tmp_path / "bad")
-    assert out.returncode == 2 and "--graded-time-share: must be in [0, 1)" in out.stderr
-    # Two starts per level: every level's trials from each, the fitness their mean.
-    out = nmcpg("evolve", "--stage", "2", *common, "--graded-step-deg",
-                "2.5", "--pass-distance", "0.05", "--start-speeds", "0.2,0.4",
-                "--from", tmp_path / "s1", "--out", tmp_path / "starts")
-    assert out.returncode == 0, out.stderr
-    champion = json.loads((tmp_path / "starts" / "champion.json").read_text())
-    trials = champion["metadata"]["trials"]
-    per_start = [graded_fitness([t for t in trials if t["start_speed"] == v], duration=0.5,
-                                pass_distance=0.05) for v in (0.2, 0.4)]
-    assert champion["metadata"]["start_fitness"] == pytest.approx(per_start)
-    assert champion["metadata"]["fitness"] == pytest.approx(sum(per_start) / 2)
-    saved = json.loads((tmp_path / "starts" / "checkpoint.json").read_text())
-    assert saved["config"]["start_speeds"] == [0.2, 0.4]
-    for value, message in (("fast", "--start-speeds takes comma-separated m/s"),
-                           ("0.3,5", "--start-speeds: must be in [0, 2], got 5.0")):
-        out = nmcpg("evolve", "--stage", "2", *common, "--graded-step-deg", "1",
-                    "--start-speeds", value, "--from", tmp_path / "s1",
-                    "--out", tmp_path / "bad")
-        assert out.returncode == 2 and message in out.stderr
+    metadata = champion["metadata"]
+    assert metadata["chosen_on"] == "validation"
+    trials = metadata["trials"]
+    assert [(t["slope_deg"], t["start_speed"]) for t in trials] == [(5.0, 0.3), (-5.0, 0.25)]
+    # The fitness is recomputed from its trials by hand: the product of their scores.
+    assert metadata["fitness"] == pytest.approx(math.prod([
+        trial_score(t["distance_m"], t["sim_time_s"], 0.5, 0.05, 0.3) for t in trials]))
+    history = (tmp_path / "s2" / "history.csv").read_text().splitlines()
+    assert history[0].endswith(",validation") and len(history) == 3
+    # A bad fitness: one line, exit 2, no run folder written.
+    for text, message in (("fitness: {draw: {count: 2}}\n", "needs validation scenarios"),
+                          ("fitness: {aggregate: median}\n", "unknown fitness aggregate"),
+                          ("fitness: {scenarios: [{slope_deg: 45}]}\n",
+                           "scenario slope_deg must be in [-30, 30] deg")):
+        config.write_text('stage: "1"\n' + text)
+        out = nmcpg("evolve", "--config", config, *common, "--out", tmp_path / "bad")
+        assert out.returncode == 2 and message in out.stderr, out.stderr
         assert len(out.stderr.strip().splitlines()) == 1
+        assert not (tmp_path / "bad" / "checkpoint.json").exists()
 
 
 def test_the_clis_trial_defaults_and_bounds_are_the_trials():
@@ -282,7 +267,10 @@ def test_bench_json(tmp_path):
     assert all(r["contact_approximation"] != "tamsi" for r in result["numerics_sweep"])
     racing = result["racing"]
     assert racing["same_best"] and racing["population"] == 4
-    assert racing["raced"]["trials"] + racing["raced"]["trials_skipped"] == \
-        racing["full"]["trials"] == 4 * 9
+    # Raced: every scenario walked or skipped; in full, up to a product's zero.
+    assert racing["raced"]["trials"] + racing["raced"]["trials_skipped"] == 4 * 9
+    assert 4 <= racing["full"]["trials"] <= 4 * 9
+    assert racing["skipped_share"] == pytest.approx(
+        1 - racing["raced"]["trials"] / racing["full"]["trials"])
     assert result["racing_wall_share"] == racing["wall_share"] > 0
     assert abs(sum(result["breakdown"]["fraction"].values()) - 1.0) < 0.05

@@ -5,7 +5,7 @@ import json
 import numpy as np
 import pytest
 
-from nmcpg_drake.evolve.evaluation import level_passed
+from nmcpg_drake.evolve.fitness import level_passed
 from nmcpg_drake.resources import genome_path
 from tests.test_cli import nmcpg
 

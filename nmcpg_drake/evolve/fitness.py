@@ -204,3 +204,10 @@ def trial_score(distance_m: float, time_s: float, duration: float, pass_distance
     time_part = min(1.0, max(0.0, time_s / duration))
     distance_part = min(1.0, max(0.0, distance_m / pass_distance))
     return time_part * (time_share + (1.0 - time_share) * distance_part)
+
+
+def level_passed(trial: dict, pass_distance: float) -> bool:
+    """A trial that passed its level: it neither failed nor fell and went at least
+    ``pass_distance`` (m) (the analysis sweeps' test of a walk)."""
+    return (not trial.get("failed") and not trial["fell"]
+            and trial["distance_m"] >= pass_distance)

@@ -9,10 +9,18 @@ import pytest
 from nmcpg_drake.evolve.evaluation import (DaskEvaluator, FitnessTask, LocalEvaluator,
                                            SerialEvaluator, evaluate_task)
 from nmcpg_drake.evolve.evolution import Evolution, EvolutionConfig, read_checkpoint, read_history
+from nmcpg_drake.evolve.fitness import FitnessConfig, Scenario, stage_scenarios
 from nmcpg_drake.model.genome import Genome, load_genome
 from tests import DATA, REPO
 
 SMALL = dict(population=8, generations=3, duration=3.0, seed=7)
+
+
+def study_task(genome: dict, *, stage=1, duration: float, **fitness) -> FitnessTask:
+    """The evaluation of ``genome`` on the stage's own scenarios (the study's fitness, with
+    the ``fitness`` fields changed)."""
+    return FitnessTask(genome=genome, controller="neuromodulated", duration=duration,
+                       fitness=FitnessConfig(**fitness), scenarios=tuple(stage_scenarios(stage)))
 
 
 def run(tmp_path, name, evaluator, resume=False, **changes):
@@ -50,8 +58,7 @@ def test_outputs(reference):
     assert champion.metadata["fitness"] == result["best"]["fitness"]
     assert champion.metadata["population"] == 8 and champion.metadata["seed"] == 7
     # The champion file reproduces its fitness.
-    fitness, _ = evaluate_task(FitnessTask(genome=champion.genome.to_dict(),
-                                           controller="neuromodulated", stage=1, duration=3.0))
+    fitness, _ = evaluate_task(study_task(champion.genome.to_dict(), duration=3.0))
     assert fitness == pytest.approx(result["best"]["fitness"], abs=0)
 
 
@@ -101,47 +108,42 @@ def test_failed_trial_scores_zero_with_reason():
     # A genome whose values are outside the ranges cannot even be built: scored 0, reason kept.
     values = Genome().to_dict()
     values["tau_r"] = -1.0
-    fitness, details = evaluate_task(FitnessTask(genome=values, controller="neuromodulated",
-                                                 stage=1, duration=1.0))
+    fitness, details = evaluate_task(study_task(values, duration=1.0))
     assert fitness == 0.0
     assert "tau_r" in details["trials"][0]["failure_reason"]
 
 
-def test_start_speeds_fitness_is_the_mean_over_starts():
+def test_scenarios_fitness_is_its_aggregate_of_each_scenarios_trial():
     from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
     from nmcpg_drake.model.terrain import TerrainConfig
-    from nmcpg_drake.trial import TrialConfig, TrialRunner
-    walker = load_genome(DATA / "slope_walker_2deg.json").genome
-    task = dict(genome=walker.to_dict(), controller="neuromodulated", stage=1, duration=1.0)
-    fitness, details = evaluate_task(FitnessTask(**task, start_speeds=(0.2, 0.45)))
-    # The oracle: each start walked by a trial runner of its own.
+    from nmcpg_drake.trial import PushConfig, TrialConfig, TrialRunner
+    walker = load_genome(REPO / "models" / "genomes" / "stage1.json").genome  # walks 30 s
+    scenarios = (Scenario(speed=0.2, step_angle=0.15), Scenario(speed=0.45),
+                 Scenario(speed=0.3, push_force=-40.0))
+    task = FitnessTask(genome=walker.to_dict(), controller="neuromodulated", duration=6.0,
+                       fitness=FitnessConfig(aggregate="mean"), scenarios=scenarios)
+    fitness, details = evaluate_task(task)
+    # The oracle: each scenario walked by a trial runner of its own.
     runner = TrialRunner(CpgBipedDiagram(controller="neuromodulated",
                                          terrain=TerrainConfig(kind="flat"),
                                          controller_config=ControllerConfig(fused=True)))
-    distances = [runner.run(walker, TrialConfig(duration=1.0, forward_velocity=v)).distance_m
-                 for v in (0.2, 0.45)]
-    assert distances[0] != distances[1]
-    assert details["start_fitness"] == [max(0.0, d) for d in distances]
-    assert fitness == pytest.approx(sum(max(0.0, d) for d in distances) / 2, rel=1e-15)
-    assert [t["start_speed"] for t in details["trials"]] == [0.2, 0.45]
-    # No start_speeds: the default start alone, as before.
-    default, _ = evaluate_task(FitnessTask(**task))
-    assert default == evaluate_task(FitnessTask(**task, start_speeds=(0.3,)))[0]
-    assert default == max(0.0, runner.run(walker, TrialConfig(duration=1.0)).distance_m)
-    with pytest.raises(ValueError, match=r"start_speeds must each be in \[0, 2\] m/s"):
-        EvolutionConfig(start_speeds=[0.3, 2.5]).validate()
-    # Step angles: every (speed, split) pair a start, splits outer.
-    both = FitnessTask(**task, start_speeds=(0.2, 0.45), start_step_angles=(0.15, 0.25))
-    assert both.starts == ((0.2, 0.15), (0.45, 0.15), (0.2, 0.25), (0.45, 0.25))
-    fitness, details = evaluate_task(both)
-    expected = [max(0.0, runner.run(walker, TrialConfig(
-        duration=1.0, forward_velocity=v, step_angle=a)).distance_m) for v, a in both.starts]
-    assert details["start_fitness"] == expected
-    assert fitness == pytest.approx(np.mean(expected), rel=1e-15)
-    assert [(t["start_speed"], t["start_step_angle"]) for t in details["trials"]] == list(
-        both.starts)
-    with pytest.raises(ValueError, match=r"start_step_angles must each be in \(0, 0.5\]"):
-        EvolutionConfig(start_step_angles=[0.0]).validate()
+    configs = [TrialConfig(duration=6.0, forward_velocity=0.2, step_angle=0.15),
+               TrialConfig(duration=6.0, forward_velocity=0.45),
+               TrialConfig(duration=6.0, push=PushConfig(force=-40.0))]
+    distances = [runner.run(walker, c).distance_m for c in configs]
+    assert len(set(distances)) == 3
+    unpushed = runner.run(walker, TrialConfig(duration=6.0)).distance_m
+    assert unpushed != distances[2]  # the push acts
+    assert details["scores"] == [max(0.0, d) for d in distances]
+    assert fitness == pytest.approx(sum(max(0.0, d) for d in distances) / 3, rel=1e-15)
+    assert [(t["start_speed"], t["start_step_angle"], t["push_force"])
+            for t in details["trials"]] == [(0.2, 0.15, 0.0), (0.45, 0.2, 0.0), (0.3, 0.2, -40.0)]
+    # The product, and the minimum, of the same trials.
+    for aggregate, expected in (("product", np.prod(details["scores"])),
+                                ("min", min(details["scores"]))):
+        value, _ = evaluate_task(dataclasses.replace(
+            task, fitness=FitnessConfig(aggregate=aggregate)))
+        assert value == pytest.approx(expected, rel=1e-15)
 
 
 def test_stage2_and_monolithic_start_from_stage1(tmp_path, reference):
@@ -212,7 +214,7 @@ def test_stage1_seeded_from_another_run_with_recurrence_fitness(tmp_path, refere
     tmp, _ = reference
     stage1 = read_checkpoint(tmp / "ref")
     config = EvolutionConfig(population=8, generations=1, duration=1.0, seed=4,
-                             recurrence_scale=0.01)
+                             fitness=FitnessConfig(recurrence_scale=0.01))
     Evolution(config, out_dir=tmp_path / "seeded", evaluator=SerialEvaluator(),
               from_dir=tmp / "ref").run(progress=False)
     state = read_checkpoint(tmp_path / "seeded")
@@ -221,16 +223,18 @@ def test_stage1_seeded_from_another_run_with_recurrence_fitness(tmp_path, refere
                                        key=lambda z: -z[0])]
     assert set(state["population"][:2]) <= set(best_first)
     # 1-s trials are too short for a recurrence: P = 1, so each distance is divided by 101.
-    task = FitnessTask(genome=Genome().to_dict(), controller="neuromodulated", stage=1,
-                       duration=1.0)
-    plain = evaluate_task(task)[0]
-    scaled = evaluate_task(dataclasses.replace(task, recurrence_scale=0.01))[0]
+    plain = evaluate_task(study_task(Genome().to_dict(), duration=1.0))[0]
+    scaled = evaluate_task(study_task(Genome().to_dict(), duration=1.0,
+                                      recurrence_scale=0.01))[0]
     assert scaled == pytest.approx(plain / 101.0)
 
 
 @pytest.mark.parametrize("field, off, on", [("survival_exponent", 0.0, 2.0),
                                             ("include_flat", False, True),
-                                            ("slope_deg", 5.0, 2.0)])
+                                            ("slope_deg", 5.0, 2.0),
+                                            ("levels", [], [0.0, 5.0]),
+                                            ("start_speeds", [], [0.25, 0.35]),
+                                            ("recurrence_scale", 0.0, 0.01)])
 def test_a_checkpoint_with_a_retired_option_resumes_only_if_it_was_off(tmp_path, reference,
                                                                       field, off, on):
     tmp, _ = reference
@@ -247,92 +251,16 @@ def test_a_checkpoint_with_a_retired_option_resumes_only_if_it_was_off(tmp_path,
             evolution.run(resume=True, progress=False)
             assert len(read_history(run / "history.csv")) == 4
         else:
-            with pytest.raises(ValueError, match=f"{field}, an option retired"):
+            with pytest.raises(ValueError, match=f"{field}, an option since retired"):
                 evolution.run(resume=True, progress=False)
 
 
-def test_stage_terrains_are_the_studys():
-    from nmcpg_drake.evolve.evaluation import stage_terrains
-    assert [t.slope_deg for t in stage_terrains(2)] == [5.0, -5.0]
-    assert [t.slope_deg for t in stage_terrains("monolithic")] == [5.0, -5.0]
-    assert [t.kind for t in stage_terrains(1)] == ["flat"]
-
-
-def test_graded_terrains_climb_in_steps_up_to_the_slope():
-    from nmcpg_drake.evolve.evaluation import graded_terrains
-    assert [(t.kind, t.slope_deg) for t in graded_terrains(2.0, 1.0)] == [
-        ("flat", 0.0), ("slope", 1.0), ("slope", -1.0), ("slope", 2.0), ("slope", -2.0)]
-    # The slope itself is always a level, after the steps below it.
-    assert [t.slope_deg for t in graded_terrains(5.0, 2.0)] == [0.0, 2.0, -2.0, 4.0, -4.0,
-                                                                  5.0, -5.0]
-    with pytest.raises(ValueError, match="graded step must be in"):
-        graded_terrains(5.0, 6.0)
-
-
-def test_graded_fitness_by_hand():
-    from nmcpg_drake.evolve.evaluation import graded_fitness
-    walk = dict(distance_m=12.0, sim_time_s=30.0, fell=False, failed=False)
-    short = dict(distance_m=1.5, sim_time_s=30.0, fell=False, failed=False)
-    fall = dict(distance_m=6.0, sim_time_s=7.5, fell=True, failed=False)
-    back = dict(distance_m=-0.6, sim_time_s=1.2, fell=True, failed=False)
-    grade = lambda trials: graded_fitness(trials, duration=30.0, pass_distance=3.0)
-    assert grade([fall]) == pytest.approx(0.25)  # a quarter of the time, far enough
-    assert grade([walk, short]) == pytest.approx(1.5)  # lasted, half the pass distance
-    assert grade([walk, walk, back]) == 2.0  # walked backwards: no credit
-    assert grade([walk, dict(failed=True)]) == 1.0
-    # Every level passed: plus 1 - 3 m / the shortest walk.
-    assert grade([walk, dict(walk, distance_m=4.0)]) == pytest.approx(2.0 + 1.0 - 3.0 / 4.0)
-    # With a time share, lasting earns part of the credit on its own.
-    shared = lambda trials: graded_fitness(trials, duration=30.0, pass_distance=3.0,
-                                           time_share=0.4)
-    assert shared([walk, walk, back]) == pytest.approx(2.0 + (1.2 / 30.0) * 0.4)
-    assert shared([fall]) == pytest.approx(0.25 * (0.4 + 0.6 * 1.0))
-    assert shared([walk, short]) == pytest.approx(1.0 + 1.0 * (0.4 + 0.6 * 0.5))
-    standing = dict(distance_m=0.0, sim_time_s=30.0, fell=False, failed=False)
-    assert shared([standing]) == pytest.approx(0.4)
-    # Passed levels and a failed simulation are scored as without it.
-    assert shared([walk, dict(walk, distance_m=4.0)]) == grade([walk, dict(walk, distance_m=4.0)])
-    assert shared([walk, dict(failed=True)]) == 1.0
-
-
-def test_graded_fitness_walks_the_levels_until_the_first_not_passed():
-    # runs/curriculum_2deg's champion, 1.5 s on flat ground and +-2.5, +-5 deg.
-    walker = load_genome(DATA / "slope_walker_2deg.json").genome.to_dict()
-    task = FitnessTask(genome=walker, controller="neuromodulated", stage=2, duration=1.5,
-                       graded_step_deg=2.5, pass_distance=0.3)
-    fitness, details = evaluate_task(task)
-    # The oracle: the same genome's trials on each level, every one walked (the level
-    # fitness), then graded by hand.
-    levels = FitnessTask(genome=walker, controller="neuromodulated", stage=2, duration=1.5,
-                         levels=(0.0, 2.5, -2.5, 5.0, -5.0))
-    distances = [(t["distance_m"], t["fell"], t["sim_time_s"])
-                 for t in evaluate_task(levels)[1]["trials"]]
-    expected, walked = 0.0, 0
-    for distance, fell, time_s in distances:
-        walked += 1
-        if fell or distance < 0.3:
-            expected += min(1, time_s / 1.5) * min(1, max(0, distance / 0.3))
-            break
-        expected += 1
-    else:
-        expected += 1 - 0.3 / min(d for d, _, _ in distances)
-    assert len(details["trials"]) == walked
-    assert [t["terrain"] for t in details["trials"]] == [
-        "flat +0", "slope +2.5", "slope -2.5", "slope +5", "slope -5"][:walked]
-    assert fitness == pytest.approx(expected, rel=1e-12)
-    assert fitness > 1  # it passes flat ground at least
-    with pytest.raises(ValueError, match="graded fitness .* recurrence_scale must be off"):
-        EvolutionConfig(stage="2", graded_step_deg=1.0, recurrence_scale=0.1).validate()
-    with pytest.raises(ValueError, match="graded_step_deg must be in"):
-        EvolutionConfig(stage="2", graded_step_deg=6.0).validate()
-    with pytest.raises(ValueError, match="applies to stage 2"):
-        EvolutionConfig(stage="1", graded_step_deg=1.0).validate()
-    with pytest.raises(ValueError, match="pass_distance must be > 0"):
-        EvolutionConfig(stage="2", pass_distance=0.0).validate()
-    with pytest.raises(ValueError, match=r"graded_time_share must be in \[0, 1\)"):
-        EvolutionConfig(stage="2", graded_step_deg=1.0, graded_time_share=1.0).validate()
-    with pytest.raises(ValueError, match="graded_time_share applies to the graded and level"):
-        EvolutionConfig(stage="2", graded_time_share=0.5).validate()
+def test_stage_scenarios_are_the_studys():
+    assert [s.slope_deg for s in stage_scenarios(2)] == [5.0, -5.0]
+    assert [s.slope_deg for s in stage_scenarios("monolithic")] == [5.0, -5.0]
+    assert stage_scenarios(1) == [Scenario()]
+    assert Scenario().speed == 0.3 and Scenario().step_angle == 0.2  # TrialConfig's start
+    assert FitnessConfig().generation_scenarios(2, 0, 0) == tuple(stage_scenarios(2))
 
 
 def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference):
@@ -340,9 +268,7 @@ def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference)
     import shutil
     shutil.copytree(tmp / "ref", tmp_path / "old")
     state = json.loads((tmp_path / "old" / "checkpoint.json").read_text())
-    for field in ("evolve_base", "recurrence_scale", "graded_step_deg", "pass_distance",
-                  "graded_time_share",
-                  "start_speeds", "base_mutation_rate"):
+    for field in ("evolve_base", "base_mutation_rate", "fitness", "torso_axis"):
         state["config"].pop(field)
     (tmp_path / "old" / "checkpoint.json").write_text(json.dumps(state))
     config = EvolutionConfig(**dict(SMALL, generations=4))
@@ -363,13 +289,9 @@ def test_bad_config_raises():
     with pytest.raises(ValueError, match="evolve_base applies to stage 2"):
         EvolutionConfig(stage="1", evolve_base=True).validate()
     with pytest.raises(ValueError, match="recurrence_scale must be >= 0"):
-        EvolutionConfig(recurrence_scale=-1.0).validate()
-    with pytest.raises(ValueError, match="levels must each be in"):
-        EvolutionConfig(levels=[0.0, 45.0]).validate()
-    with pytest.raises(ValueError, match="level fitness .* graded_step_deg must be off"):
-        EvolutionConfig(stage="2", levels=[5.0], graded_step_deg=1.0).validate()
-    with pytest.raises(ValueError, match="level_combine must be"):
-        EvolutionConfig(level_combine="mean").validate()
+        EvolutionConfig(fitness=FitnessConfig(recurrence_scale=-1.0)).validate()
+    with pytest.raises(ValueError, match=r"scenario slope_deg must be in \[-30, 30\] deg"):
+        EvolutionConfig(fitness=FitnessConfig(scenarios=[Scenario(slope_deg=45.0)])).validate()
     with pytest.raises(ValueError, match="base_mutation_rate must be in"):
         EvolutionConfig(stage="2", evolve_base=True, base_mutation_rate=1.5).validate()
     with pytest.raises(ValueError, match="base_mutation_rate applies with evolve_base only"):
@@ -424,7 +346,7 @@ def test_workers_exit_when_the_run_is_killed(tmp_path):
 def test_the_torso_axis_is_the_plant_the_fitness_walks(tmp_path):
     """A run's torso axis reaches its trials and its champion's numerics record."""
     stage1 = load_genome(REPO / "models" / "genomes" / "stage1.json").genome.to_dict()
-    task = FitnessTask(genome=stage1, controller="neuromodulated", stage=1, duration=3.0)
+    task = study_task(stage1, duration=3.0)
     lateral, details = evaluate_task(task)
     forward = evaluate_task(dataclasses.replace(task, torso_axis="forward"))[0]
     # The oracle: the same trial walked by hand on each plant.

@@ -7,15 +7,19 @@ import numpy as np
 import pytest
 
 from nmcpg_drake.evolve.evaluation import (FitnessTask, SerialEvaluator, evaluate_task,
-                                           level_fitness, level_start_values)
+                                           fitness_of_trials)
 from nmcpg_drake.evolve.evolution import Evolution, EvolutionConfig, read_history
+from nmcpg_drake.evolve.fitness import FitnessConfig, Scenario
 from nmcpg_drake.evolve.racing import race
 from nmcpg_drake.model.genome import Genome
 
-LEVEL_TASK = FitnessTask(genome=Genome().to_dict(), controller="neuromodulated", stage=1,
-                         duration=1.0, levels=(0.0, 5.0, -5.0), level_combine="product",
-                         start_speeds=(0.25, 0.35), pass_distance=0.2,
-                         graded_time_share=0.5)
+# Flat ground and +-5 deg from two starts, the level score (time share 0.5), the product.
+LEVEL_FITNESS = FitnessConfig(score="level", aggregate="product", pass_distance=0.2,
+                              time_share=0.5)
+LEVEL_TASK = FitnessTask(genome=Genome().to_dict(), controller="neuromodulated",
+                         duration=1.0, fitness=LEVEL_FITNESS,
+                         scenarios=tuple(Scenario(slope_deg=d, speed=v) for d in (0.0, 5.0, -5.0)
+                                         for v in (0.25, 0.35)))
 
 
 def _trial(distance, time, failed=False):
@@ -24,23 +28,27 @@ def _trial(distance, time, failed=False):
 
 def test_level_bounds_by_hand():
     task = LEVEL_TASK  # scores: (t / 1 s) x (0.5 + 0.5 x min(1, d / 0.2 m))
-    trials = {(0, 0): _trial(0.1, 1.0),  # 1 x (0.5 + 0.25) = 0.75
-              (0, 1): _trial(0.4, 0.5),  # 0.5 x 1 = 0.5
-              (1, 2): _trial(-0.3, 0.2)}  # 0.2 x 0.5 = 0.1
-    lows, highs = level_start_values(task, trials)
-    # Start 0: two of three levels walked: the product lies in [0, 0.75 x 0.5].
-    # Start 1: one level walked: [0, 0.1].
-    np.testing.assert_allclose(lows, [0.0, 0.0])
-    np.testing.assert_allclose(highs, [0.375, 0.1])
-    trials[(1, 0)] = _trial(0.0, 1.0, failed=True)  # a failure scores 0: start 1 decided
-    lows, highs = level_start_values(task, trials)
-    np.testing.assert_allclose([lows[1], highs[1]], [0.0, 0.0])
-    summed = dataclasses.replace(task, level_combine="sum")
-    lows, highs = level_start_values(summed, trials)
-    np.testing.assert_allclose(lows, [1.25, 0.1])
-    np.testing.assert_allclose(highs, [2.25, 1.1])  # one unwalked level each: + 1
+    trials = {0: _trial(0.1, 1.0),  # 1 x (0.5 + 0.25) = 0.75
+              1: _trial(0.4, 0.5),  # 0.5 x 1 = 0.5
+              4: _trial(-0.3, 0.2)}  # 0.2 x 0.5 = 0.1
+    scores = [task.fitness.trial_score(t, 1.0) for t in trials.values()]
+    np.testing.assert_allclose(scores, [0.75, 0.5, 0.1])
+    # Three of six walked: the product lies in [0, 0.75 x 0.5 x 0.1].
+    np.testing.assert_allclose(task.fitness.bounds(scores, 3), [0.0, 0.0375])
+    # A failure scores 0: the product is decided.
+    assert task.fitness.trial_score(_trial(0.0, 1.0, failed=True), 1.0) == 0.0
+    np.testing.assert_allclose(task.fitness.bounds(scores + [0.0], 2), [0.0, 0.0])
+    # Summed: each unwalked scenario adds [0, 1]; the mean of six; the minimum.
+    for aggregate, low, high in (("sum", 1.35, 4.35), ("mean", 1.35 / 6, 4.35 / 6),
+                                 ("min", 0.0, 0.1)):
+        fitness = dataclasses.replace(LEVEL_FITNESS, aggregate=aggregate)
+        np.testing.assert_allclose(fitness.bounds(scores, 3), [low, high])
+    summed = dataclasses.replace(task, fitness=dataclasses.replace(LEVEL_FITNESS,
+                                                                   aggregate="sum"))
     with pytest.raises(ValueError, match="not yet decided"):
-        level_fitness(summed, trials)
+        fitness_of_trials(summed, trials)
+    with pytest.raises(ValueError, match="only a bounded"):
+        FitnessConfig().bounds(scores, 1)
 
 
 def _simulated(trials):
@@ -52,18 +60,21 @@ def _simulated(trials):
 def test_a_scenario_subset_walks_the_same_trials_as_the_full_evaluation():
     fitness, details = evaluate_task(LEVEL_TASK)
     assert len(details["trials"]) == 6 and 0 <= fitness <= 1
-    subset = dataclasses.replace(LEVEL_TASK, only=((1, 2), (0, 1)))
+    subset = dataclasses.replace(LEVEL_TASK, only=(5, 1))
     value, partial = evaluate_task(subset)
-    assert np.isnan(value) and partial["scenarios"] == [[1, 2], [0, 1]]
+    assert np.isnan(value) and partial["scenarios"] == [5, 1]
     assert _simulated(partial["trials"]) == _simulated([details["trials"][5],
                                                          details["trials"][1]])
     # The canonical combination of the parts is the full evaluation, bit for bit.
     parts = {}
-    for key in LEVEL_TASK.scenarios:
+    for key in range(len(LEVEL_TASK.scenarios)):
         parts[key] = evaluate_task(dataclasses.replace(LEVEL_TASK, only=(key,)))[1]["trials"][0]
-    combined, combined_details = level_fitness(LEVEL_TASK, parts)
+    combined, combined_details = fitness_of_trials(LEVEL_TASK, parts)
     assert combined == fitness
-    assert combined_details["start_fitness"] == details["start_fitness"]
+    assert combined_details["scores"] == details["scores"]
+    # Each trial carries its scenario.
+    assert [(t["slope_deg"], t["start_speed"]) for t in details["trials"]] == [
+        (s.slope_deg, s.speed) for s in LEVEL_TASK.scenarios]
     assert _simulated(combined_details["trials"]) == _simulated(details["trials"])
 
 
@@ -87,20 +98,30 @@ def test_race_decides_the_best_and_each_tournament_exactly():
         assert result.exact[winner]
     # Every value is the fitness or an upper bound of it.
     assert all(v >= f for v, f in zip(result.values, full))
-    assert result.trials <= result.trials_full == 36
+    assert result.trials < result.trials_full == 36
 
 
-def _evolution(tmp_path, name, *, race, generations=3):
+RACED_FITNESS = FitnessConfig(
+    scenarios=[Scenario(slope_deg=d, speed=v) for d in (5.0, -5.0, 0.0) for v in (0.25, 0.35)],
+    score="level", aggregate="product", pass_distance=0.2)
+# The same with three of its scenarios drawn anew each generation, and validation.
+DRAWN_FITNESS = dataclasses.replace(
+    RACED_FITNESS, scenarios=RACED_FITNESS.scenarios[:3],
+    draw=dataclasses.replace(RACED_FITNESS.draw, count=3, slope_deg=[-5.0, 5.0],
+                             speed=[0.25, 0.35]),
+    validation=[Scenario(slope_deg=2.0), Scenario(slope_deg=-2.0)])
+
+
+def _evolution(tmp_path, name, *, race, generations=3, fitness=RACED_FITNESS):
     config = EvolutionConfig(stage="1", population=8, generations=generations, seed=4,
-                             duration=1.0, elite=2, levels=[5.0, -5.0, 0.0],
-                             level_combine="product", start_speeds=[0.25, 0.35],
-                             pass_distance=0.2)
+                             duration=1.0, elite=2, fitness=fitness)
     return Evolution(config, out_dir=tmp_path / name, evaluator=SerialEvaluator(), race=race)
 
 
-def test_a_raced_run_makes_the_choices_of_a_full_one(tmp_path):
-    full = _evolution(tmp_path, "full", race=False)
-    raced = _evolution(tmp_path, "raced", race=True)
+@pytest.mark.parametrize("fitness", [RACED_FITNESS, DRAWN_FITNESS], ids=["fixed", "drawn"])
+def test_a_raced_run_makes_the_choices_of_a_full_one(tmp_path, fitness):
+    full = _evolution(tmp_path, "full", race=False, fitness=fitness)
+    raced = _evolution(tmp_path, "raced", race=True, fitness=fitness)
     full_result = full.run(progress=False)
     raced_result = raced.run(progress=False)
     # The same elites and parents each generation, so the same populations.
@@ -124,17 +145,19 @@ def test_a_raced_run_makes_the_choices_of_a_full_one(tmp_path):
     full_champion = json.loads((tmp_path / "full" / "champion.json").read_text())
     assert champion["parameters"] == full_champion["parameters"]
     assert champion["metadata"]["fitness"] == full_champion["metadata"]["fitness"]
-    # Its trials are those its fitness needed (a start with a zero stops there), each one
+    # Its trials are those its fitness needed (a product's zero stops it), each one
     # the full run's.
     full_trials = _simulated(full_champion["metadata"]["trials"])
     assert all(t in full_trials for t in _simulated(champion["metadata"]["trials"]))
 
 
-def test_a_raced_run_resumes_as_if_it_had_not_stopped(tmp_path):
-    straight = _evolution(tmp_path, "straight", race=True)
+@pytest.mark.parametrize("fitness", [RACED_FITNESS, DRAWN_FITNESS], ids=["fixed", "drawn"])
+def test_a_raced_run_resumes_as_if_it_had_not_stopped(tmp_path, fitness):
+    straight = _evolution(tmp_path, "straight", race=True, fitness=fitness)
     straight.run(progress=False)
-    _evolution(tmp_path, "resumed", race=True, generations=2).run(progress=False)
-    resumed = _evolution(tmp_path, "resumed", race=True)
+    _evolution(tmp_path, "resumed", race=True, generations=2, fitness=fitness).run(
+        progress=False)
+    resumed = _evolution(tmp_path, "resumed", race=True, fitness=fitness)
     resumed.run(resume=True, progress=False)
     a = json.loads((tmp_path / "straight" / "checkpoint.json").read_text())
     b = json.loads((tmp_path / "resumed" / "checkpoint.json").read_text())

@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from nmcpg_drake.evolve.evaluation import (FitnessTask, LocalEvaluator, SerialEvaluator,
-                                           evaluate_task, level_terrains, trial_runner, trial_score)
+                                           evaluate_task, trial_runner)
+from nmcpg_drake.evolve.fitness import trial_score
 from nmcpg_drake.model.genome import GenomeFile, load_genome_named, quantize, stage_genes
 from nmcpg_drake.evolve.evolution import open_checkpoint, read_checkpoint
 from nmcpg_drake.evolve.refine import RefineConfig, Refinement, refined_genes
@@ -43,14 +44,15 @@ def strip_time(history):
 def test_level_fitness_by_hand(start, combine):
     """Every level is walked, a failed one included, and each adds (or multiplies in) its
     trial_score."""
-    levels = (5.0, 0.0, -5.0)
-    task = FitnessTask(genome=start.genome.to_dict(), controller="neuromodulated", stage=2,
-                       duration=4.0, levels=levels, pass_distance=3.0, graded_time_share=0.5,
-                       level_combine=combine)
+    levels = [5.0, 0.0, -5.0]
+    dut = RefineConfig(levels=levels, pass_distance=3.0, time_share=0.5, combine=combine)
+    task = FitnessTask(genome=start.genome.to_dict(), controller="neuromodulated",
+                       duration=4.0, fitness=dut.fitness, scenarios=tuple(dut.fitness.scenarios))
     fitness, details = evaluate_task(task)
     assert [t["terrain"] for t in details["trials"]] == ["slope +5", "flat +0", "slope -5"]
     scores = []
-    for terrain in level_terrains(levels):
+    for scenario in dut.fitness.scenarios:
+        terrain = scenario.terrain()
         r = trial_runner("neuromodulated", terrain).run(start.genome, TrialConfig(duration=4.0))
         time_part = min(1.0, r.sim_time_s / 4.0)
         scores.append(time_part * (0.5 + 0.5 * min(1.0, max(0.0, r.distance_m) / 3.0)))
@@ -72,8 +74,8 @@ def test_best_fitness_is_every_level_passed():
     assert RefineConfig(levels=[0.0, 5.0, -5.0], combine="product").best_fitness == 1.0
 
 
-def test_level_terrains():
-    flat, up = level_terrains([0, 3.5])
+def test_levels_are_scenarios_on_their_terrains():
+    flat, up = [s.terrain() for s in RefineConfig(levels=[0, 3.5]).fitness.scenarios]
     assert flat.kind == "flat" and (up.kind, up.slope_deg) == ("slope", 3.5)
 
 
@@ -108,9 +110,10 @@ def test_outputs_and_candidates_on_the_chromosome_grid(tmp_path, start, referenc
     # The champion reproduces its fitness and is a chromosome of the GA's.
     names = refined_genes("all", "neuromodulated")
     assert quantize(champion.genome, names) == champion.genome
-    fitness, _ = evaluate_task(FitnessTask(genome=champion.genome.to_dict(),
-                                           controller="neuromodulated", stage=2, duration=1.5,
-                                           levels=(0.0, -5.0), graded_time_share=0.5))
+    fitness, _ = evaluate_task(FitnessTask(
+        genome=champion.genome.to_dict(), controller="neuromodulated", duration=1.5,
+        fitness=RefineConfig(**SMALL).fitness,
+        scenarios=tuple(RefineConfig(**SMALL).fitness.scenarios)))
     assert fitness == result["best"]["fitness"]
     # It differs from the start, in the searched genes only.
     start_values = start.genome.to_dict()
@@ -185,7 +188,6 @@ def test_shipped_config_is_the_committed_runs():
     (dict(time_share=1.0), "time_share must be in"),
     (dict(combine="mean"), "combine must be one of sum, product"),
     (dict(pass_distance=0.0), "pass_distance must be > 0"),
-    (dict(start_speeds=[0.0]), "each start speed"),
     (dict(duration=-1.0), "duration must be > 0"),
 ])
 def test_bad_config_raises(change, message):

@@ -1,0 +1,130 @@
+"""The fitness over scenarios (nmcpg_drake/evolve/fitness.py): scores, aggregates and draws
+by hand, and an evolution whose scenarios are drawn anew each generation."""
+
+import dataclasses
+import json
+
+import numpy as np
+import pytest
+
+from nmcpg_drake.evolve.evaluation import FitnessTask, SerialEvaluator, evaluate_task
+from nmcpg_drake.evolve.evolution import Evolution, EvolutionConfig, read_history
+from nmcpg_drake.evolve.fitness import FitnessConfig, Scenario, ScenarioDraw, trial_score
+from nmcpg_drake.model.genome import load_genome
+from tests import REPO
+
+
+def _trial(distance, time, recurrence=1.0, failed=False):
+    return {"distance_m": distance, "sim_time_s": time, "fell": time < 10.0,
+            "failed": failed, "recurrence": recurrence}
+
+
+def test_trial_scores_by_hand():
+    # The study's distance, never below 0.
+    dut = FitnessConfig()
+    assert dut.trial_score(_trial(2.5, 10.0), 10.0) == 2.5
+    assert dut.trial_score(_trial(-0.4, 3.0), 10.0) == 0.0
+    assert dut.trial_score(_trial(2.5, 10.0, failed=True), 10.0) == 0.0
+    # Time x distance credit: (5 / 10) x (0.2 + 0.8 x 1.5 / 3) = 0.3; capped at 1.
+    dut = FitnessConfig(score="level", pass_distance=3.0, time_share=0.2)
+    assert dut.trial_score(_trial(1.5, 5.0), 10.0) == pytest.approx(0.3, rel=1e-15)
+    assert dut.trial_score(_trial(9.0, 10.0), 10.0) == 1.0
+    assert trial_score(-1.0, 5.0, 10.0, 3.0, 0.2) == pytest.approx(0.1, rel=1e-15)
+    # Divided by 1 + P / scale: P = 0.02, scale 0.01 -> / 3.
+    dut = FitnessConfig(recurrence_scale=0.01)
+    assert dut.trial_score(_trial(3.0, 10.0, recurrence=0.02), 10.0) == pytest.approx(1.0)
+
+
+def test_aggregates_and_early_decision_by_hand():
+    scores = [0.5, 0.2, 0.8]
+    expected = {"product": 0.08, "mean": 0.5, "sum": 1.5, "min": 0.2}
+    for aggregate, value in expected.items():
+        assert FitnessConfig(aggregate=aggregate).combine(scores) == pytest.approx(value)
+    assert FitnessConfig(aggregate="product").decided_early(0.0)
+    assert FitnessConfig(aggregate="min").decided_early(0.0)
+    assert not FitnessConfig(aggregate="mean").decided_early(0.0)
+    assert not FitnessConfig(aggregate="product").decided_early(0.1)
+
+
+def test_a_draw_is_fixed_by_seed_and_generation_and_within_its_ranges():
+    dut = ScenarioDraw(count=50, slope_deg=[-5.0, 5.0], speed=[0.25, 0.35],
+                       step_angle=[0.15, 0.25])
+    first = dut.scenarios(7, 3)
+    assert first == dut.scenarios(7, 3)  # a resume draws the same
+    assert first != dut.scenarios(7, 4) and first != dut.scenarios(8, 3)
+    slopes = np.array([s.slope_deg for s in first])
+    assert list(np.abs(slopes)) == sorted(np.abs(slopes), reverse=True)  # steepest first
+    assert -5.0 <= slopes.min() < -2.0 and 2.0 < slopes.max() <= 5.0
+    for s in first:
+        assert 0.25 <= s.speed <= 0.35 and 0.15 <= s.step_angle <= 0.25
+        s.validate()
+    assert ScenarioDraw().scenarios(7, 3) == []
+    # Fixed scenarios first, then the draw; the stage's own only with neither.
+    two = dataclasses.replace(dut, count=2)
+    fitness = FitnessConfig(scenarios=[Scenario(slope_deg=1.0)], draw=two,
+                            validation=[Scenario()])
+    assert fitness.generation_scenarios(2, 7, 3) == (Scenario(slope_deg=1.0),
+                                                     *two.scenarios(7, 3))
+    drawn_only = dataclasses.replace(fitness, scenarios=[])
+    assert len(drawn_only.generation_scenarios(2, 7, 3)) == 2
+
+
+def test_bad_fitness_raises_a_clear_error():
+    cases = [(FitnessConfig(score="time"), "unknown fitness score 'time'"),
+             (FitnessConfig(aggregate="median"), "unknown fitness aggregate 'median'"),
+             (FitnessConfig(draw=ScenarioDraw(count=3)), "needs validation scenarios"),
+             (FitnessConfig(draw=ScenarioDraw(count=-1)), "draw count must be >= 0"),
+             (FitnessConfig(draw=ScenarioDraw(slope_deg=[2.0, -2.0])),
+              r"draw slope_deg must be \[low, high\]"),
+             (FitnessConfig(draw=ScenarioDraw(speed=[0.1, 3.0])),
+              r"scenario speed must be in \[0, 2\] m/s"),
+             (FitnessConfig(scenarios=[Scenario(step_angle=0.0)]),
+              r"scenario step_angle must be in \(0, 0.5\]"),
+             (FitnessConfig(validation=[Scenario(push_force=900.0)]),
+              r"scenario push_force must be in \[-500, 500\] N"),
+             (FitnessConfig(time_share=0.5), "time_share applies to the level score only"),
+             (FitnessConfig(score="level", time_share=1.0), r"time_share must be in \[0, 1\)"),
+             (FitnessConfig(score="level", pass_distance=0.0), "pass_distance must be > 0")]
+    for dut, message in cases:
+        with pytest.raises(ValueError, match=message):
+            dut.validate()
+
+
+def test_the_stage2_draw_config_validates_on_the_issues_fifteen_pairs():
+    from pydrake.common.yaml import yaml_load_typed
+    dut = yaml_load_typed(schema=EvolutionConfig, filename=REPO / "configs" / "stage2_draw.yaml")
+    dut.validate()
+    pairs = {(s.slope_deg, s.speed) for s in dut.fitness.validation}
+    assert pairs == {(d, v) for d in (0.0, 5.0, -5.0) for v in (0.25, 0.275, 0.3, 0.325, 0.35)}
+    assert dut.fitness.draw.count > 0 and dut.fitness.draw.slope_deg == [-5.0, 5.0]
+
+
+def test_a_drawn_evolution_walks_each_generations_draw_and_chooses_on_validation(tmp_path):
+    fitness = FitnessConfig(draw=ScenarioDraw(count=2, slope_deg=[-3.0, 3.0],
+                                              speed=[0.25, 0.35]),
+                            validation=[Scenario(slope_deg=1.0), Scenario(speed=0.25)],
+                            score="level", aggregate="mean", pass_distance=0.2)
+    config = EvolutionConfig(population=6, generations=3, duration=1.0, seed=5, elite=2,
+                             fitness=fitness)
+    result = Evolution(config, out_dir=tmp_path / "drawn", evaluator=SerialEvaluator()).run(
+        progress=False)
+    state = json.loads((tmp_path / "drawn" / "checkpoint.json").read_text())
+    history = read_history(tmp_path / "drawn" / "history.csv")
+    champion = load_genome(tmp_path / "drawn" / "champion.json")
+    # The last population's fitness is its generation's draw's, walked afresh (no value
+    # cached from another draw): the oracle evaluates each on that draw.
+    dut = Evolution(config, out_dir=tmp_path / "other", evaluator=SerialEvaluator())
+    dut.begin_generation(2)
+    assert list(dut.scenarios) == fitness.draw.scenarios(5, 2) != fitness.draw.scenarios(5, 1)
+    for bits, value in zip(state["population"][:3], state["fitness"][:3]):
+        ind = np.array([c == "1" for c in bits], dtype=np.uint8)
+        assert evaluate_task(dut._task(ind))[0] == value
+    # The champion is the best on the validation scenarios, and its metadata says so.
+    validation = FitnessTask(genome=champion.genome.to_dict(), controller="neuromodulated",
+                             duration=1.0, fitness=fitness, scenarios=tuple(fitness.validation))
+    value, details = evaluate_task(validation)
+    assert champion.metadata["fitness"] == result["best"]["fitness"] == value
+    assert champion.metadata["chosen_on"] == "validation"
+    assert [(t["slope_deg"], t["start_speed"]) for t in champion.metadata["trials"]] == [
+        (1.0, 0.3), (0.0, 0.25)]
+    assert max(row["validation"] for row in history) == value
