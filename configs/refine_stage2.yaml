@@ -10,6 +10,16 @@ iterations: 200
 seed: 1
 bits: 10
 duration: 30.0
-levels: [0.0, 2.0, -2.0, 3.5, -3.5, 5.0, -5.0]
-pass_distance: 3.0
-time_share: 0.5
+fitness:
+  scenarios:
+    - {slope_deg: 0.0}
+    - {slope_deg: 2.0}
+    - {slope_deg: -2.0}
+    - {slope_deg: 3.5}
+    - {slope_deg: -3.5}
+    - {slope_deg: 5.0}
+    - {slope_deg: -5.0}
+  score: level
+  aggregate: sum
+  pass_distance: 3.0
+  time_share: 0.5

@@ -53,7 +53,6 @@ _speed = _real(0.0, MAX_SPEED_MPS)
 _slope = _real(-45.0, 45.0, lo_open=True, hi_open=True)
 _pitch_deg = _real(0.0, 90.0)
 _rate = _real(0.0, 1.0)
-_share = _real(0.0, 1.0, hi_open=True)
 _seed = _real(0, 2**32 - 1, integer=True)
 _workers = _real(1, 1024, integer=True)
 
@@ -175,22 +174,6 @@ def _add_evolve(sub):
     p.set_defaults(func=_evolve)
 
 
-def _float_list(flag: str, unit: str, element):
-    """An argparse type: a comma-separated list of numbers for ``flag``, each one checked by
-    the argparse type ``element``."""
-    def parse(text: str) -> list[float]:
-        from .parsing import parse_floats
-        try:
-            values = parse_floats(text, flag=flag, unit=unit)
-        except ValueError as e:
-            raise argparse.ArgumentTypeError(str(e)) from None
-        return [element(repr(v)) for v in values]
-    return parse
-
-
-_levels = _float_list("--levels", "deg", _real(-30.0, 30.0))
-
-
 def _evolve(args):
     from .evolve.evolution import Evolution, EvolutionConfig
     if args.stage is None and not args.config:
@@ -219,14 +202,17 @@ def _run(args, make, *, counted: str, of: str = "") -> None:
 # ------------------------------------------------------------------------- refine
 def _add_refine(sub):
     p = sub.add_parser("refine", help="refine an evolved genome with CMA-ES (ours)",
-                       description="Refine a genome with CMA-ES on the level-sum fitness "
-                                   "(every level walked, each scoring time x distance "
-                                   "credit); writes DIR/history.csv, DIR/checkpoint.json, "
-                                   "DIR/champion.json.")
+                       description="Refine a genome with CMA-ES on a fitness over "
+                                   "scenarios (by default every level of flat ground and "
+                                   "+-2, +-3.5, +-5 deg walked, each scoring time x distance "
+                                   "credit, summed); writes DIR/history.csv, "
+                                   "DIR/checkpoint.json, DIR/champion.json.")
     p.add_argument("genome", help="the start: a genome JSON file or a shipped genome's name")
     p.add_argument("--config", metavar="FILE.yaml", type=_config_file,
-                   help="a RefineConfig as YAML (Drake's yaml_load_typed); the flags below "
-                        "override its fields")
+                   help="a RefineConfig as YAML (Drake's yaml_load_typed; its fitness, "
+                        "scenarios, score and aggregate, is set there only; default: flat "
+                        "ground and +-2, +-3.5, +-5 deg, each level's score summed); the "
+                        "flags below override its fields")
     p.add_argument("--genes", choices=("all", "1", "2", "monolithic"),
                    help="the genes searched (default all: stage 1 and the controller's own)")
     p.add_argument("--sigma", type=_real(0.0, 0.5, lo_open=True),
@@ -237,14 +223,6 @@ def _add_refine(sub):
     p.add_argument("--seed", type=_seed, help="default 0")
     p.add_argument("--duration", type=_duration,
                    help=f"trial length, s, (0, {MAX_DURATION_S:g}], default 30")
-    p.add_argument("--levels", type=_levels, metavar="DEG,DEG,...",
-                   help="the slopes walked, deg, 0 flat (default 0,2,-2,3.5,-3.5,5,-5)")
-    p.add_argument("--pass-distance", type=_real(0.0, 1000.0, lo_open=True),
-                   help="a level's full credit, m (default 3)")
-    p.add_argument("--time-share", type=_share,
-                   help="the part of a level's credit that lasting earns, [0, 1) (default 0.5)")
-    p.add_argument("--combine", choices=("sum", "product"),  # refine.COMBINES
-                   help="the levels' scores summed (default) or multiplied")
     _add_run_options(p)
     p.set_defaults(func=_refine)
 
@@ -300,7 +278,8 @@ def _refine(args):
     _run(args, lambda evaluator: Refinement(config, start=start, out_dir=args.out,
                                             evaluator=evaluator, start_path=str(args.genome),
                                             command=_command_line()),
-         counted="iteration", of=f" of {config.best_fitness:g}")
+         counted="iteration",
+         of="" if config.best_fitness is None else f" of {config.best_fitness:g}")
 
 
 # ----------------------------------------------------------------------- simulate

@@ -33,6 +33,10 @@ def _scratch(tmp_path):
     files["bad_yaml"].write_text("population: [1, 2\n")
     files["unknown_field_yaml"] = tmp_path / "unknown.yaml"
     files["unknown_field_yaml"].write_text("stage: '1'\nno_such_field: 3\n")
+    files["bad_fitness_yaml"] = tmp_path / "bad_fitness.yaml"  # a typed file, a bad value
+    files["bad_fitness_yaml"].write_text("fitness: {aggregate: median}\n")
+    files["drawn_fitness_yaml"] = tmp_path / "drawn.yaml"  # a draw with no validation
+    files["drawn_fitness_yaml"].write_text("fitness: {draw: {count: 3}}\n")
     files["text"] = tmp_path / "notes.txt"
     files["text"].write_text("not a history\n")
     files["a_file"] = tmp_path / "a_file"
@@ -102,6 +106,8 @@ CASES = [
      "[0, "),
     ("evolve-workers-0", ["evolve", "--stage", "1", "--workers", "0", "--out", "{tmp}/e"],
      "[1, 1024]"),
+    ("evolve-fitness-median", ["evolve", "--config", "{bad_fitness_yaml}", "--out", "{tmp}/e"],
+     "unknown fitness aggregate 'median'"),
     ("evolve-binary-config", ["evolve", "--config", "{binary_yaml}", "--out", "{tmp}/e"],
      "binary"),
     ("evolve-config-missing", ["evolve", "--config", "{tmp}/nope.yaml", "--out", "{tmp}/e"],
@@ -127,12 +133,10 @@ CASES = [
     # refine
     ("refine-binary-genome", ["refine", "{binary}", "--out", "{tmp}/r"], "binary"),
     ("refine-sigma-0", ["refine", "stage2", "--sigma", "0", "--out", "{tmp}/r"], "(0, 0.5]"),
-    ("refine-levels-90", ["refine", "stage2", "--levels", "0,90", "--out", "{tmp}/r"],
-     "[-30, 30]"),
-    ("refine-levels-text", ["refine", "stage2", "--levels", "0,x", "--out", "{tmp}/r"],
-     "--levels takes comma-separated deg"),
-    ("refine-combine-mean", ["refine", "stage2", "--combine", "mean", "--out", "{tmp}/r"],
-     "invalid choice: 'mean'"),
+    ("refine-fitness-median", ["refine", "stage2", "--config", "{bad_fitness_yaml}", "--out",
+                               "{tmp}/r"], "unknown fitness aggregate 'median'"),
+    ("refine-draw-no-validation", ["refine", "stage2", "--config", "{drawn_fitness_yaml}",
+                                   "--out", "{tmp}/r"], "needs validation scenarios"),
     ("refine-missing-genome", ["refine", "{tmp}/missing.json", "--out", "{tmp}/r"],
      "genome file not found"),
     ("refine-popsize-1", ["refine", "stage2", "--popsize", "1", "--out", "{tmp}/r"],

@@ -112,14 +112,19 @@ def test_evolve_resume_and_plot_history(tmp_path):
 
 def test_refine_end_to_end_and_resume(tmp_path):
     run = tmp_path / "run"
-    common = ["refine", "stage2", "--popsize", "4", "--seed", "3", "--duration", "1",
-              "--levels", "-5,0", "--combine", "product", "--workers", "1", "--no-progress",
-              "--out", run]
+    config = tmp_path / "levels.yaml"
+    config.write_text("fitness:\n"
+                      "  scenarios: [{slope_deg: -5.0}, {slope_deg: 0.0}]\n"
+                      "  score: level\n"
+                      "  aggregate: product\n"
+                      "  time_share: 0.5\n")
+    common = ["refine", "stage2", "--config", config, "--popsize", "4", "--seed", "3",
+              "--duration", "1", "--workers", "1", "--no-progress", "--out", run]
     champion = run_one_then_resume(common, "--iterations", run)
     assert champion["metadata"]["command"].startswith("nmcpg refine stage2")
     trials = champion["metadata"]["trials"]
     assert [t["terrain"] for t in trials] == ["slope -5", "flat +0"]
-    # --combine product: the fitness is the two levels' scores multiplied (time share 0.5).
+    # The product: the fitness is the two levels' scores multiplied (time share 0.5).
     assert champion["metadata"]["fitness"] == pytest.approx(math.prod(
         trial_score(t["distance_m"], t["sim_time_s"], 1.0, 3.0, 0.5) for t in trials))
     out = nmcpg("simulate", run / "champion.json", "--duration", "1", "--json")

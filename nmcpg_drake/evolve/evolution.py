@@ -429,7 +429,9 @@ RETIRED_FIELDS = {"survival_exponent": 0.0, "include_flat": False, "slope_deg": 
                   # 2026-12-17: replaced by the fitness over scenarios (fitness.py)
                   "recurrence_scale": 0.0, "graded_step_deg": 0.0, "pass_distance": 3.0,
                   "graded_time_share": 0.0, "levels": [], "level_combine": "product",
-                  "start_step_angles": [], "start_speeds": []}
+                  "start_step_angles": [], "start_speeds": [],
+                  # nmcpg refine's, replaced by its fitness alike
+                  "time_share": 0.0, "combine": "sum"}
 
 
 def open_checkpoint(out_dir, config, *, resume: bool, extend: str) -> dict | None:

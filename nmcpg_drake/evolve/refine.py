@@ -15,15 +15,18 @@ Scheme (documented choices):
   GA's. The other genes, and the discrete ``signal``, keep the start genome's values.
 * Start: the mean is the start genome; ``sigma`` is the initial step, as a fraction of
   each gene's range.
-* Fitness: a fitness over scenarios (:mod:`.fitness`), one per slope of ``levels``
-  from TrialConfig's start, of the "level" score: every level is walked and scores (time walked / duration) x (time_share
-  + (1 - time_share) x the distance as a fraction of ``pass_distance``), and the scores
-  are summed (``combine`` "sum": a genome that passes every level scores ``len(levels)``)
-  or multiplied ("product": it scores 1, and a loss on one level is paid for only by a
-  larger ratio of gain on another). CMA-ES ranks, so the product is the sum of the
-  scores' logarithms. CMA-ES minimises, so it is told the negated fitness.
+* Fitness: a fitness over scenarios (:class:`.fitness.FitnessConfig`, ``fitness``). The
+  default walks flat ground and +-2, +-3.5, +-5 deg, each scoring (time walked /
+  duration) x (0.5 + 0.5 x the distance as a fraction of 3 m), and sums the scores (a
+  genome that passes every level scores 7). With "product" a genome that passes every
+  scenario scores 1, and a loss on one is paid for only by a larger ratio of gain on
+  another (CMA-ES ranks, so the product is the sum of the scores' logarithms). With a
+  draw, every iteration's candidates walk that iteration's draw, and the iteration's
+  best candidate walks the validation scenarios, on which the champion is chosen.
+  CMA-ES minimises, so it is told the negated fitness.
 * One seeded ``numpy.random.Generator`` draws CMA-ES's samples, so a seed fixes the
-  result. Fitness is cached by rounded genome (trials are deterministic).
+  result. Fitness is cached by rounded genome (trials are deterministic), for one
+  iteration under a draw.
 * After every iteration an atomically written JSON checkpoint holds the strategy's whole
   state (pickled, base64), its generator's state and the history. ``resume`` continues from
   it to exactly the result of an uninterrupted run. ``iterations`` may be raised on resume
@@ -31,7 +34,7 @@ Scheme (documented choices):
 
 Outputs in the run folder: ``checkpoint.json``, ``history.csv`` (per iteration: best, mean
 and sd of the candidates' fitness, wall time, fresh evaluations, sigma) and
-``champion.json`` (the best genome so far, with its levels and the command in its metadata).
+``champion.json`` (the best genome so far, with its trials and the command in its metadata).
 """
 
 
@@ -49,12 +52,13 @@ from .evaluation import FitnessTask
 from .fitness import FitnessConfig, Scenario
 from ..model.genome import (ADDED_GENES, BITS_PER_GENE, INTEGER_GENES, Genome, GenomeFile,
                             atomic_write_text, gene_range, quantize, save_genome, stage_genes)
-from .evolution import (CHAMPION_NAME, CHECKPOINT_NAME, _git_commit, _numerics,
-                        evaluate_cached, open_checkpoint, progress_bar, write_history)
+from .evolution import (CHAMPION_NAME, CHECKPOINT_NAME, VALIDATION_FIELDS, _git_commit,
+                        _numerics, evaluate_cached, open_checkpoint, progress_bar,
+                        write_history)
 
 REFINE_FIELDS = ("generation", "best", "mean", "std", "wall_time_s", "evaluations", "sigma")
 GENE_SETS = ("all", "1", "2", "monolithic")
-COMBINES = ("sum", "product")  # the fitness aggregates a refinement may use
+DEFAULT_LEVELS = (0.0, 2.0, -2.0, 3.5, -3.5, 5.0, -5.0)  # deg, the default fitness's slopes
 
 
 @dataclasses.dataclass(kw_only=True)
@@ -69,25 +73,20 @@ class RefineConfig:
     seed: int = 0
     bits: int = BITS_PER_GENE  # bits per gene: candidates are rounded to its levels
     duration: float = 30.0  # s, trial length, > 0
-    levels: list[float] = dataclasses.field(
-        default_factory=lambda: [0.0, 2.0, -2.0, 3.5, -3.5, 5.0, -5.0])  # deg, each in
-    #   [-30, 30], 0 flat ground, uphill +; every one is walked (the level-sum fitness)
-    pass_distance: float = 3.0  # m, > 0: a level's full distance credit (#3's must-show)
-    time_share: float = 0.5  # 1, [0, 1): the part of a level's credit that lasting earns
-    combine: str = "sum"  # one of COMBINES: the levels' scores summed (best: the number
-    #                       of levels) or multiplied (best: 1)
+    fitness: FitnessConfig = dataclasses.field(default_factory=lambda: FitnessConfig(
+        scenarios=[Scenario(slope_deg=d) for d in DEFAULT_LEVELS], score="level",
+        aggregate="sum", time_share=0.5))  # the scenarios, score and aggregate (fitness.py)
 
     @property
-    def fitness(self) -> FitnessConfig:
-        """The refinement's fitness: its levels' scenarios, the level score, combined."""
-        return FitnessConfig(scenarios=[Scenario(slope_deg=float(d)) for d in self.levels],
-                             score="level", aggregate=self.combine,
-                             pass_distance=self.pass_distance, time_share=self.time_share)
-
-    @property
-    def best_fitness(self) -> float:
-        """The fitness of a genome that passes every level."""
-        return float(len(self.levels)) if self.combine == "sum" else 1.0
+    def best_fitness(self) -> float | None:
+        """The fitness of a genome that passes every scenario of an iteration (None for
+        the unbounded distance score)."""
+        fitness = self.fitness
+        if not fitness.bounded:
+            return None
+        if fitness.aggregate == "sum":
+            return float(len(fitness.generation_scenarios(2, 0, 0)))
+        return 1.0
 
     def validate(self) -> None:
         if self.genes not in GENE_SETS:
@@ -103,14 +102,6 @@ class RefineConfig:
             raise ValueError(f"bits must be in [2, 16], got {self.bits}")
         if not (math.isfinite(self.duration) and self.duration > 0):
             raise ValueError(f"duration must be > 0 s, got {self.duration}")
-        if not self.levels:
-            raise ValueError("levels must name at least one slope (0: flat ground)")
-        for deg in self.levels:
-            if not (math.isfinite(deg) and -30 <= deg <= 30):
-                raise ValueError(f"each level must be a slope in [-30, 30] deg, got {deg}")
-        if self.combine not in COMBINES:
-            raise ValueError(f"combine must be one of {', '.join(COMBINES)}, got "
-                             f"{self.combine!r}")
         self.fitness.validate()
 
 
@@ -149,6 +140,8 @@ class Refinement:
         self.names = refined_genes(config.genes, start.controller)
         self._ranges = np.array([gene_range(n) for n in self.names], dtype=float)
         self._cache: dict[tuple, tuple[float, dict]] = {}
+        self._validation_cache: dict[tuple, tuple[float, dict]] = {}
+        self.scenarios = ()  # the scenarios of the iteration being evaluated
         self._commits = [_git_commit()]
 
     # ------------------------------------------------------------------ genomes
@@ -169,17 +162,31 @@ class Refinement:
         return tuple(getattr(genome, n) for n in self.names)
 
     # -------------------------------------------------------------- evaluation
-    def _task(self, genome: Genome) -> FitnessTask:
+    def _task(self, genome: Genome, scenarios=None) -> FitnessTask:
+        """The evaluation of ``genome`` on ``scenarios`` (default: this iteration's)."""
         cfg = self.config
-        fitness = cfg.fitness
         return FitnessTask(genome=genome.to_dict(), controller=self.start.controller,
-                           duration=cfg.duration, fitness=fitness,
-                           scenarios=tuple(fitness.scenarios),
+                           duration=cfg.duration, fitness=cfg.fitness,
+                           scenarios=self.scenarios if scenarios is None else tuple(scenarios),
                            torso_axis=self.start.plant_config.torso_axis)
+
+    def begin_iteration(self, iteration: int) -> None:
+        """Sets the scenarios ``iteration`` walks; a draw's new ones void the cache."""
+        fitness = self.config.fitness
+        self.scenarios = fitness.generation_scenarios(2, self.config.seed, iteration)
+        if fitness.draw.count:
+            self._cache = {}
 
     def _evaluate(self, genomes) -> tuple[np.ndarray, list, int]:
         return evaluate_cached(self.evaluator, self._cache, [self._key(g) for g in genomes],
                                genomes, self._task)
+
+    def _validation(self, genome: Genome) -> tuple[float, dict]:
+        """(value, details) of ``genome`` on the validation scenarios."""
+        values, details, _ = evaluate_cached(
+            self.evaluator, self._validation_cache, [self._key(genome)], [genome],
+            lambda g: self._task(g, self.config.fitness.validation))
+        return float(values[0]), details[0]
 
     def _strategy(self):
         import cma
@@ -219,17 +226,22 @@ class Refinement:
                 start = time.perf_counter()
                 candidates = es.ask()
                 genomes = [self.genome(x) for x in candidates]
+                self.begin_iteration(iteration)
                 fitness, details, evaluations = self._evaluate(genomes)
                 es.tell(candidates, [-f for f in fitness])
-                wall = time.perf_counter() - start
                 i = int(np.argmax(fitness))
-                if best is None or fitness[i] > best["fitness"]:
-                    best = {"fitness": float(fitness[i]), "generation": iteration,
-                            "genome": genomes[i].to_dict(), "details": details[i]}
+                value, chosen, extra = float(fitness[i]), details[i], {}
+                if cfg.fitness.validation:
+                    value, chosen = self._validation(genomes[i])
+                    extra["validation"] = value
+                wall = time.perf_counter() - start
+                if best is None or value > best["fitness"]:
+                    best = {"fitness": value, "generation": iteration,
+                            "genome": genomes[i].to_dict(), "details": chosen}
                 history.append({"generation": iteration, "best": float(fitness.max()),
                                 "mean": float(fitness.mean()), "std": float(fitness.std()),
                                 "wall_time_s": round(wall, 3), "evaluations": evaluations,
-                                "sigma": float(es.sigma)})
+                                "sigma": float(es.sigma), **extra})
                 self._write(iteration, es, history, best)
                 if bar is not None:
                     bar.set_postfix(best=f"{best['fitness']:.3g}",
@@ -247,7 +259,8 @@ class Refinement:
                  "strategy": base64.b64encode(pickle.dumps(es)).decode("ascii"),
                  "history": history, "best": best, "commits": self._commits}
         atomic_write_text(self.out_dir / CHECKPOINT_NAME, json.dumps(state))
-        write_history(self.out_dir, history, REFINE_FIELDS)
+        write_history(self.out_dir, history, REFINE_FIELDS
+                      + (VALIDATION_FIELDS if cfg.fitness.validation else ()))
         metadata = {"command": self.command, "method": "CMA-ES refinement (nmcpg refine)",
                     "from": self.start_path, "seed": cfg.seed, "popsize": cfg.popsize,
                     "iterations": cfg.iterations, "iterations_done": iteration + 1,
@@ -255,6 +268,7 @@ class Refinement:
                     "found_in_generation": best["generation"],
                     "trials": best["details"].get("trials", []),
                     "scores": best["details"].get("scores", []),
+                    "chosen_on": "validation" if cfg.fitness.validation else "fitness",
                     "commit": self._commits[0], "resumed_at_commits": self._commits[1:],
                     "config": dataclasses.asdict(cfg),
                     "numerics": _numerics(self.start.plant_config.torso_axis)}

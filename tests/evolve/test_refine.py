@@ -8,14 +8,21 @@ import pytest
 
 from nmcpg_drake.evolve.evaluation import (FitnessTask, LocalEvaluator, SerialEvaluator,
                                            evaluate_task, trial_runner)
-from nmcpg_drake.evolve.fitness import trial_score
+from nmcpg_drake.evolve.fitness import FitnessConfig, Scenario, ScenarioDraw, trial_score
 from nmcpg_drake.model.genome import GenomeFile, load_genome_named, quantize, stage_genes
 from nmcpg_drake.evolve.evolution import open_checkpoint, read_checkpoint
 from nmcpg_drake.evolve.refine import RefineConfig, Refinement, refined_genes
 from nmcpg_drake.trial import TrialConfig
 from tests import REPO
 
-SMALL = dict(popsize=4, iterations=3, duration=1.5, levels=[0.0, -5.0], seed=5)
+def levels_fitness(levels, *, aggregate="sum", time_share=0.5) -> FitnessConfig:
+    """Each slope of ``levels`` a scenario, the level score (3 m), ``aggregate``."""
+    return FitnessConfig(scenarios=[Scenario(slope_deg=d) for d in levels], score="level",
+                         aggregate=aggregate, time_share=time_share)
+
+
+SMALL = dict(popsize=4, iterations=3, duration=1.5, fitness=levels_fitness([0.0, -5.0]),
+             seed=5)
 
 
 @pytest.fixture(scope="module")
@@ -45,7 +52,7 @@ def test_level_fitness_by_hand(start, combine):
     """Every level is walked, a failed one included, and each adds (or multiplies in) its
     trial_score."""
     levels = [5.0, 0.0, -5.0]
-    dut = RefineConfig(levels=levels, pass_distance=3.0, time_share=0.5, combine=combine)
+    dut = RefineConfig(fitness=levels_fitness(levels, aggregate=combine))
     task = FitnessTask(genome=start.genome.to_dict(), controller="neuromodulated",
                        duration=4.0, fitness=dut.fitness, scenarios=tuple(dut.fitness.scenarios))
     fitness, details = evaluate_task(task)
@@ -70,13 +77,35 @@ def test_level_fitness_by_hand(start, combine):
 
 
 def test_best_fitness_is_every_level_passed():
-    assert RefineConfig(levels=[0.0, 5.0, -5.0]).best_fitness == 3.0
-    assert RefineConfig(levels=[0.0, 5.0, -5.0], combine="product").best_fitness == 1.0
+    assert RefineConfig(fitness=levels_fitness([0.0, 5.0, -5.0])).best_fitness == 3.0
+    assert RefineConfig(fitness=levels_fitness([0.0, 5.0, -5.0], aggregate="product")
+                        ).best_fitness == 1.0
+    assert RefineConfig().best_fitness == 7.0  # the default: seven levels, summed
+    assert RefineConfig(fitness=FitnessConfig()).best_fitness is None  # distance: unbounded
 
 
 def test_levels_are_scenarios_on_their_terrains():
-    flat, up = [s.terrain() for s in RefineConfig(levels=[0, 3.5]).fitness.scenarios]
+    flat, up = [s.terrain() for s in levels_fitness([0, 3.5]).scenarios]
     assert flat.kind == "flat" and (up.kind, up.slope_deg) == ("slope", 3.5)
+
+
+def test_a_drawn_refinement_walks_each_iterations_draw_and_chooses_on_validation(
+        tmp_path, start):
+    fitness = FitnessConfig(draw=ScenarioDraw(count=2, slope_deg=[-5.0, 5.0]),
+                            validation=[Scenario(slope_deg=2.0)], score="level",
+                            aggregate="product", time_share=0.5)
+    dut, result = run(tmp_path, "drawn", start, fitness=fitness, iterations=2)
+    champion = load_genome_named(str(tmp_path / "drawn" / "champion.json"))
+    assert champion.metadata["chosen_on"] == "validation"
+    assert [t["slope_deg"] for t in champion.metadata["trials"]] == [2.0]
+    # The oracle: the champion walked on the validation scenario by itself.
+    value, _ = evaluate_task(FitnessTask(genome=champion.genome.to_dict(),
+                                         controller="neuromodulated", duration=1.5,
+                                         fitness=fitness, scenarios=(Scenario(slope_deg=2.0),)))
+    assert champion.metadata["fitness"] == value == result["best"]["fitness"]
+    assert max(h["validation"] for h in result["history"]) == value
+    # Each iteration walked its own draw: the last one's are in the details of its trials.
+    assert dut.scenarios == tuple(fitness.draw.scenarios(5, 1))
 
 
 def test_refined_genes_by_controller():
@@ -112,8 +141,7 @@ def test_outputs_and_candidates_on_the_chromosome_grid(tmp_path, start, referenc
     assert quantize(champion.genome, names) == champion.genome
     fitness, _ = evaluate_task(FitnessTask(
         genome=champion.genome.to_dict(), controller="neuromodulated", duration=1.5,
-        fitness=RefineConfig(**SMALL).fitness,
-        scenarios=tuple(RefineConfig(**SMALL).fitness.scenarios)))
+        fitness=SMALL["fitness"], scenarios=tuple(SMALL["fitness"].scenarios)))
     assert fitness == result["best"]["fitness"]
     # It differs from the start, in the searched genes only.
     start_values = start.genome.to_dict()
@@ -169,11 +197,19 @@ def test_shipped_config_is_the_committed_runs():
     config = yaml_load_typed(schema=RefineConfig,
                              filename=str(root / "configs" / "refine_stage2.yaml"))
     config.validate()
-    # Resuming the run with it is accepted (a field added since the run, such as combine,
-    # reads as its default there), and the one field a resume may change is the run's too.
-    state = open_checkpoint(root / "runs" / "refine_s05", config, resume=True,
-                            extend="iterations")
-    assert config.iterations == state["config"]["iterations"]
+    # The run's fitness in the form of fitness.py: its levels, score and sum.
+    saved = read_checkpoint(root / "runs" / "refine_s05")["config"]
+    fitness = config.fitness
+    assert [s.slope_deg for s in fitness.scenarios] == saved["levels"]
+    assert (fitness.score, fitness.aggregate) == ("level", saved.get("combine", "sum"))
+    assert (fitness.pass_distance, fitness.time_share) == (saved["pass_distance"],
+                                                           saved["time_share"])
+    assert all(s == Scenario(slope_deg=s.slope_deg) for s in fitness.scenarios)
+    assert config.iterations == saved["iterations"] and config.sigma == saved["sigma"]
+    # It was written with the retired levels: resuming it here says so, on one line.
+    with pytest.raises(ValueError, match="levels, an option since retired"):
+        open_checkpoint(root / "runs" / "refine_s05", config, resume=True,
+                        extend="iterations")
 
 
 @pytest.mark.parametrize("change, message", [
@@ -182,12 +218,10 @@ def test_shipped_config_is_the_committed_runs():
     (dict(sigma=0.9), "sigma must be in"),
     (dict(popsize=3), "popsize must be >= 4"),
     (dict(iterations=0), "iterations must be >= 1"),
-    (dict(levels=[]), "at least one slope"),
-    (dict(levels=[0.0, 40.0]), "each level must be a slope in"),
-    (dict(levels=[float("nan")]), "each level must be a slope in"),
-    (dict(time_share=1.0), "time_share must be in"),
-    (dict(combine="mean"), "combine must be one of sum, product"),
-    (dict(pass_distance=0.0), "pass_distance must be > 0"),
+    (dict(fitness=levels_fitness([0.0, 40.0])), r"scenario slope_deg must be in \[-30, 30\]"),
+    (dict(fitness=levels_fitness([float("nan")])), "scenario slope_deg must be in"),
+    (dict(fitness=levels_fitness([0.0], time_share=1.0)), "time_share must be in"),
+    (dict(fitness=levels_fitness([0.0], aggregate="median")), "unknown fitness aggregate"),
     (dict(duration=-1.0), "duration must be > 0"),
 ])
 def test_bad_config_raises(change, message):
