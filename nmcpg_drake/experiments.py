@@ -12,7 +12,7 @@ from .gait import gait_metrics
 from .model.genome import GenomeError, atomic_write_text, load_genome, load_genome_named
 from .parsing import join_negative_values, parse_floats
 from .resources import models_dir
-from .model.terrain import TerrainConfig
+from .model.terrain import TerrainConfig, slope_terrain  # noqa: F401 (the scripts' name)
 from .trial import PushConfig, TrialConfig, TrialRunner
 
 
@@ -61,13 +61,6 @@ def outcome(result, built=None) -> dict:
 def parse_slopes(text: str) -> list[float]:
     """A ``--slopes`` value: comma-separated degrees, uphill +."""
     return parse_floats(text, flag="--slopes", unit="degrees")
-
-
-def slope_terrain(slope_deg: float) -> TerrainConfig:
-    """A uniform slope of ``slope_deg`` (deg, uphill +); flat ground for 0."""
-    if slope_deg == 0:
-        return TerrainConfig(kind="flat")
-    return TerrainConfig(kind="slope", slope_deg=slope_deg)
 
 
 def write_json(path, data) -> None:

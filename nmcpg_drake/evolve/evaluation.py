@@ -78,13 +78,20 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
     return task.fitness.combine(scores), {"trials": trials, "scores": scores}
 
 
-def fitness_of_trials(task: FitnessTask, trials: dict) -> tuple[float, dict]:
-    """(fitness, details) from the trials of some of the task's scenarios (index ->
-    trial), exact once they decide it (racing's, and a full evaluation's, one
-    computation)."""
+def fitness_bounds(task: FitnessTask, trials: dict) -> tuple[float, float, list, list]:
+    """(low, high, walked, scores) of an individual walked on some of its scenarios
+    (``trials``: index -> trial): the bounds of its fitness (``FitnessConfig.bounds``), the
+    walked indices in the task's order and their scores (racing's one computation)."""
     walked = [i for i in range(len(task.scenarios)) if i in trials]
     scores = [task.fitness.trial_score(trials[i], task.duration) for i in walked]
     low, high = task.fitness.bounds(scores, len(task.scenarios) - len(walked))
+    return low, high, walked, scores
+
+
+def fitness_of_trials(task: FitnessTask, trials: dict) -> tuple[float, dict]:
+    """(fitness, details) from the trials of some of the task's scenarios (index ->
+    trial), once they decide it (:func:`fitness_bounds` equal)."""
+    low, high, walked, scores = fitness_bounds(task, trials)
     if low != high:
         raise ValueError("the fitness is not yet decided by these trials")
     return low, {"trials": [trials[i] for i in walked], "scores": scores}

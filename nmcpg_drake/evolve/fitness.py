@@ -27,7 +27,7 @@ import math
 
 import numpy as np
 
-from ..model.terrain import TerrainConfig
+from ..model.terrain import TerrainConfig, slope_terrain
 
 SCORES = ("distance", "level")
 AGGREGATES = {"product": math.prod, "mean": lambda s: sum(s) / len(s), "sum": sum, "min": min}
@@ -61,9 +61,7 @@ class Scenario:
                              f"{self.step_angle}")
 
     def terrain(self) -> TerrainConfig:
-        if self.slope_deg == 0:
-            return TerrainConfig(kind="flat")
-        return TerrainConfig(kind="slope", slope_deg=float(self.slope_deg))
+        return slope_terrain(float(self.slope_deg))
 
     def label(self) -> dict:
         """The scenario's fields, as a trial's summary carries them."""

@@ -37,7 +37,7 @@ import dataclasses
 
 import numpy as np
 
-from .evaluation import fitness_of_trials
+from .evaluation import fitness_bounds, fitness_of_trials
 
 
 @dataclasses.dataclass
@@ -51,8 +51,7 @@ class RaceResult:
 
 def _bounds(task, trials) -> tuple[float, bool]:
     """The upper bound of an individual's fitness, and whether its fitness is decided."""
-    scores = [task.fitness.trial_score(trial, task.duration) for trial in trials.values()]
-    low, high = task.fitness.bounds(scores, len(task.scenarios) - len(trials))
+    low, high, _, _ = fitness_bounds(task, trials)
     return high, low == high
 
 

@@ -55,6 +55,13 @@ class TerrainConfig:
     friction: float = 1.0  # Coulomb friction coefficient, (0, 3]
 
 
+def slope_terrain(slope_deg: float) -> TerrainConfig:
+    """A uniform slope of ``slope_deg`` (deg, uphill +); flat ground for 0."""
+    if slope_deg == 0:
+        return TerrainConfig(kind="flat")
+    return TerrainConfig(kind="slope", slope_deg=slope_deg)
+
+
 class Terrain:
     """A piecewise-linear ground profile.
 
