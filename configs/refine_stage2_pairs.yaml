@@ -2,11 +2,11 @@
 # ground and +-5 deg, each from 0.25, 0.275, 0.30, 0.325 and 0.35 m/s, each scoring
 # (t / 30 s) x (0.05 + 0.95 x distance / 3 m), their sum the fitness (15: every pair
 # walked 30 s and 3 m). Every real gene is searched. The start (runs/refine_pairs/
-# start.json) is a blend of two runs/refine_draw champions that walks all of flat ground
-# and -5 deg and falls up 5 deg:
+# start.json: a blend of two runs/refine_draw champions, its uphill NMs' concentrations
+# set from a grid) walks all of flat ground and -5 deg, and +5 deg from 0.30 and 0.325:
 #   nmcpg refine runs/refine_pairs/start.json --config configs/refine_stage2_pairs.yaml --out runs/refine_pairs --workers 2
 genes: "all"
-sigma: 0.02
+sigma: 0.015
 popsize: 12
 iterations: 300
 seed: 93
