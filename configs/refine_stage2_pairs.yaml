@@ -6,7 +6,7 @@
 # set from a grid) walks all of flat ground and -5 deg, and +5 deg from 0.30 and 0.325:
 #   nmcpg refine runs/refine_pairs/start.json --config configs/refine_stage2_pairs.yaml --out runs/refine_pairs --workers 2
 genes: "all"
-sigma: 0.015
+sigma: 0.006
 popsize: 12
 iterations: 300
 seed: 93
