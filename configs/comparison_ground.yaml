@@ -18,7 +18,6 @@ tournament: 3
 seed: 11
 bits: 10
 duration: 30.0
-fall_pitch_deg: 0.0
 evolve_base: true
 base_mutation_rate: 0.02
 fitness:

@@ -12,6 +12,5 @@ tournament: 3
 seed: 5
 bits: 10
 duration: 30.0
-fall_pitch_deg: 0.0
 fitness:
   recurrence_scale: 0.01

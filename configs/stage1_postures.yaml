@@ -15,7 +15,6 @@ tournament: 3
 seed: 61
 bits: 10
 duration: 30.0
-fall_pitch_deg: 0.0
 fitness:
   scenarios:
     - {speed: 0.25, step_angle: 0.15}

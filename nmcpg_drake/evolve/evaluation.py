@@ -31,7 +31,6 @@ class FitnessTask:
     duration: float  # s, trial length, > 0
     fitness: FitnessConfig  # the score and aggregate (its scenarios are resolved below)
     scenarios: tuple  # the Scenarios walked, in order (FitnessConfig.generation_scenarios)
-    fall_pitch: float = 0.0  # rad, torso beyond this from the vertical is a fall; 0: off
     torso_axis: str = "lateral"  # the plant's torso joint axis (biped.TORSO_AXES)
     only: tuple = ()  # walk just these scenarios (indices) and return their trials
     #                   (racing.py); (): all, and the fitness
@@ -104,12 +103,13 @@ def _walk(task: FitnessTask, scenario: Scenario) -> dict:
     from ..model.biped import PlantConfig
     from ..trial import PushConfig
     terrain = scenario.terrain()
-    label = dict(scenario.label(), terrain=f"{terrain.kind} {terrain.slope_deg:+g}")
+    label = dict(scenario.label(), terrain=(
+        terrain.kind if scenario.segments else f"{terrain.kind} {terrain.slope_deg:+g}"))
     try:
         runner = trial_runner(task.controller, terrain, PlantConfig(torso_axis=task.torso_axis))
         push = PushConfig(force=scenario.push_force) if scenario.push_force else None
         result = runner.run(Genome(**task.genome), TrialConfig(
-            duration=task.duration, fall_pitch=task.fall_pitch,
+            duration=task.duration,
             forward_velocity=scenario.speed, step_angle=scenario.step_angle, push=push))
     except Exception as e:
         return dict(label, failed=True, failure_reason=f"{type(e).__name__}: {e}")

@@ -36,12 +36,12 @@ import csv
 import dataclasses
 import io
 import json
-import math
 import subprocess
 import time
 from pathlib import Path
 
 import numpy as np
+from pydrake.common.yaml import yaml_load_typed
 
 from .evaluation import FitnessTask
 from .fitness import FitnessConfig
@@ -76,8 +76,6 @@ class EvolutionConfig:
     seed: int = 0
     bits: int = BITS_PER_GENE  # bits per gene
     duration: float = 30.0  # s, trial length
-    fall_pitch_deg: float = 0.0  # deg, also a fall: the torso beyond this from the vertical,
-    #                              [0, 90]; 0: off, the study's fall (waist height) only
     evolve_base: bool = False  # stage 2 / monolithic: also evolve the stage-1 genes (ours;
     #                            the study evolves only the stage's own genes)
     base_mutation_rate: float = -1.0  # per stage-1 gene of a child with evolve_base, [0, 1];
@@ -105,8 +103,6 @@ class EvolutionConfig:
             raise ValueError(f"tournament must be >= 1, got {self.tournament}")
         if not self.duration > 0:
             raise ValueError(f"duration must be > 0 s, got {self.duration}")
-        if not 0 <= self.fall_pitch_deg <= 90:
-            raise ValueError(f"fall_pitch_deg must be in [0, 90], got {self.fall_pitch_deg}")
         if self.evolve_base and self.stage == "1":
             raise ValueError("evolve_base applies to stage 2 and monolithic runs only")
         if self.base_mutation_rate >= 0:
@@ -240,7 +236,7 @@ class Evolution:
             genome=self.genome(ind).to_dict(), controller=cfg.controller,
             duration=cfg.duration, fitness=cfg.fitness,
             scenarios=self.scenarios if scenarios is None else tuple(scenarios),
-            fall_pitch=math.radians(cfg.fall_pitch_deg), torso_axis=cfg.torso_axis)
+            torso_axis=cfg.torso_axis)
 
     def _validation(self, population, fitness) -> tuple[float, int, dict]:
         """(value, index, details) of the best of this generation's elites (its
@@ -431,7 +427,9 @@ RETIRED_FIELDS = {"survival_exponent": 0.0, "include_flat": False, "slope_deg": 
                   "graded_time_share": 0.0, "levels": [], "level_combine": "product",
                   "start_step_angles": [], "start_speeds": [],
                   # nmcpg refine's, replaced by its fitness alike
-                  "time_share": 0.0, "combine": "sum"}
+                  "time_share": 0.0, "combine": "sum",
+                  # 2026-12-17 (later): no kept run used it (every one at 0, off)
+                  "fall_pitch_deg": 0.0}
 
 
 def open_checkpoint(out_dir, config, *, resume: bool, extend: str) -> dict | None:
@@ -450,17 +448,28 @@ def open_checkpoint(out_dir, config, *, resume: bool, extend: str) -> dict | Non
         raise ValueError(f"{out_dir} already holds a run; pass --resume to continue it or "
                          "choose another --out")
     state = read_checkpoint(out_dir)
-    saved = dict(dataclasses.asdict(type(config)()))
+    fields = {f.name for f in dataclasses.fields(config)}
     stored = dict(state["config"])
     for field, off in RETIRED_FIELDS.items():
-        if field in stored and field not in saved and stored.pop(field) != off:
+        if field in stored and field not in fields and stored.pop(field) != off:
             raise ValueError(f"--resume: {path} was written with {field}, an option since "
                              f"retired; resume it with the commit in its history")
-    saved.update(stored, **{extend: getattr(config, extend)})
-    if saved != dataclasses.asdict(config):
+    stored[extend] = getattr(config, extend)
+    try:  # the stored config read as this build's: fields added since (nested ones too)
+        #   read as their defaults
+        saved = _as_json(yaml_load_typed(schema=type(config), data=json.dumps(stored)))
+    except (RuntimeError, ValueError, TypeError) as e:
+        raise ValueError(f"--resume: {path} holds a configuration this build cannot read "
+                         f"({e})") from None
+    if saved != _as_json(config):
         raise ValueError(f"--resume: {path} was written with another configuration "
                          f"({saved})")
     return state
+
+
+def _as_json(config) -> dict:
+    """A config dataclass as its checkpoint stores it (tuples as lists)."""
+    return json.loads(json.dumps(dataclasses.asdict(config)))
 
 
 def write_history(out_dir, history, fields) -> None:

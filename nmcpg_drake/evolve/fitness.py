@@ -1,7 +1,8 @@
 """Fitness over scenarios: one abstraction for every fitness a run or a refinement uses.
 
-A *scenario* is what one trial walks: a terrain (a uniform slope; 0 deg is flat ground), a
-start (forward speed and hip split) and an optional push. A *fitness* is a set of
+A *scenario* is what one trial walks: a terrain (a uniform slope, 0 deg being flat ground,
+or a course of stretches such as the compound course), a start (forward speed and hip
+split) and an optional push. A *fitness* is a set of
 scenarios, a score per trial and an aggregate of the scores (:class:`FitnessConfig`):
 
 * scenarios: ``scenarios``, walked by every individual of every generation, and
@@ -27,7 +28,7 @@ import math
 
 import numpy as np
 
-from ..model.terrain import TerrainConfig, slope_terrain
+from ..model.terrain import Terrain, TerrainConfig, slope_terrain
 
 SCORES = ("distance", "level")
 AGGREGATES = {"product": math.prod, "mean": lambda s: sum(s) / len(s), "sum": sum, "min": min}
@@ -42,6 +43,9 @@ class Scenario:
     """One trial's conditions."""
 
     slope_deg: float = 0.0  # deg, [-30, 30], uphill +; 0: flat ground
+    segments: list[list[float]] = dataclasses.field(default_factory=list)  # a
+    #                 course's stretches (length along the ground m > 0, angle deg, uphill
+    #                 +), each [length, angle]; []: the uniform slope slope_deg
     speed: float = 0.3  # m/s, [0, 2], the start's forward speed (TrialConfig's default)
     step_angle: float = 0.2  # rad, (0, 0.5], the start's hip split (TrialConfig's default)
     push_force: float = 0.0  # N, [-500, 500], on the waist, + forward, over PushConfig's
@@ -59,14 +63,30 @@ class Scenario:
         if not (math.isfinite(self.step_angle) and 0 < self.step_angle <= 0.5):
             raise ValueError(f"scenario step_angle must be in (0, 0.5] rad, got "
                              f"{self.step_angle}")
+        if self.segments:
+            if any(len(segment) != 2 for segment in self.segments):
+                raise ValueError("scenario segments are [length m, angle deg] pairs, got "
+                                 f"{[list(segment) for segment in self.segments]}")
+            try:
+                Terrain(segments=self.segments)
+            except ValueError as e:
+                raise ValueError(f"scenario segments: {e}") from None
 
     def terrain(self) -> TerrainConfig:
+        if self.segments:
+            return TerrainConfig(kind="compound", segments=[
+                (float(length), float(angle)) for length, angle in self.segments])
         return slope_terrain(float(self.slope_deg))
 
     def label(self) -> dict:
-        """The scenario's fields, as a trial's summary carries them."""
-        return {"slope_deg": self.slope_deg, "start_speed": self.speed,
-                "start_step_angle": self.step_angle, "push_force": self.push_force}
+        """The scenario's fields, as a trial's summary carries them (``segments`` only for
+        a course)."""
+        label = {"slope_deg": self.slope_deg, "start_speed": self.speed,
+                 "start_step_angle": self.step_angle, "push_force": self.push_force}
+        if self.segments:
+            label["segments"] = [[float(length), float(angle)]
+                                 for length, angle in self.segments]
+        return label
 
 
 @dataclasses.dataclass(kw_only=True)

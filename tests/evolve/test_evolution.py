@@ -234,7 +234,8 @@ def test_stage1_seeded_from_another_run_with_recurrence_fitness(tmp_path, refere
                                             ("slope_deg", 5.0, 2.0),
                                             ("levels", [], [0.0, 5.0]),
                                             ("start_speeds", [], [0.25, 0.35]),
-                                            ("recurrence_scale", 0.0, 0.01)])
+                                            ("recurrence_scale", 0.0, 0.01),
+                                            ("fall_pitch_deg", 0.0, 30.0)])
 def test_a_checkpoint_with_a_retired_option_resumes_only_if_it_was_off(tmp_path, reference,
                                                                       field, off, on):
     tmp, _ = reference
@@ -277,6 +278,28 @@ def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference)
     assert len(read_history(tmp_path / "old" / "history.csv")) == 4
 
 
+def test_resume_reads_scenarios_written_before_a_scenario_field_was_added(tmp_path):
+    # A run on fixed scenarios whose checkpoint lacks a field Scenario gained since
+    # (segments): it resumes, the field read as its default.
+    config = EvolutionConfig(**dict(SMALL, generations=2), fitness=FitnessConfig(
+        scenarios=[Scenario(slope_deg=1.0), Scenario(speed=0.25)], score="level"))
+    Evolution(config, out_dir=tmp_path, evaluator=SerialEvaluator()).run(progress=False)
+    state = json.loads((tmp_path / "checkpoint.json").read_text())
+    for scenario in state["config"]["fitness"]["scenarios"]:
+        scenario.pop("segments")
+    (tmp_path / "checkpoint.json").write_text(json.dumps(state))
+    longer = dataclasses.replace(config, generations=3)
+    Evolution(longer, out_dir=tmp_path, evaluator=SerialEvaluator()).run(
+        resume=True, progress=False)
+    assert len(read_history(tmp_path / "history.csv")) == 3
+    # Another scenario is another configuration.
+    other = dataclasses.replace(longer, fitness=dataclasses.replace(
+        config.fitness, scenarios=[Scenario(slope_deg=2.0), Scenario(speed=0.25)]))
+    with pytest.raises(ValueError, match="written with another configuration"):
+        Evolution(other, out_dir=tmp_path, evaluator=SerialEvaluator()).run(
+            resume=True, progress=False)
+
+
 def test_bad_config_raises():
     with pytest.raises(ValueError, match="population must be >= 4"):
         EvolutionConfig(population=2).validate()
@@ -284,8 +307,6 @@ def test_bad_config_raises():
         EvolutionConfig(crossover_rate=1.5).validate()
     with pytest.raises(ValueError, match="unknown stage"):
         EvolutionConfig(stage="3").validate()
-    with pytest.raises(ValueError, match="fall_pitch_deg must be in"):
-        EvolutionConfig(fall_pitch_deg=120).validate()
     with pytest.raises(ValueError, match="evolve_base applies to stage 2"):
         EvolutionConfig(stage="1", evolve_base=True).validate()
     with pytest.raises(ValueError, match="recurrence_scale must be >= 0"):

@@ -90,6 +90,34 @@ def test_bad_fitness_raises_a_clear_error():
             dut.validate()
 
 
+def test_a_course_scenario_walks_its_stretches():
+    from nmcpg_drake.evolve.evaluation import trial_runner
+    from nmcpg_drake.model.genome import Genome
+    from nmcpg_drake.model.terrain import TerrainConfig
+    from nmcpg_drake.trial import TrialConfig
+    dut = Scenario(segments=[[1.0, -5.0], [2.0, 5.0]], speed=0.25)
+    dut.validate()
+    assert dut.terrain() == TerrainConfig(kind="compound", segments=[(1.0, -5.0), (2.0, 5.0)])
+    assert Scenario(slope_deg=3.0).terrain() == TerrainConfig(kind="slope", slope_deg=3.0)
+    assert dut.label()["segments"] == [[1.0, -5.0], [2.0, 5.0]]
+    assert "segments" not in Scenario().label()
+    # Oracle: the same genome and start walked on that compound terrain directly.
+    genome = Genome().to_dict()
+    fitness, details = evaluate_task(FitnessTask(
+        genome=genome, controller="neuromodulated", duration=2.0,
+        fitness=FitnessConfig(), scenarios=(dut,)))
+    direct = trial_runner("neuromodulated", dut.terrain()).run(
+        Genome(**genome), TrialConfig(duration=2.0, forward_velocity=0.25)).summary()
+    assert details["trials"][0]["terrain"] == "compound"
+    assert details["trials"][0]["distance_m"] == direct["distance_m"]
+    assert fitness == max(0.0, direct["distance_m"])
+    for segments, message in (([[1.0]], r"\[length m, angle deg\] pairs"),
+                              ([[0.0, 5.0]], "stretch length must be > 0"),
+                              ([[1.0, 50.0]], "scenario segments: ")):
+        with pytest.raises(ValueError, match=message):
+            Scenario(segments=segments).validate()
+
+
 def test_the_stage2_draw_config_validates_on_the_issues_fifteen_pairs():
     from pydrake.common.yaml import yaml_load_typed
     dut = yaml_load_typed(schema=EvolutionConfig, filename=REPO / "configs" / "stage2_draw.yaml")
