@@ -8,7 +8,13 @@ at a time, and c_NMk lies in [-1.5, 4], so a weight can be set anywhere in
 no switching), each grid pair is walked ``duration`` s on each slope, with all four of the
 genome's own NMs knocked out, so the weights stay exactly at the pair (a stage-1 genome has
 no NMs to knock out). If no pair walks a slope for the whole trial, no neuromodulation on
-this gait can, unless switching during a stride does what no constant weight does.
+this gait can, unless switching during a stride does what no constant weight does. On a
+uniform slope read by the ground incline (``incline_source`` 1, no lag) a genome's NM pair
+acts from the first instant, so its walk with concentrations (c_ext, c_flex) is the grid's
+walk at w_d + (c_ext, c_flex), bit for bit.
+
+With several start ``speeds`` each pair is walked from each, and a pair walks a slope only
+if it walks from every start (the panels show the time walked, least over the starts).
 
 The grid is ``levels`` values a weight over the whole reach, or, with ``span`` > 0, over
 [centre - span, centre + span] clipped to it (the centre w_d, or ``centre``): an evolved
@@ -27,7 +33,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from nmcpg_drake.evolve.evaluation import trial_runner  # noqa: E402
-from nmcpg_drake.evolve.fitness import level_passed  # noqa: E402
+from nmcpg_drake.evolve.fitness import MAX_START_SPEED, level_passed  # noqa: E402
 from nmcpg_drake.experiments import (load, parse_slopes, script_main, slope_terrain,  # noqa: E402
                                      write_results)
 from nmcpg_drake.model.genome import gene_range  # noqa: E402
@@ -41,6 +47,7 @@ C_MIN, C_MAX = gene_range("c_nm1")  # 1, the NM concentrations' range (all four 
 class Config:
     genome: str = "stage1"  # a shipped name or a genome file
     slopes: str = "5,-5"  # deg, comma-separated, uphill +
+    speeds: str = "0.3"  # m/s, comma-separated start speeds, each in [0, 2]
     levels: int = 12  # grid levels per weight, >= 2
     span: float = 0.0  # 1, >= 0: the grid's half-width about its centre; 0: the whole reach
     centre: str = ""  # "EXT,FLEX": the window's centre with span > 0; "": the genome's w_d
@@ -72,6 +79,10 @@ def run(*, config: Config) -> dict:
     if not config.duration > 0:
         raise ValueError(f"--duration must be > 0 s, got {config.duration}")
     slopes = parse_slopes(config.slopes)
+    speeds = parse_floats(config.speeds, flag="--speeds", unit="m/s")
+    if not speeds or not all(0 <= v <= MAX_START_SPEED for v in speeds):
+        raise ValueError(f"--speeds takes start speeds in [0, {MAX_START_SPEED:g}] m/s, got "
+                         f"{config.speeds!r}")
     centre = (None, None)
     if config.centre:
         centre = parse_floats(config.centre, flag="--centre", unit="weights EXT,FLEX")
@@ -85,6 +96,7 @@ def run(*, config: Config) -> dict:
     out = Path(config.out)
     out.mkdir(parents=True, exist_ok=True)
     summary = {"genome": config.genome, "duration_s": config.duration, "span": config.span,
+               "speeds": speeds,
                "centre": list(centre) if config.centre else None,
                "default_weights": {"ext": genome.wd_hip_ext, "flex": genome.wd_hip_flex},
                "ext_levels": ext_levels.tolist(), "flex_levels": flex_levels.tolist(),
@@ -97,15 +109,24 @@ def run(*, config: Config) -> dict:
         rows = []
         for i, w_ext in enumerate(ext_levels):
             for j, w_flex in enumerate(flex_levels):
-                result = runner.run(genome, TrialConfig(
-                    duration=config.duration, hip_default_weights=[w_ext, w_flex],
-                    knockout=[1, 2, 3, 4]))
-                time_walked[i, j] = result.sim_time_s
+                starts = []
+                for speed in speeds:
+                    result = runner.run(genome, TrialConfig(
+                        duration=config.duration, hip_default_weights=[w_ext, w_flex],
+                        knockout=[1, 2, 3, 4], forward_velocity=speed))
+                    starts.append({"speed": speed, "distance_m": result.distance_m,
+                                   "fell": result.fell, "failed": result.failed,
+                                   "time_s": result.sim_time_s})
+                worst = min(starts, key=lambda r: (r["time_s"], r["distance_m"]))
+                time_walked[i, j] = worst["time_s"]
                 rows.append({"w_ext": float(w_ext), "w_flex": float(w_flex),
-                             "distance_m": result.distance_m, "fell": result.fell,
-                             "failed": result.failed, "time_s": result.sim_time_s})
-        longest = max(rows, key=lambda r: (r["time_s"], r["distance_m"]))
-        walks = [r for r in rows if level_passed(r, config.pass_distance)]
+                             **{k: worst[k] for k in ("distance_m", "fell", "failed",
+                                                      "time_s")},
+                             "starts_walked": sum(level_passed(r, config.pass_distance)
+                                                  for r in starts),
+                             "starts": starts})
+        longest = max(rows, key=lambda r: (r["starts_walked"], r["time_s"], r["distance_m"]))
+        walks = [r for r in rows if r["starts_walked"] == len(speeds)]
         summary["slopes"].append({"slope_deg": slope, "longest": longest,
                                   "pairs_that_walk": len(walks), "pairs": len(rows),
                                   "rows": rows})

@@ -3,9 +3,9 @@
 # compound course (6 m down 5 deg, 6 m flat, 12 m up 5 deg, from 0.30 m/s), each trial
 # scoring (t / 30 s) x (0.05 + 0.95 x distance / 3 m), their sum the fitness (16: all
 # walked 30 s and 3 m; 30 s on the course reach its climb). Every real gene is searched.
-# The start is runs/refine_pairs' champion (12.33 of configs/refine_stage2_pairs.yaml's 15:
-# flat ground and -5 deg from every start, +5 deg from two; on the course it falls where
-# the downhill ends):
+# The start is runs/refine_pairs' champion (12.33 of the fifteen pairs' sum: flat ground
+# and -5 deg from every start, +5 deg from two; on the course it falls where the downhill
+# ends; that run and its config are held by commit 53a0bf8):
 #   nmcpg refine runs/refine_course/start.json --config configs/refine_stage2_course.yaml --out runs/refine_course --workers 2
 genes: "all"
 sigma: 0.006

@@ -19,7 +19,8 @@ def save_figure(fig, path, *, dpi: int = 110) -> None:
 
 
 def plot_walk(logs: dict, built, path, *, title: str = "") -> None:
-    """Hip angles, hip oscillator outputs, modulated hip weights and the ground's slope."""
+    """Hip angles, hip oscillator outputs, modulated hip weights, and the ground's slope
+    with the torso's pitch and the incline neuron's reading."""
     t = logs["time"]
     biped = built.biped
     q = logs["plant_state"][biped.joint_position_indices]
@@ -38,7 +39,9 @@ def plot_walk(logs: dict, built, path, *, title: str = "") -> None:
     axes[2].plot(t, w[flex(HIP_L)], label="hip flexor w")
     axes[2].set_ylabel("weight")
     axes[3].plot(t, np.degrees(built.terrain.slope_at(x)), label="ground slope under waist")
-    axes[3].plot(t, np.degrees(logs["incline"][0]), label="incline sensor")
+    axes[3].plot(t, np.degrees(logs["incline"][0]), label="torso pitch (incline sensor)")
+    axes[3].plot(t, np.degrees(logs["incline_reading"][0]),
+                 label="incline neuron's reading (what the NMs see)")
     axes[3].set_ylabel("deg")
     axes[3].set_xlabel("time (s)")
     for ax in axes:

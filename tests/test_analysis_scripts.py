@@ -117,7 +117,8 @@ def test_modulation_reach_short(tmp_path):
                           (("--span", "0.2", "--centre", "9,0.5"), "outside the reach"),
                           # a slope list may start with a negative slope (no argparse error)
                           (("--slopes", "-4,-5", "--levels", "1"), "--levels must be >= 2"),
-                          (("--slopes", "up"), "comma-separated")):
+                          (("--slopes", "up"), "comma-separated"),
+                          (("--speeds", "0.3,3"), "--speeds takes start speeds in [0, 2]")):
         out = script("modulation_reach", *args, "--out", tmp_path)
         assert out.returncode == 2 and message in out.stderr
 
@@ -222,3 +223,36 @@ def test_start_posture_short(tmp_path):
     assert set(flat) >= {"start", "run_up"}
     out = script("start_posture", "--run-up", "0", "--out", tmp_path)
     assert out.returncode == 2 and "--run-up must be > 0" in out.stderr
+
+
+@pytest.mark.skipif(not SHIPPED, reason="no shipped genomes")
+def test_modulation_reach_from_several_starts_is_the_genomes_nm_walk(tmp_path):
+    """Stage 2 reads the ground, so down 5 deg its NM1 and NM2 act from the first instant:
+    the grid's pair at w_d + (c_NM1, c_NM2) walks as the genome itself, from each start; a
+    pair walks only if it walks from every start."""
+    from nmcpg_drake.evolve.evaluation import trial_runner
+    from nmcpg_drake.experiments import shipped, slope_terrain
+    from nmcpg_drake.trial import TrialConfig
+    genome_file = shipped("stage2")
+    g = genome_file.genome
+    assert g.incline_source == 1 and g.tau_incline == 0.0
+    centre = (g.wd_hip_ext + g.c_nm1, g.wd_hip_flex + g.c_nm2)
+    out = script("modulation_reach", "--genome", "stage2", "--slopes", "-5", "--levels", "3",
+                 "--span", "0.05", "--centre", f"{centre[0]!r},{centre[1]!r}",
+                 "--speeds", "0.25,0.35", "--duration", "4", "--out", tmp_path)
+    assert out.returncode == 0, out.stderr
+    data = json.loads((tmp_path / "modulation_reach.json").read_text())
+    assert data["speeds"] == [0.25, 0.35]
+    rows = data["slopes"][0]["rows"]
+    own = next(r for r in rows if r["w_ext"] == pytest.approx(centre[0])
+               and r["w_flex"] == pytest.approx(centre[1]))
+    runner = trial_runner(genome_file.controller, slope_terrain(-5.0),
+                          genome_file.plant_config)
+    for start in own["starts"]:
+        walked = runner.run(g, TrialConfig(duration=4.0, forward_velocity=start["speed"]))
+        assert start["distance_m"] == walked.distance_m  # bit for bit
+    for r in rows:
+        assert r["time_s"] == min(s["time_s"] for s in r["starts"])
+        assert r["starts_walked"] == sum(not s["fell"] and s["distance_m"] >= 3.0
+                                         for s in r["starts"])
+    assert data["slopes"][0]["pairs_that_walk"] == sum(r["starts_walked"] == 2 for r in rows)

@@ -59,21 +59,39 @@ def _walk(genome, kind, slope, *extra):
     return json.loads(out.stdout)
 
 
-def test_stage2_meets_the_must_show_on_flat_ground_and_both_5_deg_slopes():
-    # Issue #3: no fall and at least 3 m in 30 s up and down 5 deg, and no fall on flat
-    # ground; each a walk of alternating steps, and the same distance as the trial the
-    # genome was evolved on (trials are deterministic).
+@pytest.mark.parametrize("terrain", [("flat", "0"), ("slope", "5"), ("slope", "-5")])
+@pytest.mark.parametrize("speed", ["0.25", "0.275", "0.3", "0.325", "0.35"])
+def test_stage2_walks_each_of_the_fifteen_must_show_pairs(terrain, speed):
+    # Issue #22: flat ground and +-5 deg from each of five start speeds, 30 s without a
+    # fall, at least 10 alternating steps a leg.
+    result = _walk("stage2", *terrain, "--initial-speed", speed, "--gait")
+    assert not result["fell"] and result["sim_time_s"] == pytest.approx(30.0)
+    assert result["distance_m"] >= 3.0
+    gait = result["gait"]
+    assert gait["steps_left"] >= 10 and gait["steps_right"] >= 10
+    assert gait["alternation"] >= 0.9 and gait["mean_waist_height_ratio"] > 0.9
+
+
+def test_stage2_walks_its_recorded_trials_exactly():
+    # Trials are deterministic: the walks recorded in the genome's metadata come back.
     trials = json.loads(genome_path("stage2").read_text())["metadata"]["trials"]
     assert [t["terrain"] for t in trials] == ["flat +0", "slope +5", "slope -5"]
     for trial in trials:
-        result = _walk("stage2", *trial["terrain"].split(), "--gait")
-        assert not result["fell"] and result["sim_time_s"] == pytest.approx(30.0)
-        assert result["distance_m"] >= 3.0
-        gait = result["gait"]
-        assert gait["steps_left"] >= 10 and gait["steps_right"] >= 10
-        assert gait["alternation"] >= 0.9 and gait["mean_waist_height_ratio"] > 0.9
+        result = _walk("stage2", *trial["terrain"].split())
         assert level_passed(trial, pass_distance=3.0)
         assert result["distance_m"] == pytest.approx(trial["distance_m"], rel=1e-9)
+
+
+def test_stage2s_neuromodulation_acts_down_5_deg_and_its_knockout_is_a_fall():
+    # Issue #22: the NMs act (modulated share >= 0.2 on a 5-deg slope), the mean hip
+    # weights differ between +5 and -5 deg by >= 0.1, and without NM2 it falls down 5 deg
+    # from 0.30 m/s.
+    up, down = _walk("stage2", "slope", "5"), _walk("stage2", "slope", "-5")
+    assert down["hip_weight_modulated_share"] >= 0.2
+    assert max(abs(a - b) for a, b in zip(up["mean_hip_weights"],
+                                          down["mean_hip_weights"])) >= 0.1
+    knocked = _walk("stage2", "slope", "-5", "--knockout", "2")
+    assert knocked["fell"] and knocked["sim_time_s"] < 30.0
 
 
 def test_stage2_graded_walks_up_2_deg_by_its_neuromodulation():
