@@ -70,14 +70,12 @@ def test_stage2_walks_each_of_the_fifteen_must_show_pairs(terrain, speed):
     gait = result["gait"]
     assert gait["steps_left"] >= 10 and gait["steps_right"] >= 10
     assert gait["alternation"] >= 0.9 and gait["mean_waist_height_ratio"] > 0.9
-
-
-def test_stage2_walks_its_recorded_trials_exactly():
-    # Trials are deterministic: the walks recorded in the genome's metadata come back.
-    trials = json.loads(genome_path("stage2").read_text())["metadata"]["trials"]
-    assert [t["terrain"] for t in trials] == ["flat +0", "slope +5", "slope -5"]
-    for trial in trials:
-        result = _walk("stage2", *trial["terrain"].split())
+    if speed == "0.3":
+        # Trials are deterministic: the walk recorded in the genome's metadata comes back.
+        trials = json.loads(genome_path("stage2").read_text())["metadata"]["trials"]
+        assert [t["terrain"] for t in trials] == ["flat +0", "slope +5", "slope -5"]
+        label = "flat +0" if terrain[0] == "flat" else f"slope {int(terrain[1]):+d}"
+        (trial,) = [t for t in trials if t["terrain"] == label]
         assert level_passed(trial, pass_distance=3.0)
         assert result["distance_m"] == pytest.approx(trial["distance_m"], rel=1e-9)
 
