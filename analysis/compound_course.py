@@ -19,7 +19,8 @@ from nmcpg_drake.model.terrain import TerrainConfig
 @dataclasses.dataclass(kw_only=True)
 class Config:
     genome: str = "stage2"
-    duration: float = 60.0  # s, long enough to cross the default 24-m course at 0.4 m/s
+    duration: float = 90.0  # s, long enough to cross the default 24-m course (its 12-m
+    #                         climb at the shipped stage 2's 0.2 m/s up 5 deg)
     replay: bool = True  # write the Meshcat replay
     out: str = "out/analysis"
 

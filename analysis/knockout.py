@@ -23,7 +23,7 @@ from nmcpg_drake.trial import PushConfig  # noqa: E402
 @dataclasses.dataclass(kw_only=True)
 class Config:
     genome: str = "stage2"
-    duration: float = 60.0  # s on the compound course
+    duration: float = 90.0  # s on the compound course (long enough to cross it)
     push_force: float = 30.0  # N, forward, from 4.05 s to 4.8 s (the study's window)
     push_duration: float = 20.0  # s
     out: str = "out/analysis"

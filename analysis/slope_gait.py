@@ -1,6 +1,7 @@
 """Experiment 2 (the study's Figure 6): the stage-2 gait walking up and down 5-deg slopes.
 
-Hip flexor and extensor outputs and the modulated weights over time on +5 and -5 deg.
+Hip flexor and extensor outputs and the modulated weights over time on +5 and -5 deg (the
+hips', and the knees' where the genome puts receptors R3 and R4 on them).
 Writes OUT/slope_gait.png and OUT/slope_gait.json.
 """
 
@@ -14,7 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from nmcpg_drake.plots import save_figure  # noqa: E402
 from nmcpg_drake.experiments import load, outcome, script_main, walk, write_json  # noqa: E402
-from nmcpg_drake.model.network import HIP_R, ext, flex  # noqa: E402
+from nmcpg_drake.model.network import HIP_R, KNEE_R, ext, flex  # noqa: E402
 from nmcpg_drake.model.terrain import TerrainConfig  # noqa: E402
 
 
@@ -44,13 +45,19 @@ def run(*, config: Config) -> dict:
                                   f"{result.sim_time_s:.0f} s{', fell' if result.fell else ''}")
         axes[1, column].plot(t[keep], w[ext(HIP_R), keep], label="extensor weight")
         axes[1, column].plot(t[keep], w[flex(HIP_R), keep], label="flexor weight")
+        if genome_file.genome.receptor_site_34 == 1:  # R3, R4 on the knees
+            axes[1, column].plot(t[keep], w[ext(KNEE_R), keep], label="knee extensor weight")
+            axes[1, column].plot(t[keep], w[flex(KNEE_R), keep], label="knee flexor weight")
         axes[1, column].set_xlabel("time (s)")
         for ax in axes[:, column]:
             ax.legend(fontsize=7)
             ax.grid(alpha=0.3)
         summary["slopes"][f"{slope:+g}"] = outcome(result, built) | {
             "mean_extensor_weight": float(w[ext(HIP_R)].mean()),
-            "mean_flexor_weight": float(w[flex(HIP_R)].mean())}
+            "mean_flexor_weight": float(w[flex(HIP_R)].mean())} | ({
+                "mean_knee_extensor_weight": float(w[ext(KNEE_R)].mean()),
+                "mean_knee_flexor_weight": float(w[flex(KNEE_R)].mean())}
+                if genome_file.genome.receptor_site_34 == 1 else {})
     axes[0, 0].set_ylabel("neuron output")
     axes[1, 0].set_ylabel("external-input weight")
     save_figure(fig, out / "slope_gait.png")

@@ -13,7 +13,7 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 
 from .model.biped import waist_height_ratio
-from .model.network import HIPS, ext, flex
+from .model.network import HIPS, KNEES, ext, flex
 
 
 def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
@@ -184,15 +184,25 @@ def hip_weight_modulation(logs: dict, genome, *, settle_time: float = 5.0) -> di
       extensor or flexor weight differs from its default w_d (the genome's);
     * ``mean_hip_weights``: [extensor, flexor], each averaged over both hips and the same
       samples (w_d where no NM acts).
+
+    Where the genome puts receptors R3 and R4 on the knees (``receptor_site_34`` 1), the
+    same two for the knees' weights: ``knee_weight_modulated_share``, ``mean_knee_weights``.
     """
+    groups = [("hip", HIPS, (genome.wd_hip_ext, genome.wd_hip_flex))]
+    if genome.receptor_site_34 == 1:
+        groups.append(("knee", KNEES, (genome.wd_knee_ext, genome.wd_knee_flex)))
     t = logs["time"]
     keep = t >= settle_time
-    if not keep.any():
-        return {"hip_weight_modulated_share": None, "mean_hip_weights": None}
-    weights = logs["weights"][:, keep]
-    extensor = weights[[ext(j) for j in HIPS]]
-    flexor = weights[[flex(j) for j in HIPS]]
-    moved = (np.any(np.abs(extensor - genome.wd_hip_ext) > 1e-9, axis=0)
-             | np.any(np.abs(flexor - genome.wd_hip_flex) > 1e-9, axis=0))
-    return {"hip_weight_modulated_share": float(moved.mean()),
-            "mean_hip_weights": [float(extensor.mean()), float(flexor.mean())]}
+    summary = {}
+    for name, joints, (wd_ext, wd_flex) in groups:
+        if not keep.any():
+            summary |= {f"{name}_weight_modulated_share": None, f"mean_{name}_weights": None}
+            continue
+        weights = logs["weights"][:, keep]
+        extensor = weights[[ext(j) for j in joints]]
+        flexor = weights[[flex(j) for j in joints]]
+        moved = (np.any(np.abs(extensor - wd_ext) > 1e-9, axis=0)
+                 | np.any(np.abs(flexor - wd_flex) > 1e-9, axis=0))
+        summary |= {f"{name}_weight_modulated_share": float(moved.mean()),
+                    f"mean_{name}_weights": [float(extensor.mean()), float(flexor.mean())]}
+    return summary

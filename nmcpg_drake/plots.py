@@ -8,7 +8,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .model.network import HIP_L, HIP_R, ext, flex  # noqa: E402
+from .model.network import HIP_L, HIP_R, KNEE_L, ext, flex  # noqa: E402
 
 
 def save_figure(fig, path, *, dpi: int = 110) -> None:
@@ -19,8 +19,9 @@ def save_figure(fig, path, *, dpi: int = 110) -> None:
 
 
 def plot_walk(logs: dict, built, path, *, title: str = "") -> None:
-    """Hip angles, hip oscillator outputs, modulated hip weights, and the ground's slope
-    with the torso's pitch and the incline neuron's reading."""
+    """Hip angles, hip oscillator outputs, modulated hip weights (and the knees', where
+    they move), and the ground's slope with the torso's pitch and the incline neuron's
+    reading."""
     t = logs["time"]
     biped = built.biped
     q = logs["plant_state"][biped.joint_position_indices]
@@ -37,6 +38,9 @@ def plot_walk(logs: dict, built, path, *, title: str = "") -> None:
     w = logs["weights"]
     axes[2].plot(t, w[ext(HIP_L)], label="hip extensor w")
     axes[2].plot(t, w[flex(HIP_L)], label="hip flexor w")
+    if np.ptp(w[[ext(KNEE_L), flex(KNEE_L)]], axis=1).any():  # R3, R4 on the knees
+        axes[2].plot(t, w[ext(KNEE_L)], label="knee extensor w")
+        axes[2].plot(t, w[flex(KNEE_L)], label="knee flexor w")
     axes[2].set_ylabel("weight")
     axes[3].plot(t, np.degrees(built.terrain.slope_at(x)), label="ground slope under waist")
     axes[3].plot(t, np.degrees(logs["incline"][0]), label="torso pitch (incline sensor)")

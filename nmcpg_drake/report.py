@@ -83,14 +83,15 @@ CAPTIONS = {
     "0.5 s: look for the legs taking turns and the torso's lean.",
     "flat_gait_angles.png": "Joint angles over the stage-1 walk: a periodic gait repeats "
     "the same trace stride after stride; left and right hips run in antiphase.",
-    "slope_gait.png": "The stage-2 genome on each slope: distance, and the hips' mean "
-    "external-input weights. Neuromodulation shows as weights that differ between slopes; "
-    "flat lines mean the weights stayed at w_d.",
+    "slope_gait.png": "The stage-2 genome on each slope: distance, and the hips' "
+    "external-input weights (and the knees', where receptors R3 and R4 sit on them). "
+    "Neuromodulation shows as weights that differ between slopes; flat lines mean the "
+    "weights stayed at w_d.",
     "compound_snapshots.png": "Stick figures along the compound course (down, flat, up): "
     "look for where the robot falls, if it does, and on which stretch.",
     "compound_signals.png": "Signals on the compound course: the incline reading, the four "
-    "neuromodulator concentrations and the hip weights. Look for the weights moving where "
-    "the gradient changes.",
+    "neuromodulator concentrations and the hip weights (and the knees', where receptors R3 "
+    "and R4 sit on them). Look for the weights moving where the gradient changes.",
     "push_recovery.png": "Waist height and speed after a forward and a backward push: a "
     "recovered walk returns to its band before the push.",
     "knockout.png": "Each neuromodulator knocked out in turn: the distance on the compound "
@@ -224,7 +225,8 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
                     "acting).</p>" + _table(
                         starts, ["genome", "terrain", "initial_speed_mps", "distance_m", "fell",
                                  "fall_time_s", "steps_left", "steps_right", "alternation",
-                                 "hip_weight_modulated_share", "mean_hip_weights"]))
+                                 "hip_weight_modulated_share", "mean_hip_weights",
+                                 "knee_weight_modulated_share", "mean_knee_weights"]))
     flat = results["flat_gait"]
     sections.append("<h2>1. Stage-1 gait on flat ground</h2>"
                     f"<p>{flat['distance_m']:.2f} m, fell: {flat['fell']}</p>"
@@ -232,7 +234,8 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
     slope = results["slope_gait"]
     sections.append("<h2>2. Stage-2 gait on slopes</h2>" + _table(
         [{"slope": k, **v} for k, v in slope["slopes"].items()],
-        ["slope", "distance_m", "fell", "mean_extensor_weight", "mean_flexor_weight"])
+        ["slope", "distance_m", "fell", "mean_extensor_weight", "mean_flexor_weight",
+         "mean_knee_extensor_weight", "mean_knee_flexor_weight"])
         + "".join(_img(out / f) for f in slope["figures"]))
     course = results["compound_course"]
     replay = (f'<p><a href="{course["replay"]}">Meshcat replay of the compound course</a></p>'

@@ -62,13 +62,44 @@ def test_incline_reading_short(tmp_path):
 @pytest.mark.parametrize("name", ["flat_gait", "slope_gait", "compound_course", "knockout",
                                   "push_recovery", "robustness_maps", "incline_reading",
                                   "floquet_sensitivity", "modulation_reach", "gene_sweep",
-                                  "start_posture"])
+                                  "start_posture", "knee_receptors"])
 def test_bad_genome_exits_2(tmp_path, name):
     flag = "--genomes" if name in ("push_recovery", "robustness_maps") else "--genome"
     out = script(name, flag, tmp_path / "missing.json", "--out", tmp_path)
     assert out.returncode == 2
     assert "not found" in out.stderr and "Traceback" not in out.stderr
     assert len(out.stderr.strip().splitlines()) == 1
+
+
+def test_knee_receptors_walks_each_pair_as_the_genome_with_those_concentrations(tmp_path):
+    # Each grid pair is the genome with R3, R4 on the knees and those two concentrations:
+    # its trials are that genome's (the same runner, deterministic), and c_NM3 = c_NM4 = 0
+    # is the genome with no up-slope NM at all, wherever R3 and R4 sit.
+    from nmcpg_drake.evolve.evaluation import trial_runner
+    from nmcpg_drake.experiments import load, slope_terrain
+    from nmcpg_drake.trial import TrialConfig
+    out = script("knee_receptors", "--genome", "stage2", "--c3", "0,0.1", "--c4", "-0.1",
+                 "--speeds", "0.3", "--duration", "3", "--course-duration", "3",
+                 "--out", tmp_path)
+    assert out.returncode == 0, out.stderr
+    data = json.loads((tmp_path / "knee_receptors.json").read_text())
+    rows = {(r["c_nm3"], r["c_nm4"]): r for r in data["slopes"][0]["rows"]}
+    assert set(rows) == {(0.0, -0.1), (0.1, -0.1)} and data["course_length_m"] == 24.0
+    genome_file = load("stage2")
+    runner = trial_runner("neuromodulated", slope_terrain(5.0), genome_file.plant_config)
+    for (c3, c4), row in rows.items():
+        genome = genome_file.genome.replace(receptor_site_34=1, c_nm3=c3, c_nm4=c4)
+        result = runner.run(genome, TrialConfig(duration=3.0))
+        assert row["starts"][0]["distance_m"] == result.distance_m
+        assert not row["course"]["crossed"]  # 3 s is not 24 m
+    on_hips_off = runner.run(genome_file.genome.replace(receptor_site_34=0, c_nm3=0.0,
+                                                        c_nm4=0.0), TrialConfig(duration=3.0))
+    on_knees_off = runner.run(genome_file.genome.replace(receptor_site_34=1, c_nm3=0.0,
+                                                         c_nm4=0.0), TrialConfig(duration=3.0))
+    assert on_hips_off.distance_m == on_knees_off.distance_m
+    assert (tmp_path / "knee_receptors.png").exists()
+    out = script("knee_receptors", "--c3", "5", "--out", tmp_path)
+    assert out.returncode == 2 and "c_nm3 = 5.0 is out of range" in out.stderr
 
 
 def test_floquet_sensitivity_bad_gene_exits_2(tmp_path):

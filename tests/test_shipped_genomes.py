@@ -6,6 +6,8 @@ import numpy as np
 import pytest
 
 from nmcpg_drake.evolve.fitness import level_passed
+from nmcpg_drake.model.genome import load_genome_named
+from nmcpg_drake.model.network import HIP_L, KNEE_L, ext
 from nmcpg_drake.resources import genome_path
 from tests.test_cli import nmcpg
 
@@ -90,6 +92,39 @@ def test_stage2s_neuromodulation_acts_down_5_deg_and_its_knockout_is_a_fall():
                                           down["mean_hip_weights"])) >= 0.1
     knocked = _walk("stage2", "slope", "-5", "--knockout", "2")
     assert knocked["fell"] and knocked["sim_time_s"] < 30.0
+
+
+def _course(*extra):
+    out = nmcpg("simulate", "stage2", "--terrain", "compound", "--duration", "90", *extra,
+                "--json")
+    assert out.returncode == 0, out.stderr
+    return json.loads(out.stdout)
+
+
+def test_stage2_crosses_the_compound_course_its_weights_switching_with_the_gradient(tmp_path):
+    # Issue #22: the default course (6 m down 5 deg, 6 m flat, 12 m up 5 deg) without a fall
+    # from 0.30 m/s, its weights changing where the gradient changes: NM1, NM2 move the
+    # hips' weights down the slope, NM3, NM4 the knees' up it (R3, R4 on the knees:
+    # receptor_site_34 1), and on the flat stretch every weight is at w_d. Without NM3 it
+    # falls where the climb begins.
+    result = _course("--log", tmp_path / "course.npz")
+    assert not result["fell"] and result["distance_m"] >= 24.0
+    assert result["knee_weight_modulated_share"] >= 0.2
+    logs = np.load(tmp_path / "course.npz")
+    genome = load_genome_named("stage2").genome
+    ground = logs["ground_incline"][0]  # rad, what the NMs read: + down a slope, - up one
+    hips_moved = np.abs(logs["weights"][ext(HIP_L)] - genome.wd_hip_ext) > 1e-9
+    knees_moved = np.abs(logs["weights"][ext(KNEE_L)] - genome.wd_knee_ext) > 1e-9
+    for stretch, hips, knees in ((ground > 0.04, True, False),  # downhill
+                                 (np.abs(ground) <= 0.04, False, False),  # flat
+                                 (ground < -0.04, False, True)):  # uphill
+        assert stretch.sum() > 100  # samples (0.01 s apart) on each stretch
+        assert np.all(hips_moved[stretch] == hips) and np.all(knees_moved[stretch] == knees)
+    knocked = _course("--knockout", "3")
+    assert knocked["fell"] and 11.0 < knocked["distance_m"] < 24.0
+    # Its thresholds were chosen on the course from five starts: it crosses from two.
+    other_start = _course("--initial-speed", "0.325")
+    assert not other_start["fell"] and other_start["distance_m"] >= 24.0
 
 
 def test_stage2_graded_walks_up_2_deg_by_its_neuromodulation():

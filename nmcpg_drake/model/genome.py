@@ -2,7 +2,8 @@
 
 Every evolved parameter is a field of :class:`Genome` whose metadata gives its range, unit,
 and the evolution stage that evolves it (1: gait, 2: neuromodulation, "monolithic": the
-baseline's incline feedback). Genes are left/right symmetric: one gene serves both legs.
+baseline's incline feedback), or none (a design choice held by the genome and never evolved:
+``receptor_site_34``). Genes are left/right symmetric: one gene serves both legs.
 
 JSON file format (``GENOME_FORMAT``, version ``GENOME_VERSION``)::
 
@@ -15,7 +16,7 @@ JSON file format (``GENOME_FORMAT``, version ``GENOME_VERSION``)::
 
 Chromosome: each evolved gene is ``BITS_PER_GENE`` bits, Gray-coded, mapped linearly onto
 its range (``2**bits`` levels, both ends included); an integer gene (``INTEGER_GENES``:
-``signal``, ``incline_source``) takes each of its values as one level.
+``signal``, ``incline_source``, ``receptor_site_34``) takes each of its values as one level.
 """
 
 from __future__ import annotations
@@ -41,12 +42,13 @@ class GenomeError(ValueError):
 
 # Genes that take integer values only, every one of their range's (a chromosome codes each
 # value as one level).
-INTEGER_GENES = ("signal", "incline_source")
+INTEGER_GENES = ("signal", "incline_source", "receptor_site_34")
 
 
 def _gene(default, lo, hi, unit, stage, doc):
     """A gene's field; ``stage`` is the stage (1, 2, "monolithic") that evolves it, or a
-    tuple of them (the incline neuron's genes: both controllers read through it)."""
+    tuple of them (the incline neuron's genes: both controllers read through it), or ()
+    for a design choice that no stage evolves (``receptor_site_34``)."""
     stages = stage if isinstance(stage, tuple) else (stage,)
     return dataclasses.field(default=default, metadata=dict(
         range=(lo, hi), unit=unit, stage=stages, doc=doc))
@@ -112,6 +114,10 @@ class Genome:
     # study's), 1 the ground's incline under a still foot (systems/ground_incline.py).
     incline_source: int = _gene(0, 0, 1, "1", _SENSING,
                                 "incline neuron input: 0 torso, 1 ground")
+    # Where receptors R3 and R4 sit (ours, since 2026-12-17; network.receptor_matrix): 0 the
+    # hips' synapses, as R1 and R2 (the study's), 1 the knees'. A design choice that no stage
+    # evolves (adding it to stage 2 would change every stage-2 checkpoint's chromosome).
+    receptor_site_34: int = _gene(0, 0, 1, "1", (), "R3, R4 on: 0 the hips, 1 the knees")
     # The monolithic baseline (SPEC eqs 9-10).
     signal: int = _gene(0, -1, 1, "1", "monolithic", "incline feedback sign {-1, 0, 1}")
     w_e: float = _gene(0.0, 0.0, 20.0, "1/rad", "monolithic", "incline -> hip extensors")
@@ -144,7 +150,8 @@ GENES = tuple(dataclasses.fields(Genome))
 GENE_NAMES = tuple(f.name for f in GENES)
 # Genes added after files of this version were first written, with the value that keeps
 # such a file's genome as it was: a file without them reads these.
-ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0}
+ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
+               "receptor_site_34": 0}
 
 
 def stage_genes(stage) -> tuple[str, ...]:

@@ -16,6 +16,7 @@ NUM_OSCILLATORS = len(JOINTS)
 NUM_NEURONS = 2 * NUM_OSCILLATORS
 TORSO, HIP_L, HIP_R, KNEE_L, KNEE_R, ANKLE_L, ANKLE_R = range(NUM_OSCILLATORS)
 HIPS = (HIP_L, HIP_R)
+KNEES = (KNEE_L, KNEE_R)
 LEGS = ((HIP_L, KNEE_L, ANKLE_L), (HIP_R, KNEE_R, ANKLE_R))
 NEURON_NAMES = tuple(f"{joint}_{kind}" for joint in JOINTS for kind in ("ext", "flex"))
 
@@ -51,12 +52,27 @@ def _connectivity():
 
 CONNECTIVITY = _connectivity()
 
-# Receptors on the hips' external-input synapses (SPEC section 4): R1, R3 on the extensor's,
-# R2, R4 on the flexor's. RECEPTOR_MATRIX[i, k] = 1 where neuron i carries receptor k+1.
-RECEPTOR_MATRIX = np.zeros((NUM_NEURONS, 4))
-for _hip in HIPS:
-    RECEPTOR_MATRIX[ext(_hip), [0, 2]] = 1.0
-    RECEPTOR_MATRIX[flex(_hip), [1, 3]] = 1.0
+# Where receptors R3 and R4 sit (the genome's ``receptor_site_34``): 0 the hips, as R1 and
+# R2 always do (the study's, SPEC section 4), or 1 the knees (ours, since 2026-12-17).
+RECEPTOR_SITES_34 = (HIPS, KNEES)
+
+
+def receptor_matrix(site_34: int = 0) -> np.ndarray:
+    """The (N, 4) receptor layout: entry [i, k] is 1 where neuron i's external-input synapse
+    carries receptor k+1. R1 on each hip extensor's synapse, R2 on each hip flexor's; R3 on
+    the extensor's and R4 on the flexor's of the oscillators ``RECEPTOR_SITES_34[site_34]``."""
+    if site_34 not in range(len(RECEPTOR_SITES_34)):
+        raise ValueError(f"receptor_site_34 must be one of "
+                         f"{', '.join(map(str, range(len(RECEPTOR_SITES_34))))}, got {site_34!r}")
+    receptors = np.zeros((NUM_NEURONS, 4))
+    for hip in HIPS:
+        receptors[ext(hip), 0] = receptors[flex(hip), 1] = 1.0
+    for joint in RECEPTOR_SITES_34[site_34]:
+        receptors[ext(joint), 2] = receptors[flex(joint), 3] = 1.0
+    return receptors
+
+
+RECEPTOR_MATRIX = receptor_matrix(0)  # the study's layout: all four receptors on the hips
 
 
 def weight_matrix(values: dict[str, float], connectivity=CONNECTIVITY) -> np.ndarray:

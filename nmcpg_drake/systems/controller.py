@@ -15,7 +15,8 @@ from .hip_feedback import HipFeedbackParams
 from .incline_feedback import InclineFeedbackParams
 from .incline_neuron import InclineNeuronParams
 from .matsuoka import MatsuokaParams
-from ..model.network import CONNECTIVITY, HIP_L, HIP_R, ext, flex, per_neuron, weight_matrix
+from ..model.network import (CONNECTIVITY, HIP_L, HIP_R, ext, flex, per_neuron, receptor_matrix,
+                             weight_matrix)
 from .receptor_synapses import ReceptorParams
 
 EFFORT_LIMITS = np.array([30.0, 40.0, 40.0, 40.0, 40.0, 20.0, 20.0])  # N m, as the URDF
@@ -63,7 +64,8 @@ def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
             thresholds=(genome.theta_nm1, genome.theta_nm2, genome.theta_nm3, genome.theta_nm4),
             concentrations=(genome.c_nm1, genome.c_nm2, genome.c_nm3, genome.c_nm4),
             knockout=tuple(k in knockout for k in (1, 2, 3, 4))),
-        synapses=ReceptorParams(default_weights=default_weights),
+        synapses=ReceptorParams(default_weights=default_weights,
+                                receptors=receptor_matrix(genome.receptor_site_34)),
         actuator=ActuatorParams(gains=per_joint(genome, "p"), effort_limits=EFFORT_LIMITS,
                                 cocontraction=cocontraction),
         incline_feedback=InclineFeedbackParams(signal=genome.signal, w_e=genome.w_e,

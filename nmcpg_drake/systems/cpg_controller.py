@@ -31,7 +31,7 @@ from .incline_feedback import _incline_feedback
 from .incline_neuron import _incline_reading
 from .incline_sensor import pitch, state_pitch
 from .matsuoka import _rk4_advance
-from ..model.network import NUM_NEURONS, NUM_OSCILLATORS, RECEPTOR_MATRIX
+from ..model.network import NUM_NEURONS, NUM_OSCILLATORS
 from .receptor_synapses import _synapse_weights, synapse_weights
 
 _NO_NEUROMODULATORS = np.zeros(NUM_NMS)
@@ -74,7 +74,7 @@ def _kernel_args(params: ControllerParams) -> tuple:
         cpg, actuator = params.cpg, params.actuator
         args = ((float(params.hip_feedback.gain),) + params.incline_feedback.kernel_args
                 + params.diffuser.kernel_args
-                + (params.synapses.default_weights, RECEPTOR_MATRIX, cpg.weights,
+                + (params.synapses.default_weights, params.synapses.receptors, cpg.weights,
                    float(cpg.b), float(cpg.bias), float(cpg.tau_r), float(cpg.tau_a),
                    actuator.gains, actuator.effort_limits, actuator.cocontraction))
         object.__setattr__(params, "_kernel_args", args)

@@ -171,6 +171,10 @@ CASES = [
     # The neuron reading the ground incline: the ground sensor's state is in both too.
     ("neuromodulated", dict(kind="slope", slope_deg=-5.0),
      ACTIVE_NM | dict(incline_source=1, tau_incline=0.2), TrialConfig(duration=2.0)),
+    # R3 and R4 on the knees' synapses: the up-slope NMs act there in both controllers.
+    ("neuromodulated", dict(kind="slope", slope_deg=5.0),
+     ACTIVE_NM | dict(incline_source=1, receptor_site_34=1, theta_nm4=-0.04),
+     TrialConfig(duration=2.0)),
     # The baseline's fixed hip feedback reading the ground through the same neuron.
     ("monolithic", dict(kind="slope", slope_deg=-5.0),
      dict(signal=-1, w_e=8.0, w_f=3.0, incline_source=1, tau_incline=0.2),
@@ -197,6 +201,15 @@ def test_fused_equals_parts_bit_for_bit(controller, terrain, genes, trial, examp
     if genes.get("tau_incline"):  # the neuron's reading is not the incline
         assert np.all(parts.logs["incline_reading"] != parts.logs["incline"])
         assert math.isfinite(parts.distance_m)
-    if genes.get("incline_source") == 1:  # it reads the ground: -5 deg is +0.087 rad
+    if genes.get("incline_source") == 1:  # it reads the ground: -+5 deg is +-0.087 rad
         np.testing.assert_allclose(parts.logs["incline_reading"],
-                                   np.radians(5.0), atol=np.radians(0.5))
+                                   -np.radians(terrain["slope_deg"]), atol=np.radians(0.5))
+    if genes.get("receptor_site_34") == 1:  # up the slope NM3 and NM4 move the knees' weights
+        weights, c = parts.logs["weights"].T, parts.logs["concentrations"].T  # (time, value)
+        g = genome
+        for neuron, w_d, nm in ((2, g.wd_hip_ext, 0), (4, g.wd_hip_ext, 0),
+                                (3, g.wd_hip_flex, 1), (5, g.wd_hip_flex, 1),
+                                (6, g.wd_knee_ext, 2), (8, g.wd_knee_ext, 2),
+                                (7, g.wd_knee_flex, 3), (9, g.wd_knee_flex, 3)):
+            np.testing.assert_allclose(weights[:, neuron], w_d + c[:, nm], atol=1e-12)
+        assert np.all(c[len(c) // 2:, 2:] == [genes["c_nm3"], genes["c_nm4"]])
