@@ -24,7 +24,8 @@ import numpy as np  # noqa: E402
 
 from nmcpg_drake.evolve.evaluation import trial_runner  # noqa: E402
 from nmcpg_drake.evolve.fitness import MAX_START_SPEED, level_passed  # noqa: E402
-from nmcpg_drake.experiments import load, script_main, slope_terrain, write_results  # noqa: E402
+from nmcpg_drake.experiments import (load, parse_speeds, script_main, slope_terrain,  # noqa: E402
+                                     walk_from_starts, write_results)
 from nmcpg_drake.model.terrain import TerrainConfig  # noqa: E402
 from nmcpg_drake.parsing import parse_floats  # noqa: E402
 from nmcpg_drake.trial import TrialConfig  # noqa: E402
@@ -47,10 +48,10 @@ class Config:
 def run(*, config: Config) -> dict:
     c3s = parse_floats(config.c3, flag="--c3", unit="concentrations")
     c4s = parse_floats(config.c4, flag="--c4", unit="concentrations")
-    speeds = parse_floats(config.speeds, flag="--speeds", unit="m/s")
-    if not speeds or not all(0 <= v <= MAX_START_SPEED for v in speeds + [config.course_speed]):
-        raise ValueError(f"--speeds and --course-speed take start speeds in "
-                         f"[0, {MAX_START_SPEED:g}] m/s")
+    speeds = parse_speeds(config.speeds)
+    if not 0 <= config.course_speed <= MAX_START_SPEED:
+        raise ValueError(f"--course-speed takes a start speed in [0, {MAX_START_SPEED:g}] m/s, "
+                         f"got {config.course_speed}")
     if not (config.duration > 0 and config.course_duration > 0):
         raise ValueError("--duration and --course-duration must be > 0 s")
     genome_file = load(config.genome)
@@ -66,12 +67,7 @@ def run(*, config: Config) -> dict:
     for i, c3 in enumerate(c3s):
         for j, c4 in enumerate(c4s):
             genome = genomes[(c3, c4)]
-            starts = []
-            for speed in speeds:
-                result = slope_runner.run(genome, TrialConfig(duration=config.duration,
-                                                              forward_velocity=speed))
-                starts.append({"speed": speed, "distance_m": result.distance_m,
-                               "fell": result.fell, "time_s": result.sim_time_s})
+            starts = walk_from_starts(slope_runner, genome, speeds, duration=config.duration)
             result = course_runner.run(genome, TrialConfig(duration=config.course_duration,
                                                            forward_velocity=config.course_speed))
             crossed = not result.fell and result.distance_m >= course_length

@@ -33,12 +33,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from nmcpg_drake.evolve.evaluation import trial_runner  # noqa: E402
-from nmcpg_drake.evolve.fitness import MAX_START_SPEED, level_passed  # noqa: E402
-from nmcpg_drake.experiments import (load, parse_slopes, script_main, slope_terrain,  # noqa: E402
-                                     write_results)
+from nmcpg_drake.evolve.fitness import level_passed  # noqa: E402
+from nmcpg_drake.experiments import (load, parse_slopes, parse_speeds, script_main,  # noqa: E402
+                                     slope_terrain, walk_from_starts, write_results)
 from nmcpg_drake.model.genome import gene_range  # noqa: E402
 from nmcpg_drake.parsing import parse_floats  # noqa: E402
-from nmcpg_drake.trial import TrialConfig  # noqa: E402
 
 C_MIN, C_MAX = gene_range("c_nm1")  # 1, the NM concentrations' range (all four alike)
 
@@ -79,10 +78,7 @@ def run(*, config: Config) -> dict:
     if not config.duration > 0:
         raise ValueError(f"--duration must be > 0 s, got {config.duration}")
     slopes = parse_slopes(config.slopes)
-    speeds = parse_floats(config.speeds, flag="--speeds", unit="m/s")
-    if not speeds or not all(0 <= v <= MAX_START_SPEED for v in speeds):
-        raise ValueError(f"--speeds takes start speeds in [0, {MAX_START_SPEED:g}] m/s, got "
-                         f"{config.speeds!r}")
+    speeds = parse_speeds(config.speeds)
     centre = (None, None)
     if config.centre:
         centre = parse_floats(config.centre, flag="--centre", unit="weights EXT,FLEX")
@@ -109,14 +105,9 @@ def run(*, config: Config) -> dict:
         rows = []
         for i, w_ext in enumerate(ext_levels):
             for j, w_flex in enumerate(flex_levels):
-                starts = []
-                for speed in speeds:
-                    result = runner.run(genome, TrialConfig(
-                        duration=config.duration, hip_default_weights=[w_ext, w_flex],
-                        knockout=[1, 2, 3, 4], forward_velocity=speed))
-                    starts.append({"speed": speed, "distance_m": result.distance_m,
-                                   "fell": result.fell, "failed": result.failed,
-                                   "time_s": result.sim_time_s})
+                starts = walk_from_starts(runner, genome, speeds, duration=config.duration,
+                                          hip_default_weights=[w_ext, w_flex],
+                                          knockout=[1, 2, 3, 4])
                 worst = min(starts, key=lambda r: (r["time_s"], r["distance_m"]))
                 time_walked[i, j] = worst["time_s"]
                 rows.append({"w_ext": float(w_ext), "w_flex": float(w_flex),

@@ -63,6 +63,29 @@ def parse_slopes(text: str) -> list[float]:
     return parse_floats(text, flag="--slopes", unit="degrees")
 
 
+def parse_speeds(text: str) -> list[float]:
+    """A ``--speeds`` value: comma-separated start speeds (m/s), each in [0, the fitness's
+    ``MAX_START_SPEED``]."""
+    from .evolve.fitness import MAX_START_SPEED
+    speeds = parse_floats(text, flag="--speeds", unit="m/s")
+    if not speeds or not all(0 <= v <= MAX_START_SPEED for v in speeds):
+        raise ValueError(f"--speeds takes start speeds in [0, {MAX_START_SPEED:g}] m/s, got "
+                         f"{text!r}")
+    return speeds
+
+
+def walk_from_starts(runner, genome, speeds, **trial) -> list[dict]:
+    """One unlogged trial of ``genome`` on ``runner`` (a ``TrialRunner``) from each start
+    speed, the other ``TrialConfig`` fields ``trial``: per start its speed, distance_m,
+    fell, failed and time_s (the simulated time)."""
+    starts = []
+    for speed in speeds:
+        result = runner.run(genome, TrialConfig(forward_velocity=speed, **trial))
+        starts.append({"speed": speed, "distance_m": result.distance_m, "fell": result.fell,
+                       "failed": result.failed, "time_s": result.sim_time_s})
+    return starts
+
+
 def write_json(path, data) -> None:
     atomic_write_text(path, json.dumps(data, indent=2, default=float) + "\n")
 

@@ -191,14 +191,13 @@ def hip_weight_modulation(logs: dict, genome, *, settle_time: float = 5.0) -> di
     groups = [("hip", HIPS, (genome.wd_hip_ext, genome.wd_hip_flex))]
     if genome.receptor_site_34 == 1:
         groups.append(("knee", KNEES, (genome.wd_knee_ext, genome.wd_knee_flex)))
-    t = logs["time"]
-    keep = t >= settle_time
+    keep = logs["time"] >= settle_time
+    if not keep.any():
+        return {key: None for name, _, _ in groups
+                for key in (f"{name}_weight_modulated_share", f"mean_{name}_weights")}
+    weights = logs["weights"][:, keep]
     summary = {}
     for name, joints, (wd_ext, wd_flex) in groups:
-        if not keep.any():
-            summary |= {f"{name}_weight_modulated_share": None, f"mean_{name}_weights": None}
-            continue
-        weights = logs["weights"][:, keep]
         extensor = weights[[ext(j) for j in joints]]
         flexor = weights[[flex(j) for j in joints]]
         moved = (np.any(np.abs(extensor - wd_ext) > 1e-9, axis=0)
