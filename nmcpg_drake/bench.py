@@ -35,7 +35,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import TrajectorySource
 from pydrake.trajectories import PiecewisePolynomial
 
-from .model.biped import REFERENCE_PLANT, PlantConfig, add_biped
+from .model.biped import PREVIOUS_PLANT, REFERENCE_PLANT, PlantConfig, add_biped
 from .builder import ControllerConfig, CpgBipedDiagram
 from .evolve.evaluation import FitnessTask, LocalEvaluator
 from .evolve.fitness import FitnessConfig, Scenario
@@ -186,12 +186,14 @@ def per_system_breakdown(runner, genome, duration) -> dict:
 def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulated",
         progress=print) -> dict:
     chosen, reference = PlantConfig(), REFERENCE_PLANT
+    labelled = (("reference", reference), ("previous", PREVIOUS_PLANT), ("chosen", chosen))
     out = {"genome_controller": controller, "duration_s": config.duration,
            "repeats": config.repeats, "chosen_numerics": chosen.numerics(),
-           "reference_numerics": reference.numerics()}
+           "reference_numerics": reference.numerics(),
+           "previous_numerics": PREVIOUS_PLANT.numerics()}
     log_period = ControllerConfig().control_period
     simulations, built_by, logged_by, trial_by, bare_x_by = {}, {}, {}, {}, {}
-    for label, plant in (("reference", reference), ("chosen", chosen)):
+    for label, plant in labelled:
         progress(f"closed loop on the {label} numerics, logging torques ...")
         built, _, logged = _closed_loop(genome, controller, duration=config.duration,
                                         plant=plant, log_period=log_period)
@@ -208,16 +210,22 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
     _, parts_runner, parts = _closed_loop(genome, controller, duration=config.duration,
                                           plant=chosen, log_period=0.0, fused=False)
     simulations["parts_chosen"] = _closed(parts_runner, genome, config.duration)
-    progress("bare plants and closed loops, both numerics, side by side ...")
+    progress("bare plants and closed loops, every numerics, side by side ...")
     # The log's last sample holds the last torque known for the whole of its period.
-    replay_duration = min(float(logged_by[k].logs["time"][-1]) for k in ("reference", "chosen"))
+    replay_duration = min(float(logged_by[k].logs["time"][-1]) for k, _ in labelled)
     per_second = paired_step_costs(simulations, duration=replay_duration,
                                    repeats=config.repeats)  # us per simulated second
     out["plant_speedup_vs_reference"] = (per_second["bare_reference"]
                                          / per_second["bare_chosen"])
     out["trial_speedup_vs_reference"] = (per_second["fused_reference"]
                                          / per_second["fused_chosen"])
-    for label, plant in (("reference", reference), ("chosen", chosen)):
+    # The chosen numerics' cost per simulated second against the previous ones' (> 1: the
+    # chosen are cheaper), the bare plant and the closed loop.
+    out["plant_speedup_vs_previous"] = per_second["bare_previous"] / per_second["bare_chosen"]
+    out["trial_speedup_vs_previous"] = (per_second["fused_previous"]
+                                        / per_second["fused_chosen"])
+    out["us_per_simulated_s"] = {key: value for key, value in per_second.items()}
+    for label, plant in labelled:
         steps = 1.0 / plant.time_step  # plant steps per simulated second
         logged = logged_by[label]
         out[label] = {

@@ -117,6 +117,10 @@ class CpgBipedDiagram:
         # ground incline: a genome with incline_source 1 is then refused).
         self._foot_maps = (foot_pitch_maps(plant, biped.feet) if biped.base == "planar"
                            else None)
+        # The thighs' pitch maps (planar base), for the hip feedback's frame 1.
+        self._thigh_maps = (np.array([planar_pitch_map(plant, plant.GetBodyByName(name))
+                                      for name in ("left_thigh", "right_thigh")])
+                            if biped.base == "planar" else None)
         params = self.params_for(genome)
         if cc.fused:
             if not cc.discrete or cc.use_cocontraction:
@@ -159,7 +163,8 @@ class CpgBipedDiagram:
         hip_feedback = add("hip_feedback", HipFeedback(
             params=params.hip_feedback,
             num_plant_states=plant.num_multibody_states(),
-            hip_position_indices=biped.joint_position_indices[[HIP_L, HIP_R]]))
+            hip_position_indices=biped.joint_position_indices[[HIP_L, HIP_R]],
+            thigh_pitch_maps=self._thigh_maps))
         incline = add("incline_sensor", InclineSensor(
             body_index=int(plant.GetBodyByName(cc.incline_body).index()),
             pitch_map=self._pitch_map()))
@@ -233,7 +238,8 @@ class CpgBipedDiagram:
             initial_state=INITIAL_CPG_STATE, num_plant_states=plant.num_multibody_states(),
             hip_position_indices=biped.joint_position_indices[[HIP_L, HIP_R]],
             incline_body_index=int(plant.GetBodyByName(cc.incline_body).index()),
-            pitch_map=self._pitch_map(), foot_maps=self._foot_maps))
+            pitch_map=self._pitch_map(), foot_maps=self._foot_maps,
+            thigh_pitch_maps=self._thigh_maps))
         builder.Connect(plant.get_state_output_port(), controller.get_plant_state_input_port())
         if controller.get_body_poses_input_port() is not None:
             builder.Connect(plant.get_body_poses_output_port(),
@@ -291,6 +297,9 @@ class CpgBipedDiagram:
                                  hip_default_weights=hip_default_weights)
         if params.incline_neuron.source == 1 and self._foot_maps is None:
             raise ValueError("incline_source 1 (the ground incline) needs the planar base")
+        if params.hip_feedback.frame == 1 and self._thigh_maps is None:
+            raise ValueError("hip_feedback_frame 1 (the thigh to the vertical) needs the "
+                             "planar base")
         if self.controller_config.fused:
             controller = self.systems["controller"]
             controller.set_params(controller.GetMyMutableContextFromRoot(context), params)

@@ -660,6 +660,87 @@ def _add_analyze(sub):
     lc.add_argument("--figures", metavar="DIR", type=_output_dir, help="write the figures here")
     lc.add_argument("--json", action="store_true")
     lc.set_defaults(func=_analyze_limit_cycle)
+    cv = kinds.add_parser("convergence", help="the walk at the plant step h, h/2, h/4, h/8",
+                          description="Walk the genome at its plant step h and at h/2, h/4 "
+                                      "and h/8, with each contact approximation that "
+                                      "converges, on its own numerics and on the chosen "
+                                      "ones; report each cell and whether the walk converges "
+                                      "(the same outcome at h, h/2, h/4, distances within "
+                                      "10 % of the h/4 one).")
+    cv.add_argument("genome", help="genome file or shipped name")
+    cv.add_argument("--slopes", default="0,5,-5",
+                    help="comma-separated slopes, deg, uphill + (0: flat; default 0,5,-5)")
+    cv.add_argument("--approximations", default="similar,sap",
+                    help="comma-separated contact approximations (default similar,sap; the "
+                         "genome's own is added on its own numerics)")
+    cv.add_argument("--numerics", default="own,chosen",
+                    help="own (the genome file's record), chosen (today's defaults), or both")
+    cv.add_argument("--duration", type=_duration, default=30.0, help="s per trial")
+    cv.add_argument("--figure", metavar="FILE.png", type=_output_file,
+                    help="write the distance-against-step figure here")
+    cv.add_argument("--json", action="store_true")
+    cv.set_defaults(func=_analyze_convergence)
+
+
+def _analyze_convergence(args):
+    from . import convergence
+    from .experiments import parse_slopes
+    genome_file = resolve_genome(args.genome)
+    try:
+        config = convergence.ConvergenceConfig(
+            slopes=parse_slopes(args.slopes),
+            approximations=[a.strip() for a in args.approximations.split(",") if a.strip()],
+            numerics=[n.strip() for n in args.numerics.split(",") if n.strip()],
+            duration=args.duration)
+        config.validate()
+    except ValueError as e:
+        raise UsageError(str(e)) from None
+    result = convergence.run(genome_file, config=config, progress=None if args.json else (
+        lambda m: print(m, file=sys.stderr)))
+    result["genome"] = str(args.genome)
+    if args.figure:
+        convergence.plot(result, args.figure)
+        result["figure"] = args.figure
+    if args.json:
+        print(json.dumps(result))
+        return
+    print(convergence.table(result))
+    if args.figure:
+        print(f"wrote {args.figure}")
+
+
+# --------------------------------------------------------------------- robustness
+def _add_robustness(sub):
+    p = sub.add_parser("robustness", help="the robustness suite: share of its cells walked",
+                       description="Walk the genome through a fixed suite of conditions "
+                                   "evolution never saw, in named families (start speeds, "
+                                   "plant step, contact approximation, friction, masses, "
+                                   "slopes -5..+5 deg, the compound course from five starts, "
+                                   "pushes), on its own numerics; report each family's share "
+                                   "walked, the overall share and the cells that fell.")
+    p.add_argument("genome", help="genome file or shipped name")
+    p.add_argument("--quick", action="store_true",
+                   help="the first and last cell of each family only")
+    p.add_argument("--workers", type=_count(1, 256), default=2, help="processes (default 2)")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=_robustness)
+
+
+def _robustness(args):
+    from . import robustness
+    genome_file = resolve_genome(args.genome)
+    result = robustness.run(genome_file, config=robustness.RobustnessConfig(
+        quick=args.quick, workers=args.workers), progress=None if args.json else (
+        lambda m: print(m, file=sys.stderr)))
+    result["genome"] = str(args.genome)
+    if args.json:
+        print(json.dumps(result, default=float))
+        return
+    print(robustness.table(result))
+    for row in result["fell"]:
+        status = (f"fell at {row['fall_time_s']:.1f} s" if row["fell"] else
+                  "failed" if row["failed"] else f"{row['distance_m']:.2f} m only")
+        print(f"  {row['family']}: {robustness.describe(row)}: {status}")
 
 
 def _analyze_limit_cycle(args):
@@ -745,6 +826,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_plot_history(sub)
     _add_bench(sub)
     _add_analyze(sub)
+    _add_robustness(sub)
     _add_report(sub)
     return parser
 

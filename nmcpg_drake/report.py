@@ -143,6 +143,22 @@ def start_table(*, duration: float) -> list:
     return rows
 
 
+ROBUSTNESS_GENOMES = ("stage1", "stage2")
+
+
+def robustness_table(*, quick: bool) -> dict:
+    """The robustness suite (``robustness.py``) on each of ROBUSTNESS_GENOMES: its shares
+    and the cells that fell."""
+    from .experiments import shipped
+    from .robustness import RobustnessConfig, run
+    out = {}
+    for name in ROBUSTNESS_GENOMES:
+        result = run(shipped(name), config=RobustnessConfig(quick=quick))
+        out[name] = {k: result[k] for k in ("overall_share", "family_shares", "cells", "fell",
+                                            "quick")}
+    return out
+
+
 def _img(path: Path) -> str:
     data = base64.b64encode(path.read_bytes()).decode()
     caption = CAPTIONS.get(path.name, path.name)
@@ -202,6 +218,10 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
     start = time.perf_counter()
     starts = start_table(duration=4.0 if quick else 30.0)
     timings["start_table"] = time.perf_counter() - start
+    progress("report: robustness suite ...")
+    start = time.perf_counter()
+    results["robustness"] = robustness_table(quick=quick)
+    timings["robustness"] = time.perf_counter() - start
     groups = comparison_groups()
     if groups:
         plot_histories(groups, out / "comparison.png", title="neuromodulated vs monolithic")
@@ -227,6 +247,16 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
                                  "fall_time_s", "steps_left", "steps_right", "alternation",
                                  "hip_weight_modulated_share", "mean_hip_weights",
                                  "knee_weight_modulated_share", "mean_knee_weights"]))
+    robust_rows = [{"genome": name, "family": family, "share_walked": share}
+                   for name, r in results["robustness"].items()
+                   for family, share in list(r["family_shares"].items())
+                   + [("overall", r["overall_share"])]]
+    sections.append("<h2>Robustness suite</h2><p><code>nmcpg robustness GENOME</code>: "
+                    "the share of each family's cells walked (30 s without a fall and at "
+                    "least 3 m; the compound course 90 s), on the genome's own numerics"
+                    + (" (the quick suite: each family's first and last cell)" if quick
+                       else "") + ".</p>"
+                    + _table(robust_rows, ["genome", "family", "share_walked"]))
     flat = results["flat_gait"]
     sections.append("<h2>1. Stage-1 gait on flat ground</h2>"
                     f"<p>{flat['distance_m']:.2f} m, fell: {flat['fell']}</p>"

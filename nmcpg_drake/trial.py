@@ -43,6 +43,7 @@ class TrialConfig:
     forward_velocity: float = 0.3  # m/s, initial speed of the whole robot along the ground
     push: PushConfig | None = None
     knockout: list[int] = dataclasses.field(default_factory=list)  # NMs (1-4) removed
+    mass_scale: float = 1.0  # 1, [0.5, 2]: every link's mass times this (robustness)
     hip_default_weights: list[float] = dataclasses.field(default_factory=list)  # 1, [] or
     #   [ext, flex]: both hips' default external-input weights w_d instead of the genome's
     #   (any finite value: the weights the receptors can reach; analysis only)
@@ -60,6 +61,8 @@ class TrialConfig:
             raise ValueError("fall_height_ratio must be in (0, 1)")
         if not 0 <= self.fall_pitch <= math.pi / 2:
             raise ValueError(f"fall_pitch must be in [0, pi/2] rad, got {self.fall_pitch}")
+        if not (math.isfinite(self.mass_scale) and 0.5 <= self.mass_scale <= 2):
+            raise ValueError(f"mass_scale must be in [0.5, 2], got {self.mass_scale}")
         if self.push is not None and not 0 <= self.push.start < self.push.end:
             raise ValueError(f"push window must satisfy 0 <= start < end, got "
                              f"[{self.push.start}, {self.push.end}]")
@@ -132,6 +135,11 @@ class TrialRunner:
         built.set_genome(context, genome, knockout=config.knockout,
                          hip_default_weights=config.hip_default_weights or None)
         slope = float(built.terrain.slope_at(0.0))
+        if config.mass_scale != 1.0:
+            plant = built.biped.plant
+            plant_context = plant.GetMyMutableContextFromRoot(context)
+            for body in built.biped.bodies:
+                body.SetMass(plant_context, body.default_mass() * config.mass_scale)
         built.biped.set_pose(context, joint_angles=initial_joint_angles(config, slope),
                              forward_velocity=config.forward_velocity)
         built.push_port.FixValue(context, self._push_value(0.0))

@@ -261,7 +261,16 @@ def test_bench_json(tmp_path):
     assert result["reference_numerics"] == REFERENCE_PLANT.numerics()
     assert result["bare_plant_real_time_factor"] == pytest.approx(
         chosen.time_step / (result["bare_plant_us_per_step"] * 1e-6))
-    for label in ("reference", "chosen"):  # each replay ends where its closed loop ended
+    from nmcpg_drake.model.biped import PREVIOUS_PLANT
+    assert result["previous_numerics"] == PREVIOUS_PLANT.numerics()
+    # The chosen numerics' cost per simulated second against the previous ones', side by
+    # side in the same run.
+    costs = result["us_per_simulated_s"]
+    assert result["plant_speedup_vs_previous"] == pytest.approx(
+        costs["bare_previous"] / costs["bare_chosen"])
+    assert result["trial_speedup_vs_previous"] == pytest.approx(
+        costs["fused_previous"] / costs["fused_chosen"])
+    for label in ("reference", "previous", "chosen"):  # each replay ends where its loop did
         row = result[label]
         assert row["bare_plant_replay_x_m"] == pytest.approx(row["closed_loop_x_m"], abs=1e-6)
     assert result["plant_speedup_vs_reference"] == pytest.approx(

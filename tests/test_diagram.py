@@ -182,9 +182,10 @@ def test_failed_simulation_is_a_failure_not_a_distance(genome_file, reason):
     root = REPO
     path = root / genome_file
     genome = load_genome_named(str(path) if path.exists() else genome_file).genome
-    built = CpgBipedDiagram(plant_config=PlantConfig(time_step=0.004,
-                                                     contact_approximation="tamsi",
-                                                     sole_contacts="corners"),
+    # On the legacy contact (a record without named contact), where TAMSI fails so.
+    built = CpgBipedDiagram(plant_config=PlantConfig.from_numerics(
+                                {"plant_time_step_s": 0.004, "contact_approximation": "tamsi",
+                                 "sole_contacts": "corners"}),
                             controller_config=ControllerConfig(log_period=0.0))
     result = TrialRunner(built).run(genome, TrialConfig(duration=5.0))
     assert result.failed and reason in result.failure_reason

@@ -32,6 +32,8 @@ class FitnessTask:
     fitness: FitnessConfig  # the score and aggregate (its scenarios are resolved below)
     scenarios: tuple  # the Scenarios walked, in order (FitnessConfig.generation_scenarios)
     torso_axis: str = "lateral"  # the plant's torso joint axis (biped.TORSO_AXES)
+    numerics: tuple = ()  # the plant's numerics record, as (key, value) pairs
+    #                       (PlantConfig.numerics()); (): the defaults with torso_axis
     only: tuple = ()  # walk just these scenarios (indices) and return their trials
     #                   (racing.py); (): all, and the fitness
 
@@ -101,16 +103,15 @@ def _walk(task: FitnessTask, scenario: Scenario) -> dict:
     terrain and the scenario's fields, or, where running it raised (one bad individual
     never stops a run), a failed trial with the reason."""
     from ..model.biped import PlantConfig
-    from ..trial import PushConfig
     terrain = scenario.terrain()
     label = dict(scenario.label(), terrain=(
         terrain.kind if scenario.segments else f"{terrain.kind} {terrain.slope_deg:+g}"))
     try:
-        runner = trial_runner(task.controller, terrain, PlantConfig(torso_axis=task.torso_axis))
-        push = PushConfig(force=scenario.push_force) if scenario.push_force else None
-        result = runner.run(Genome(**task.genome), TrialConfig(
-            duration=task.duration,
-            forward_velocity=scenario.speed, step_angle=scenario.step_angle, push=push))
+        base = (PlantConfig.from_numerics(dict(task.numerics)) if task.numerics
+                else PlantConfig(torso_axis=task.torso_axis))
+        plant = scenario.plant(base)
+        runner = trial_runner(task.controller, terrain, plant)
+        result = runner.run(Genome(**task.genome), scenario.trial(task.duration))
     except Exception as e:
         return dict(label, failed=True, failure_reason=f"{type(e).__name__}: {e}")
     return dict(result.summary(), **label)

@@ -86,6 +86,9 @@ class EvolutionConfig:
     torso_axis: str = "lateral"  # the plant's torso joint axis, biped.TORSO_AXES: "lateral"
     #                 (ours: it pitches in the sagittal plane) or "forward" (the study's:
     #                 it rolls, out of the plane)
+    design: dict[str, int] = dataclasses.field(default_factory=dict)  # genome fields that
+    #                 no stage evolves, held by every individual (genome.design_choices:
+    #                 receptor_site_34, hip_feedback_frame); {}: their defaults
 
     def validate(self) -> None:
         if self.stage not in STAGES:
@@ -112,6 +115,15 @@ class EvolutionConfig:
             if not self.evolve_base:
                 raise ValueError("base_mutation_rate applies with evolve_base only")
         self.fitness.validate()
+        from ..model.genome import design_choices
+        for name, value in self.design.items():
+            if name not in design_choices():
+                raise ValueError(f"design takes the genome's design choices ("
+                                 f"{', '.join(design_choices())}), got {name!r}")
+            lo, hi = design_choices()[name]
+            if value not in range(int(lo), int(hi) + 1):
+                raise ValueError(f"design {name} must be an integer in [{lo:g}, {hi:g}], got "
+                                 f"{value!r}")
         from ..model.biped import TORSO_AXES
         if self.torso_axis not in TORSO_AXES:
             raise ValueError(f"unknown torso_axis {self.torso_axis!r}; choose one of "
@@ -169,7 +181,8 @@ class Evolution:
 
     # ------------------------------------------------------------------ genomes
     def genome(self, bits) -> Genome:
-        return decode(bits, self.names, base=Genome(), bits=self.config.bits)
+        return decode(bits, self.names, base=Genome(**self.config.design),
+                      bits=self.config.bits)
 
     def _initial_population(self, rng) -> np.ndarray:
         n, cfg = self.config.population, self.config

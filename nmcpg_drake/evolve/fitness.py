@@ -36,6 +36,7 @@ MAX_SLOPE_DEG = 30.0  # deg, the steepest scenario
 MAX_START_SPEED = 2.0  # m/s
 STUDY_SLOPE_DEG = 5.0  # deg, the study's stage-2 slopes
 _DRAW_STREAM = 0x5CE7A  # the draw's own random stream, apart from the GA's
+_PHYSICS_DRAWS = ("friction", "mass_scale", "push_force")
 
 
 @dataclasses.dataclass(kw_only=True)
@@ -48,8 +49,14 @@ class Scenario:
     #                 +), each [length, angle]; []: the uniform slope slope_deg
     speed: float = 0.3  # m/s, [0, 2], the start's forward speed (TrialConfig's default)
     step_angle: float = 0.2  # rad, (0, 0.5], the start's hip split (TrialConfig's default)
-    push_force: float = 0.0  # N, [-500, 500], on the waist, + forward, over PushConfig's
-    #                          window (4.05-4.8 s); 0: no push
+    push_force: float = 0.0  # N, [-500, 500], on the waist, + forward, over push_window
+    #                          (PushConfig's, 4.05-4.8 s, by default); 0: no push
+    push_window: list[float] = dataclasses.field(default_factory=list)  # s, [start, end];
+    #                          []: PushConfig's
+    friction: float = 1.0  # 1, (0, 3], the terrain's Coulomb friction
+    mass_scale: float = 1.0  # 1, [0.5, 2], every link's mass times this
+    step_scale: float = 1.0  # 1, (0, 1], the plant step times this (1: the run's own)
+    contact_approximation: str = ""  # Drake's, biped.CONTACT_APPROXIMATIONS; "": the run's
 
     def validate(self) -> None:
         checks = (("slope_deg", -MAX_SLOPE_DEG, MAX_SLOPE_DEG, "deg"),
@@ -60,6 +67,21 @@ class Scenario:
             if not (math.isfinite(value) and lo <= value <= hi):
                 raise ValueError(f"scenario {name} must be in [{lo:g}, {hi:g}] {unit}, got "
                                  f"{value}")
+        if not (math.isfinite(self.friction) and 0 < self.friction <= 3):
+            raise ValueError(f"scenario friction must be in (0, 3], got {self.friction}")
+        if not (math.isfinite(self.mass_scale) and 0.5 <= self.mass_scale <= 2):
+            raise ValueError(f"scenario mass_scale must be in [0.5, 2], got {self.mass_scale}")
+        if not (math.isfinite(self.step_scale) and 0 < self.step_scale <= 1):
+            raise ValueError(f"scenario step_scale must be in (0, 1], got {self.step_scale}")
+        from ..model.biped import CONTACT_APPROXIMATIONS
+        if self.contact_approximation not in ("",) + CONTACT_APPROXIMATIONS:
+            raise ValueError(f"unknown scenario contact_approximation "
+                             f"{self.contact_approximation!r}; choose one of "
+                             f"{', '.join(CONTACT_APPROXIMATIONS)} (or '': the run's)")
+        if self.push_window and not (len(self.push_window) == 2
+                                     and 0 <= self.push_window[0] < self.push_window[1]):
+            raise ValueError(f"scenario push_window must be [start, end] with 0 <= start < "
+                             f"end s, got {list(self.push_window)}")
         if not (math.isfinite(self.step_angle) and 0 < self.step_angle <= 0.5):
             raise ValueError(f"scenario step_angle must be in (0, 0.5] rad, got "
                              f"{self.step_angle}")
@@ -74,15 +96,43 @@ class Scenario:
 
     def terrain(self) -> TerrainConfig:
         if self.segments:
-            return TerrainConfig(kind="compound", segments=[
+            terrain = TerrainConfig(kind="compound", segments=[
                 (float(length), float(angle)) for length, angle in self.segments])
-        return slope_terrain(float(self.slope_deg))
+        else:
+            terrain = slope_terrain(float(self.slope_deg))
+        terrain.friction = float(self.friction)
+        return terrain
+
+    def plant(self, base):
+        """The plant numerics of this scenario's trial: ``base`` (a ``PlantConfig``) with
+        its step scaled and its contact approximation replaced where the scenario says."""
+        changes = {}
+        if self.step_scale != 1.0:
+            changes["time_step"] = base.time_step * self.step_scale
+        if self.contact_approximation:
+            changes["contact_approximation"] = self.contact_approximation
+        return dataclasses.replace(base, **changes) if changes else base
+
+    def trial(self, duration: float):
+        """This scenario's ``TrialConfig`` (its start, push and masses) for ``duration``."""
+        from ..trial import PushConfig, TrialConfig
+        push = None
+        if self.push_force:
+            push = (PushConfig(force=self.push_force, start=self.push_window[0],
+                               end=self.push_window[1]) if self.push_window
+                    else PushConfig(force=self.push_force))
+        return TrialConfig(duration=duration, forward_velocity=self.speed,
+                           step_angle=self.step_angle, push=push, mass_scale=self.mass_scale)
 
     def label(self) -> dict:
         """The scenario's fields, as a trial's summary carries them (``segments`` only for
         a course)."""
         label = {"slope_deg": self.slope_deg, "start_speed": self.speed,
                  "start_step_angle": self.step_angle, "push_force": self.push_force}
+        for name, default in (("push_window", []), ("friction", 1.0), ("mass_scale", 1.0),
+                              ("step_scale", 1.0), ("contact_approximation", "")):
+            if getattr(self, name) != default:
+                label[name] = getattr(self, name)
         if self.segments:
             label["segments"] = [[float(length), float(angle)]
                                  for length, angle in self.segments]
@@ -97,11 +147,16 @@ class ScenarioDraw:
     slope_deg: list[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0])  # deg
     speed: list[float] = dataclasses.field(default_factory=lambda: [0.3, 0.3])  # m/s
     step_angle: list[float] = dataclasses.field(default_factory=lambda: [0.2, 0.2])  # rad
+    # The physics, drawn from a stream of their own (so that a draw of the three above is
+    # the same with or without them):
+    friction: list[float] = dataclasses.field(default_factory=lambda: [1.0, 1.0])  # 1
+    mass_scale: list[float] = dataclasses.field(default_factory=lambda: [1.0, 1.0])  # 1
+    push_force: list[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0])  # N
 
     def validate(self) -> None:
         if self.count < 0:
             raise ValueError(f"draw count must be >= 0, got {self.count}")
-        for name in ("slope_deg", "speed", "step_angle"):
+        for name in ("slope_deg", "speed", "step_angle") + _PHYSICS_DRAWS:
             bounds = getattr(self, name)
             if len(bounds) != 2 or not bounds[0] <= bounds[1]:
                 raise ValueError(f"draw {name} must be [low, high] with low <= high, got "
@@ -119,6 +174,14 @@ class ScenarioDraw:
                           speed=round(float(rng.uniform(*self.speed)), 3),
                           step_angle=round(float(rng.uniform(*self.step_angle)), 3))
                  for _ in range(self.count)]
+        physics = np.random.default_rng([int(seed), int(generation), _DRAW_STREAM, 1])
+        for scenario in drawn:
+            for name in _PHYSICS_DRAWS:
+                low, high = getattr(self, name)
+                if low != high:
+                    setattr(scenario, name, round(float(physics.uniform(low, high)), 3))
+                else:
+                    setattr(scenario, name, float(low))
         return sorted(drawn, key=lambda s: -abs(s.slope_deg))
 
 

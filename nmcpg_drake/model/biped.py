@@ -20,12 +20,14 @@ can set them per genome without rebuilding the diagram.
 from __future__ import annotations
 
 import dataclasses
+import math
 import re
 
 import numpy as np
+from pydrake.geometry import AddContactMaterial, ProximityProperties
 from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.multibody.parsing import Parser
-from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
+from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlantConfig
 from pydrake.multibody.tree import FixedOffsetFrame, PlanarJoint, RevoluteSpring
 
 from ..resources import urdf_path
@@ -70,13 +72,25 @@ TORSO_AXES = {"lateral": "0 -1 0", "forward": "1 0 0"}
 @dataclasses.dataclass(kw_only=True)
 class PlantConfig:
     """The plant's numerics (typed config). The defaults are the chosen numerics (since
-    2026-12-15, measured by ``nmcpg bench``); :data:`REFERENCE_PLANT` is the set-up every
-    genome before then was evolved on. A genome file records the numerics it was evolved on
-    (:meth:`numerics`), and is walked on them (``GenomeFile.plant_config``)."""
+    2026-12-17, chosen by ``nmcpg analyze convergence``: docs/design.md, "Plant numerics");
+    :data:`REFERENCE_PLANT` and :data:`LEGACY_CONTACT` are what genomes made before then
+    were walked on. A genome file records the numerics it was evolved on (:meth:`numerics`)
+    and is walked on them (``GenomeFile.plant_config``).
+
+    The contact of a sole sphere with the ground is a compliant point contact with
+    Hunt-Crossley dissipation and regularized Coulomb friction, its parameters named here
+    and written into both geometries' proximity properties (so nothing is left to Drake's
+    defaults): the pair's normal force is k x (1 + d xdot) for a penetration x."""
 
     time_step: float = 0.004  # s, discrete plant step, (0, 0.01]
-    contact_approximation: str = "lagged"  # Drake's discrete contact approximation
-    penetration_allowance: float = 0.002  # m, sets point-contact stiffness, (0, 0.05]
+    contact_approximation: str = "similar"  # Drake's discrete contact approximation:
+    #   "similar" (the chosen), "lagged" or "sap" (CONTACT_APPROXIMATIONS)
+    contact_stiffness: float = 50000.0  # N/m, k of one sole sphere on the ground, (0, 1e7]
+    contact_dissipation: float = 5.0  # s/m, Hunt-Crossley d of that pair, [0, 100]
+    stiction_tolerance: float = 1e-4  # m/s, friction's regularization ("similar" and
+    #   "lagged"; SAP sets its own from the step), (0, 0.1]
+    sole_friction: float = 0.0  # 1, the soles' Coulomb friction, [0, 3]; 0: the terrain's,
+    #   so that the pair's friction is the terrain's (Drake combines the two harmonically)
     sole_contacts: str = "heel_toe"  # one of SOLE_LAYOUTS
     torso_axis: str = "lateral"  # one of TORSO_AXES: the torso joint's axis
     base: str = "planar"  # one of BASE_MOBILITIES
@@ -87,25 +101,91 @@ class PlantConfig:
 
     @classmethod
     def from_numerics(cls, numerics: dict | None) -> "PlantConfig":
-        """The plant a genome file's ``numerics`` record names; what it leaves out is the
-        reference's (files written before a field was recorded were made on it)."""
-        numerics = numerics or {}
+        """The plant a genome file's ``numerics`` record names. What it leaves out is the
+        reference's (files written before a field was recorded were made on it); a record
+        without ``contact_stiffness_n_per_m`` was made before the contact was named, on
+        Drake's default proximity properties, :data:`LEGACY_CONTACT` (its
+        ``penetration_allowance_m`` never reached the contact: Drake's defaults take
+        precedence over it)."""
+        numerics = dict(numerics or {})
+        legacy = "contact_stiffness_n_per_m" not in numerics
+        numerics.pop("penetration_allowance_m", None)
+        if legacy:
+            numerics = {**LEGACY_CONTACT, **numerics}
+        unknown = set(numerics) - set(_NUMERICS_FIELDS) - _CONTROL_NUMERICS
+        if unknown:
+            raise ValueError(f"unknown numerics {', '.join(sorted(unknown))}")
         return cls(**{field: kind(numerics[key]) if key in numerics
                       else getattr(REFERENCE_PLANT, field)
                       for key, (field, kind) in _NUMERICS_FIELDS.items()})
 
+    def validate(self) -> None:
+        checks = (("time_step", 0.0, 0.01, True), ("contact_stiffness", 0.0, 1e7, True),
+                  ("contact_dissipation", 0.0, 100.0, False),
+                  ("stiction_tolerance", 0.0, 0.1, True), ("sole_friction", 0.0, 3.0, False))
+        for name, lo, hi, lo_open in checks:
+            value = getattr(self, name)
+            if not (math.isfinite(value) and (value > lo if lo_open else value >= lo)
+                    and value <= hi):
+                raise ValueError(f"plant {name} must be in {'(' if lo_open else '['}{lo:g}, "
+                                 f"{hi:g}], got {value}")
+        for name, choices in (("contact_approximation", CONTACT_APPROXIMATIONS),
+                              ("sole_contacts", SOLE_LAYOUTS), ("torso_axis", TORSO_AXES),
+                              ("base", BASE_MOBILITIES)):
+            if getattr(self, name) not in choices:
+                label = "base mobility" if name == "base" else name
+                raise ValueError(f"unknown {label} {getattr(self, name)!r}; choose one of "
+                                 f"{', '.join(choices)}")
+
+
+# The discrete contact approximations offered: the three convex ones, and TAMSI (deprecated
+# in Drake 1.51, and non-convex: its solver can fail, which the tests of a failed
+# simulation use; nothing kept walks on it).
+CONTACT_APPROXIMATIONS = ("similar", "lagged", "sap", "tamsi")
 
 # A genome file's numerics record: its key -> (PlantConfig field, type).
 _NUMERICS_FIELDS = {"plant_time_step_s": ("time_step", float),
                     "contact_approximation": ("contact_approximation", str),
-                    "penetration_allowance_m": ("penetration_allowance", float),
+                    "contact_stiffness_n_per_m": ("contact_stiffness", float),
+                    "contact_dissipation_s_per_m": ("contact_dissipation", float),
+                    "stiction_tolerance_m_per_s": ("stiction_tolerance", float),
+                    "sole_friction": ("sole_friction", float),
                     "sole_contacts": ("sole_contacts", str),
                     "torso_axis": ("torso_axis", str)}
+# The controller's numerics a record also holds (read by ControllerConfig's owner).
+_CONTROL_NUMERICS = {"control_period_s", "cpg_substeps"}
 
+# The contact every genome made before 2026-12-17 walked on (reproduced bit for bit, see
+# tests/model/test_contact.py): Drake's default proximity properties (a geometry stiffness
+# of 1e6 N/m on each side, so 5e5 N/m for the pair, and a dissipation of 50 s/m: they take
+# precedence over the penetration allowance those genomes recorded), the URDF parser's
+# friction of 1.0 on the soles (so a terrain's friction mu paired as 2 mu / (1 + mu): 0.667
+# at mu = 0.5, 1.2 at 1.5) and MultibodyPlantConfig's stiction tolerance.
+LEGACY_CONTACT = {"contact_stiffness_n_per_m": 5e5, "contact_dissipation_s_per_m": 50.0,
+                  "stiction_tolerance_m_per_s": 1e-4, "sole_friction": 1.0}
 
 # The numerics every genome until 2026-12-15 was evolved on (the bench times both).
 REFERENCE_PLANT = PlantConfig(time_step=0.002, contact_approximation="lagged",
-                              penetration_allowance=0.002, sole_contacts="corners")
+                              sole_contacts="corners",
+                              contact_stiffness=LEGACY_CONTACT["contact_stiffness_n_per_m"],
+                              contact_dissipation=LEGACY_CONTACT["contact_dissipation_s_per_m"],
+                              sole_friction=LEGACY_CONTACT["sole_friction"])
+
+# The numerics chosen on 2026-12-15 and used until 2026-12-17 (4 ms, "lagged", heel and toe,
+# the legacy contact): what the bench sets the chosen numerics against.
+PREVIOUS_PLANT = dataclasses.replace(REFERENCE_PLANT, time_step=0.004,
+                                     sole_contacts="heel_toe")
+
+
+def contact_properties(config: PlantConfig, friction: float):
+    """Proximity properties of one side of a sole-ground pair: each side's stiffness twice
+    the pair's (Drake combines them in series), the same dissipation (combined as their
+    stiffness-weighted mean) and ``friction``."""
+    props = ProximityProperties()
+    AddContactMaterial(dissipation=config.contact_dissipation,
+                       point_stiffness=2.0 * config.contact_stiffness,
+                       friction=CoulombFriction(friction, friction), properties=props)
+    return props
 
 
 @dataclasses.dataclass
@@ -123,6 +203,11 @@ class Biped:
     torso: object
     feet: list
     sole_points: np.ndarray  # (3, n) sole sphere centres in a foot's frame (n = 4 or 2)
+
+    @property
+    def bodies(self) -> list:
+        """The robot's links, :data:`BODIES` order."""
+        return [self.plant.GetBodyByName(name) for name in BODIES]
 
     @property
     def joint_position_indices(self) -> np.ndarray:
@@ -200,9 +285,20 @@ _TORSO_AXIS_RE = re.compile(
     r'(<joint name="torso_joint" type=(?:(?!</joint>).)*?<axis xyz=")[^"]*(")', re.S)
 
 
-def _urdf_text(layout, torso_axis: str) -> str:
-    """The URDF's text with each foot's sole spheres replaced by ``layout``'s and the torso
-    joint's axis by ``TORSO_AXES[torso_axis]``."""
+def _sole_material(config: PlantConfig, friction: float) -> str:
+    """The URDF's Drake proximity properties of a sole sphere (``contact_properties``)."""
+    values = {"point_contact_stiffness": 2.0 * config.contact_stiffness,
+              "hunt_crossley_dissipation": config.contact_dissipation,
+              "mu_dynamic": friction, "mu_static": friction}
+    return ("<drake:proximity_properties>"
+            + "".join(f'<drake:{tag} value="{value!r}"/>' for tag, value in values.items())
+            + "</drake:proximity_properties>")
+
+
+def _urdf_text(layout, torso_axis: str, material: str = "") -> str:
+    """The URDF's text with each foot's sole spheres replaced by ``layout``'s (each with
+    the proximity properties ``material``) and the torso joint's axis by
+    ``TORSO_AXES[torso_axis]``."""
     text, count = re.subn(_TORSO_AXIS_RE, rf"\g<1>{TORSO_AXES[torso_axis]}\g<2>",
                           urdf_path().read_text())
     if count != 1:
@@ -210,7 +306,7 @@ def _urdf_text(layout, torso_axis: str) -> str:
     spheres = "".join(
         f'\n    <collision name="sole_{i}">\n      <origin xyz="{x:g} {y:g} {SOLE_Z_M:g}"/>'
         f'\n      <geometry><sphere radius="{SOLE_SPHERE_RADIUS_M:g}"/></geometry>'
-        f"\n    </collision>" for i, (x, y) in enumerate(layout))
+        f"\n      {material}\n    </collision>" for i, (x, y) in enumerate(layout))
     out, count = [], 0
     for part in re.split(r"(<link name=\"(?:left|right)_foot\">.*?</link>)", text, flags=re.S):
         if re.match(r"<link name=\"(left|right)_foot\">", part):
@@ -225,25 +321,17 @@ def _urdf_text(layout, torso_axis: str) -> str:
 
 def add_biped(builder, *, terrain: Terrain, config: PlantConfig = PlantConfig()) -> Biped:
     """Adds the plant (biped + terrain) and its SceneGraph to ``builder``; finalizes it."""
-    if config.base not in BASE_MOBILITIES:
-        raise ValueError(f"unknown base mobility {config.base!r}; choose one of "
-                         f"{', '.join(BASE_MOBILITIES)}")
-    if not 0 < config.time_step <= 0.01:
-        raise ValueError(f"plant time_step must be in (0, 0.01] s, got {config.time_step}")
-    if config.sole_contacts not in SOLE_LAYOUTS:
-        raise ValueError(f"unknown sole_contacts {config.sole_contacts!r}; choose one of "
-                         f"{', '.join(SOLE_LAYOUTS)}")
-    if config.torso_axis not in TORSO_AXES:
-        raise ValueError(f"unknown torso_axis {config.torso_axis!r}; choose one of "
-                         f"{', '.join(TORSO_AXES)}")
+    config.validate()
     plant, scene_graph = AddMultibodyPlant(
         MultibodyPlantConfig(time_step=config.time_step,
                              discrete_contact_approximation=config.contact_approximation,
-                             penetration_allowance=config.penetration_allowance),
+                             stiction_tolerance=config.stiction_tolerance),
         builder)
     layout = SOLE_LAYOUTS[config.sole_contacts]
-    Parser(plant).AddModelsFromString(_urdf_text(layout, config.torso_axis), "urdf")
-    terrain.add_to_plant(plant)
+    sole_friction = config.sole_friction or terrain.friction
+    Parser(plant).AddModelsFromString(
+        _urdf_text(layout, config.torso_axis, _sole_material(config, sole_friction)), "urdf")
+    terrain.add_to_plant(plant, contact_properties(config, terrain.friction))
     waist = plant.GetBodyByName("waist")
     if config.base == "planar":
         # The joint's frames are the world's and the waist's, rotated by _X_WF so that the

@@ -42,7 +42,7 @@ class GenomeError(ValueError):
 
 # Genes that take integer values only, every one of their range's (a chromosome codes each
 # value as one level).
-INTEGER_GENES = ("signal", "incline_source", "receptor_site_34")
+INTEGER_GENES = ("signal", "incline_source", "receptor_site_34", "hip_feedback_frame")
 
 
 def _gene(default, lo, hi, unit, stage, doc):
@@ -118,6 +118,12 @@ class Genome:
     # hips' synapses, as R1 and R2 (the study's), 1 the knees'. A design choice that no stage
     # evolves (adding it to stage 2 would change every stage-2 checkpoint's chromosome).
     receptor_site_34: int = _gene(0, 0, 1, "1", (), "R3, R4 on: 0 the hips, 1 the knees")
+    # What the hip feedback (eqs 4-5) reads (ours, since 2026-12-17; systems/hip_feedback.py):
+    # 0 the hip angle, the thigh's to the waist (the study's), 1 the thigh's angle to the
+    # vertical. A design choice that no stage evolves; a run holds it fixed
+    # (EvolutionConfig.design).
+    hip_feedback_frame: int = _gene(0, 0, 1, "1", (),
+                                    "hip feedback angle: 0 thigh to waist, 1 to vertical")
     # The monolithic baseline (SPEC eqs 9-10).
     signal: int = _gene(0, -1, 1, "1", "monolithic", "incline feedback sign {-1, 0, 1}")
     w_e: float = _gene(0.0, 0.0, 20.0, "1/rad", "monolithic", "incline -> hip extensors")
@@ -151,7 +157,7 @@ GENE_NAMES = tuple(f.name for f in GENES)
 # Genes added after files of this version were first written, with the value that keeps
 # such a file's genome as it was: a file without them reads these.
 ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
-               "receptor_site_34": 0}
+               "receptor_site_34": 0, "hip_feedback_frame": 0}
 
 
 def stage_genes(stage) -> tuple[str, ...]:
@@ -328,6 +334,12 @@ def encode(genome: Genome, names, bits: int = BITS_PER_GENE) -> np.ndarray:
         gray = int(_to_gray(np.array(level)))
         chunks.append([(gray >> (nbits - 1 - i)) & 1 for i in range(nbits)])
     return np.array([bit for chunk in chunks for bit in chunk], dtype=np.uint8)
+
+
+def design_choices() -> dict:
+    """The fields that no stage evolves (design choices), each with its range."""
+    return {f.name: f.metadata["range"] for f in dataclasses.fields(Genome)
+            if f.metadata.get("stage") == ()}
 
 
 def decode(chromosome, names, *, base: Genome, bits: int = BITS_PER_GENE) -> Genome:

@@ -128,9 +128,11 @@ class Terrain:
         i = self._stretch(x)
         return self._s[i] + (np.asarray(x) - self._x[i]) / np.cos(self._angles[i])
 
-    def add_to_plant(self, plant: MultibodyPlant) -> None:
-        """Registers the ground's collision and visual geometry on the world body."""
-        friction = CoulombFriction(self.friction, self.friction)
+    def add_to_plant(self, plant: MultibodyPlant, properties=None) -> None:
+        """Registers the ground's collision and visual geometry on the world body, its
+        contact with ``properties`` (Drake ``ProximityProperties``; default: this terrain's
+        friction and Drake's defaults for the rest)."""
+        friction = properties or CoulombFriction(self.friction, self.friction)
         world = plant.world_body()
         if self.is_uniform:
             pose = RigidTransform(RotationMatrix.MakeYRotation(-self._angles[0]))

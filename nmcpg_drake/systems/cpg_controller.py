@@ -26,7 +26,7 @@ from .controller import ControllerParams
 from .diffuser import NUM_NMS, _diffused_concentrations, diffused_concentrations
 from .ground_incline import (GroundInclineParams, _ground_incline_start,
                              _ground_incline_update)
-from .hip_feedback import _hip_feedback
+from .hip_feedback import _hip_feedback, check_thigh_maps, sensed_angles
 from .incline_feedback import _incline_feedback
 from .incline_neuron import _incline_reading
 from .incline_sensor import pitch, state_pitch
@@ -102,7 +102,8 @@ class CpgController(ParamsMixin, LeafSystem):
 
     Input ports:
       plant_state (nq + nv): the MultibodyPlant's state; hip angles at
-        ``hip_position_indices`` (left, right).
+        ``hip_position_indices`` (left, right), or the thighs' pitches through
+        ``thigh_pitch_maps`` where the hip feedback's frame is 1 (``HipFeedback``).
       body_poses (abstract, list of RigidTransform): the plant's ``body_poses``; the incline
         is the pitch of body ``incline_body_index``. Declared only without a ``pitch_map``;
         with one (``incline_sensor.planar_pitch_map``) the incline is read from
@@ -141,7 +142,7 @@ class CpgController(ParamsMixin, LeafSystem):
     def __init__(self, *, params: ControllerParams, neuromodulated: bool, period: float,
                  substeps: int, initial_state, num_plant_states: int,
                  hip_position_indices, incline_body_index: int, pitch_map=None,
-                 foot_maps=None):
+                 foot_maps=None, thigh_pitch_maps=None):
         super().__init__()
         if not period > 0:
             raise ValueError(f"period must be > 0 s, got {period}")
@@ -155,6 +156,7 @@ class CpgController(ParamsMixin, LeafSystem):
         self._period = float(period)
         self._substeps = substeps
         self._hip_q = np.asarray(hip_position_indices, dtype=int)
+        self._thigh_maps = check_thigh_maps(thigh_pitch_maps, num_plant_states)
         self._incline_body = int(incline_body_index)
         self._declare_params(params)
         self._state_input = self.DeclareVectorInputPort("plant_state", num_plant_states)
@@ -279,7 +281,8 @@ class CpgController(ParamsMixin, LeafSystem):
             context.get_discrete_state(self._neuron_index).GetAtIndex(0),
             context.get_discrete_state(self._ground_index).value(), plant_state,
             self._kernel_foot_maps, self._ground.still_rate, self._ground.still_periods,
-            plant_state[self._hip_q], incline, self._neuromodulated, self._h,
+            sensed_angles(plant_state, self._hip_q, self._thigh_maps, params.hip_feedback.frame),
+            incline, self._neuromodulated, self._h,
             self._substeps, *self._neuron_args(params), *_kernel_args(params))
         discrete_state.set_value(self._state_index, x)
         discrete_state.set_value(self._torques_index, torques)

@@ -1,4 +1,11 @@
-"""Hip-angle sensory feedback to the hip oscillators (SPEC eqs 4-5) as a LeafSystem."""
+"""Hip-angle sensory feedback to the hip oscillators (SPEC eqs 4-5) as a LeafSystem.
+
+The angle fed back is the hip's (the thigh's angle to the waist: the study's) or, with
+``HipFeedbackParams.frame`` 1 (ours, since 2026-12-17), the thigh's angle to the vertical,
+which carries the body's attitude: a waist pitched forward by a push or a slope reads as
+thighs swung back, so the oscillators entrain to the legs' orientation in the world, not
+only to the waist (Taga's global entrainment feeds the CPG the limbs' absolute angles).
+"""
 
 from __future__ import annotations
 
@@ -9,16 +16,24 @@ import numpy as np
 from pydrake.systems.framework import LeafSystem
 
 from ._params import ParamsMixin
+from .incline_sensor import state_pitch
 from ..model.network import HIPS, NUM_NEURONS, ext, flex
+
+
+FRAMES = (0, 1)  # the angle fed back: 0 the hip's (thigh to waist), 1 the thigh's to vertical
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
 class HipFeedbackParams:
     gain: float  # 1/rad, feedback gain k, >= 0; evolved in [0, 3]
+    frame: int = 0  # one of FRAMES: 0 the hip angle (the study's), 1 the thigh to vertical
 
     def __post_init__(self):
         if not self.gain >= 0:
             raise ValueError(f"hip feedback gain k must be >= 0, got {self.gain}")
+        if self.frame not in FRAMES:
+            raise ValueError(f"hip feedback frame must be 0 (the hip angle) or 1 (the thigh "
+                             f"to the vertical), got {self.frame!r}")
 
 
 class HipFeedback(ParamsMixin, LeafSystem):
@@ -26,7 +41,9 @@ class HipFeedback(ParamsMixin, LeafSystem):
 
     theta_hip is the hip's FLEXION angle (rad, thigh forward of the waist positive), i.e.
     minus the plant's extension-positive hip joint angle, so the feedback is entraining:
-    a thigh swung forward excites its extensor.
+    a thigh swung forward excites its extensor. With the parameters' ``frame`` 1 it is
+    the thigh's flexion from the vertical instead: minus the thigh body's pitch (the
+    hip angle plus the waist's pitch on the planar base).
 
     .. pydrake_system::
 
@@ -38,18 +55,21 @@ class HipFeedback(ParamsMixin, LeafSystem):
 
     Input ports:
       plant_state (nq + nv): the MultibodyPlant's state; the hip angles are read at
-        ``hip_position_indices`` (left, right).
+        ``hip_position_indices`` (left, right), the thighs' pitches through
+        ``thigh_pitch_maps`` (left, right rows: ``incline_sensor.planar_pitch_map``; None
+        where the base is not planar, and frame 1 is then refused).
 
     Output ports:
       feedback (14): feed_i per neuron (1); zero except the four hip neurons.
     """
 
     def __init__(self, *, params: HipFeedbackParams, num_plant_states: int,
-                 hip_position_indices):
+                 hip_position_indices, thigh_pitch_maps=None):
         super().__init__()
         self._hip_q = np.asarray(hip_position_indices, dtype=int)
         if self._hip_q.shape != (2,):
             raise ValueError("hip_position_indices needs the left and right hip indices")
+        self._thigh_maps = check_thigh_maps(thigh_pitch_maps, num_plant_states)
         self._declare_params(params)
         self._state_input = self.DeclareVectorInputPort("plant_state", num_plant_states)
         self._feedback_output = self.DeclareVectorOutputPort(
@@ -62,8 +82,32 @@ class HipFeedback(ParamsMixin, LeafSystem):
         return self._feedback_output
 
     def _calc_feedback(self, context, output):
-        output.SetFromVector(hip_feedback(self._state_input.Eval(context)[self._hip_q],
-                                          self.get_params(context)))
+        params = self.get_params(context)
+        angles = sensed_angles(self._state_input.Eval(context), self._hip_q, self._thigh_maps,
+                               params.frame)
+        output.SetFromVector(hip_feedback(angles, params))
+
+
+def check_thigh_maps(thigh_pitch_maps, num_plant_states: int):
+    """The thighs' pitch maps as a (2, n) array, or None."""
+    if thigh_pitch_maps is None:
+        return None
+    maps = np.asarray(thigh_pitch_maps, dtype=float)
+    if maps.shape != (2, num_plant_states):
+        raise ValueError(f"thigh_pitch_maps needs two rows of {num_plant_states} values")
+    return maps
+
+
+def sensed_angles(plant_state, hip_position_indices, thigh_pitch_maps, frame: int):
+    """The two angles (rad, extension-positive, left and right) the feedback reads: the hip
+    joints' (frame 0) or the thighs' pitches (frame 1, which needs the pitch maps)."""
+    if frame == 0:
+        return plant_state[hip_position_indices]
+    if thigh_pitch_maps is None:
+        raise ValueError("hip feedback frame 1 (the thigh to the vertical) needs the thighs' "
+                         "pitch maps: a planar base")
+    return np.array([state_pitch(plant_state, thigh_pitch_maps[0]),
+                     state_pitch(plant_state, thigh_pitch_maps[1])])
 
 
 _HIP_EXT = np.array([ext(j) for j in HIPS])
@@ -82,5 +126,6 @@ def _hip_feedback(hip_joint_angles, gain):
 
 
 def hip_feedback(hip_joint_angles, params: HipFeedbackParams) -> np.ndarray:
-    """feed (14) from the plant's (extension-positive) left and right hip angles (rad)."""
+    """feed (14) from the (extension-positive) left and right angles (rad) the frame reads
+    (``sensed_angles``)."""
     return _hip_feedback(np.asarray(hip_joint_angles, dtype=float), float(params.gain))

@@ -117,9 +117,10 @@ def test_scenarios_fitness_is_its_aggregate_of_each_scenarios_trial():
     from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
     from nmcpg_drake.model.terrain import TerrainConfig
     from nmcpg_drake.trial import PushConfig, TrialConfig, TrialRunner
-    walker = load_genome(REPO / "models" / "genomes" / "stage1.json").genome  # walks 30 s
+    walker = load_genome(REPO / "models" / "genomes" / "stage1.json").genome
+    # A push early enough to act before any fall on the default numerics.
     scenarios = (Scenario(speed=0.2, step_angle=0.15), Scenario(speed=0.45),
-                 Scenario(speed=0.3, push_force=-40.0))
+                 Scenario(speed=0.3, push_force=-40.0, push_window=[0.5, 1.0]))
     task = FitnessTask(genome=walker.to_dict(), controller="neuromodulated", duration=6.0,
                        fitness=FitnessConfig(aggregate="mean"), scenarios=scenarios)
     fitness, details = evaluate_task(task)
@@ -129,7 +130,7 @@ def test_scenarios_fitness_is_its_aggregate_of_each_scenarios_trial():
                                          controller_config=ControllerConfig(fused=True)))
     configs = [TrialConfig(duration=6.0, forward_velocity=0.2, step_angle=0.15),
                TrialConfig(duration=6.0, forward_velocity=0.45),
-               TrialConfig(duration=6.0, push=PushConfig(force=-40.0))]
+               TrialConfig(duration=6.0, push=PushConfig(force=-40.0, start=0.5, end=1.0))]
     distances = [runner.run(walker, c).distance_m for c in configs]
     assert len(set(distances)) == 3
     unpushed = runner.run(walker, TrialConfig(duration=6.0)).distance_m
@@ -369,17 +370,19 @@ def test_the_torso_axis_is_the_plant_the_fitness_walks(tmp_path):
     stage1 = load_genome(REPO / "models" / "genomes" / "stage1.json").genome.to_dict()
     task = study_task(stage1, duration=3.0)
     lateral, details = evaluate_task(task)
-    forward = evaluate_task(dataclasses.replace(task, torso_axis="forward"))[0]
+    forward, forward_details = evaluate_task(dataclasses.replace(task, torso_axis="forward"))
     # The oracle: the same trial walked by hand on each plant.
     from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
     from nmcpg_drake.model.biped import PlantConfig
     from nmcpg_drake.trial import TrialConfig, TrialRunner
-    for axis, fitness in (("lateral", lateral), ("forward", forward)):
+    for axis, fitness, trials in (("lateral", lateral, details), ("forward", forward,
+                                                                  forward_details)):
         built = CpgBipedDiagram(plant_config=PlantConfig(torso_axis=axis),
                                 controller_config=ControllerConfig(fused=True, log_period=0))
         result = TrialRunner(built).run(Genome(**stage1), TrialConfig(duration=3.0))
         assert fitness == pytest.approx(max(0.0, result.distance_m), rel=1e-12)
-    assert lateral != forward
+        assert trials["trials"][0]["distance_m"] == result.distance_m
+    assert details["trials"][0]["distance_m"] != forward_details["trials"][0]["distance_m"]
     config = EvolutionConfig(population=4, generations=1, duration=0.5, seed=3,
                              torso_axis="forward")
     Evolution(config, out_dir=tmp_path / "forward", evaluator=SerialEvaluator()).run(

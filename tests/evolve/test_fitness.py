@@ -134,8 +134,9 @@ def test_a_drawn_evolution_walks_each_generations_draw_and_chooses_on_validation
                             score="level", aggregate="mean", pass_distance=0.2)
     config = EvolutionConfig(population=6, generations=3, duration=1.0, seed=5, elite=2,
                              fitness=fitness)
-    result = Evolution(config, out_dir=tmp_path / "drawn", evaluator=SerialEvaluator()).run(
-        progress=False)
+    # Unraced, so that every stored fitness is exact (a raced one may be a bound).
+    result = Evolution(config, out_dir=tmp_path / "drawn", evaluator=SerialEvaluator(),
+                       race=False).run(progress=False)
     state = json.loads((tmp_path / "drawn" / "checkpoint.json").read_text())
     history = read_history(tmp_path / "drawn" / "history.csv")
     champion = load_genome(tmp_path / "drawn" / "champion.json")

@@ -1,5 +1,7 @@
 """The biped model: bodies, masses, inertias, joints, actuators, base mobility."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from pydrake.multibody.parsing import Parser
@@ -125,8 +127,7 @@ def test_numerics_round_trip_and_what_a_genome_file_reads():
     # A file that records no numerics, or only some, was made on the reference.
     assert GenomeFile(genome=Genome()).plant_config == REFERENCE_PLANT
     partial = GenomeFile(genome=Genome(), metadata={"numerics": {"plant_time_step_s": 0.003}})
-    assert partial.plant_config == PlantConfig(
-        time_step=0.003, sole_contacts=REFERENCE_PLANT.sole_contacts)
+    assert partial.plant_config == dataclasses.replace(REFERENCE_PLANT, time_step=0.003)
     with pytest.raises(GenomeError, match="bad numerics"):
         GenomeFile(genome=Genome(),
                    metadata={"numerics": {"plant_time_step_s": "fast"}}).plant_config

@@ -175,6 +175,9 @@ CASES = [
     ("neuromodulated", dict(kind="slope", slope_deg=5.0),
      ACTIVE_NM | dict(incline_source=1, receptor_site_34=1, theta_nm4=-0.04),
      TrialConfig(duration=2.0)),
+    # The hip feedback reading the thighs' angles to the vertical (frame 1), with a push.
+    ("neuromodulated", dict(kind="slope", slope_deg=3.0), dict(hip_feedback_frame=1),
+     TrialConfig(duration=2.0, push=PushConfig(force=-20.0, start=0.5, end=0.9))),
     # The baseline's fixed hip feedback reading the ground through the same neuron.
     ("monolithic", dict(kind="slope", slope_deg=-5.0),
      dict(signal=-1, w_e=8.0, w_f=3.0, incline_source=1, tau_incline=0.2),
