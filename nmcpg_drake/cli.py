@@ -722,6 +722,8 @@ def _add_robustness(sub):
     p.add_argument("--quick", action="store_true",
                    help="the first and last cell of each family only")
     p.add_argument("--workers", type=_count(1, 256), default=2, help="processes (default 2)")
+    p.add_argument("--numerics", choices=("own", "chosen"), default="own",
+                   help="own (default: the genome file's record) or chosen (today's defaults)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_robustness)
 
@@ -730,7 +732,8 @@ def _robustness(args):
     from . import robustness
     genome_file = resolve_genome(args.genome)
     result = robustness.run(genome_file, config=robustness.RobustnessConfig(
-        quick=args.quick, workers=args.workers), progress=None if args.json else (
+        quick=args.quick, workers=args.workers, numerics=args.numerics),
+        progress=None if args.json else (
         lambda m: print(m, file=sys.stderr)))
     result["genome"] = str(args.genome)
     if args.json:

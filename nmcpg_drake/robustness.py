@@ -2,8 +2,8 @@
 
 A fixed suite of conditions that evolution never saw as such, in named families. Each cell
 is one :class:`.evolve.fitness.Scenario` walked on the genome's own numerics (its file's
-record), the same trial evolution runs (``evaluation.evaluate_task``), so a cell of the
-suite is a scenario any fitness can name. A cell is *walked* when its trial neither fell
+record; or, asked for, the chosen numerics), the same trial evolution runs
+(``evaluation.evaluate_task``), so a cell of the suite is a scenario any fitness can name. A cell is *walked* when its trial neither fell
 nor failed, lasted its whole duration (30 s; the compound course 90 s) and went at least
 ``WALKED_M`` along the ground (a robot that stands still for 30 s did not walk).
 
@@ -67,6 +67,14 @@ class RobustnessConfig:
 
     quick: bool = False  # the first and last cell of each family only
     workers: int = 2  # processes; 1: in this process
+    numerics: str = "own"  # "own" (the genome file's record) or "chosen" (PlantConfig()'s,
+    #                        with the genome's torso axis)
+
+    def validate(self) -> None:
+        if self.numerics not in ("own", "chosen"):
+            raise ValueError(f"unknown numerics {self.numerics!r}; choose own or chosen")
+        if self.workers < 1:
+            raise ValueError(f"workers must be >= 1, got {self.workers}")
 
 
 def cells(approximation: str, *, quick: bool = False) -> list[tuple[str, Scenario]]:
@@ -81,11 +89,14 @@ def cells(approximation: str, *, quick: bool = False) -> list[tuple[str, Scenari
 
 
 def run(genome_file, *, config: RobustnessConfig = RobustnessConfig(), progress=None) -> dict:
-    """The suite on ``genome_file`` (a loaded ``GenomeFile``), on its own numerics: each
-    family's share of cells walked, the overall share and every cell."""
-    plant = genome_file.plant_config
+    """The suite on ``genome_file`` (a loaded ``GenomeFile``), on its own numerics or the
+    chosen ones: each family's share of cells walked, the overall share and every cell."""
+    from .model.biped import PlantConfig
+    config.validate()
+    plant = (genome_file.plant_config if config.numerics == "own"
+             else PlantConfig(torso_axis=genome_file.plant_config.torso_axis))
     suite = cells(plant.contact_approximation, quick=config.quick)
-    tasks = [cell_task(genome_file, scenario) for _, scenario in suite]
+    tasks = [cell_task(genome_file, scenario, plant) for _, scenario in suite]
     evaluator = LocalEvaluator(config.workers) if config.workers > 1 else SerialEvaluator()
     if progress:
         progress(f"robustness: {len(tasks)} cells on {config.workers} worker(s) ...")
@@ -108,7 +119,8 @@ def run(genome_file, *, config: RobustnessConfig = RobustnessConfig(), progress=
     return {"overall_share": sum(row["walked"] for row in rows) / len(rows),
             "family_shares": shares, "cells": len(rows),
             "fell": [row for row in rows if not row["walked"]], "rows": rows,
-            "quick": config.quick, "numerics": plant.numerics(), "walked_m": WALKED_M}
+            "quick": config.quick, "numerics_walked": config.numerics,
+            "numerics": plant.numerics(), "walked_m": WALKED_M}
 
 
 def table(result: dict) -> str:
@@ -133,9 +145,10 @@ def describe(row: dict) -> str:
     return ", ".join(parts) or "nominal"
 
 
-def cell_task(genome_file, scenario: Scenario) -> FitnessTask:
-    """The evaluation task of one cell: ``scenario`` walked by the genome on its numerics."""
-    plant = genome_file.plant_config
+def cell_task(genome_file, scenario: Scenario, plant=None) -> FitnessTask:
+    """The evaluation task of one cell: ``scenario`` walked by the genome on ``plant``'s
+    numerics (a ``PlantConfig``; default: the genome's own)."""
+    plant = plant or genome_file.plant_config
     return FitnessTask(genome=genome_file.genome.to_dict(), controller=genome_file.controller,
                        duration=COURSE_S if scenario.segments else TRIAL_S,
                        fitness=FitnessConfig(), scenarios=(scenario,),
@@ -143,6 +156,6 @@ def cell_task(genome_file, scenario: Scenario) -> FitnessTask:
                        numerics=tuple(sorted(plant.numerics().items())), only=(0,))
 
 
-def cell_trial(genome_file, scenario: Scenario) -> dict:
+def cell_trial(genome_file, scenario: Scenario, plant=None) -> dict:
     """One cell's trial in this process (what the suite's worker walks)."""
-    return evaluate_task(cell_task(genome_file, scenario))[1]["trials"][0]
+    return evaluate_task(cell_task(genome_file, scenario, plant))[1]["trials"][0]

@@ -199,3 +199,10 @@ def test_the_commands_end_to_end(tmp_path):
     assert len(out.stderr.strip().splitlines()) == 1
     out = _cli("robustness", "no_such_genome", "--quick")
     assert out.returncode == 2 and len(out.stderr.strip().splitlines()) == 1
+    out = _cli("robustness", walker_path, "--quick", "--numerics", "chosen", "--json")
+    assert out.returncode == 0, out.stderr
+    result = json.loads(out.stdout)
+    assert result["numerics"] == PlantConfig().numerics() and result["quick"]
+    assert set(result["family_shares"]) == set(robustness.FAMILIES)
+    assert result["cells"] == len(robustness.cells("similar", quick=True))
+    assert [r for r in result["rows"] if not r["walked"]] == result["fell"]

@@ -391,3 +391,20 @@ def test_the_torso_axis_is_the_plant_the_fitness_walks(tmp_path):
     assert champion.plant_config.torso_axis == "forward"
     with pytest.raises(ValueError, match="unknown torso_axis 'up'"):
         EvolutionConfig(torso_axis="up").validate()
+
+
+def test_a_runs_design_choices_are_held_by_every_individual(tmp_path):
+    """EvolutionConfig.design: fields no stage evolves, the same in every individual (and
+    its champion), whatever the chromosome."""
+    config = EvolutionConfig(population=4, generations=1, duration=0.3, seed=2,
+                             design={"hip_feedback_frame": 1})
+    dut = Evolution(config, out_dir=tmp_path / "run", evaluator=SerialEvaluator())
+    rng = np.random.default_rng(0)
+    for bits in rng.integers(0, 2, size=(3, dut.length), dtype=np.uint8):
+        assert dut.genome(bits).hip_feedback_frame == 1
+    dut.run(progress=False)
+    assert load_genome(tmp_path / "run" / "champion.json").genome.hip_feedback_frame == 1
+    for design, message in (({"tau_r": 1}, "design takes the genome's design choices"),
+                            ({"hip_feedback_frame": 2}, "must be an integer in")):
+        with pytest.raises(ValueError, match=message):
+            EvolutionConfig(design=design).validate()

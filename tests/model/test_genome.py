@@ -14,7 +14,8 @@ def test_every_field_has_range_unit_stage():
         lo, hi = field.metadata["range"]
         stages = field.metadata["stage"]
         assert lo < hi and field.metadata["unit"] and set(stages) <= {1, 2, "monolithic"}
-        assert stages or field.name == "receptor_site_34"  # the one design choice
+        # The design choices, held by a genome and evolved by no stage.
+        assert stages or field.name in ("receptor_site_34", "hip_feedback_frame")
     assert gene_range("tau_r") == (0.01, 0.075) and gene_range("tau_a") == (0.04, 0.75)
     assert gene_range("b") == (1.25, 2.0) and gene_range("bias") == (0.0, 5.0)
     assert gene_range("theta_nm3") == (-1.0, 0.0) and gene_range("c_nm2") == (-1.5, 4.0)
@@ -113,9 +114,10 @@ def test_a_file_written_before_a_gene_was_added_reads_its_neutral_value(tmp_path
     genome = load_genome(path).genome
     assert genome.theta_nm1 == 0.4
     assert {name: getattr(genome, name) for name in ADDED_GENES} == ADDED_GENES
-    # the study's reading (the torso's pitch, instantaneous) and receptors (all on the hips)
+    # the study's reading (the torso's pitch, instantaneous), receptors (all on the hips)
+    # and hip feedback (the hip angle)
     assert ADDED_GENES == {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
-                           "receptor_site_34": 0}
+                           "receptor_site_34": 0, "hip_feedback_frame": 0}
 
 
 def test_integer_genes_take_one_level_a_value():

@@ -1,0 +1,24 @@
+# The second step of configs/refine_stage2_chosen.yaml (#31): its champion (iteration 9,
+# runs/refine_chosen) walks up 5 deg 30 s at 4 and 2 ms (5.19, 4.80 m) but 4.20 m at 1 ms and
+# falls at 0.5 ms. Every candidate walks up 5 deg at the plant step, at half and at a
+# quarter of it, and down 5 deg at the step, from 0.30 m/s; the fitness is the least of the
+# four distances (a level score saturates at its pass distance, so it cannot tell a climb
+# of 5.2 m at 4 ms from one of 4.2 m at 1 ms; the least distance raises the worst step's).
+# Every real gene is searched:
+#   nmcpg refine runs/refine_chosen/champion.json --config configs/refine_stage2_chosen_climb.yaml --out runs/refine_chosen_climb --workers 1
+genes: "all"
+sigma: 0.02
+popsize: 12
+iterations: 300
+seed: 43
+bits: 10
+duration: 30.0
+fitness:
+  scenarios:
+    - {slope_deg: 5.0, step_scale: 0.25}
+    - {slope_deg: 5.0, step_scale: 0.5}
+    - {slope_deg: 5.0}
+    - {slope_deg: -5.0}
+  score: distance
+  aggregate: min
+  time_share: 0.0
