@@ -100,7 +100,8 @@ def test_no_top_level_module_is_a_leaf_system(path):
 def test_the_public_surface_builds_a_diagram_and_runs_a_trial():
     import nmcpg_drake
 
-    assert set(nmcpg_drake.__all__) <= set(dir(nmcpg_drake))
+    for name in nmcpg_drake.__all__:  # each name imports (dir() would only echo __all__)
+        assert getattr(nmcpg_drake, name) is not None, name
     genome_file = nmcpg_drake.load_genome_named("stage1")
     built = nmcpg_drake.CpgBipedDiagram(
         controller=genome_file.controller, terrain=nmcpg_drake.TerrainConfig(kind="flat"),
@@ -112,3 +113,20 @@ def test_the_public_surface_builds_a_diagram_and_runs_a_trial():
     assert set(result.logs) >= {"time", "plant_state"}
     with pytest.raises(AttributeError, match="no attribute 'nope'"):
         nmcpg_drake.nope
+
+
+def test_the_systems_surface_exports_every_leaf_system_and_its_params():
+    """``from nmcpg_drake.systems import MatsuokaCpg, MatsuokaParams, CpgController`` and
+    the like: every LeafSystem of the systems wing, and every params dataclass, by name; a
+    name in ``__all__`` that does not import fails here."""
+    import dataclasses
+    import nmcpg_drake.systems as systems
+    for name in systems.__all__:
+        assert getattr(systems, name).__name__ == name
+    modules = [importlib.import_module(f"nmcpg_drake.systems.{p.stem}")
+               for p in _modules(PACKAGE / "systems")]
+    leaves = {cls.__name__ for m in modules for cls in _leaf_systems(m)}
+    params = {obj.__name__ for m in modules for _, obj in inspect.getmembers(m, inspect.isclass)
+              if dataclasses.is_dataclass(obj) and obj.__module__ == m.__name__
+              and obj.__name__.endswith("Params")}
+    assert leaves and params and leaves | params <= set(systems.__all__)

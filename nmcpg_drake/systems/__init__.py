@@ -18,3 +18,25 @@ Shared helpers: :mod:`._params` (genome-dependent parameters held in the context
 :mod:`.controller` (from a genome to each system's parameters). Modules here may import from
 :mod:`nmcpg_drake.model`, never from :mod:`nmcpg_drake.evolve` or :mod:`nmcpg_drake.stability`.
 """
+
+from .actuator import ActuatorParams, AntagonisticActuator
+from .controller import ControllerParams, controller_params
+from .cpg_controller import CpgController
+from .diffuser import DiffuserParams, NeuromodulatorDiffuser
+from .foot_contact import FootContactSensor
+from .ground_incline import GroundInclineParams, GroundInclineSensor
+from .hip_feedback import HipFeedback, HipFeedbackParams
+from .incline_feedback import InclineFeedback, InclineFeedbackParams
+from .incline_neuron import InclineNeuron, InclineNeuronParams
+from .incline_sensor import InclineSensor
+from .matsuoka import MatsuokaCpg, MatsuokaParams
+from .receptor_synapses import ReceptorParams, ReceptorSynapses
+
+# The public surface: every LeafSystem and its parameters' class, for one's own diagram.
+__all__ = [
+    "ActuatorParams", "AntagonisticActuator", "ControllerParams", "CpgController",
+    "DiffuserParams", "FootContactSensor", "GroundInclineParams", "GroundInclineSensor",
+    "HipFeedback", "HipFeedbackParams", "InclineFeedback", "InclineFeedbackParams",
+    "InclineNeuron", "InclineNeuronParams", "InclineSensor", "MatsuokaCpg", "MatsuokaParams",
+    "NeuromodulatorDiffuser", "ReceptorParams", "ReceptorSynapses", "controller_params",
+]
