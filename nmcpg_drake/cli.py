@@ -158,9 +158,6 @@ def _add_evolve(sub):
     p.add_argument("--seed", type=_seed, help="default 0")
     p.add_argument("--duration", type=_duration,
                    help=f"trial length, s, (0, {MAX_DURATION_S:g}], default 30")
-    p.add_argument("--fall-pitch-deg", type=_pitch_deg,
-                   help="also a fall: the torso beyond this from the vertical, deg; "
-                        "default 0: off (the study's fall, waist height, only)")
     p.add_argument("--evolve-base", action="store_const", const=True,
                    help="stage 2 / monolithic: evolve the stage-1 genes too (our option; "
                         "the study evolves only the stage's own genes)")
@@ -239,9 +236,20 @@ def _add_run_options(p) -> None:
     p.add_argument("--no-progress", action="store_true")
 
 
+# The arguments of evolve and refine that are not fields of their typed config.
+_RUN_ARGUMENTS = {"command", "func", "config", "workers", "dask_scheduler", "out", "resume",
+                  "no_progress", "from_dir", "genome"}
+
+
 def _load_typed(schema, args):
-    """``schema``'s default, or the --config file's, with the flags given overriding it."""
+    """``schema``'s default, or the --config file's, with the flags given overriding it. A
+    flag that reaches no field of ``schema`` is an error, not a silent no-op."""
     import dataclasses
+    fields = {field.name for field in dataclasses.fields(schema)}
+    dead = sorted(set(vars(args)) - fields - _RUN_ARGUMENTS)
+    if dead:
+        raise UsageError(f"--{dead[0].replace('_', '-')} reaches no field of "
+                         f"{schema.__name__}")
     config = schema()
     if args.config:
         from pydrake.common.yaml import yaml_load_typed

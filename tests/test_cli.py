@@ -288,3 +288,25 @@ def test_bench_json(tmp_path):
         1 - racing["raced"]["trials"] / racing["full"]["trials"])
     assert result["racing_wall_share"] == racing["wall_share"] > 0
     assert abs(sum(result["breakdown"]["fraction"].values()) - 1.0) < 0.05
+
+
+def test_a_flag_that_reaches_no_config_field_is_an_error_not_a_no_op():
+    """evolve's retired --fall-pitch-deg is gone (its field was retired), and any flag of
+    evolve or refine that no field of their config takes stops the command at start-up."""
+    import argparse
+    from nmcpg_drake import cli
+    from nmcpg_drake.evolve.evolution import EvolutionConfig
+    out = nmcpg("evolve", "--stage", "1", "--fall-pitch-deg", "30", "--out", "unused")
+    assert out.returncode == 2 and "unrecognized arguments: --fall-pitch-deg" in out.stderr
+    args = argparse.Namespace(config=None, stage="1", population=None, fall_pitch_deg=30.0,
+                              out="unused", resume=False)
+    with pytest.raises(cli.UsageError, match="--fall-pitch-deg reaches no field of "
+                                             "EvolutionConfig"):
+        cli._load_typed(EvolutionConfig, args)
+    parser = cli.build_parser()
+    for argv in (["evolve", "--stage", "1", "--out", "x"], ["refine", "stage1", "--out", "x"]):
+        args = parser.parse_args(argv)
+        schema = EvolutionConfig if argv[0] == "evolve" else __import__(
+            "nmcpg_drake.evolve.refine", fromlist=["RefineConfig"]).RefineConfig
+        assert cli._load_typed(schema, args) == schema(**(
+            {"stage": "1"} if argv[0] == "evolve" else {}))

@@ -21,13 +21,16 @@ def test_tutorials_are_there_and_stored_without_outputs():
 
 
 @pytest.mark.parametrize("path", TUTORIALS, ids=[p.stem for p in TUTORIALS])
-def test_tutorial_executes(path, tmp_path, monkeypatch):
+def test_tutorial_executes(path, monkeypatch):
     monkeypatch.setenv("NMCPG_TUTORIAL_FAST", "1")
     monkeypatch.setenv("MPLBACKEND", "Agg")
     book = nbformat.read(path, as_version=4)
+    # Run where a user opens it, beside the notebooks: what it writes must not land there.
+    before = {p.name for p in path.parent.iterdir()}
     client = NotebookClient(book, timeout=600, kernel_name="python3",
-                            resources={"metadata": {"path": str(tmp_path)}})
+                            resources={"metadata": {"path": str(path.parent)}})
     client.execute()  # raises CellExecutionError when a cell fails
+    assert {p.name for p in path.parent.iterdir()} == before, "a generated file in tutorials/"
     errors = [o for c in book.cells if c.cell_type == "code" for o in c.outputs
               if o.output_type == "error"]
     assert not errors
