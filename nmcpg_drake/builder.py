@@ -152,6 +152,18 @@ class CpgBipedDiagram:
         self.diagram = builder.Build()
         self.diagram.set_name("nmcpg_biped")
 
+    @classmethod
+    def from_genome_file(cls, genome_file, *, terrain: Terrain | TerrainConfig = TerrainConfig(),
+                         controller_config: ControllerConfig = ControllerConfig(),
+                         meshcat=None) -> "CpgBipedDiagram":
+        """The diagram of a loaded genome file (``model.genome.GenomeFile``): its controller
+        kind, its genome and the plant numerics it records, so that none of them is copied
+        out of the file by hand (or silently left at today's defaults)."""
+        return cls(controller=genome_file.controller, terrain=terrain,
+                   plant_config=genome_file.plant_config,
+                   controller_config=controller_config, genome=genome_file.genome,
+                   meshcat=meshcat)
+
     def _add_parts(self, builder, params) -> dict:
         """One LeafSystem per part; returns the ports to log by name."""
         cc, biped = self.controller_config, self.biped

@@ -31,10 +31,9 @@ def walk(genome_file, *, terrain: TerrainConfig, duration: float, push: PushConf
          initial_speed: float = TrialConfig().forward_velocity):
     """(built diagram, TrialResult) of one logged walk, on the numerics the genome was
     evolved on."""
-    built = CpgBipedDiagram(controller=genome_file.controller, terrain=terrain,
-                            plant_config=genome_file.plant_config,
-                            controller_config=ControllerConfig(log_period=log_period, fused=True),
-                            genome=genome_file.genome, meshcat=meshcat)
+    built = CpgBipedDiagram.from_genome_file(
+        genome_file, terrain=terrain,
+        controller_config=ControllerConfig(log_period=log_period, fused=True), meshcat=meshcat)
     if meshcat is not None:
         built.visualizer.StartRecording(False)
     result = TrialRunner(built).run(genome_file.genome, TrialConfig(

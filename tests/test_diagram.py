@@ -214,3 +214,17 @@ def test_monolithic_hip_feedback_reads_the_incline_neuron(source):
     np.testing.assert_allclose(feed[[2, 4]], 2.0 * reading, rtol=1e-9, atol=1e-12)
     np.testing.assert_allclose(feed[[3, 5]], -3.0 * reading, rtol=1e-9, atol=1e-12)
     np.testing.assert_allclose(feed[[0, 1]], [1.5 * torso, -1.5 * torso], rtol=1e-12)
+
+
+def test_a_diagram_from_a_genome_file_takes_its_controller_genome_and_numerics():
+    from nmcpg_drake.model.genome import load_genome_named
+    genome_file = load_genome_named("monolithic")
+    dut = CpgBipedDiagram.from_genome_file(
+        genome_file, controller_config=ControllerConfig(log_period=0.0, fused=True))
+    assert dut.controller == "monolithic" and dut.plant_config == genome_file.plant_config
+    assert dut.biped.plant.time_step() == genome_file.plant_config.time_step
+    oracle = CpgBipedDiagram(controller="monolithic", plant_config=genome_file.plant_config,
+                             controller_config=ControllerConfig(log_period=0.0, fused=True))
+    trial = TrialConfig(duration=1.0)
+    assert (TrialRunner(dut).run(genome_file.genome, trial).distance_m
+            == TrialRunner(oracle).run(genome_file.genome, trial).distance_m)
