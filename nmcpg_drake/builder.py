@@ -81,10 +81,13 @@ INITIAL_CPG_STATE[[ext(HIP_L), flex(HIP_R)]] = 0.2
 
 
 class CpgBipedDiagram:
-    """A built diagram: the plant, every controller system by name, loggers.
+    """A built diagram: the plant, every controller system by name, loggers. A convenience
+    on the two functions that add to anyone's builder, ``model.biped.add_biped`` and
+    :func:`add_cpg_controller`, with a push input, loggers and an optional Meshcat replay.
 
     Attributes:
       diagram: the Drake Diagram.
+      controller_handles: what :func:`add_cpg_controller` returned.
       biped: handles into the plant (``biped.Biped``).
       systems: dict name -> LeafSystem of the controller (names as in the diagram).
       cpg: the system holding the CPG state (``systems["cpg"]``, or the fused
@@ -98,14 +101,9 @@ class CpgBipedDiagram:
                  plant_config: PlantConfig = PlantConfig(),
                  controller_config: ControllerConfig = ControllerConfig(),
                  genome: Genome = Genome(), meshcat=None):
-        if controller not in CONTROLLERS:
-            raise ValueError(f"unknown controller {controller!r}; choose one of "
-                             f"{', '.join(CONTROLLERS)}")
         if isinstance(terrain, TerrainConfig):
             terrain = Terrain.from_config(terrain)
         cc = controller_config
-        if cc.discrete and not 0 < cc.control_period <= 0.02:
-            raise ValueError(f"control_period must be in (0, 0.02] s, got {cc.control_period}")
         self.controller = controller
         self.terrain = terrain
         self.plant_config = plant_config
@@ -113,21 +111,11 @@ class CpgBipedDiagram:
         builder = DiagramBuilder()
         self.biped = biped = add_biped(builder, terrain=terrain, config=plant_config)
         plant = biped.plant
-        # The feet's pitch maps of the ground incline sensor (planar base), else None (no
-        # ground incline: a genome with incline_source 1 is then refused).
-        self._foot_maps = (foot_pitch_maps(plant, biped.feet) if biped.base == "planar"
-                           else None)
-        # The thighs' pitch maps (planar base), for the hip feedback's frame 1.
-        self._thigh_maps = (np.array([planar_pitch_map(plant, plant.GetBodyByName(name))
-                                      for name in ("left_thigh", "right_thigh")])
-                            if biped.base == "planar" else None)
-        params = self.params_for(genome)
-        if cc.fused:
-            if not cc.discrete or cc.use_cocontraction:
-                raise ValueError("the fused controller is discrete and has no co-contraction")
-            sources = self._add_fused(builder, params)
-        else:
-            sources = self._add_parts(builder, params)
+        self.controller_handles = handles = add_cpg_controller(
+            builder, biped, controller=controller, genome=genome, controller_config=cc)
+        self.systems = handles.systems
+        self.cpg = handles.cpg
+        sources = handles.log_sources
         self.push_port_index = builder.ExportInput(
             plant.get_applied_spatial_force_input_port(), "push")
         self.loggers = {}
@@ -163,6 +151,67 @@ class CpgBipedDiagram:
                    plant_config=genome_file.plant_config,
                    controller_config=controller_config, genome=genome_file.genome,
                    meshcat=meshcat)
+
+    @property
+    def push_port(self):
+        return self.diagram.get_input_port(self.push_port_index)
+
+    def params_for(self, genome: Genome, *, knockout=(), hip_default_weights=None
+                   ) -> ControllerParams:
+        return self.controller_handles.params_for(genome, knockout=knockout,
+                                                  hip_default_weights=hip_default_weights)
+
+    def set_genome(self, context, genome: Genome, *, knockout=(), hip_default_weights=None
+                   ) -> None:
+        """Writes a genome's parameters into every system's context (``knockout`` and
+        ``hip_default_weights`` as in ``controller.controller_params``)."""
+        self.controller_handles.set_genome(context, genome, knockout=knockout,
+                                           hip_default_weights=hip_default_weights)
+
+
+class CpgControllerHandles:
+    """The controller :func:`add_cpg_controller` added to a builder: its systems and the
+    ports and calls a user needs.
+
+    Attributes:
+      systems: dict name -> LeafSystem of the controller (names as in the diagram).
+      cpg: the system holding the CPG state (``systems["cpg"]``, or the fused
+        ``systems["controller"]``): ``get_state`` / ``set_state`` / ``num_neurons``.
+      log_sources: dict name -> output port worth logging (cpg_state, neuron_outputs,
+        weights, incline, torques, incline_reading, and concentrations and ground_incline
+        where the controller has them).
+      torques_port: the output port of the joint torques (connected to the plant's
+        actuation input).
+    """
+
+    def __init__(self, builder, biped, *, controller: str, genome: Genome,
+                 controller_config: ControllerConfig):
+        if controller not in CONTROLLERS:
+            raise ValueError(f"unknown controller {controller!r}; choose one of "
+                             f"{', '.join(CONTROLLERS)}")
+        cc = controller_config
+        if cc.discrete and not 0 < cc.control_period <= 0.02:
+            raise ValueError(f"control_period must be in (0, 0.02] s, got {cc.control_period}")
+        self.controller = controller
+        self.controller_config = cc
+        self.biped = biped
+        plant = biped.plant
+        # The feet's pitch maps of the ground incline sensor (planar base), else None (no
+        # ground incline: a genome with incline_source 1 is then refused).
+        self._foot_maps = (foot_pitch_maps(plant, biped.feet) if biped.base == "planar"
+                           else None)
+        # The thighs' pitch maps (planar base), for the hip feedback's frame 1.
+        self._thigh_maps = (np.array([planar_pitch_map(plant, plant.GetBodyByName(name))
+                                      for name in ("left_thigh", "right_thigh")])
+                            if biped.base == "planar" else None)
+        params = self.params_for(genome)
+        if cc.fused:
+            if not cc.discrete or cc.use_cocontraction:
+                raise ValueError("the fused controller is discrete and has no co-contraction")
+            self.log_sources = self._add_fused(builder, params)
+        else:
+            self.log_sources = self._add_parts(builder, params)
+        self.torques_port = self.log_sources["torques"]
 
     def _add_parts(self, builder, params) -> dict:
         """One LeafSystem per part; returns the ports to log by name."""
@@ -290,12 +339,9 @@ class CpgBipedDiagram:
             sources["ground_incline"] = ground  # the ground incline sensor's reading
         return sources
 
-    @property
-    def push_port(self):
-        return self.diagram.get_input_port(self.push_port_index)
-
     def params_for(self, genome: Genome, *, knockout=(), hip_default_weights=None
                    ) -> ControllerParams:
+        """The controller systems' parameters for ``genome``."""
         cc = self.controller_config
         cocontraction = (np.full(7, cc.cocontraction) if cc.use_cocontraction else None)
         return controller_params(genome, knockout=knockout, cocontraction=cocontraction,
@@ -327,3 +373,16 @@ class CpgBipedDiagram:
                                        damping=[j.default_damping() for j in self.biped.joints])
 
 
+
+
+def add_cpg_controller(builder, biped, *, controller: str = "neuromodulated",
+                       genome: Genome = Genome(),
+                       controller_config: ControllerConfig = ControllerConfig()
+                       ) -> CpgControllerHandles:
+    """Adds the CPG controller to the caller's ``builder``, wired to ``biped`` (the handles
+    ``model.biped.add_biped`` returned on that builder): the plant's state in, the joint
+    torques out to the plant's actuation. Returns the handles (Drake's convention, as
+    ``AddMultibodyPlant``): the systems, the ports to log, ``set_genome``. ``genome`` sets
+    the parameters' defaults; a trial writes its own with ``set_genome``."""
+    return CpgControllerHandles(builder, biped, controller=controller, genome=genome,
+                                controller_config=controller_config)

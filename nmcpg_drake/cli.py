@@ -729,7 +729,7 @@ def _add_robustness(sub):
     p.add_argument("genome", help="genome file or shipped name")
     p.add_argument("--quick", action="store_true",
                    help="the first and last cell of each family only")
-    p.add_argument("--workers", type=_count(1, 256), default=2, help="processes (default 2)")
+    p.add_argument("--workers", type=_workers, default=2, help="processes (default 2)")
     p.add_argument("--numerics", choices=("own", "chosen"), default="own",
                    help="own (default: the genome file's record) or chosen (today's defaults)")
     p.add_argument("--json", action="store_true")

@@ -228,3 +228,44 @@ def test_a_diagram_from_a_genome_file_takes_its_controller_genome_and_numerics()
     trial = TrialConfig(duration=1.0)
     assert (TrialRunner(dut).run(genome_file.genome, trial).distance_m
             == TrialRunner(oracle).run(genome_file.genome, trial).distance_m)
+
+
+def test_the_controller_composes_in_the_callers_own_builder():
+    """add_biped and add_cpg_controller on a DiagramBuilder of one's own, with a system of
+    one's own beside them (a logger of the torques): the same trial, bit for bit, as the
+    convenience diagram's."""
+    from pydrake.systems.analysis import Simulator
+    from pydrake.systems.framework import DiagramBuilder
+    from pydrake.systems.primitives import LogVectorOutput
+    from nmcpg_drake.builder import add_cpg_controller
+    from nmcpg_drake.model.biped import PlantConfig, add_biped
+    from nmcpg_drake.model.genome import load_genome_named
+    from nmcpg_drake.model.terrain import Terrain
+    from nmcpg_drake.trial import initial_joint_angles
+    genome_file = load_genome_named("stage2")
+    config = ControllerConfig(log_period=0.0, fused=True)
+    builder = DiagramBuilder()
+    biped = add_biped(builder, terrain=Terrain.from_config(TerrainConfig()),
+                      config=genome_file.plant_config)
+    dut = add_cpg_controller(builder, biped, controller=genome_file.controller,
+                             genome=genome_file.genome, controller_config=config)
+    assert set(dut.log_sources) >= {"torques", "cpg_state", "weights", "concentrations"}
+    torques = LogVectorOutput(dut.torques_port, builder, 0.008)
+    diagram = builder.Build()
+    simulator = Simulator(diagram)
+    context = simulator.get_mutable_context()
+    dut.set_genome(context, genome_file.genome)
+    trial = TrialConfig(duration=1.0)
+    biped.set_pose(context, joint_angles=initial_joint_angles(trial),
+                   forward_velocity=trial.forward_velocity)
+    biped.plant.get_applied_spatial_force_input_port().FixValue(
+        biped.plant.GetMyMutableContextFromRoot(context), [])
+    simulator.AdvanceTo(1.0)
+    mine = biped.plant.GetPositions(biped.plant.GetMyContextFromRoot(context))
+    oracle = CpgBipedDiagram.from_genome_file(genome_file, controller_config=config)
+    runner = TrialRunner(oracle)
+    runner.run(genome_file.genome, trial)
+    theirs = oracle.biped.plant.GetPositions(oracle.biped.plant.GetMyContextFromRoot(
+        runner.context))
+    np.testing.assert_array_equal(mine, theirs)
+    assert torques.FindLog(context).data().shape[0] == 7
