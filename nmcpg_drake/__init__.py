@@ -22,6 +22,7 @@ The public surface for scripts and notebooks, imported on first use (so that ``n
 
     from nmcpg_drake import CpgBipedDiagram, TerrainConfig, TrialConfig, TrialRunner
     from nmcpg_drake import load_genome_named
+    from nmcpg_drake import add_biped, add_cpg_controller  # on one's own DiagramBuilder
 """
 
 import importlib
@@ -31,6 +32,8 @@ __version__ = "0.1.0"
 _PUBLIC = {
     "ControllerConfig": "nmcpg_drake.builder",
     "CpgBipedDiagram": "nmcpg_drake.builder",
+    "add_cpg_controller": "nmcpg_drake.builder",
+    "add_biped": "nmcpg_drake.model.biped",
     "TrialConfig": "nmcpg_drake.trial",
     "TrialResult": "nmcpg_drake.trial",
     "TrialRunner": "nmcpg_drake.trial",
