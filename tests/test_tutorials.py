@@ -10,7 +10,7 @@ TUTORIALS = sorted((REPO / "tutorials").glob("*.ipynb"))
 
 
 def test_tutorials_are_there_and_stored_without_outputs():
-    assert len(TUTORIALS) == 5
+    assert len(TUTORIALS) == 6
     for path in TUTORIALS:
         book = nbformat.read(path, as_version=4)
         assert book.cells[0].cell_type == "markdown" and "What this teaches" in book.cells[0].source

@@ -212,6 +212,8 @@ class MatsuokaCpg(ParamsMixin, LeafSystem):
 
     # Dynamics.
     def DoCalcTimeDerivatives(self, context, derivatives):
+        if self._period is not None:  # discrete: no continuous state (a diagram with a
+            return  #                   continuous plant still asks every system)
         x = context.get_continuous_state_vector().CopyToVector()
         du, df = matsuoka_derivatives(
             x[:self._n], x[self._n:], self._feedback_input.Eval(context),
