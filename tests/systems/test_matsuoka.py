@@ -179,3 +179,34 @@ def test_bad_construction_raises():
         MatsuokaCpg(params=two_neuron(), period=0.01, substeps=0)
     with pytest.raises(ValueError, match="initial_state"):
         MatsuokaCpg(params=two_neuron(), initial_state=[0.0])
+
+
+def test_the_discrete_form_composes_with_a_continuous_system():
+    """A diagram with continuous state asks every system for its derivatives: the discrete
+    CPG, which has none, must answer with nothing (a pendulum in tutorial 06). Its outputs
+    integrated by a continuous Integrator equal the sum of its held outputs."""
+    from pydrake.systems.analysis import Simulator
+    from pydrake.systems.framework import DiagramBuilder
+    from pydrake.systems.primitives import ConstantVectorSource, Integrator
+    builder = DiagramBuilder()
+    dut = builder.AddSystem(MatsuokaCpg(params=MatsuokaParams(
+        tau_r=0.1, tau_a=0.2, b=2.5, bias=1.0, weights=np.array([[0.0, 2.0], [2.0, 0.0]])),
+        period=0.01, substeps=2, initial_state=[0.1, 0.0, 0.0, 0.0]))
+    ones = builder.AddSystem(ConstantVectorSource([1.0, 1.0]))
+    zeros = builder.AddSystem(ConstantVectorSource([0.0, 0.0]))
+    integral = builder.AddSystem(Integrator(2))
+    builder.Connect(ones.get_output_port(), dut.get_external_weights_input_port())
+    builder.Connect(zeros.get_output_port(), dut.get_feedback_input_port())
+    builder.Connect(dut.get_y_output_port(), integral.get_input_port())
+    diagram = builder.Build()
+    simulator = Simulator(diagram)
+    outputs = []
+    for k in range(100):  # the y held over each 10-ms period, sampled just after its update
+        simulator.AdvanceTo(k * 0.01 + 0.005)
+        outputs.append(dut.get_y_output_port().Eval(
+            dut.GetMyContextFromRoot(simulator.get_context())))
+    simulator.AdvanceTo(1.0)
+    state = integral.get_output_port().Eval(integral.GetMyContextFromRoot(
+        simulator.get_context()))
+    np.testing.assert_allclose(state, 0.01 * np.sum(outputs, axis=0), rtol=1e-6, atol=1e-9)
+    assert np.all(state > 0)
