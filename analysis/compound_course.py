@@ -43,7 +43,7 @@ def run(*, config: Config) -> dict:
               title=f"{config.genome} on the compound course")
     figures = ["compound_snapshots.png", "compound_signals.png"]
     if meshcat is not None:
-        (out / "compound_replay.html").write_text(meshcat.StaticHtml())
+        (out / "compound_replay.html").write_text(result.replay_html)
     course_length = sum(length for length, _ in terrain.segments)
     summary = {"genome": config.genome, "course": terrain.segments,
                "course_length_m": course_length, **outcome(result, built),

@@ -115,7 +115,7 @@ def run(*, config: Config) -> dict:
                              push=PushConfig(force=sign * config.force, start=config.start,
                                              end=config.end), meshcat=meshcat)
             if meshcat is not None:
-                (out / "push_replay.html").write_text(meshcat.StaticHtml())
+                (out / "push_replay.html").write_text(pushed.replay_html)
                 summary["replay"] = "push_replay.html"
             row[f"{label}_push_fell"] = pushed.fell
             if reference is not None:

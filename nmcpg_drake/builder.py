@@ -156,6 +156,28 @@ class CpgBipedDiagram:
     def push_port(self):
         return self.diagram.get_input_port(self.push_port_index)
 
+    def start_replay(self) -> None:
+        """Starts recording a Meshcat replay (a diagram built with ``meshcat``)."""
+        self.visualizer.StartRecording(False)
+
+    def finish_replay(self, context) -> str:
+        """Stops the recording, publishes it with the camera framing the whole walk (from
+        the start to where the waist is in ``context``, seen from the side), and returns
+        it as one self-contained HTML page."""
+        self.visualizer.StopRecording()
+        self.visualizer.PublishRecording()
+        plant = self.biped.plant
+        x_end, _ = self.biped.base_xz(plant.GetPositions(plant.GetMyContextFromRoot(context)))
+        lo, hi = min(0.0, float(x_end)), max(0.0, float(x_end))
+        span = max(hi - lo, 2.0)
+        ground = float(np.mean(self.terrain.height(np.array([lo, hi]))))
+        target = np.array([(lo + hi) / 2, 0.0, ground + 0.6])
+        # 60-deg field of view: the span fits at about 0.9 of its length away.
+        self.meshcat.SetCameraPose(camera_in_world=target + [0.0, -0.9 * span - 1.0,
+                                                             0.25 * span],
+                                   target_in_world=target)
+        return self.meshcat.StaticHtml()
+
     def params_for(self, genome: Genome, *, knockout=(), hip_default_weights=None
                    ) -> ControllerParams:
         return self.controller_handles.params_for(genome, knockout=knockout,

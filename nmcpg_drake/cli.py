@@ -399,7 +399,7 @@ def _simulate(args):
         genome=genome_file.genome, meshcat=meshcat)
     runner = TrialRunner(built)
     if built.visualizer is not None:
-        built.visualizer.StartRecording(False)
+        built.start_replay()
     result = runner.run(genome_file.genome, trial)
     outputs = []
     if args.log:
@@ -408,9 +408,7 @@ def _simulate(args):
         np.savez_compressed(args.log, neuron_names=np.array(NEURON_NAMES), **result.logs)
         outputs.append(args.log)
     if built.visualizer is not None:
-        built.visualizer.StopRecording()
-        built.visualizer.PublishRecording()
-        Path(args.meshcat_html).write_text(meshcat.StaticHtml())
+        Path(args.meshcat_html).write_text(built.finish_replay(runner.context))
         outputs.append(args.meshcat_html)
     summary = result.summary()
     if result.logs:
@@ -484,15 +482,14 @@ def _demo(args):
                                 controller_config=ControllerConfig(log_period=0.01, fused=True),
                                 genome=genome_file.genome, meshcat=meshcat if replay else None)
         if replay:
-            built.visualizer.StartRecording(False)
-        result = TrialRunner(built).run(genome_file.genome, TrialConfig(duration=args.duration))
+            built.start_replay()
+        runner = TrialRunner(built)
+        result = runner.run(genome_file.genome, TrialConfig(duration=args.duration))
         label = kind if kind != "slope" else f"slope {slope:+g} deg"
         row = dict(terrain=label, **result.summary(), gait=gait_metrics(result.logs, built))
         rows.append(row)
         if replay:
-            built.visualizer.StopRecording()
-            built.visualizer.PublishRecording()
-            (out / "compound_replay.html").write_text(meshcat.StaticHtml())
+            (out / "compound_replay.html").write_text(built.finish_replay(runner.context))
             plot_walk(result.logs, built, out / "compound_walk.png",
                       title=f"{args.genome} on the compound course")
             write_diagram(built.diagram, out / "diagram.svg")

@@ -30,17 +30,17 @@ def walk(genome_file, *, terrain: TerrainConfig, duration: float, push: PushConf
          knockout=(), log_period: float = 0.01, meshcat=None,
          initial_speed: float = TrialConfig().forward_velocity):
     """(built diagram, TrialResult) of one logged walk, on the numerics the genome was
-    evolved on."""
+    evolved on; given ``meshcat``, the result's ``replay_html`` is its replay."""
     built = CpgBipedDiagram.from_genome_file(
         genome_file, terrain=terrain,
         controller_config=ControllerConfig(log_period=log_period, fused=True), meshcat=meshcat)
     if meshcat is not None:
-        built.visualizer.StartRecording(False)
-    result = TrialRunner(built).run(genome_file.genome, TrialConfig(
+        built.start_replay()
+    runner = TrialRunner(built)
+    result = runner.run(genome_file.genome, TrialConfig(
         duration=duration, push=push, knockout=list(knockout), forward_velocity=initial_speed))
     if meshcat is not None:
-        built.visualizer.StopRecording()
-        built.visualizer.PublishRecording()
+        result.replay_html = built.finish_replay(runner.context)
     return built, result
 
 

@@ -90,10 +90,13 @@ class TrialResult:
     #                          a fall or a failure, or for a trial shorter than 13 s
     recurrence_period_s: float | None = None  # s, the lag that gave it
     logs: dict = dataclasses.field(default_factory=dict, repr=False)
+    replay_html: str = dataclasses.field(default="", repr=False)  # a Meshcat replay, where
+    #   the walk recorded one (experiments.walk)
 
     def summary(self) -> dict:
         out = dataclasses.asdict(self)
         out.pop("logs")
+        out.pop("replay_html")
         return out
 
 

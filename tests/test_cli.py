@@ -310,3 +310,33 @@ def test_a_flag_that_reaches_no_config_field_is_an_error_not_a_no_op():
             "nmcpg_drake.evolve.refine", fromlist=["RefineConfig"]).RefineConfig
         assert cli._load_typed(schema, args) == schema(**(
             {"stage": "1"} if argv[0] == "evolve" else {}))
+
+
+def _camera_target(html: str):
+    """The three values of the last Meshcat ``set_target`` command a static replay holds (a
+    msgpack map {type, value: [three float64]} in a base64 data URL): three.js's frame, y
+    up, so Drake's (x, z, -y)."""
+    import base64
+    import re
+    import struct
+    targets = []
+    for data in re.findall(r"data:application/octet-binary;base64,([A-Za-z0-9+/=]+)", html):
+        raw = base64.b64decode(data)
+        if b"set_target" in raw:
+            values = raw[raw.index(b"value") + len(b"value") + 1:]  # past the key and 0x93
+            targets.append([struct.unpack(">d", values[1 + 9 * i:9 + 9 * i])[0]
+                            for i in range(3)])
+    return targets[-1]
+
+
+def test_the_replay_frames_the_whole_walk(tmp_path):
+    """#32 item 6: the camera of a replay looks at the middle of the walk, from the side,
+    not at the terrain's origin while the robot walks out of view."""
+    html = tmp_path / "walk.html"
+    out = nmcpg("simulate", "stage2_graded", "--duration", "4", "--meshcat-html", html,
+                "--json")
+    assert out.returncode == 0, out.stderr
+    distance = json.loads(out.stdout)["distance_m"]  # on flat ground, the waist's x
+    x, up, minus_y = _camera_target(html.read_text())
+    assert distance > 1.0 and x == pytest.approx(distance / 2, rel=1e-9)
+    assert up == pytest.approx(0.6) and minus_y == 0.0  # waist-high over the walk's middle
