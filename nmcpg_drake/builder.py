@@ -145,12 +145,15 @@ class CpgBipedDiagram:
                          controller_config: ControllerConfig = ControllerConfig(),
                          meshcat=None) -> "CpgBipedDiagram":
         """The diagram of a loaded genome file (``model.genome.GenomeFile``): its controller
-        kind, its genome and the plant numerics it records, so that none of them is copied
-        out of the file by hand (or silently left at today's defaults)."""
+        kind, its genome, the plant numerics it records and its control period and CPG
+        substeps (``GenomeFile.control_numerics``, over ``controller_config``'s), so that
+        none of them is copied out of the file by hand (or silently left at today's
+        defaults)."""
         return cls(controller=genome_file.controller, terrain=terrain,
                    plant_config=genome_file.plant_config,
-                   controller_config=controller_config, genome=genome_file.genome,
-                   meshcat=meshcat)
+                   controller_config=dataclasses.replace(controller_config,
+                                                         **genome_file.control_numerics),
+                   genome=genome_file.genome, meshcat=meshcat)
 
     @property
     def push_port(self):

@@ -337,6 +337,7 @@ def resolve_genome(name_or_path: str):
     try:
         genome_file = load_genome_named(name_or_path)
         genome_file.plant_config  # its numerics record is checked here, before any work
+        genome_file.control_numerics
         return genome_file
     except GenomeError as e:
         raise UsageError(str(e)) from None
@@ -476,11 +477,10 @@ def _demo(args):
     meshcat = Meshcat()
     for kind, slope in DEMO_TERRAINS:
         replay = kind == "compound"
-        built = CpgBipedDiagram(controller=genome_file.controller,
-                                terrain=TerrainConfig(kind=kind, slope_deg=slope),
-                                plant_config=genome_file.plant_config,
-                                controller_config=ControllerConfig(log_period=0.01, fused=True),
-                                genome=genome_file.genome, meshcat=meshcat if replay else None)
+        built = CpgBipedDiagram.from_genome_file(
+            genome_file, terrain=TerrainConfig(kind=kind, slope_deg=slope),
+            controller_config=ControllerConfig(log_period=0.01, fused=True),
+            meshcat=meshcat if replay else None)
         if replay:
             built.start_replay()
         runner = TrialRunner(built)

@@ -269,3 +269,22 @@ def test_the_controller_composes_in_the_callers_own_builder():
         runner.context))
     np.testing.assert_array_equal(mine, theirs)
     assert torques.FindLog(context).data().shape[0] == 7
+
+
+def test_a_genome_files_control_numerics_travel_with_it():
+    """The control period and CPG substeps a file records are the diagram's: a file made
+    at a 10-ms period with 5 substeps is walked so, not at today's 8 ms and 4."""
+    import pytest
+    from nmcpg_drake.model.genome import GenomeError, GenomeFile, Genome
+    from nmcpg_drake.model.biped import PlantConfig
+    numerics = dict(PlantConfig().numerics(), control_period_s=0.01, cpg_substeps=5)
+    file = GenomeFile(genome=Genome(), metadata={"numerics": numerics})
+    assert file.control_numerics == {"control_period": 0.01, "cpg_substeps": 5}
+    dut = CpgBipedDiagram.from_genome_file(file, controller_config=ControllerConfig(
+        log_period=0.0, fused=True))
+    assert (dut.controller_config.control_period, dut.controller_config.cpg_substeps) == (
+        0.01, 5)
+    assert GenomeFile(genome=Genome()).control_numerics == {}
+    with pytest.raises(GenomeError, match="bad numerics"):
+        GenomeFile(genome=Genome(), metadata={"numerics": {"control_period_s": 0.5}}
+                   ).control_numerics

@@ -193,6 +193,26 @@ class GenomeFile:
         except (TypeError, ValueError) as e:
             raise GenomeError(f"bad numerics in genome metadata: {e}") from None
 
+    @property
+    def control_numerics(self) -> dict:
+        """The controller's numerics the genome was evolved on, as ``ControllerConfig``
+        fields: ``control_period`` (s) and ``cpg_substeps`` from its record, or {} where it
+        records none (today's defaults, which every run so far used)."""
+        numerics = self.metadata.get("numerics") or {}
+        out = {}
+        try:
+            if "control_period_s" in numerics:
+                out["control_period"] = float(numerics["control_period_s"])
+            if "cpg_substeps" in numerics:
+                out["cpg_substeps"] = int(numerics["cpg_substeps"])
+        except (TypeError, ValueError) as e:
+            raise GenomeError(f"bad numerics in genome metadata: {e}") from None
+        if not 0 < out.get("control_period", 0.008) <= 0.02 or out.get("cpg_substeps", 1) < 1:
+            raise GenomeError(f"bad numerics in genome metadata: control period "
+                              f"{out.get('control_period')} s, {out.get('cpg_substeps')} "
+                              f"CPG substeps")
+        return out
+
 
 def genome_document(genome: Genome, *, controller: str = "neuromodulated",
                     metadata: dict | None = None) -> dict:
