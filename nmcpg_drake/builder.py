@@ -113,7 +113,7 @@ class CpgBipedDiagram:
         plant = biped.plant
         self.controller_handles = handles = add_cpg_controller(
             builder, biped, controller=controller, genome=genome, controller_config=cc)
-        self.systems = handles.systems
+        self.systems = dict(handles.systems)  # the controller's, and the diagram's own
         self.cpg = handles.cpg
         sources = handles.log_sources
         self.push_port_index = builder.ExportInput(
@@ -396,8 +396,6 @@ class CpgControllerHandles:
                 system.set_params(system.GetMyMutableContextFromRoot(context), value)
         self.biped.set_joint_impedance(context, stiffness=params.stiffness,
                                        damping=[j.default_damping() for j in self.biped.joints])
-
-
 
 
 def add_cpg_controller(builder, biped, *, controller: str = "neuromodulated",

@@ -22,7 +22,7 @@ import numpy as np
 from .evolve.evaluation import trial_runner
 from .evolve.fitness import Scenario
 from .model.biped import CONTACT_APPROXIMATIONS, PlantConfig
-from .robustness import TRIAL_S
+from .robustness import NUMERICS, TRIAL_S, check_numerics, plant_of
 
 DIVISORS = (1, 2, 4, 8)  # the plant step h / each
 CONVERGED_RTOL = 0.10  # distances within this of the h/4 one
@@ -36,7 +36,7 @@ class ConvergenceConfig:
 
     slopes: list[float] = dataclasses.field(default_factory=lambda: [0.0, 5.0, -5.0])  # deg
     approximations: list[str] = dataclasses.field(default_factory=lambda: list(CONVERGING))
-    numerics: list[str] = dataclasses.field(default_factory=lambda: ["own", "chosen"])
+    numerics: list[str] = dataclasses.field(default_factory=lambda: list(NUMERICS))
     duration: float = TRIAL_S  # s, each trial
     speed: float = 0.3  # m/s, the start
 
@@ -46,19 +46,11 @@ class ConvergenceConfig:
                 raise ValueError(f"unknown contact approximation {name!r}; choose among "
                                  f"{', '.join(CONTACT_APPROXIMATIONS)}")
         for name in self.numerics:
-            if name not in ("own", "chosen"):
-                raise ValueError(f"unknown numerics {name!r}; choose own or chosen")
+            check_numerics(name)
         for slope in self.slopes:
             Scenario(slope_deg=slope).validate()
         if not self.duration > 0:
             raise ValueError(f"duration must be > 0 s, got {self.duration}")
-
-
-def base_plant(genome_file, numerics: str) -> PlantConfig:
-    """The numerics a convergence row starts from: the genome's own, or the chosen."""
-    if numerics == "own":
-        return genome_file.plant_config
-    return PlantConfig(torso_axis=genome_file.plant_config.torso_axis)
 
 
 def cell(genome_file, plant: PlantConfig, slope_deg: float, *, duration: float = TRIAL_S,
@@ -90,7 +82,7 @@ def run(genome_file, *, config: ConvergenceConfig = ConvergenceConfig(), progres
     config.validate()
     rows = []
     for numerics in config.numerics:
-        base = base_plant(genome_file, numerics)
+        base = plant_of(genome_file, numerics)
         approximations = list(config.approximations)
         if numerics == "own" and base.contact_approximation not in approximations:
             approximations.insert(0, base.contact_approximation)  # its own, whatever it is

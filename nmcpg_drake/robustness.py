@@ -19,7 +19,7 @@ from __future__ import annotations
 import dataclasses
 
 from .evolve.evaluation import FitnessTask, LocalEvaluator, SerialEvaluator, evaluate_task
-from .evolve.fitness import FitnessConfig, Scenario
+from .evolve.fitness import FitnessConfig, Scenario, level_passed
 
 WALKED_M = 3.0  # m, the least distance a walked cell goes (the fitness's pass_distance)
 TRIAL_S = 30.0  # s, a cell's trial
@@ -56,9 +56,27 @@ FAMILIES = tuple(families("similar"))
 
 
 def walked(trial: dict, duration: float) -> bool:
-    """A cell walked: no fall, no failure, its whole ``duration`` and ``WALKED_M``."""
-    return (not trial.get("failed") and not trial["fell"]
-            and trial["sim_time_s"] >= duration - 1e-6 and trial["distance_m"] >= WALKED_M)
+    """A cell walked: its level passed at ``WALKED_M`` (no fall, no failure, the distance:
+    ``fitness.level_passed``) over its whole ``duration``."""
+    return level_passed(trial, WALKED_M) and trial["sim_time_s"] >= duration - 1e-6
+
+
+NUMERICS = ("own", "chosen")  # what a genome is walked on: its file's record, or today's
+
+
+def check_numerics(name: str) -> None:
+    if name not in NUMERICS:
+        raise ValueError(f"unknown numerics {name!r}; choose own or chosen")
+
+
+def plant_of(genome_file, numerics: str):
+    """The plant numerics ``numerics`` names for a genome: its own (its file's record), or
+    the chosen ones (``PlantConfig()``'s, with the genome's torso axis)."""
+    from .model.biped import PlantConfig
+    check_numerics(numerics)
+    if numerics == "own":
+        return genome_file.plant_config
+    return PlantConfig(torso_axis=genome_file.plant_config.torso_axis)
 
 
 @dataclasses.dataclass(kw_only=True)
@@ -67,12 +85,10 @@ class RobustnessConfig:
 
     quick: bool = False  # the first and last cell of each family only
     workers: int = 2  # processes; 1: in this process
-    numerics: str = "own"  # "own" (the genome file's record) or "chosen" (PlantConfig()'s,
-    #                        with the genome's torso axis)
+    numerics: str = "own"  # one of NUMERICS (plant_of)
 
     def validate(self) -> None:
-        if self.numerics not in ("own", "chosen"):
-            raise ValueError(f"unknown numerics {self.numerics!r}; choose own or chosen")
+        check_numerics(self.numerics)
         if self.workers < 1:
             raise ValueError(f"workers must be >= 1, got {self.workers}")
 
@@ -82,8 +98,8 @@ def cells(approximation: str, *, quick: bool = False) -> list[tuple[str, Scenari
     out = []
     for name, scenarios in families(approximation).items():
         if quick:
-            scenarios = scenarios[:1] if name == "course" else list(
-                {id(s): s for s in (scenarios[0], scenarios[-1])}.values())
+            scenarios = (scenarios[:1] if name == "course" or len(scenarios) == 1
+                         else [scenarios[0], scenarios[-1]])
         out += [(name, s) for s in scenarios]
     return out
 
@@ -91,10 +107,8 @@ def cells(approximation: str, *, quick: bool = False) -> list[tuple[str, Scenari
 def run(genome_file, *, config: RobustnessConfig = RobustnessConfig(), progress=None) -> dict:
     """The suite on ``genome_file`` (a loaded ``GenomeFile``), on its own numerics or the
     chosen ones: each family's share of cells walked, the overall share and every cell."""
-    from .model.biped import PlantConfig
     config.validate()
-    plant = (genome_file.plant_config if config.numerics == "own"
-             else PlantConfig(torso_axis=genome_file.plant_config.torso_axis))
+    plant = plant_of(genome_file, config.numerics)
     suite = cells(plant.contact_approximation, quick=config.quick)
     tasks = [cell_task(genome_file, scenario, plant) for _, scenario in suite]
     evaluator = LocalEvaluator(config.workers) if config.workers > 1 else SerialEvaluator()

@@ -116,11 +116,12 @@ class EvolutionConfig:
                 raise ValueError("base_mutation_rate applies with evolve_base only")
         self.fitness.validate()
         from ..model.genome import design_choices
+        choices = design_choices()
         for name, value in self.design.items():
-            if name not in design_choices():
+            if name not in choices:
                 raise ValueError(f"design takes the genome's design choices ("
-                                 f"{', '.join(design_choices())}), got {name!r}")
-            lo, hi = design_choices()[name]
+                                 f"{', '.join(choices)}), got {name!r}")
+            lo, hi = choices[name]
             if value not in range(int(lo), int(hi) + 1):
                 raise ValueError(f"design {name} must be an integer in [{lo:g}, {hi:g}], got "
                                  f"{value!r}")

@@ -59,20 +59,20 @@ class Scenario:
     contact_approximation: str = ""  # Drake's, biped.CONTACT_APPROXIMATIONS; "": the run's
 
     def validate(self) -> None:
-        checks = (("slope_deg", -MAX_SLOPE_DEG, MAX_SLOPE_DEG, "deg"),
-                  ("speed", 0.0, MAX_START_SPEED, "m/s"),
-                  ("push_force", -500.0, 500.0, "N"))
-        for name, lo, hi, unit in checks:
+        # (field, low, high, unit, low open)
+        checks = (("slope_deg", -MAX_SLOPE_DEG, MAX_SLOPE_DEG, "deg", False),
+                  ("speed", 0.0, MAX_START_SPEED, "m/s", False),
+                  ("push_force", -500.0, 500.0, "N", False),
+                  ("step_angle", 0.0, 0.5, "rad", True),
+                  ("friction", 0.0, 3.0, "", True),
+                  ("mass_scale", 0.5, 2.0, "", False),
+                  ("step_scale", 0.0, 1.0, "", True))
+        for name, lo, hi, unit, lo_open in checks:
             value = getattr(self, name)
-            if not (math.isfinite(value) and lo <= value <= hi):
-                raise ValueError(f"scenario {name} must be in [{lo:g}, {hi:g}] {unit}, got "
-                                 f"{value}")
-        if not (math.isfinite(self.friction) and 0 < self.friction <= 3):
-            raise ValueError(f"scenario friction must be in (0, 3], got {self.friction}")
-        if not (math.isfinite(self.mass_scale) and 0.5 <= self.mass_scale <= 2):
-            raise ValueError(f"scenario mass_scale must be in [0.5, 2], got {self.mass_scale}")
-        if not (math.isfinite(self.step_scale) and 0 < self.step_scale <= 1):
-            raise ValueError(f"scenario step_scale must be in (0, 1], got {self.step_scale}")
+            if not (math.isfinite(value) and (lo < value if lo_open else lo <= value)
+                    and value <= hi):
+                raise ValueError(f"scenario {name} must be in {'(' if lo_open else '['}"
+                                 f"{lo:g}, {hi:g}]{' ' + unit if unit else ''}, got {value}")
         from ..model.biped import CONTACT_APPROXIMATIONS
         if self.contact_approximation not in ("",) + CONTACT_APPROXIMATIONS:
             raise ValueError(f"unknown scenario contact_approximation "
@@ -82,9 +82,6 @@ class Scenario:
                                      and 0 <= self.push_window[0] < self.push_window[1]):
             raise ValueError(f"scenario push_window must be [start, end] with 0 <= start < "
                              f"end s, got {list(self.push_window)}")
-        if not (math.isfinite(self.step_angle) and 0 < self.step_angle <= 0.5):
-            raise ValueError(f"scenario step_angle must be in (0, 0.5] rad, got "
-                             f"{self.step_angle}")
         if self.segments:
             if any(len(segment) != 2 for segment in self.segments):
                 raise ValueError("scenario segments are [length m, angle deg] pairs, got "

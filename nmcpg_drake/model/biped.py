@@ -177,13 +177,19 @@ PREVIOUS_PLANT = dataclasses.replace(REFERENCE_PLANT, time_step=0.004,
                                      sole_contacts="heel_toe")
 
 
+def _contact_side(config: PlantConfig) -> tuple[float, float]:
+    """(stiffness N/m, dissipation s/m) of one side of a sole-ground pair: each side's
+    stiffness twice the pair's (Drake combines them in series), the same dissipation
+    (combined as their stiffness-weighted mean)."""
+    return 2.0 * config.contact_stiffness, config.contact_dissipation
+
+
 def contact_properties(config: PlantConfig, friction: float):
-    """Proximity properties of one side of a sole-ground pair: each side's stiffness twice
-    the pair's (Drake combines them in series), the same dissipation (combined as their
-    stiffness-weighted mean) and ``friction``."""
+    """Proximity properties of one side of a sole-ground pair (``_contact_side``) with
+    ``friction``: the ground's."""
+    stiffness, dissipation = _contact_side(config)
     props = ProximityProperties()
-    AddContactMaterial(dissipation=config.contact_dissipation,
-                       point_stiffness=2.0 * config.contact_stiffness,
+    AddContactMaterial(dissipation=dissipation, point_stiffness=stiffness,
                        friction=CoulombFriction(friction, friction), properties=props)
     return props
 
@@ -286,9 +292,10 @@ _TORSO_AXIS_RE = re.compile(
 
 
 def _sole_material(config: PlantConfig, friction: float) -> str:
-    """The URDF's Drake proximity properties of a sole sphere (``contact_properties``)."""
-    values = {"point_contact_stiffness": 2.0 * config.contact_stiffness,
-              "hunt_crossley_dissipation": config.contact_dissipation,
+    """The URDF's Drake proximity properties of a sole sphere: the other side of the pair
+    ``contact_properties`` makes (``_contact_side``) with ``friction``."""
+    stiffness, dissipation = _contact_side(config)
+    values = {"point_contact_stiffness": stiffness, "hunt_crossley_dissipation": dissipation,
               "mu_dynamic": friction, "mu_static": friction}
     return ("<drake:proximity_properties>"
             + "".join(f'<drake:{tag} value="{value!r}"/>' for tag, value in values.items())
