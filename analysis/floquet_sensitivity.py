@@ -25,7 +25,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from nmcpg_drake.experiments import load, script_main, write_json  # noqa: E402
-from nmcpg_drake.stability.gait_cycle import analyze  # noqa: E402
+from nmcpg_drake.stability.gait_cycle import LimitCycleConfig, analyze  # noqa: E402
 from nmcpg_drake.model.genome import BITS_PER_GENE, gene_range, save_genome, stage_genes  # noqa: E402
 from nmcpg_drake.plots import save_figure  # noqa: E402
 
@@ -74,8 +74,8 @@ def run(*, config: Config) -> dict:
     out = Path(config.out)
     out.mkdir(parents=True, exist_ok=True)
     genome_file = load(config.genome)
-    base = analyze(genome_file.genome, controller=genome_file.controller, eps=config.eps,
-                   plant_config=genome_file.plant_config)
+    base = analyze(genome_file.genome, controller=genome_file.controller,
+                   numerics=genome_file.numerics, config=LimitCycleConfig(eps=config.eps))
     if not base["periodic_orbit_found"]:
         raise ValueError(f"{config.genome}: no periodic orbit (residual "
                          f"{base['fixed_point_residual']:.1e}): nothing to start from")
@@ -87,10 +87,9 @@ def run(*, config: Config) -> dict:
     best = None
     for name, steps, neighbour in neighbours(genome_file.genome, genes, config.grid_steps):
         result = analyze(neighbour, controller=genome_file.controller, near=base,
-                         plant_config=genome_file.plant_config,
-                         iterations=0, secant_steps=config.secant_steps,
-                         newton_steps=config.newton_steps,
-                         eps=config.eps)
+                         numerics=genome_file.numerics, config=LimitCycleConfig(
+                             iterations=0, secant_steps=config.secant_steps,
+                             newton_steps=config.newton_steps, eps=config.eps))
         moduli = _moduli(result["floquet_multipliers"])
         check = _moduli(result["floquet_multipliers_check"])
         found = bool(result["fixed_point_residual"] < FOUND_RESIDUAL

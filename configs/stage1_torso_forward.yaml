@@ -20,4 +20,4 @@ fitness:
     - {speed: 0.35}
   aggregate: mean
   recurrence_scale: 0.01
-torso_axis: forward
+numerics: {plant: {torso_axis: forward}}  # the study's torso: it rolls, out of the plane

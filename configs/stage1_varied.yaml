@@ -44,3 +44,4 @@ fitness:
   aggregate: product
   pass_distance: 3.0
   time_share: 0.05
+numerics: {}  # the chosen numerics (model.numerics.Numerics()), not the start's own

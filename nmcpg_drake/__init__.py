@@ -6,7 +6,8 @@ Bipedal Locomotion Using a Polymorphic CPG Circuit" (Adaptive Behavior 11(1), 20
 The package in wings, each importing only from the wings below it:
 
 * :mod:`nmcpg_drake.model`: what is simulated: the biped (``biped``), the terrains
-  (``terrain``), the circuit's layout (``network``) and the evolved parameters (``genome``).
+  (``terrain``), the circuit's layout (``network``), the evolved parameters (``genome``)
+  and the numerics they walk on (``numerics``).
 * :mod:`nmcpg_drake.systems`: the controller's Drake LeafSystems, one a module: Matsuoka
   oscillators, hip feedback, incline sensor, incline neuron, neuromodulator diffuser,
   receptor synapses, incline feedback, actuators, foot contact, and the fused controller.
@@ -40,6 +41,7 @@ _PUBLIC = {
     "PushConfig": "nmcpg_drake.trial",
     "TerrainConfig": "nmcpg_drake.model.terrain",
     "PlantConfig": "nmcpg_drake.model.biped",
+    "Numerics": "nmcpg_drake.model.numerics",
     "Genome": "nmcpg_drake.model.genome",
     "load_genome": "nmcpg_drake.model.genome",
     "load_genome_named": "nmcpg_drake.model.genome",

@@ -36,6 +36,7 @@ from pydrake.systems.primitives import TrajectorySource
 from pydrake.trajectories import PiecewisePolynomial
 
 from .model.biped import PREVIOUS_PLANT, REFERENCE_PLANT, PlantConfig, add_biped
+from .model.numerics import Numerics
 from .builder import ControllerConfig, CpgBipedDiagram
 from .evolve.evaluation import FitnessTask, LocalEvaluator
 from .evolve.fitness import FitnessConfig, Scenario
@@ -69,7 +70,7 @@ def _closed_loop(genome, controller, *, duration, plant: PlantConfig, log_period
     the trial is run that many times and the result with the least wall time is kept (the
     others are identical)."""
     built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
-                            plant_config=plant,
+                            numerics=Numerics(plant=plant),
                             controller_config=ControllerConfig(log_period=log_period,
                                                                fused=fused))
     runner = TrialRunner(built)
@@ -81,7 +82,7 @@ def _closed_loop(genome, controller, *, duration, plant: PlantConfig, log_period
 def _bare_plant(result_logs, built, genome, *, plant: PlantConfig):
     """(simulator, reset, waist_x) of the plant alone driven by a trial's recorded torques:
     ``reset()`` puts it at the trial's initial state, ``waist_x()`` reads where it is."""
-    control_period = built.controller_config.control_period
+    control_period = built.numerics.control_period
     times = result_logs["time"]
     torques = result_logs["torques"]
     builder = DiagramBuilder()
@@ -191,7 +192,7 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
            "repeats": config.repeats, "chosen_numerics": chosen.numerics(),
            "reference_numerics": reference.numerics(),
            "previous_numerics": PREVIOUS_PLANT.numerics()}
-    log_period = ControllerConfig().control_period
+    log_period = Numerics().control_period
     simulations, built_by, logged_by, trial_by, bare_x_by = {}, {}, {}, {}, {}
     for label, plant in labelled:
         progress(f"closed loop on the {label} numerics, logging torques ...")
@@ -310,73 +311,4 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
     out["study_stage1_projection_h"] = (STUDY_EVALUATIONS / throughput[top]["evaluations_per_s"]
                                         / 3600.0)
     out["study_stage1_projection_workers"] = top
-    progress("a multi-scenario generation, in full and raced ...")
-    out["racing"] = racing_generation(config, workers=top)
-    out["racing_wall_share"] = out["racing"]["wall_share"]
     return out
-
-
-# The multi-scenario fitness the racing is timed on: flat ground and +-5 deg from three
-# start speeds each (9 trials an individual), the product of the levels' scores (time x
-# distance credit: 0 for no headway), uphill first (most gaits make none there).
-RACING_LEVELS = (5.0, -5.0, 0.0)
-RACING_START_SPEEDS = (0.25, 0.3, 0.35)
-
-
-def racing_generation(config: BenchConfig, *, workers: int) -> dict:
-    """One generation of ``generation_size`` individuals on the multi-scenario fitness,
-    evaluated in full and then raced (each on a fresh cache and the same warm workers):
-    wall times, trials, and the share racing skipped. The population is stage 2's first:
-    the shipped stage-1 run's last population with random NM genes, when the repository
-    holds that run (``runs/stage1_periodic``); else random stage-1 genomes."""
-    from .resources import models_dir
-    seed_run = models_dir().parent / "runs" / "stage1_periodic"
-    from_dir = seed_run if (seed_run / "checkpoint.json").exists() else None
-    fitness = FitnessConfig(
-        scenarios=[Scenario(slope_deg=d, speed=v) for d in RACING_LEVELS
-                   for v in RACING_START_SPEEDS], score="level", aggregate="product")
-    evo_config = EvolutionConfig(
-        stage="2" if from_dir else "1", population=config.generation_size, generations=1,
-        seed=config.seed, duration=config.duration, fitness=fitness)
-    evaluator = LocalEvaluator(workers)
-    scratch = tempfile.TemporaryDirectory(prefix="nmcpg_bench_racing_")
-    try:
-        warm = FitnessTask(genome=Genome().to_dict(), controller=evo_config.controller,
-                           duration=0.1, fitness=fitness,
-                           scenarios=tuple(Scenario(slope_deg=d) for d in RACING_LEVELS))
-        evaluator.map([warm] * workers)  # each worker builds its diagrams first
-        row = {"population": config.generation_size, "workers": workers,
-               "levels_deg": list(RACING_LEVELS), "start_speeds": list(RACING_START_SPEEDS),
-               "population_from": str(from_dir.relative_to(models_dir().parent))
-               if from_dir else "random stage-1 genomes"}
-        for mode in ("full", "raced"):
-            evolution = Evolution(evo_config, out_dir=scratch.name, evaluator=evaluator,
-                                  from_dir=from_dir, race=mode == "raced")
-            rng = np.random.default_rng(config.seed)
-            population = evolution._initial_population(rng)
-            evolution.begin_generation(0)
-            start = time.perf_counter()
-            if mode == "full":
-                values, details, _ = evolution._evaluate(population)
-                trials = sum(len(d["trials"]) for d in details)
-                row["full"] = {"wall_s": time.perf_counter() - start, "trials": trials,
-                               "best": float(values.max())}
-            else:
-                plan = evolution.selection_plan(rng, population)
-                values, exact, _, counts = evolution._race(population, plan)
-                row["raced"] = {"wall_s": time.perf_counter() - start,
-                                "trials": counts["trials"],
-                                "trials_skipped": counts["trials_skipped"],
-                                "individuals_exact": int(exact.sum()),
-                                "best": float(values.max())}
-    finally:
-        evaluator.close()
-        scratch.cleanup()
-    full, raced = row["full"], row["raced"]
-    row["wall_share"] = raced["wall_s"] / full["wall_s"]
-    # The share of the full evaluation's trials (which stops at a product's zero) saved.
-    row["skipped_share"] = 1.0 - raced["trials"] / max(full["trials"], 1)
-    row["trials_per_core_second"] = full["trials"] / (full["wall_s"] * workers)
-    row["same_best"] = raced["best"] == full["best"]
-    return row
-

@@ -27,6 +27,12 @@ the torso's pose (``plant.body_poses``) instead. With the planar base a ground i
 sensor (``ground_incline``: the pitch of a still foot) feeds the incline neuron too, which
 reads it where the genome's ``incline_source`` is 1.
 
+The parts, their order, parameters, connections and logged outputs are one ordered
+description, ``systems.controller.PARTS``: the diagram of parts is wired from it, a genome
+is written into its parts through it, and both diagrams name their logs by it. Adding a
+part is its module, its entry there (and its kernel in the fused update, which a test
+holds to the description's order).
+
 With ``ControllerConfig(fused=True)`` the controller is one system instead
 (``cpg_controller.CpgController``: the same compiled functions on the same samples,
 bit-identical trajectories, much cheaper per plant step, see ``nmcpg bench``); evolution,
@@ -40,34 +46,27 @@ import dataclasses
 
 import numpy as np
 from pydrake.systems.framework import DiagramBuilder
-from pydrake.systems.primitives import (Adder, ConstantVectorSource, LogVectorOutput,
-                                        MatrixGain)
+from pydrake.systems.primitives import LogVectorOutput
 
-from .systems.actuator import AntagonisticActuator
-from .model.biped import PlantConfig, add_biped
-from .systems.controller import ControllerParams, controller_params
+from .model.biped import add_biped
+from .model.numerics import Numerics
+from .systems.controller import (ControllerParams, PartContext, controller_params,
+                                 parts_of)
 from .systems.cpg_controller import CpgController
-from .systems.diffuser import NUM_NMS, NeuromodulatorDiffuser
 from .systems.foot_contact import FootContactSensor
 from .model.genome import CONTROLLERS, Genome
-from .systems.ground_incline import GroundInclineSensor, foot_pitch_maps
-from .systems.hip_feedback import HipFeedback
-from .systems.incline_feedback import InclineFeedback
-from .systems.incline_neuron import InclineNeuron
-from .systems.incline_sensor import InclineSensor, planar_pitch_map
-from .systems.matsuoka import MatsuokaCpg
+from .systems.ground_incline import foot_pitch_maps
+from .systems.incline_sensor import planar_pitch_map
 from .model.network import HIP_L, HIP_R, NUM_NEURONS, ext, flex
-from .systems.receptor_synapses import ReceptorSynapses
 from .model.terrain import Terrain, TerrainConfig
 
 
 @dataclasses.dataclass(kw_only=True)
 class ControllerConfig:
-    """The controller's numerics (typed config)."""
+    """How the controller is built (typed config); its numbers, the control period and
+    the CPG's substeps, are in the trial's ``numerics.Numerics``."""
 
     discrete: bool = True  # fixed-step discrete CPG (fast) or continuous (Drake integrator)
-    control_period: float = 0.008  # s, CPG / sensor sampling period (discrete), (0, 0.02]
-    cpg_substeps: int = 4  # RK4 steps per control period (discrete), >= 1
     use_cocontraction: bool = False  # actuator co-contraction stiffness (per plant step)
     cocontraction: float = 0.0  # N m/rad, co-contraction stiffness gain, >= 0
     incline_body: str = "torso"  # body whose pitch the incline sensor reads
@@ -84,9 +83,12 @@ class CpgBipedDiagram:
     """A built diagram: the plant, every controller system by name, loggers. A convenience
     on the two functions that add to anyone's builder, ``model.biped.add_biped`` and
     :func:`add_cpg_controller`, with a push input, loggers and an optional Meshcat replay.
+    ``numerics`` (plant and controller, one ``numerics.Numerics``) default to the chosen
+    ones; :meth:`from_genome_file` takes a genome file's own.
 
     Attributes:
       diagram: the Drake Diagram.
+      numerics: the ``Numerics`` it was built with.
       controller_handles: what :func:`add_cpg_controller` returned.
       biped: handles into the plant (``biped.Biped``).
       systems: dict name -> LeafSystem of the controller (names as in the diagram).
@@ -98,7 +100,7 @@ class CpgBipedDiagram:
 
     def __init__(self, *, controller: str = "neuromodulated",
                  terrain: Terrain | TerrainConfig = TerrainConfig(),
-                 plant_config: PlantConfig = PlantConfig(),
+                 numerics: Numerics = Numerics(),
                  controller_config: ControllerConfig = ControllerConfig(),
                  genome: Genome = Genome(), meshcat=None):
         if isinstance(terrain, TerrainConfig):
@@ -106,13 +108,14 @@ class CpgBipedDiagram:
         cc = controller_config
         self.controller = controller
         self.terrain = terrain
-        self.plant_config = plant_config
+        self.numerics = numerics
         self.controller_config = cc
         builder = DiagramBuilder()
-        self.biped = biped = add_biped(builder, terrain=terrain, config=plant_config)
+        self.biped = biped = add_biped(builder, terrain=terrain, config=numerics.plant)
         plant = biped.plant
         self.controller_handles = handles = add_cpg_controller(
-            builder, biped, controller=controller, genome=genome, controller_config=cc)
+            builder, biped, controller=controller, genome=genome, controller_config=cc,
+            numerics=numerics)
         self.systems = dict(handles.systems)  # the controller's, and the diagram's own
         self.cpg = handles.cpg
         sources = handles.log_sources
@@ -145,14 +148,11 @@ class CpgBipedDiagram:
                          controller_config: ControllerConfig = ControllerConfig(),
                          meshcat=None) -> "CpgBipedDiagram":
         """The diagram of a loaded genome file (``model.genome.GenomeFile``): its controller
-        kind, its genome, the plant numerics it records and its control period and CPG
-        substeps (``GenomeFile.control_numerics``, over ``controller_config``'s), so that
+        kind, its genome and the numerics it records (``GenomeFile.numerics``), so that
         none of them is copied out of the file by hand (or silently left at today's
         defaults)."""
         return cls(controller=genome_file.controller, terrain=terrain,
-                   plant_config=genome_file.plant_config,
-                   controller_config=dataclasses.replace(controller_config,
-                                                         **genome_file.control_numerics),
+                   numerics=genome_file.numerics, controller_config=controller_config,
                    genome=genome_file.genome, meshcat=meshcat)
 
     @property
@@ -210,15 +210,19 @@ class CpgControllerHandles:
     """
 
     def __init__(self, builder, biped, *, controller: str, genome: Genome,
-                 controller_config: ControllerConfig):
+                 controller_config: ControllerConfig, numerics: Numerics):
         if controller not in CONTROLLERS:
             raise ValueError(f"unknown controller {controller!r}; choose one of "
                              f"{', '.join(CONTROLLERS)}")
+        numerics.validate()
+        if biped.plant.time_step() != numerics.plant.time_step:
+            raise ValueError(f"the numerics' plant step ({numerics.plant.time_step} s) is not "
+                             f"the plant's ({biped.plant.time_step()} s): build both from "
+                             "one Numerics")
         cc = controller_config
-        if cc.discrete and not 0 < cc.control_period <= 0.02:
-            raise ValueError(f"control_period must be in (0, 0.02] s, got {cc.control_period}")
         self.controller = controller
         self.controller_config = cc
+        self.numerics = numerics
         self.biped = biped
         plant = biped.plant
         # The feet's pitch maps of the ground incline sensor (planar base), else None (no
@@ -238,89 +242,67 @@ class CpgControllerHandles:
             self.log_sources = self._add_parts(builder, params)
         self.torques_port = self.log_sources["torques"]
 
-    def _add_parts(self, builder, params) -> dict:
-        """One LeafSystem per part; returns the ports to log by name."""
-        cc, biped = self.controller_config, self.biped
+    def _part_context(self, params) -> PartContext:
+        cc, biped, numerics = self.controller_config, self.biped, self.numerics
         plant = biped.plant
-        add = builder.AddNamedSystem
-        cpg = add("cpg", MatsuokaCpg(
-            params=params.cpg, period=cc.control_period if cc.discrete else None,
-            substeps=cc.cpg_substeps, initial_state=INITIAL_CPG_STATE))
-        hip_feedback = add("hip_feedback", HipFeedback(
-            params=params.hip_feedback,
-            num_plant_states=plant.num_multibody_states(),
+        return PartContext(
+            params=params, control_period=numerics.control_period,
+            cpg_substeps=numerics.cpg_substeps, discrete=cc.discrete,
+            use_cocontraction=cc.use_cocontraction,
+            num_plant_states=plant.num_multibody_states(), num_joints=len(biped.joints),
             hip_position_indices=biped.joint_position_indices[[HIP_L, HIP_R]],
-            thigh_pitch_maps=self._thigh_maps))
-        incline = add("incline_sensor", InclineSensor(
-            body_index=int(plant.GetBodyByName(cc.incline_body).index()),
-            pitch_map=self._pitch_map()))
-        synapses = add("receptor_synapses", ReceptorSynapses(params=params.synapses))
-        actuator = add("actuator", AntagonisticActuator(
-            params=params.actuator, use_cocontraction=cc.use_cocontraction))
-        self.systems = dict(cpg=cpg, hip_feedback=hip_feedback, incline_sensor=incline,
-                            receptor_synapses=synapses, actuator=actuator)
-        connect = builder.Connect
-        connect(plant.get_state_output_port(), hip_feedback.get_plant_state_input_port())
-        if incline.get_body_poses_input_port() is not None:
-            connect(plant.get_body_poses_output_port(), incline.get_body_poses_input_port())
-        else:
-            connect(plant.get_state_output_port(), incline.get_plant_state_input_port())
-        connect(synapses.get_weights_output_port(), cpg.get_external_weights_input_port())
-        incline_feedback = add("incline_feedback", InclineFeedback(
-            params=params.incline_feedback))
-        self.systems["incline_feedback"] = incline_feedback
-        feedback_sum = add("feedback_sum", Adder(2, NUM_NEURONS))
-        connect(incline.get_incline_output_port(), incline_feedback.get_incline_input_port())
-        connect(hip_feedback.get_feedback_output_port(), feedback_sum.get_input_port(0))
-        connect(incline_feedback.get_feedback_output_port(), feedback_sum.get_input_port(1))
-        connect(feedback_sum.get_output_port(), cpg.get_feedback_input_port())
-        # The incline sensory neuron, in both controllers: the NMs are diffused from its
-        # reading, and the baseline's fixed hip feedback is fed with it.
-        neuron = add("incline_neuron", InclineNeuron(params=params.incline_neuron,
-                                                     period=cc.control_period))
-        self.systems["incline_neuron"] = neuron
-        connect(incline.get_incline_output_port(), neuron.get_incline_input_port())
-        if self._foot_maps is not None:
-            ground = add("ground_incline", GroundInclineSensor(
-                foot_maps=self._foot_maps, period=cc.control_period))
-            self.systems["ground_incline"] = ground
-            connect(plant.get_state_output_port(), ground.get_plant_state_input_port())
-            connect(ground.get_ground_incline_output_port(),
-                    neuron.get_ground_incline_input_port())
-        connect(neuron.get_reading_output_port(), incline_feedback.get_reading_input_port())
-        if self.controller == "neuromodulated":
-            diffuser = add("diffuser", NeuromodulatorDiffuser(params=params.diffuser))
-            self.systems["diffuser"] = diffuser
-            connect(neuron.get_reading_output_port(), diffuser.get_incline_input_port())
-            connect(diffuser.get_concentrations_output_port(),
-                    synapses.get_concentrations_input_port())
-        else:
-            no_nm = add("no_neuromodulators", ConstantVectorSource(np.zeros(NUM_NMS)))
-            connect(no_nm.get_output_port(), synapses.get_concentrations_input_port())
-        connect(cpg.get_y_output_port(), actuator.get_neuron_outputs_input_port())
-        if cc.use_cocontraction:
-            select = np.zeros((len(biped.joints), plant.num_multibody_states()))
-            select[np.arange(len(biped.joints)), biped.joint_position_indices] = 1.0
-            angles = add("joint_angles", MatrixGain(select))
-            connect(plant.get_state_output_port(), angles.get_input_port())
-            connect(angles.get_output_port(), actuator.get_joint_angles_input_port())
-        connect(actuator.get_torques_output_port(), plant.get_actuation_input_port())
-        self.cpg = cpg
-        neuromodulated = self.controller == "neuromodulated"
-        ground = self.systems.get("ground_incline")
-        return self._log_sources(
-            cpg, weights=synapses, incline=incline, torques=actuator,
-            concentrations=diffuser if neuromodulated else None,
-            reading=neuron.get_reading_output_port(),
-            ground=None if ground is None else ground.get_ground_incline_output_port())
+            joint_position_indices=biped.joint_position_indices,
+            incline_body_index=int(plant.GetBodyByName(cc.incline_body).index()),
+            pitch_map=self._pitch_map(), foot_maps=self._foot_maps,
+            thigh_pitch_maps=self._thigh_maps, initial_state=INITIAL_CPG_STATE)
+
+    def _add_parts(self, builder, params) -> dict:
+        """One system per part of :data:`controller.PARTS` (this controller's), wired as
+        it says; returns the ports to log by name. Every input port a part declares is
+        connected, or named there with no source in this diagram (e.g. the ground
+        incline of a floating base)."""
+        plant = self.biped.plant
+        context = self._part_context(params)
+        self.parts = parts_of(self.controller, planar=self._foot_maps is not None,
+                              cocontraction=self.controller_config.use_cocontraction)
+        self.systems = {part.name: builder.AddNamedSystem(part.name, part.make(context))
+                        for part in self.parts}
+        plant_ports = {"plant.state": plant.get_state_output_port(),
+                       "plant.body_poses": plant.get_body_poses_output_port()}
+
+        def source(names):
+            for name in (names,) if isinstance(names, str) else names:
+                if name in plant_ports:
+                    return plant_ports[name]
+                part, port = name.split(".")
+                if part in self.systems:
+                    return self.systems[part].GetOutputPort(port)
+            return None
+
+        for part in self.parts:
+            system = self.systems[part.name]
+            named = dict(part.inputs)
+            for i in range(system.num_input_ports()):
+                port = system.get_input_port(i)
+                if port.get_name() not in named:
+                    raise ValueError(f"controller.PARTS gives {part.name}'s input "
+                                     f"{port.get_name()!r} no source")
+                origin = source(named[port.get_name()])
+                if origin is not None:
+                    builder.Connect(origin, port)
+        builder.Connect(self.systems["actuator"].get_torques_output_port(),
+                        plant.get_actuation_input_port())
+        self.cpg = self.systems["cpg"]
+        return {name: self.systems[part.name].GetOutputPort(port)
+                for part in self.parts for name, port, _ in part.logs}
 
     def _add_fused(self, builder, params) -> dict:
         """The controller as one CpgController; returns the ports to log by name."""
-        cc, biped = self.controller_config, self.biped
+        cc, biped, numerics = self.controller_config, self.biped, self.numerics
         plant = biped.plant
         controller = builder.AddNamedSystem("controller", CpgController(
             params=params, neuromodulated=self.controller == "neuromodulated",
-            period=cc.control_period, substeps=cc.cpg_substeps,
+            period=numerics.control_period, substeps=numerics.cpg_substeps,
             initial_state=INITIAL_CPG_STATE, num_plant_states=plant.num_multibody_states(),
             hip_position_indices=biped.joint_position_indices[[HIP_L, HIP_R]],
             incline_body_index=int(plant.GetBodyByName(cc.incline_body).index()),
@@ -333,36 +315,17 @@ class CpgControllerHandles:
         builder.Connect(controller.get_torques_output_port(), plant.get_actuation_input_port())
         self.systems = dict(controller=controller)
         self.cpg = controller
-        neuromodulated = self.controller == "neuromodulated"
-        return self._log_sources(
-            controller, weights=controller, incline=controller, torques=controller,
-            concentrations=controller if neuromodulated else None,
-            reading=controller.get_incline_reading_output_port(),
-            ground=(controller.get_ground_incline_output_port()
-                    if self._foot_maps is not None else None))
+        # The same signals as the parts' logs, by the same names, from its own ports.
+        self.parts = parts_of(self.controller, planar=self._foot_maps is not None,
+                              cocontraction=False)
+        return {name: controller.GetOutputPort(fused_port)
+                for part in self.parts for name, _, fused_port in part.logs}
 
     def _pitch_map(self):
         """The incline read from the plant state where the base allows (planar), else None
         (the incline sensor then reads the body's pose)."""
         plant = self.biped.plant
         return planar_pitch_map(plant, plant.GetBodyByName(self.controller_config.incline_body))
-
-    @staticmethod
-    def _log_sources(cpg, *, weights, incline, torques, concentrations, reading,
-                     ground) -> dict:
-        """The controller's ports to log by name, from the systems that own them."""
-        sources = dict(cpg_state=cpg.get_state_output_port(),
-                       neuron_outputs=cpg.get_y_output_port(),
-                       weights=weights.get_weights_output_port(),
-                       incline=incline.get_incline_output_port(),
-                       torques=torques.get_torques_output_port())
-        sources["incline_reading"] = reading  # the incline neuron's: what the NMs or the
-        #                                       baseline's hip feedback read
-        if concentrations is not None:
-            sources["concentrations"] = concentrations.get_concentrations_output_port()
-        if ground is not None:
-            sources["ground_incline"] = ground  # the ground incline sensor's reading
-        return sources
 
     def params_for(self, genome: Genome, *, knockout=(), hip_default_weights=None
                    ) -> ControllerParams:
@@ -386,26 +349,26 @@ class CpgControllerHandles:
         if self.controller_config.fused:
             controller = self.systems["controller"]
             controller.set_params(controller.GetMyMutableContextFromRoot(context), params)
-        for name, value in (("cpg", params.cpg), ("hip_feedback", params.hip_feedback),
-                            ("receptor_synapses", params.synapses),
-                            ("actuator", params.actuator), ("diffuser", params.diffuser),
-                            ("incline_feedback", params.incline_feedback),
-                            ("incline_neuron", params.incline_neuron)):
-            system = self.systems.get(name)
-            if system is not None:
-                system.set_params(system.GetMyMutableContextFromRoot(context), value)
+        else:
+            for part in self.parts:  # each part's own, as controller.PARTS names them
+                if part.params is not None:
+                    system = self.systems[part.name]
+                    system.set_params(system.GetMyMutableContextFromRoot(context),
+                                      getattr(params, part.params))
         self.biped.set_joint_impedance(context, stiffness=params.stiffness,
                                        damping=[j.default_damping() for j in self.biped.joints])
 
 
 def add_cpg_controller(builder, biped, *, controller: str = "neuromodulated",
                        genome: Genome = Genome(),
-                       controller_config: ControllerConfig = ControllerConfig()
-                       ) -> CpgControllerHandles:
+                       controller_config: ControllerConfig = ControllerConfig(),
+                       numerics: Numerics = Numerics()) -> CpgControllerHandles:
     """Adds the CPG controller to the caller's ``builder``, wired to ``biped`` (the handles
     ``model.biped.add_biped`` returned on that builder): the plant's state in, the joint
     torques out to the plant's actuation. Returns the handles (Drake's convention, as
     ``AddMultibodyPlant``): the systems, the ports to log, ``set_genome``. ``genome`` sets
-    the parameters' defaults; a trial writes its own with ``set_genome``."""
+    the parameters' defaults; a trial writes its own with ``set_genome``. ``numerics``'
+    control period and CPG substeps are the controller's (its plant part is what
+    ``add_biped`` took: pass the same record to both)."""
     return CpgControllerHandles(builder, biped, controller=controller, genome=genome,
-                                controller_config=controller_config)
+                                controller_config=controller_config, numerics=numerics)

@@ -93,6 +93,57 @@ def _output_dir(text: str) -> str:
     return text
 
 
+# An --out given as a file of these kinds is an old spelling: --out is a folder everywhere.
+_FILE_SUFFIXES = (".svg", ".png", ".dot", ".pdf", ".json", ".html", ".csv", ".npz")
+
+
+def _out_dir(writes: str):
+    """An argparse type: an output folder (``_output_dir``) that the command writes
+    ``writes`` into; a file name (the old spelling of --out for some commands) is refused
+    with the new one."""
+    def parse(text: str) -> str:
+        if Path(text).suffix.lower() in _FILE_SUFFIXES:
+            raise argparse.ArgumentTypeError(
+                f"--out is a folder (this command writes {writes} in it), got the file "
+                f"{text}: give --out {Path(text).parent}")
+        return _output_dir(text)
+    return parse
+
+
+class _Retired(argparse.Action):
+    """A flag (or positional) retired for a new spelling: using it stops the command in
+    one line that gives the new one. Hidden from --help; absent from the parsed args."""
+
+    def __init__(self, option_strings, dest, *, message: str, **kwargs):
+        super().__init__(option_strings, dest, nargs="?", default=argparse.SUPPRESS,
+                         help=argparse.SUPPRESS, **kwargs)
+        self.message = message
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        parser.error(self.message.format(value=values if values is not None else "..."))
+
+
+def _genome_argument(p, command: str, default: str | None = None) -> None:
+    """The genome, positional in every command (a file or a shipped name); the old
+    ``--genome G`` of demo and bench is a clear error."""
+    if default is None:
+        p.add_argument("genome", help="genome file or shipped name")
+        return
+    p.add_argument("genome", nargs="?", default=default,
+                   help=f"genome file or shipped name (default {default})")
+    p.add_argument("--genome", dest="retired_genome", action=_Retired,
+                   message=f"--genome is retired: the genome comes first, as in every command: "
+                           f"nmcpg {command} {{value}}")
+
+
+def _command(p, plan, do) -> None:
+    """Registers a sub-command as ``plan`` (args -> dict of everything its run depends on:
+    typed configs, inputs, outputs) and ``do`` (that dict -> the run). A flag reaches the
+    run only through the plan, so a flag that changes nothing shows there
+    (tests/test_cli.py walks every flag of every command through it)."""
+    p.set_defaults(func=lambda args: do(plan(args)), plan=plan, run=do)
+
+
 def _config_file(text: str) -> str:
     return _input_file("config file", (".yaml", ".yml"))(text)
 
@@ -168,32 +219,43 @@ def _add_evolve(sub):
     p.add_argument("--from", dest="from_dir", type=_input_dir,
                    help="stage-1 run folder: its last population starts stage 2 and the "
                         "monolithic baseline (required), or another stage-1 run (optional)")
-    p.set_defaults(func=_evolve)
+    _command(p, _plan_evolve, _evolve)
 
 
-def _evolve(args):
-    from .evolve.evolution import Evolution, EvolutionConfig
+def _plan_evolve(args) -> dict:
+    from .evolve.evolution import EvolutionConfig
     if args.stage is None and not args.config:
         raise UsageError("give --stage (1, 2 or monolithic) or --config")
-    config = _load_typed(EvolutionConfig, args)
-    _run(args, lambda evaluator: Evolution(config, out_dir=args.out, evaluator=evaluator,
-                                           from_dir=args.from_dir, command=_command_line()),
-         counted="generation")
+    return dict(_run_plan(args), config=_load_typed(EvolutionConfig, args),
+                from_dir=args.from_dir)
 
 
-def _run(args, make, *, counted: str, of: str = "") -> None:
-    """Runs ``make(evaluator)`` (an Evolution or a Refinement) on the engine the flags
-    name, then prints its best."""
-    evaluator = _evaluator(args)
+def _evolve(plan) -> None:
+    from .evolve.evolution import Evolution
+    _run(plan, lambda evaluator: Evolution(
+        plan["config"], out_dir=plan["out"], evaluator=evaluator, from_dir=plan["from_dir"],
+        command=_command_line()), counted="generation")
+
+
+def _run_plan(args) -> dict:
+    """The plan's part that every run (evolve, refine) has: engine, folder, resume."""
+    return {"workers": args.workers, "dask_scheduler": args.dask_scheduler, "out": args.out,
+            "resume": args.resume, "progress": not args.no_progress}
+
+
+def _run(plan, make, *, counted: str, of: str = "") -> None:
+    """Runs ``make(evaluator)`` (an Evolution or a Refinement) on the engine the plan
+    names, then prints its best."""
+    evaluator = _evaluator(plan)
     try:
-        result = make(evaluator).run(resume=args.resume, progress=not args.no_progress)
+        result = make(evaluator).run(resume=plan["resume"], progress=plan["progress"])
     except ValueError as e:
         raise UsageError(str(e)) from None
     finally:
         evaluator.close()
     best = result["best"]
     print(f"best fitness {best['fitness']:.4g}{of} ({counted} {best['generation']}); wrote "
-          f"{Path(args.out) / 'champion.json'}, {Path(args.out) / 'history.csv'}")
+          f"{Path(plan['out']) / 'champion.json'}, {Path(plan['out']) / 'history.csv'}")
 
 
 # ------------------------------------------------------------------------- refine
@@ -221,7 +283,7 @@ def _add_refine(sub):
     p.add_argument("--duration", type=_duration,
                    help=f"trial length, s, (0, {MAX_DURATION_S:g}], default 30")
     _add_run_options(p)
-    p.set_defaults(func=_refine)
+    _command(p, _plan_refine, _refine)
 
 
 def _add_run_options(p) -> None:
@@ -237,16 +299,18 @@ def _add_run_options(p) -> None:
 
 
 # The arguments of evolve and refine that are not fields of their typed config.
-_RUN_ARGUMENTS = {"command", "func", "config", "workers", "dask_scheduler", "out", "resume",
-                  "no_progress", "from_dir", "genome"}
+_RUN_ARGUMENTS = {"config", "workers", "dask_scheduler", "out", "resume", "no_progress",
+                  "from_dir", "genome"}
 
 
-def _load_typed(schema, args):
+def _load_typed(schema, args, *, others=_RUN_ARGUMENTS):
     """``schema``'s default, or the --config file's, with the flags given overriding it. A
-    flag that reaches no field of ``schema`` is an error, not a silent no-op."""
+    flag that reaches no field of ``schema`` (and is not one of the command's ``others``)
+    is an error, not a silent no-op."""
     import dataclasses
     fields = {field.name for field in dataclasses.fields(schema)}
-    dead = sorted(set(vars(args)) - fields - _RUN_ARGUMENTS)
+    dead = sorted(set(vars(args)) - fields - set(others)
+                  - {"command", "func", "plan", "run", "analysis"})
     if dead:
         raise UsageError(f"--{dead[0].replace('_', '-')} reaches no field of "
                          f"{schema.__name__}")
@@ -269,22 +333,28 @@ def _load_typed(schema, args):
     return config
 
 
-def _evaluator(args):
+def _evaluator(plan):
     from .evolve.evaluation import DaskEvaluator, LocalEvaluator
-    if args.dask_scheduler:
+    if plan["dask_scheduler"]:
         try:
-            return DaskEvaluator(args.dask_scheduler)
+            return DaskEvaluator(plan["dask_scheduler"])
         except OSError as e:
-            raise UsageError(f"cannot reach Dask scheduler {args.dask_scheduler}: {e}") from None
-    return LocalEvaluator(args.workers)
+            raise UsageError(f"cannot reach Dask scheduler {plan['dask_scheduler']}: {e}"
+                             ) from None
+    return LocalEvaluator(plan["workers"])
 
 
-def _refine(args):
-    from .evolve.refine import Refinement, RefineConfig
-    config = _load_typed(RefineConfig, args)
-    start = resolve_genome(args.genome)
-    _run(args, lambda evaluator: Refinement(config, start=start, out_dir=args.out,
-                                            evaluator=evaluator, start_path=str(args.genome),
+def _plan_refine(args) -> dict:
+    from .evolve.refine import RefineConfig
+    return dict(_run_plan(args), config=_load_typed(RefineConfig, args),
+                genome=str(args.genome))
+
+
+def _refine(plan) -> None:
+    from .evolve.refine import Refinement
+    config, start = plan["config"], resolve_genome(plan["genome"])
+    _run(plan, lambda evaluator: Refinement(config, start=start, out_dir=plan["out"],
+                                            evaluator=evaluator, start_path=plan["genome"],
                                             command=_command_line()),
          counted="iteration",
          of="" if config.best_fitness is None else f" of {config.best_fitness:g}")
@@ -297,8 +367,8 @@ def _add_simulate(sub):
     p.add_argument("genome", help="genome JSON file, or the name of a shipped genome "
                                   "(stage1, stage2, stage2_graded, monolithic, example)")
     p.add_argument("--terrain", default="flat", help="flat, slope or compound")
-    p.add_argument("--slope-deg", type=_slope, default=5.0,
-                   help="slope angle, deg, uphill +, (-45, 45)")
+    p.add_argument("--slope-deg", type=_slope,
+                   help="--terrain slope: its angle, deg, uphill +, (-45, 45), default 5")
     p.add_argument("--segments", metavar="LEN:DEG,...",
                    help="--terrain compound: its stretches, length along the ground (m) and "
                         "angle (deg, uphill +) each, e.g. 4:0,40:5 (default: 6 m down 5 deg, "
@@ -313,8 +383,9 @@ def _add_simulate(sub):
                         "0 (default): the waist-height fall only")
     p.add_argument("--push-force", type=_real(-5000.0, 5000.0), default=0.0,
                    help="N, + forward, [-5000, 5000]")
-    p.add_argument("--push-start", type=_time, default=4.05, help="s")
-    p.add_argument("--push-end", type=_time, default=4.8, help="s")
+    p.add_argument("--push-start", type=_time,
+                   help="with --push-force: s, default 4.05 (the study's window)")
+    p.add_argument("--push-end", type=_time, help="with --push-force: s, default 4.8")
     p.add_argument("--knockout", type=_real(1, 4, integer=True), nargs="+", default=[],
                    metavar="NM",
                    help="remove these neuromodulators (1-4)")
@@ -328,7 +399,7 @@ def _add_simulate(sub):
     p.add_argument("--json", action="store_true",
                    help="print one JSON object (with the hip weights' modulation: the share "
                         "of the time after 5 s that a hip weight is off w_d, and their means)")
-    p.set_defaults(func=_simulate)
+    _command(p, _plan_simulate, _simulate)
 
 
 def resolve_genome(name_or_path: str):
@@ -336,8 +407,7 @@ def resolve_genome(name_or_path: str):
     from .model.genome import GenomeError, load_genome_named
     try:
         genome_file = load_genome_named(name_or_path)
-        genome_file.plant_config  # its numerics record is checked here, before any work
-        genome_file.control_numerics
+        genome_file.numerics  # its numerics record is checked here, before any work
         return genome_file
     except GenomeError as e:
         raise UsageError(str(e)) from None
@@ -360,25 +430,33 @@ def parse_segments(text: str) -> list[tuple[float, float]]:
     return segments
 
 
-def _simulate(args):
-    import dataclasses
+def _plan_simulate(args) -> dict:
     from .model.biped import BASE_MOBILITIES
-    from .builder import ControllerConfig, CpgBipedDiagram
     from .model.terrain import TERRAIN_KINDS, TerrainConfig
-    from .trial import PushConfig, TrialConfig, TrialRunner
+    from .trial import PushConfig, TrialConfig
     if args.terrain not in TERRAIN_KINDS:
         raise UsageError(f"unknown terrain {args.terrain!r}; choose one of "
                          f"{', '.join(TERRAIN_KINDS)}")
-    terrain = TerrainConfig(kind=args.terrain, slope_deg=args.slope_deg)
+    # A flag that would change nothing on the terrain or push chosen is refused.
+    if args.slope_deg is not None and args.terrain != "slope":
+        raise UsageError("--slope-deg needs --terrain slope")
+    if args.segments is not None and args.terrain != "compound":
+        raise UsageError("--segments needs --terrain compound")
+    if args.push_force == 0.0 and (args.push_start, args.push_end) != (None, None):
+        raise UsageError("--push-start and --push-end need --push-force")
+    terrain = TerrainConfig(kind=args.terrain)
+    if args.terrain == "slope":
+        terrain.slope_deg = 5.0 if args.slope_deg is None else args.slope_deg
     if args.segments is not None:
-        if args.terrain != "compound":
-            raise UsageError("--segments needs --terrain compound")
         terrain.segments = parse_segments(args.segments)
     if args.base not in BASE_MOBILITIES:
         raise UsageError(f"unknown base {args.base!r}; choose one of {', '.join(BASE_MOBILITIES)}")
     push = None
     if args.push_force != 0.0:
-        push = PushConfig(force=args.push_force, start=args.push_start, end=args.push_end)
+        window = PushConfig()
+        push = PushConfig(force=args.push_force,
+                          start=window.start if args.push_start is None else args.push_start,
+                          end=window.end if args.push_end is None else args.push_end)
     trial = TrialConfig(duration=args.duration, push=push, knockout=list(args.knockout),
                         forward_velocity=args.initial_speed,
                         fall_pitch=math.radians(args.fall_pitch_deg))
@@ -386,55 +464,65 @@ def _simulate(args):
         trial.validate()
     except ValueError as e:
         raise UsageError(str(e)) from None
-    genome_file = resolve_genome(args.genome)
+    return {"genome": str(args.genome), "terrain": terrain, "trial": trial, "base": args.base,
+            "log": args.log, "meshcat_html": args.meshcat_html, "gait": args.gait,
+            "json": args.json}
+
+
+def _simulate(plan) -> None:
+    from .builder import ControllerConfig, CpgBipedDiagram
+    from .trial import TrialRunner
+    genome_file = resolve_genome(plan["genome"])
+    terrain, trial = plan["terrain"], plan["trial"]
     meshcat = None
-    if args.meshcat_html:
+    if plan["meshcat_html"]:
         from pydrake.geometry import Meshcat
         meshcat = Meshcat()
     built = CpgBipedDiagram(
         controller=genome_file.controller,
         terrain=terrain,
-        plant_config=dataclasses.replace(genome_file.plant_config, base=args.base),
+        numerics=genome_file.numerics.with_plant(base=plan["base"]),
         controller_config=ControllerConfig(
-            log_period=0.01 if args.log or args.gait or args.json else 0.0, fused=True),
+            log_period=0.01 if plan["log"] or plan["gait"] or plan["json"] else 0.0,
+            fused=True),
         genome=genome_file.genome, meshcat=meshcat)
     runner = TrialRunner(built)
     if built.visualizer is not None:
         built.start_replay()
     result = runner.run(genome_file.genome, trial)
     outputs = []
-    if args.log:
+    if plan["log"]:
         import numpy as np
         from .model.network import NEURON_NAMES
-        np.savez_compressed(args.log, neuron_names=np.array(NEURON_NAMES), **result.logs)
-        outputs.append(args.log)
+        np.savez_compressed(plan["log"], neuron_names=np.array(NEURON_NAMES), **result.logs)
+        outputs.append(plan["log"])
     if built.visualizer is not None:
-        Path(args.meshcat_html).write_text(built.finish_replay(runner.context))
-        outputs.append(args.meshcat_html)
+        Path(plan["meshcat_html"]).write_text(built.finish_replay(runner.context))
+        outputs.append(plan["meshcat_html"])
     summary = result.summary()
     if result.logs:
         from .gait import hip_weight_modulation
         summary.update(hip_weight_modulation(result.logs, genome_file.genome))
-    if args.gait:
+    if plan["gait"]:
         from .gait import gait_metrics
         summary["gait"] = gait_metrics(result.logs, built)
-    summary.update(genome=str(args.genome), controller=genome_file.controller,
-                   terrain=args.terrain, slope_deg=args.slope_deg if args.terrain == "slope"
-                   else None, knockout=list(args.knockout), outputs=outputs,
-                   initial_speed=args.initial_speed,
-                   numerics=genome_file.plant_config.numerics())
-    if args.terrain == "compound":
+    summary.update(genome=plan["genome"], controller=genome_file.controller,
+                   terrain=terrain.kind, slope_deg=terrain.slope_deg
+                   if terrain.kind == "slope" else None, knockout=list(trial.knockout),
+                   outputs=outputs, initial_speed=trial.forward_velocity,
+                   numerics=genome_file.numerics.record())
+    if terrain.kind == "compound":
         summary["segments"] = [list(segment) for segment in terrain.segments]
-    if args.json:
+    if plan["json"]:
         print(json.dumps(summary))
     else:
         status = (f"fell at {result.fall_time_s:.2f} s" if result.fell else
                   f"failed: {result.failure_reason}" if result.failed else "did not fall")
-        print(f"{args.genome} on {args.terrain}: {result.distance_m:.2f} m in "
+        print(f"{plan['genome']} on {terrain.kind}: {result.distance_m:.2f} m in "
               f"{result.sim_time_s:.1f} s, {status}; min waist height "
               f"{result.min_waist_height_ratio:.2f} of upright; {result.wall_time_s:.2f} s wall "
               f"({result.real_time_factor:.1f}x real time)")
-        if args.gait:
+        if plan["gait"]:
             g = summary["gait"]
             print(f"gait: {g['steps']} steps ({g.get('steps_left', 0)} left, "
                   f"{g.get('steps_right', 0)} right, {g.get('scuffs', 0)} scuffs), alternation "
@@ -456,13 +544,19 @@ def _add_demo(sub):
                        description="Walk the shipped evolved genome on flat ground, +5 and -5 "
                                    "deg slopes and the compound course; write a summary, a "
                                    "Meshcat replay, a plot and the diagram.")
-    p.add_argument("--genome", default="stage2", help="genome file or shipped name")
+    _genome_argument(p, "demo", default="stage2")
     p.add_argument("--duration", type=_duration, default=30.0, help="s per terrain")
-    p.add_argument("--out", default="out/demo", type=_output_dir, help="output folder")
-    p.set_defaults(func=_demo)
+    p.add_argument("--out", default="out/demo", type=_out_dir("summary.json, a replay, a "
+                                                              "plot and the diagram"),
+                   help="output folder (default out/demo)")
+    _command(p, _plan_demo, _demo)
 
 
-def _demo(args):
+def _plan_demo(args) -> dict:
+    return {"genome": str(args.genome), "duration": args.duration, "out": args.out}
+
+
+def _demo(plan):
     from .builder import ControllerConfig, CpgBipedDiagram
     from .diagram_drawing import write_diagram
     from .gait import gait_metrics
@@ -470,8 +564,8 @@ def _demo(args):
     from .model.terrain import TerrainConfig
     from .trial import TrialConfig, TrialRunner
     from pydrake.geometry import Meshcat
-    genome_file = resolve_genome(args.genome)
-    out = Path(args.out)
+    genome_file = resolve_genome(plan["genome"])
+    out = Path(plan["out"])
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     meshcat = Meshcat()
@@ -484,17 +578,17 @@ def _demo(args):
         if replay:
             built.start_replay()
         runner = TrialRunner(built)
-        result = runner.run(genome_file.genome, TrialConfig(duration=args.duration))
+        result = runner.run(genome_file.genome, TrialConfig(duration=plan["duration"]))
         label = kind if kind != "slope" else f"slope {slope:+g} deg"
         row = dict(terrain=label, **result.summary(), gait=gait_metrics(result.logs, built))
         rows.append(row)
         if replay:
             (out / "compound_replay.html").write_text(built.finish_replay(runner.context))
             plot_walk(result.logs, built, out / "compound_walk.png",
-                      title=f"{args.genome} on the compound course")
+                      title=f"{plan['genome']} on the compound course")
             write_diagram(built.diagram, out / "diagram.svg")
-    summary = {"genome": str(args.genome), "controller": genome_file.controller,
-               "genome_metadata": genome_file.metadata, "duration_s": args.duration,
+    summary = {"genome": plan["genome"], "controller": genome_file.controller,
+               "genome_metadata": genome_file.metadata, "duration_s": plan["duration"],
                "trials": rows}
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     print(f"{'terrain':<16} {'distance m':>10} {'fell':>6} {'speed m/s':>9} {'steps':>6} "
@@ -511,20 +605,27 @@ def _demo(args):
 def _add_diagram(sub):
     p = sub.add_parser("diagram", help="draw the wired diagram",
                        description="Draw the Drake diagram (pydot + Graphviz).")
-    p.add_argument("--out", default="diagram.svg", type=_output_file,
-                   help="output .svg (or .png, .dot)")
+    p.add_argument("--out", default="out", type=_out_dir("diagram.svg (or .png, .dot)"),
+                   help="output folder (default out): writes diagram.FORMAT there")
+    p.add_argument("--format", choices=("svg", "png", "dot"), default="svg")
     p.add_argument("--controller", choices=("neuromodulated", "monolithic"),
                    default="neuromodulated")
     p.add_argument("--with-loggers", action="store_true", help="draw the loggers too")
-    p.set_defaults(func=_diagram)
+    _command(p, _plan_diagram, _diagram)
 
 
-def _diagram(args):
+def _plan_diagram(args) -> dict:
+    return {"out": str(Path(args.out) / f"diagram.{args.format}"),
+            "controller": args.controller, "with_loggers": args.with_loggers}
+
+
+def _diagram(plan):
     from .builder import ControllerConfig, CpgBipedDiagram
     from .diagram_drawing import write_diagram
-    built = CpgBipedDiagram(controller=args.controller, controller_config=ControllerConfig(
-        log_period=0.01 if args.with_loggers else 0.0))
-    print(write_diagram(built.diagram, args.out))
+    built = CpgBipedDiagram(controller=plan["controller"], controller_config=ControllerConfig(
+        log_period=0.01 if plan["with_loggers"] else 0.0))
+    Path(plan["out"]).parent.mkdir(parents=True, exist_ok=True)
+    print(write_diagram(built.diagram, plan["out"]))
 
 
 # ------------------------------------------------------------------- plot-history
@@ -537,15 +638,21 @@ def _add_plot_history(sub):
                    help="history.csv or run folder; runs sharing a LABEL are averaged")
     p.add_argument("--column", choices=("best", "mean"), default="best")
     p.add_argument("--title", default="")
-    p.add_argument("--out", default="history.png", type=_output_file)
-    p.set_defaults(func=_plot_history)
+    p.add_argument("--out", default="out", type=_out_dir("history.png"),
+                   help="output folder (default out): writes history.png there")
+    _command(p, _plan_plot_history, _plot_history)
 
 
-def _plot_history(args):
+def _plan_plot_history(args) -> dict:
+    return {"runs": list(args.runs), "column": args.column, "title": args.title,
+            "out": str(Path(args.out) / "history.png")}
+
+
+def _plot_history(plan):
     from .evolve.evolution import HISTORY_NAME, read_history
     from .plots import plot_histories
     groups = {}
-    for spec in args.runs:
+    for spec in plan["runs"]:
         label, _, location = spec.rpartition("=")
         path = Path(location)
         if path.is_dir():
@@ -559,8 +666,9 @@ def _plot_history(args):
         if not history:
             raise UsageError(f"empty history: {path}")
         groups.setdefault(label or path.parent.name, []).append(history)
-    plot_histories(groups, args.out, title=args.title, column=args.column)
-    print(f"wrote {args.out}")
+    Path(plan["out"]).parent.mkdir(parents=True, exist_ok=True)
+    plot_histories(groups, plan["out"], title=plan["title"], column=plan["column"])
+    print(f"wrote {plan['out']}")
 
 
 # -------------------------------------------------------------------------- bench
@@ -570,32 +678,40 @@ def _add_bench(sub):
                                    "plant step, a 30-s trial's real-time factor, the half-step "
                                    "trial, a generation's throughput with 1 and 2 workers, a "
                                    "per-system breakdown.")
-    p.add_argument("--genome", default="stage1", help="genome file or shipped name")
+    _genome_argument(p, "bench", default="stage1")
     p.add_argument("--duration", type=_duration, default=30.0, help="trial length, s")
     p.add_argument("--generation-size", type=_count(4, 10_000), default=100)
     p.add_argument("--workers", type=_workers, nargs="+", default=[1, 2])
     p.add_argument("--repeats", type=_count(1, 100), default=3,
                    help="per-step timings repeated, the fastest kept (default 3)")
-    p.add_argument("--out", type=_output_file, help="also write the JSON here")
+    p.add_argument("--out", type=_out_dir("results.json"),
+                   help="also write the JSON to this folder's results.json")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.set_defaults(func=_bench)
+    _command(p, _plan_bench, _bench)
 
 
-def _bench(args):
-    from .bench import BenchConfig, run
-    genome_file = resolve_genome(args.genome)
-    quiet = args.json
-    result = run(config=BenchConfig(duration=args.duration,
-                                    generation_size=args.generation_size,
-                                    workers=tuple(args.workers), repeats=args.repeats),
-                 genome=genome_file.genome, controller=genome_file.controller,
+def _plan_bench(args) -> dict:
+    from .bench import BenchConfig
+    return {"genome": str(args.genome), "json": args.json,
+            "out": str(Path(args.out) / "results.json") if args.out else None,
+            "config": BenchConfig(duration=args.duration, generation_size=args.generation_size,
+                                  workers=tuple(args.workers), repeats=args.repeats)}
+
+
+def _bench(plan):
+    from .bench import run
+    genome_file = resolve_genome(plan["genome"])
+    quiet = plan["json"]
+    result = run(config=plan["config"], genome=genome_file.genome,
+                 controller=genome_file.controller,
                  progress=(lambda _: None) if quiet else
                  (lambda message: print(message, file=sys.stderr)))
-    result["genome"] = str(args.genome)
+    result["genome"] = plan["genome"]
     text = json.dumps(result, indent=2)
-    if args.out:
+    if plan["out"]:
         from .model.genome import atomic_write_text
-        atomic_write_text(args.out, text + "\n")
+        Path(plan["out"]).parent.mkdir(parents=True, exist_ok=True)
+        atomic_write_text(plan["out"], text + "\n")
     if quiet:
         print(text)
         return
@@ -610,7 +726,7 @@ def _bench(args):
           f"(x{result['closed_over_bare']:.2f})")
     print(f"  one system a part {result['closed_loop_parts_us_per_step']:8.1f} us/step "
           f"(x{result['closed_parts_over_bare']:.2f})")
-    print(f"{args.duration:g}-s trial        {trial['wall_time_s']:8.2f} s wall, "
+    print(f"{plan['config'].duration:g}-s trial        {trial['wall_time_s']:8.2f} s wall, "
           f"{trial['real_time_factor']:.1f}x real time, {trial['distance_m']:.2f} m")
     half = result["half_step"]
     print(f"half time step      {half['distance_m']:8.2f} m "
@@ -621,10 +737,6 @@ def _bench(args):
         print(f"parallel efficiency {100 * result['parallel_efficiency']:8.1f} %")
     print(f"study's stage 1     {result['study_stage1_projection_h']:8.2f} h projected "
           f"({result['study_stage1_projection_workers']} workers, early-generation rate)")
-    racing = result["racing"]
-    print(f"racing              {100 * racing['wall_share']:8.1f} % of the full generation's "
-          f"wall time, {100 * racing['skipped_share']:.1f} % of its trials skipped; "
-          f"{racing['trials_per_core_second']:.2f} trials per core-second in full")
     for name, fraction in result["breakdown"]["fraction"].items():
         print(f"  {name:<48} {100 * fraction:5.1f} %")
     for row in result["numerics_sweep"]:
@@ -643,28 +755,35 @@ def _add_analyze(sub):
                           description="Find the gait's periodic orbit (touchdown section) "
                                       "and its Floquet multipliers.")
     lc.add_argument("genome", help="genome file or shipped name")
-    lc.add_argument("--terrain", default="flat", help="flat (the only one with a cyclic "
-                                                      "forward position)")
-    lc.add_argument("--foot", choices=("left", "right"), default="left")
-    lc.add_argument("--clearance", type=_real(0.0, 0.1), default=0.005,
+    lc.add_argument("--terrain", dest="retired_terrain", action=_Retired,
+                    message="--terrain is retired: the limit-cycle analysis is of flat "
+                            "ground only (the one terrain with a cyclic forward position); "
+                            "drop it")
+    lc.add_argument("--config", metavar="FILE.yaml", type=_config_file,
+                    help="a LimitCycleConfig as YAML (the section and the solver); the "
+                         "flags below override its fields")
+    lc.add_argument("--foot", choices=("left", "right"), help="default left")
+    lc.add_argument("--clearance", type=_real(0.0, 0.1),
                     help="m, the section: the foot's sole this high above the ground, "
-                         "descending (just before touchdown)")
-    lc.add_argument("--settle-time", type=_duration, default=20.0, help="s walked first")
-    lc.add_argument("--iterations", type=_count(0, 10_000), default=20)
-    lc.add_argument("--secant-steps", type=_count(0, 10_000), default=12,
+                         "descending (just before touchdown), default 0.005")
+    lc.add_argument("--settle-time", type=_duration, help="s walked first, default 20")
+    lc.add_argument("--iterations", type=_count(0, 10_000), help="default 20")
+    lc.add_argument("--secant-steps", type=_count(0, 10_000),
                     help="coarse secant (Broyden) steps first, default 12")
-    lc.add_argument("--newton-steps", type=_count(0, 10_000), default=8,
+    lc.add_argument("--newton-steps", type=_count(0, 10_000),
                     help="then Newton steps, a fresh Jacobian each, default 8")
-    lc.add_argument("--returns", type=_count(0, 100), default=0,
+    lc.add_argument("--returns", type=_count(0, 100),
                     help="analyse the map of this many section crossings (a gait whose "
                          "pattern repeats every k strides); 0 (default): the walk's own, "
                          "found from its strides")
-    lc.add_argument("--eps", type=_real(0.0, 0.1, lo_open=True), default=1e-5,
+    lc.add_argument("--perturbation-returns", type=_count(0, 1_000),
+                    help="strides each perturbation of the orbit is followed, default 10")
+    lc.add_argument("--eps", type=_real(0.0, 0.1, lo_open=True),
                     help="difference step, relative to each coordinate's scale; checked at "
                          "a tenth of it (default 1e-5)")
     lc.add_argument("--figures", metavar="DIR", type=_output_dir, help="write the figures here")
     lc.add_argument("--json", action="store_true")
-    lc.set_defaults(func=_analyze_limit_cycle)
+    _command(lc, _plan_limit_cycle, _analyze_limit_cycle)
     cv = kinds.add_parser("convergence", help="the walk at the plant step h, h/2, h/4, h/8",
                           description="Walk the genome at its plant step h and at h/2, h/4 "
                                       "and h/8, with each contact approximation that "
@@ -681,16 +800,18 @@ def _add_analyze(sub):
     cv.add_argument("--numerics", default="own,chosen",
                     help="own (the genome file's record), chosen (today's defaults), or both")
     cv.add_argument("--duration", type=_duration, default=30.0, help="s per trial")
-    cv.add_argument("--figure", metavar="FILE.png", type=_output_file,
-                    help="write the distance-against-step figure here")
+    cv.add_argument("--figures", metavar="DIR", type=_out_dir("convergence.png"),
+                    help="write the distance-against-step figure, convergence.png, here")
+    cv.add_argument("--figure", dest="retired_figure", action=_Retired,
+                    message="--figure is retired: give the folder, as limit-cycle does: "
+                            "--figures DIR (writes DIR/convergence.png)")
     cv.add_argument("--json", action="store_true")
-    cv.set_defaults(func=_analyze_convergence)
+    _command(cv, _plan_convergence, _analyze_convergence)
 
 
-def _analyze_convergence(args):
+def _plan_convergence(args) -> dict:
     from . import convergence
     from .experiments import parse_slopes
-    genome_file = resolve_genome(args.genome)
     try:
         config = convergence.ConvergenceConfig(
             slopes=parse_slopes(args.slopes),
@@ -700,18 +821,28 @@ def _analyze_convergence(args):
         config.validate()
     except ValueError as e:
         raise UsageError(str(e)) from None
-    result = convergence.run(genome_file, config=config, progress=None if args.json else (
-        lambda m: print(m, file=sys.stderr)))
-    result["genome"] = str(args.genome)
-    if args.figure:
-        convergence.plot(result, args.figure)
-        result["figure"] = args.figure
-    if args.json:
+    return {"genome": str(args.genome), "config": config, "json": args.json,
+            "figure": str(Path(args.figures) / "convergence.png") if args.figures else None}
+
+
+def _analyze_convergence(plan):
+    from . import convergence
+    genome_file = resolve_genome(plan["genome"])
+    result = convergence.run(genome_file, config=plan["config"],
+                             progress=None if plan["json"] else (
+                                 lambda m: print(m, file=sys.stderr)))
+    result["genome"] = plan["genome"]
+    figure = plan["figure"]
+    if figure:
+        Path(figure).parent.mkdir(parents=True, exist_ok=True)
+        convergence.plot(result, figure)
+        result["figure"] = figure
+    if plan["json"]:
         print(json.dumps(result))
         return
     print(convergence.table(result))
-    if args.figure:
-        print(f"wrote {args.figure}")
+    if figure:
+        print(f"wrote {figure}")
 
 
 # --------------------------------------------------------------------- robustness
@@ -730,18 +861,24 @@ def _add_robustness(sub):
     p.add_argument("--numerics", choices=("own", "chosen"), default="own",
                    help="own (default: the genome file's record) or chosen (today's defaults)")
     p.add_argument("--json", action="store_true")
-    p.set_defaults(func=_robustness)
+    _command(p, _plan_robustness, _robustness)
 
 
-def _robustness(args):
+def _plan_robustness(args) -> dict:
     from . import robustness
-    genome_file = resolve_genome(args.genome)
-    result = robustness.run(genome_file, config=robustness.RobustnessConfig(
-        quick=args.quick, workers=args.workers, numerics=args.numerics),
-        progress=None if args.json else (
-        lambda m: print(m, file=sys.stderr)))
-    result["genome"] = str(args.genome)
-    if args.json:
+    return {"genome": str(args.genome), "json": args.json,
+            "config": robustness.RobustnessConfig(quick=args.quick, workers=args.workers,
+                                                  numerics=args.numerics)}
+
+
+def _robustness(plan):
+    from . import robustness
+    genome_file = resolve_genome(plan["genome"])
+    result = robustness.run(genome_file, config=plan["config"],
+                            progress=None if plan["json"] else (
+                                lambda m: print(m, file=sys.stderr)))
+    result["genome"] = plan["genome"]
+    if plan["json"]:
         print(json.dumps(result, default=float))
         return
     print(robustness.table(result))
@@ -751,35 +888,38 @@ def _robustness(args):
         print(f"  {row['family']}: {robustness.describe(row)}: {status}")
 
 
-def _analyze_limit_cycle(args):
+def _plan_limit_cycle(args) -> dict:
+    from .stability.gait_cycle import LimitCycleConfig
+    return {"genome": str(args.genome), "figures": args.figures, "json": args.json,
+            "config": _load_typed(LimitCycleConfig, args,
+                                  others={"genome", "figures", "json", "config"})}
+
+
+def _analyze_limit_cycle(plan):
     from .stability.gait_cycle import analyze
     from .stability.limit_cycle import SectionNotReached
-    if args.terrain != "flat":
-        raise UsageError(f"limit-cycle analysis needs --terrain flat, got {args.terrain!r}")
-    genome_file = resolve_genome(args.genome)
+    config = plan["config"]
+    genome_file = resolve_genome(plan["genome"])
     try:
         result = analyze(genome_file.genome, controller=genome_file.controller,
-                         plant_config=genome_file.plant_config,
-                         foot=args.foot, clearance=args.clearance,
-                         settle_time=args.settle_time,
-                         iterations=args.iterations, newton_steps=args.newton_steps,
-                         secant_steps=args.secant_steps,
-                         eps=args.eps, returns=args.returns,
-                         progress=None if args.json else (lambda m: print(m, file=sys.stderr)))
+                         numerics=genome_file.numerics, config=config,
+                         progress=None if plan["json"] else (
+                             lambda m: print(m, file=sys.stderr)))
     except (ValueError, SectionNotReached) as e:
         raise UsageError(str(e)) from None
-    if args.figures:
+    if plan["figures"]:
         from .builder import ControllerConfig, CpgBipedDiagram
         from .plots import plot_limit_cycle
         from .trial import TrialConfig, TrialRunner
         built = CpgBipedDiagram(controller=genome_file.controller,
-                                plant_config=genome_file.plant_config,
+                                numerics=genome_file.numerics,
                                 controller_config=ControllerConfig(log_period=0.005, fused=True))
         logs = TrialRunner(built).run(genome_file.genome,
-                                      TrialConfig(duration=args.settle_time)).logs
-        result["figures"] = [str(p) for p in plot_limit_cycle(result, logs, built, args.figures)]
-    result["genome"] = str(args.genome)
-    if args.json:
+                                      TrialConfig(duration=config.settle_time)).logs
+        result["figures"] = [str(p) for p in plot_limit_cycle(result, logs, built,
+                                                              plan["figures"])]
+    result["genome"] = plan["genome"]
+    if plan["json"]:
         print(json.dumps(result))
         return
     print(f"period {result['period_s']:.3f} s ({result['returns']} stride(s)), step "
@@ -805,17 +945,27 @@ def _add_report(sub):
     p = sub.add_parser("report", help="the study's experiments as one HTML page",
                        description="Run the study's experiments on the shipped genomes and "
                                    "write one self-contained HTML page.")
-    p.add_argument("out_dir", type=_output_dir,
-                   help="output folder (index.html, figures, replays)")
+    p.add_argument("--out", default="out/report", type=_out_dir("index.html, report.json, "
+                                                                "figures and replays"),
+                   help="output folder (default out/report)")
+    p.add_argument("retired_out_dir", nargs="?", default=argparse.SUPPRESS,
+                   help=argparse.SUPPRESS)
     p.add_argument("--quick", action="store_true", help="short runs (for tests)")
-    p.set_defaults(func=_report)
+    _command(p, _plan_report, _report)
 
 
-def _report(args):
+def _plan_report(args) -> dict:
+    if "retired_out_dir" in vars(args):
+        raise UsageError(f"the output folder is --out now, as in every command: nmcpg report "
+                         f"--out {args.retired_out_dir}")
+    return {"out": args.out, "quick": args.quick}
+
+
+def _report(plan):
     from .model.genome import GenomeError
     from .report import build
     try:
-        index = build(args.out_dir, quick=args.quick,
+        index = build(plan["out"], quick=plan["quick"],
                       progress=lambda m: print(m, file=sys.stderr))
     except (GenomeError, FileNotFoundError) as e:
         raise UsageError(str(e)) from None

@@ -21,8 +21,9 @@ import numpy as np
 
 from .evolve.evaluation import trial_runner
 from .evolve.fitness import Scenario
-from .model.biped import CONTACT_APPROXIMATIONS, PlantConfig
-from .robustness import NUMERICS, TRIAL_S, check_numerics, plant_of
+from .model.biped import CONTACT_APPROXIMATIONS
+from .model.numerics import Numerics
+from .robustness import NUMERICS, TRIAL_S, check_numerics, numerics_of
 
 DIVISORS = (1, 2, 4, 8)  # the plant step h / each
 CONVERGED_RTOL = 0.10  # distances within this of the h/4 one
@@ -53,13 +54,13 @@ class ConvergenceConfig:
             raise ValueError(f"duration must be > 0 s, got {self.duration}")
 
 
-def cell(genome_file, plant: PlantConfig, slope_deg: float, *, duration: float = TRIAL_S,
+def cell(genome_file, numerics: Numerics, slope_deg: float, *, duration: float = TRIAL_S,
          speed: float = 0.3) -> dict:
-    """One trial of the genome on ``plant`` (exact numerics) on a uniform slope."""
+    """One trial of the genome on ``numerics`` (exact) on a uniform slope."""
     scenario = Scenario(slope_deg=slope_deg, speed=speed)
-    runner = trial_runner(genome_file.controller, scenario.terrain(), plant)
+    runner = trial_runner(genome_file.controller, scenario.terrain(), numerics)
     result = runner.run(genome_file.genome, scenario.trial(duration))
-    return {"time_step_s": plant.time_step, "distance_m": result.distance_m,
+    return {"time_step_s": numerics.plant.time_step, "distance_m": result.distance_m,
             "fell": result.fell, "fall_time_s": result.fall_time_s, "failed": result.failed}
 
 
@@ -82,25 +83,25 @@ def run(genome_file, *, config: ConvergenceConfig = ConvergenceConfig(), progres
     config.validate()
     rows = []
     for numerics in config.numerics:
-        base = plant_of(genome_file, numerics)
+        base = numerics_of(genome_file, numerics)
+        h = base.plant.time_step
         approximations = list(config.approximations)
-        if numerics == "own" and base.contact_approximation not in approximations:
-            approximations.insert(0, base.contact_approximation)  # its own, whatever it is
+        if numerics == "own" and base.plant.contact_approximation not in approximations:
+            approximations.insert(0, base.plant.contact_approximation)  # its own
         for approximation in approximations:
             for slope in config.slopes:
                 if progress:
                     progress(f"convergence: {numerics} numerics, {approximation}, "
                              f"{slope:+g} deg ...")
-                cells = [cell(genome_file, dataclasses.replace(
-                    base, contact_approximation=approximation,
-                    time_step=base.time_step / k), slope, duration=config.duration,
-                    speed=config.speed) for k in DIVISORS]
+                cells = [cell(genome_file, base.with_plant(
+                    contact_approximation=approximation, time_step=h / k), slope,
+                    duration=config.duration, speed=config.speed) for k in DIVISORS]
                 rows.append({"numerics": numerics, "contact_approximation": approximation,
-                             "slope_deg": slope, "time_step_s": base.time_step,
+                             "slope_deg": slope, "time_step_s": h,
                              "cells": cells, "converged": converged(cells)})
     return {"rows": rows, "divisors": list(DIVISORS), "rtol": CONVERGED_RTOL,
-            "own_numerics": genome_file.plant_config.numerics(),
-            "chosen_numerics": PlantConfig().numerics(), "duration_s": config.duration,
+            "own_numerics": genome_file.numerics.record(),
+            "chosen_numerics": Numerics().record(), "duration_s": config.duration,
             "start_speed": config.speed}
 
 

@@ -15,10 +15,18 @@ from scipy.interpolate import CubicSpline
 from .model.biped import waist_height_ratio
 from .model.network import HIPS, KNEES, ext, flex
 
+GAIT_SETTLE_S = 1.0  # s, the metrics skip the start's first second
+MIN_SWING_S = 0.06  # s, a foot's contact gaps shorter than this are closed
+MIN_STANCE_S = 0.1  # s, a contact shorter than this is a scuff, not a step
+# A walk, as the fitness's gait credit and the robustness suite see it (step_census):
+WALK_MAX_FLIGHT_SHARE = 0.15  # 1, both feet off the ground at most this share of the time
+WALK_MIN_STEP_M = 0.15  # m, steps at least this long on average (the shipped walks:
+#                         about 0.4 m; the hop-shuffles of 2026-12-17: 0.07 m)
+
 
 def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
-                 settle_time: float = 1.0, min_swing_s: float = 0.06,
-                 min_stance_s: float = 0.1) -> dict:
+                 settle_time: float = GAIT_SETTLE_S, min_swing_s: float = MIN_SWING_S,
+                 min_stance_s: float = MIN_STANCE_S) -> dict:
     """Metrics over the logged samples after ``settle_time`` (s).
 
     Gaps in a foot's contact shorter than ``min_swing_s`` are closed first, so contact
@@ -93,6 +101,39 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
     }
 
 
+def step_census(t: np.ndarray, clearances: np.ndarray, distance: np.ndarray, *,
+                settle_time: float = GAIT_SETTLE_S) -> dict:
+    """A trial's gait from its fall checks alone (no logs): ``clearances`` (2 x samples,
+    m) is each foot's lowest sole sphere above the ground (``Biped.sole_clearances``; in
+    stance where < 0) at times ``t`` (s), ``distance`` the waist's distance along the
+    ground then (m). After ``settle_time``: ``flight_share``, the share of samples with
+    neither foot down; ``steps``, the touchdowns (the gaps and scuffs of
+    :func:`gait_metrics`); ``step_length_m``, the distance walked over those steps (0 with
+    none). 1, 0 and 0 with fewer than three samples after ``settle_time``."""
+    keep = np.asarray(t) >= settle_time
+    if keep.sum() < 3:
+        return {"flight_share": 1.0, "steps": 0, "step_length_m": 0.0}
+    t = np.asarray(t)[keep]
+    stance = np.asarray(clearances)[:, keep] < 0.0
+    distance = np.asarray(distance)[keep]
+    steps = len(_touchdowns(stance, t, MIN_SWING_S, MIN_STANCE_S)[0])
+    return {"flight_share": float(np.mean(~stance[0] & ~stance[1])), "steps": steps,
+            "step_length_m": float(max(0.0, distance[-1] - distance[0]) / steps)
+            if steps else 0.0}
+
+
+def walk_credit(trial: dict) -> float:
+    """How much a trial's gait is a walk, in [0, 1]: 1 for flight at most
+    ``WALK_MAX_FLIGHT_SHARE`` and steps at least ``WALK_MIN_STEP_M`` long on average, down
+    linearly to 0 at a flight share of 0.5 (a hop) and at steps of 0 m (a shuffle on the
+    spot); the two factors multiplied. A trial without a census (a failure) gets 0."""
+    if "flight_share" not in trial:
+        return 0.0
+    flight = (0.5 - trial["flight_share"]) / (0.5 - WALK_MAX_FLIGHT_SHARE)
+    step = trial["step_length_m"] / WALK_MIN_STEP_M
+    return float(min(1.0, max(0.0, flight)) * min(1.0, max(0.0, step)))
+
+
 def _close_gaps(on: np.ndarray, t: np.ndarray, min_gap: float) -> np.ndarray:
     """``on`` with its runs of False shorter than ``min_gap`` (s) between Trues set True."""
     out = on.copy()
@@ -131,7 +172,8 @@ def _touchdowns(stance, t, min_swing_s, min_stance_s):
 
 
 def touchdown_times(logs: dict, *, foot: int = 0, contact_threshold: float = 5.0,
-                    min_swing_s: float = 0.06, min_stance_s: float = 0.1) -> np.ndarray:
+                    min_swing_s: float = MIN_SWING_S,
+                    min_stance_s: float = MIN_STANCE_S) -> np.ndarray:
     """Times (s) of one foot's steps (0 left, 1 right) over the whole log."""
     stance = logs["foot_forces"] > contact_threshold
     steps, _ = _touchdowns(stance, logs["time"], min_swing_s, min_stance_s)

@@ -123,7 +123,7 @@ def start_table(*, duration: float) -> list:
         for label in labels:
             built = CpgBipedDiagram(controller=genome_file.controller,
                                     terrain=terrains[label],
-                                    plant_config=genome_file.plant_config,
+                                    numerics=genome_file.numerics,
                                     controller_config=ControllerConfig(log_period=0.01,
                                                                        fused=True))
             runner = TrialRunner(built)

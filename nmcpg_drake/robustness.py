@@ -3,9 +3,12 @@
 A fixed suite of conditions that evolution never saw as such, in named families. Each cell
 is one :class:`.evolve.fitness.Scenario` walked on the genome's own numerics (its file's
 record; or, asked for, the chosen numerics), the same trial evolution runs
-(``evaluation.evaluate_task``), so a cell of the suite is a scenario any fitness can name. A cell is *walked* when its trial neither fell
-nor failed, lasted its whole duration (30 s; the compound course 90 s) and went at least
-``WALKED_M`` along the ground (a robot that stands still for 30 s did not walk).
+(``evaluation.evaluate_task``), so a cell of the suite is a scenario any fitness can name.
+A cell is *walked* when its trial neither fell nor failed, lasted its whole duration (30 s;
+the compound course 90 s), went at least ``WALKED_M`` along the ground (a robot that stands
+still for 30 s did not walk) and did so by a walk: both feet off the ground at most 15 % of
+the time, steps 0.15 m long or more on average (``gait.walk_credit``; a hop-shuffle goes
+far and passes the rest).
 
 The families (``FAMILIES``): start speeds, the plant step halved and quartered, the other
 contact approximation that converges, friction, link masses, every integer slope from -5 to
@@ -20,6 +23,7 @@ import dataclasses
 
 from .evolve.evaluation import FitnessTask, LocalEvaluator, SerialEvaluator, evaluate_task
 from .evolve.fitness import FitnessConfig, Scenario, level_passed
+from .gait import walk_credit
 
 WALKED_M = 3.0  # m, the least distance a walked cell goes (the fitness's pass_distance)
 TRIAL_S = 30.0  # s, a cell's trial
@@ -57,8 +61,10 @@ FAMILIES = tuple(families("similar"))
 
 def walked(trial: dict, duration: float) -> bool:
     """A cell walked: its level passed at ``WALKED_M`` (no fall, no failure, the distance:
-    ``fitness.level_passed``) over its whole ``duration``."""
-    return level_passed(trial, WALKED_M) and trial["sim_time_s"] >= duration - 1e-6
+    ``fitness.level_passed``) over its whole ``duration``, by a walk (``gait.walk_credit``
+    1: little flight, steps of a stride's length; not a hop or a shuffle)."""
+    return (level_passed(trial, WALKED_M) and trial["sim_time_s"] >= duration - 1e-6
+            and walk_credit(trial) == 1.0)
 
 
 NUMERICS = ("own", "chosen")  # what a genome is walked on: its file's record, or today's
@@ -69,14 +75,15 @@ def check_numerics(name: str) -> None:
         raise ValueError(f"unknown numerics {name!r}; choose own or chosen")
 
 
-def plant_of(genome_file, numerics: str):
-    """The plant numerics ``numerics`` names for a genome: its own (its file's record), or
-    the chosen ones (``PlantConfig()``'s, with the genome's torso axis)."""
-    from .model.biped import PlantConfig
+def numerics_of(genome_file, numerics: str):
+    """The ``numerics.Numerics`` that ``numerics`` names for a genome: its own (its file's
+    record), or the chosen ones (``Numerics()``, with the genome's torso axis)."""
+    from .model.numerics import Numerics
     check_numerics(numerics)
+    own = genome_file.numerics
     if numerics == "own":
-        return genome_file.plant_config
-    return PlantConfig(torso_axis=genome_file.plant_config.torso_axis)
+        return own
+    return Numerics().with_plant(torso_axis=own.plant.torso_axis)
 
 
 @dataclasses.dataclass(kw_only=True)
@@ -85,7 +92,7 @@ class RobustnessConfig:
 
     quick: bool = False  # the first and last cell of each family only
     workers: int = 2  # processes; 1: in this process
-    numerics: str = "own"  # one of NUMERICS (plant_of)
+    numerics: str = "own"  # one of NUMERICS (numerics_of)
 
     def validate(self) -> None:
         check_numerics(self.numerics)
@@ -108,9 +115,9 @@ def run(genome_file, *, config: RobustnessConfig = RobustnessConfig(), progress=
     """The suite on ``genome_file`` (a loaded ``GenomeFile``), on its own numerics or the
     chosen ones: each family's share of cells walked, the overall share and every cell."""
     config.validate()
-    plant = plant_of(genome_file, config.numerics)
-    suite = cells(plant.contact_approximation, quick=config.quick)
-    tasks = [cell_task(genome_file, scenario, plant) for _, scenario in suite]
+    numerics = numerics_of(genome_file, config.numerics)
+    suite = cells(numerics.plant.contact_approximation, quick=config.quick)
+    tasks = [cell_task(genome_file, scenario, numerics) for _, scenario in suite]
     evaluator = LocalEvaluator(config.workers) if config.workers > 1 else SerialEvaluator()
     if progress:
         progress(f"robustness: {len(tasks)} cells on {config.workers} worker(s) ...")
@@ -125,7 +132,9 @@ def run(genome_file, *, config: RobustnessConfig = RobustnessConfig(), progress=
                      "walked": walked(trial, task.duration), "distance_m": trial.get(
                          "distance_m", 0.0), "fell": trial.get("fell", False),
                      "fall_time_s": trial.get("fall_time_s"), "failed": trial.get(
-                         "failed", False), "duration_s": task.duration})
+                         "failed", False), "duration_s": task.duration,
+                     "flight_share": trial.get("flight_share"),
+                     "step_length_m": trial.get("step_length_m")})
     shares = {}
     for family in dict.fromkeys(row["family"] for row in rows):
         mine = [row["walked"] for row in rows if row["family"] == family]
@@ -134,7 +143,7 @@ def run(genome_file, *, config: RobustnessConfig = RobustnessConfig(), progress=
             "family_shares": shares, "cells": len(rows),
             "fell": [row for row in rows if not row["walked"]], "rows": rows,
             "quick": config.quick, "numerics_walked": config.numerics,
-            "numerics": plant.numerics(), "walked_m": WALKED_M}
+            "numerics": numerics.record(), "walked_m": WALKED_M}
 
 
 def table(result: dict) -> str:
@@ -159,17 +168,15 @@ def describe(row: dict) -> str:
     return ", ".join(parts) or "nominal"
 
 
-def cell_task(genome_file, scenario: Scenario, plant=None) -> FitnessTask:
-    """The evaluation task of one cell: ``scenario`` walked by the genome on ``plant``'s
-    numerics (a ``PlantConfig``; default: the genome's own)."""
-    plant = plant or genome_file.plant_config
+def cell_task(genome_file, scenario: Scenario, numerics=None) -> FitnessTask:
+    """The evaluation task of one cell: ``scenario`` walked by the genome on ``numerics``
+    (a ``numerics.Numerics``; default: the genome's own)."""
     return FitnessTask(genome=genome_file.genome.to_dict(), controller=genome_file.controller,
                        duration=COURSE_S if scenario.segments else TRIAL_S,
                        fitness=FitnessConfig(), scenarios=(scenario,),
-                       torso_axis=plant.torso_axis,
-                       numerics=tuple(sorted(plant.numerics().items())), only=(0,))
+                       numerics=numerics or genome_file.numerics)
 
 
-def cell_trial(genome_file, scenario: Scenario, plant=None) -> dict:
+def cell_trial(genome_file, scenario: Scenario, numerics=None) -> dict:
     """One cell's trial in this process (what the suite's worker walks)."""
-    return evaluate_task(cell_task(genome_file, scenario, plant))[1]["trials"][0]
+    return evaluate_task(cell_task(genome_file, scenario, numerics))[1]["trials"][0]

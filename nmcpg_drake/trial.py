@@ -11,7 +11,7 @@ from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.systems.analysis import Simulator
 
 from .model.biped import waist_height_ratio
-from .gait import recurrence
+from .gait import recurrence, step_census
 from .builder import CpgBipedDiagram
 from .model.genome import Genome
 from .systems.incline_sensor import pitch
@@ -89,6 +89,10 @@ class TrialResult:
     recurrence: float = 1.0  # 1, gait.recurrence over the last 10 s (0: periodic); 1 after
     #                          a fall or a failure, or for a trial shorter than 13 s
     recurrence_period_s: float | None = None  # s, the lag that gave it
+    flight_share: float = 1.0  # 1, the share of fall checks after the first second with
+    #                            neither foot on the ground (gait.step_census); 1 with none
+    steps: int = 0  # touchdowns after the first second, from the same checks
+    step_length_m: float = 0.0  # m, the distance walked after the first second / steps
     logs: dict = dataclasses.field(default_factory=dict, repr=False)
     replay_html: str = dataclasses.field(default="", repr=False)  # a Meshcat replay, where
     #   the walk recorded one (experiments.walk)
@@ -167,7 +171,7 @@ class TrialRunner:
         fell, fall_time, failed, reason = False, None, False, None
         min_ratio = math.inf
         shape_index = biped.shape_position_indices
-        samples_t, samples_q = [], []
+        samples_t, samples_q, samples_x, clearances = [], [], [], []
         start = time.perf_counter()
         try:
             simulator.Initialize()
@@ -186,6 +190,8 @@ class TrialRunner:
                 min_ratio = min(min_ratio, ratio)
                 samples_t.append(t)
                 samples_q.append(q[shape_index])
+                samples_x.append(biped.base_xz(q)[0])
+                clearances.append(biped.sole_clearances(plant_context))
                 if ratio < config.fall_height_ratio or (
                         config.fall_pitch > 0 and abs(pitch(plant.EvalBodyPoseInWorld(
                             plant_context, self._torso))) > config.fall_pitch):
@@ -204,6 +210,10 @@ class TrialRunner:
         if not (fell or failed) and samples_t:
             periodicity, period = recurrence(np.array(samples_t), np.array(samples_q).T)
             period = None if math.isnan(period) else period
+        census = {}
+        if not failed and samples_t:
+            census = step_census(np.array(samples_t), np.array(clearances).T,
+                                 terrain.distance_along(np.array(samples_x)))
         logs = {}
         for name, logger in built.loggers.items():
             log = logger.FindLog(context)
@@ -215,4 +225,4 @@ class TrialRunner:
             sim_time_s=sim_time, wall_time_s=wall,
             real_time_factor=sim_time / wall if wall > 0 else math.inf,
             failed=failed, failure_reason=reason, recurrence=periodicity,
-            recurrence_period_s=period, logs=logs)
+            recurrence_period_s=period, logs=logs, **census)

@@ -55,9 +55,9 @@ def test_simulate_by_name_with_log_push_knockout_and_replay(tmp_path):
 @pytest.mark.skipif(shutil.which("dot") is None and not os.environ.get("CI"),
                     reason="Graphviz is not installed (make test installs it where it can)")
 def test_diagram_svg_names_every_leaf_system(tmp_path):
-    out = nmcpg("diagram", "--out", tmp_path / "d.svg")
+    out = nmcpg("diagram", "--out", tmp_path)
     assert out.returncode == 0, out.stderr
-    svg = (tmp_path / "d.svg").read_text()
+    svg = (tmp_path / "diagram.svg").read_text()
     for name in ("MatsuokaCpg", "HipFeedback", "InclineSensor", "NeuromodulatorDiffuser",
                  "ReceptorSynapses", "AntagonisticActuator"):
         assert name in svg
@@ -65,10 +65,10 @@ def test_diagram_svg_names_every_leaf_system(tmp_path):
 
 def test_diagram_without_graphviz_writes_dot(tmp_path):
     env = dict(os.environ, PATH=str(tmp_path))  # no `dot` on this PATH
-    out = nmcpg("diagram", "--out", tmp_path / "d.svg", env=env)
+    out = nmcpg("diagram", "--out", tmp_path, env=env)
     assert out.returncode == 0, out.stderr
     assert "not found" in out.stdout
-    assert "MatsuokaCpg" in (tmp_path / "d.dot").read_text()
+    assert "MatsuokaCpg" in (tmp_path / "diagram.dot").read_text()
 
 
 def test_simulate_compound_segments(tmp_path):
@@ -102,11 +102,10 @@ def test_evolve_resume_and_plot_history(tmp_path):
               "--workers", "1", "--no-progress", "--out", run]
     champion = run_one_then_resume(common, "--generations", run)
     assert champion["metadata"]["command"].startswith("nmcpg evolve --stage 1")
-    png = tmp_path / "h.png"
-    out = nmcpg("plot-history", f"stage1={run}", f"stage1={run}", "--out", png)
+    out = nmcpg("plot-history", f"stage1={run}", f"stage1={run}", "--out", tmp_path / "h")
     assert out.returncode == 0, out.stderr
-    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    out = nmcpg("plot-history", tmp_path / "nothing", "--out", png)
+    assert (tmp_path / "h" / "history.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    out = nmcpg("plot-history", tmp_path / "nothing", "--out", tmp_path / "h")
     assert out.returncode == 2 and "history not found" in out.stderr
 
 
@@ -135,7 +134,7 @@ def test_refine_end_to_end_and_resume(tmp_path):
 
 def test_analyze_limit_cycle_bad_input(tmp_path):
     out = nmcpg("analyze", "limit-cycle", genome_path("example"), "--terrain", "slope")
-    assert out.returncode == 2 and "needs --terrain flat" in out.stderr
+    assert out.returncode == 2 and "--terrain is retired" in out.stderr
     out = nmcpg("analyze", "limit-cycle", tmp_path / "none.json")
     assert out.returncode == 2 and "genome file not found" in out.stderr
     out = nmcpg("analyze", "limit-cycle", "stage1", "--secant-steps", "-1")
@@ -240,11 +239,11 @@ def test_the_clis_trial_defaults_and_bounds_are_the_trials():
 
 
 def test_bench_json(tmp_path):
-    out = nmcpg("bench", "--genome", "example", "--duration", "0.5", "--generation-size", "4",
-                "--workers", "1", "2", "--json", "--out", tmp_path / "bench.json")
+    out = nmcpg("bench", "example", "--duration", "0.5", "--generation-size", "4",
+                "--workers", "1", "2", "--json", "--out", tmp_path)
     assert out.returncode == 0, out.stderr
     result = json.loads(out.stdout)
-    assert json.loads((tmp_path / "bench.json").read_text()) == result
+    assert json.loads((tmp_path / "results.json").read_text()) == result
     # The bare plant replays the closed loop's torques: the same simulation, the same end.
     assert result["bare_plant_replay_x_m"] == pytest.approx(result["closed_loop_x_m"], abs=1e-6)
     # The fused controller and the diagram of parts walk the same trial, bit for bit.
@@ -279,14 +278,7 @@ def test_bench_json(tmp_path):
     assert result["half_step"]["time_step_s"] == chosen.time_step / 2
     assert len(result["numerics_sweep"]) == 9
     assert all(r["contact_approximation"] != "tamsi" for r in result["numerics_sweep"])
-    racing = result["racing"]
-    assert racing["same_best"] and racing["population"] == 4
-    # Raced: every scenario walked or skipped; in full, up to a product's zero.
-    assert racing["raced"]["trials"] + racing["raced"]["trials_skipped"] == 4 * 9
-    assert 4 <= racing["full"]["trials"] <= 4 * 9
-    assert racing["skipped_share"] == pytest.approx(
-        1 - racing["raced"]["trials"] / racing["full"]["trials"])
-    assert result["racing_wall_share"] == racing["wall_share"] > 0
+    assert "racing" not in result and "racing_wall_share" not in result  # retired
     assert abs(sum(result["breakdown"]["fraction"].values()) - 1.0) < 0.05
 
 

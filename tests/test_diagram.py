@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from nmcpg_drake.model.biped import PlantConfig
+from nmcpg_drake.model.biped import REFERENCE_PLANT, PlantConfig
+from nmcpg_drake.model.numerics import Numerics
 from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
 from nmcpg_drake.model.genome import Genome
 from nmcpg_drake.model.terrain import TerrainConfig
@@ -105,7 +106,7 @@ def test_monolithic_and_floating_base_run(example_genome):
     result = mono.run(example_genome.replace(signal=1, w_e=5.0, w_f=5.0),
                       TrialConfig(duration=1.0))
     assert not result.failed and "concentrations" not in result.logs
-    floating = TrialRunner(CpgBipedDiagram(plant_config=PlantConfig(base="floating"),
+    floating = TrialRunner(CpgBipedDiagram(numerics=Numerics(plant=PlantConfig(base="floating")),
                                            controller_config=ControllerConfig(log_period=0.0)))
     result = floating.run(example_genome, TrialConfig(duration=1.0))
     assert not result.failed and result.sim_time_s == pytest.approx(1.0)
@@ -117,8 +118,9 @@ def test_monolithic_and_floating_base_run(example_genome):
 def test_continuous_and_discrete_cpg_agree_at_first(example_genome):
     results = []
     for discrete in (True, False):
-        built = CpgBipedDiagram(controller_config=ControllerConfig(
-            discrete=discrete, control_period=0.001, cpg_substeps=1, log_period=0.01))
+        built = CpgBipedDiagram(numerics=Numerics(control_period=0.001, cpg_substeps=1),
+                                controller_config=ControllerConfig(discrete=discrete,
+                                                                   log_period=0.01))
         results.append(TrialRunner(built).run(example_genome, TrialConfig(duration=0.3)))
     np.testing.assert_allclose(results[0].logs["cpg_state"], results[1].logs["cpg_state"],
                                atol=0.05)
@@ -183,7 +185,7 @@ def test_failed_simulation_is_a_failure_not_a_distance(genome_file, reason):
     path = root / genome_file
     genome = load_genome_named(str(path) if path.exists() else genome_file).genome
     # On the legacy contact (a record without named contact), where TAMSI fails so.
-    built = CpgBipedDiagram(plant_config=PlantConfig.from_numerics(
+    built = CpgBipedDiagram(numerics=Numerics.from_record(
                                 {"plant_time_step_s": 0.004, "contact_approximation": "tamsi",
                                  "sole_contacts": "corners"}),
                             controller_config=ControllerConfig(log_period=0.0))
@@ -221,9 +223,9 @@ def test_a_diagram_from_a_genome_file_takes_its_controller_genome_and_numerics()
     genome_file = load_genome_named("monolithic")
     dut = CpgBipedDiagram.from_genome_file(
         genome_file, controller_config=ControllerConfig(log_period=0.0, fused=True))
-    assert dut.controller == "monolithic" and dut.plant_config == genome_file.plant_config
-    assert dut.biped.plant.time_step() == genome_file.plant_config.time_step
-    oracle = CpgBipedDiagram(controller="monolithic", plant_config=genome_file.plant_config,
+    assert dut.controller == "monolithic" and dut.numerics == genome_file.numerics
+    assert dut.biped.plant.time_step() == genome_file.numerics.plant.time_step
+    oracle = CpgBipedDiagram(controller="monolithic", numerics=genome_file.numerics,
                              controller_config=ControllerConfig(log_period=0.0, fused=True))
     trial = TrialConfig(duration=1.0)
     assert (TrialRunner(dut).run(genome_file.genome, trial).distance_m
@@ -246,9 +248,10 @@ def test_the_controller_composes_in_the_callers_own_builder():
     config = ControllerConfig(log_period=0.0, fused=True)
     builder = DiagramBuilder()
     biped = add_biped(builder, terrain=Terrain.from_config(TerrainConfig()),
-                      config=genome_file.plant_config)
+                      config=genome_file.numerics.plant)
     dut = add_cpg_controller(builder, biped, controller=genome_file.controller,
-                             genome=genome_file.genome, controller_config=config)
+                             genome=genome_file.genome, controller_config=config,
+                             numerics=genome_file.numerics)
     assert set(dut.log_sources) >= {"torques", "cpg_state", "weights", "concentrations"}
     torques = LogVectorOutput(dut.torques_port, builder, 0.008)
     diagram = builder.Build()
@@ -271,20 +274,35 @@ def test_the_controller_composes_in_the_callers_own_builder():
     assert torques.FindLog(context).data().shape[0] == 7
 
 
-def test_a_genome_files_control_numerics_travel_with_it():
-    """The control period and CPG substeps a file records are the diagram's: a file made
-    at a 10-ms period with 5 substeps is walked so, not at today's 8 ms and 4."""
+def test_a_genome_files_numerics_travel_with_it_whole():
+    """One record, plant and controller: a file made at a 10-ms control period with 5
+    substeps and a 3-ms plant step is walked so, not at today's 8 ms, 4 and 4 ms; the
+    record a file stores reads back equal; a bad one is refused in one line."""
     import pytest
     from nmcpg_drake.model.genome import GenomeError, GenomeFile, Genome
     from nmcpg_drake.model.biped import PlantConfig
-    numerics = dict(PlantConfig().numerics(), control_period_s=0.01, cpg_substeps=5)
-    file = GenomeFile(genome=Genome(), metadata={"numerics": numerics})
-    assert file.control_numerics == {"control_period": 0.01, "cpg_substeps": 5}
+    numerics = Numerics(plant=PlantConfig(time_step=0.003), control_period=0.01,
+                        cpg_substeps=5)
+    file = GenomeFile(genome=Genome(), metadata={"numerics": numerics.record()})
+    assert file.numerics == numerics
+    assert Numerics.from_record(numerics.record()) == numerics
     dut = CpgBipedDiagram.from_genome_file(file, controller_config=ControllerConfig(
         log_period=0.0, fused=True))
-    assert (dut.controller_config.control_period, dut.controller_config.cpg_substeps) == (
-        0.01, 5)
-    assert GenomeFile(genome=Genome()).control_numerics == {}
-    with pytest.raises(GenomeError, match="bad numerics"):
-        GenomeFile(genome=Genome(), metadata={"numerics": {"control_period_s": 0.5}}
-                   ).control_numerics
+    controller = dut.systems["controller"]
+    assert (controller._period, controller._substeps) == (0.01, 5)
+    assert dut.biped.plant.time_step() == 0.003
+    # A file without a record: the reference plant, today's control numerics.
+    assert GenomeFile(genome=Genome()).numerics == Numerics(plant=REFERENCE_PLANT)
+    for bad in ({"control_period_s": 0.5}, {"cpg_substeps": 0}, {"plant_time_step_s": -1}):
+        with pytest.raises(GenomeError, match="bad numerics"):
+            GenomeFile(genome=Genome(), metadata={"numerics": bad}).numerics
+    # A plant built from other numerics than the controller's is refused.
+    from pydrake.systems.framework import DiagramBuilder
+    from nmcpg_drake.builder import add_cpg_controller
+    from nmcpg_drake.model.biped import add_biped
+    from nmcpg_drake.model.terrain import Terrain
+    builder = DiagramBuilder()
+    biped = add_biped(builder, terrain=Terrain.from_config(TerrainConfig()),
+                      config=PlantConfig(time_step=0.002))
+    with pytest.raises(ValueError, match="build both from one Numerics"):
+        add_cpg_controller(builder, biped, numerics=numerics)

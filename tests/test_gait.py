@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
-from nmcpg_drake.gait import _close_gaps, gait_metrics
+from nmcpg_drake.gait import (WALK_MAX_FLIGHT_SHARE, WALK_MIN_STEP_M, _close_gaps,
+                              gait_metrics, step_census, walk_credit)
 
 
 @pytest.fixture(scope="module")
@@ -109,3 +110,45 @@ def test_hip_weight_modulation_counts_the_time_a_hip_weight_is_off_its_default()
     expected = np.any(np.abs(weights[rows][:, keep] - default) > 1e-9, axis=0).mean()
     assert hip_weight_modulation(intact.logs, genome, settle_time=3.0)[
         "hip_weight_modulated_share"] == pytest.approx(expected)
+
+
+def test_the_step_census_counts_a_patterns_steps_and_flight():
+    """The unlogged census (clearances at the fall checks, < 0 in stance) on hand-made
+    patterns: the same steps and flight as the logged metrics count."""
+    dt = 0.02
+    stride = "L" * 15 + "B" * 3 + "R" * 15 + "B" * 3
+    hop = "B" * 10 + "." * 10
+    for pattern, steps, flight in ((stride * 5, 9, 0.0), (hop * 6, 10, 0.5)):
+        t = np.arange(len(pattern)) * dt
+        clear = np.array([[-1e-4 if c in foot + "B" else 0.01 for c in pattern]
+                          for foot in "LR"])
+        census = step_census(t, clear, 0.5 * t, settle_time=0.0)
+        assert census["steps"] == steps
+        assert census["flight_share"] == pytest.approx(flight, abs=1e-12)
+        assert census["step_length_m"] == pytest.approx(0.5 * t[-1] / steps)
+    short = step_census(np.array([0.0, 0.5, 1.0]), np.zeros((2, 3)), np.zeros(3))
+    assert short == {"flight_share": 1.0, "steps": 0, "step_length_m": 0.0}
+
+
+def test_walk_credit_by_hand():
+    walk = {"flight_share": 0.05, "step_length_m": 0.4}
+    assert walk_credit(walk) == 1.0
+    assert walk_credit(dict(walk, flight_share=WALK_MAX_FLIGHT_SHARE)) == 1.0
+    # Flight 0.325: half way from 0.15 to 0.5; steps 0.075 m: half of 0.15 m.
+    assert walk_credit(dict(walk, flight_share=0.325)) == pytest.approx(0.5)
+    assert walk_credit(dict(walk, step_length_m=WALK_MIN_STEP_M / 2)) == pytest.approx(0.5)
+    assert walk_credit({"flight_share": 0.325, "step_length_m": 0.075}) == pytest.approx(0.25)
+    assert walk_credit(dict(walk, flight_share=0.6)) == 0.0
+    assert walk_credit({"failed": True}) == 0.0
+
+
+def test_an_unlogged_trials_census_matches_its_logged_gait():
+    """The oracle: the logged walk's contact forces (gait_metrics, 100 Hz) against the
+    census the same trial makes from its fall checks alone (50 Hz)."""
+    from nmcpg_drake.experiments import load, walk
+    from nmcpg_drake.model.terrain import slope_terrain
+    built, result = walk(load("stage2"), terrain=slope_terrain(0.0), duration=12.0)
+    logged = gait_metrics(result.logs, built)
+    assert result.steps == pytest.approx(logged["steps"], abs=1)
+    assert result.flight_share == pytest.approx(logged["flight_fraction"], abs=0.01)
+    assert result.step_length_m > WALK_MIN_STEP_M

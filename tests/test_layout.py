@@ -105,7 +105,7 @@ def test_the_public_surface_builds_a_diagram_and_runs_a_trial():
     genome_file = nmcpg_drake.load_genome_named("stage1")
     built = nmcpg_drake.CpgBipedDiagram(
         controller=genome_file.controller, terrain=nmcpg_drake.TerrainConfig(kind="flat"),
-        plant_config=genome_file.plant_config)
+        numerics=genome_file.numerics)
     result = nmcpg_drake.TrialRunner(built).run(
         genome_file.genome, nmcpg_drake.TrialConfig(duration=1.0))
     assert result.sim_time_s == pytest.approx(1.0)

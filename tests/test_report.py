@@ -22,7 +22,7 @@ def test_report_loads_in_a_browser(tmp_path):
         if os.environ.get("CI"):
             pytest.fail("CI must install chromium (.ci/run does)")
         pytest.skip("chromium is not installed")
-    out = subprocess.run([sys.executable, "-m", "nmcpg_drake.cli", "report", str(tmp_path),
+    out = subprocess.run([sys.executable, "-m", "nmcpg_drake.cli", "report", "--out", str(tmp_path),
                           "--quick"], capture_output=True, text=True, timeout=1200)
     assert out.returncode == 0, out.stderr
     index = tmp_path / "index.html"

@@ -15,6 +15,7 @@ from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
 from nmcpg_drake.evolve.evaluation import trial_runner
 from nmcpg_drake.model.biped import PlantConfig
 from nmcpg_drake.model.genome import load_genome
+from nmcpg_drake.model.numerics import Numerics
 from nmcpg_drake.model.terrain import TerrainConfig
 from nmcpg_drake.trial import PushConfig, TrialConfig, TrialRunner
 from tests import REPO
@@ -36,7 +37,7 @@ def short(monkeypatch):
 def _hand_run(genome_file, *, plant, terrain=TerrainConfig(), duration=SHORT_S, **trial):
     """The oracle: a diagram and trial built by hand from the plain configs."""
     built = CpgBipedDiagram(controller=genome_file.controller, terrain=terrain,
-                            plant_config=plant,
+                            numerics=Numerics(plant=plant),
                             controller_config=ControllerConfig(log_period=0.0, fused=True),
                             genome=genome_file.genome)
     return TrialRunner(built).run(genome_file.genome, TrialConfig(duration=duration, **trial))
@@ -81,22 +82,22 @@ def test_each_family_is_what_its_name_says():
 def test_each_familys_trial_runs_on_what_it_names(walker):
     """The trial a cell runs: its plant step, contact approximation, terrain friction,
     link masses and push, read off the diagram the evaluation built for it."""
-    base = walker.plant_config
-    suite = robustness.families(base.contact_approximation)
+    base = walker.numerics
+    suite = robustness.families(base.plant.contact_approximation)
     half = suite["plant_step"][0]
-    runner = trial_runner(walker.controller, half.terrain(), half.plant(base))
-    assert runner.built.biped.plant.time_step() == pytest.approx(base.time_step / 2)
+    runner = trial_runner(walker.controller, half.terrain(), half.numerics(base))
+    assert runner.built.biped.plant.time_step() == pytest.approx(base.plant.time_step / 2)
     other = suite["contact"][0]  # the walker's own is "lagged": the other is "similar"
-    assert base.contact_approximation == "lagged"
-    runner = trial_runner(walker.controller, other.terrain(), other.plant(base))
-    assert runner.built.plant_config.contact_approximation == "similar"
+    assert base.plant.contact_approximation == "lagged"
+    runner = trial_runner(walker.controller, other.terrain(), other.numerics(base))
+    assert runner.built.numerics.plant.contact_approximation == "similar"
     assert str(runner.built.biped.plant.get_discrete_contact_approximation()).endswith(
         "kSimilar")
     slippery = suite["friction"][0]
-    runner = trial_runner(walker.controller, slippery.terrain(), slippery.plant(base))
+    runner = trial_runner(walker.controller, slippery.terrain(), slippery.numerics(base))
     assert runner.built.terrain.friction == 0.5
     heavy = suite["mass"][1]
-    runner = trial_runner(walker.controller, heavy.terrain(), heavy.plant(base))
+    runner = trial_runner(walker.controller, heavy.terrain(), heavy.numerics(base))
     runner.reset(walker.genome, heavy.trial(SHORT_S))
     plant = runner.built.biped.plant
     context = plant.GetMyContextFromRoot(runner.context)
@@ -112,7 +113,7 @@ def test_each_familys_trial_runs_on_what_it_names(walker):
 
 @pytest.mark.parametrize("family", robustness.FAMILIES)
 def test_a_cell_of_each_family_equals_its_hand_run_trial(walker, short, family):
-    base = walker.plant_config
+    base = walker.numerics.plant
     scenario = robustness.families(base.contact_approximation)[family][-1]
     dut = robustness.cell_trial(walker, scenario)
     plant = dataclasses.replace(
@@ -129,9 +130,12 @@ def test_a_cell_of_each_family_equals_its_hand_run_trial(walker, short, family):
     assert dut["fell"] == oracle.fell and dut["sim_time_s"] == oracle.sim_time_s
 
 
-def test_walked_needs_the_whole_trial_no_fall_and_the_distance():
-    ok = {"fell": False, "failed": False, "sim_time_s": 30.0, "distance_m": 5.0}
+def test_walked_needs_the_whole_trial_no_fall_the_distance_and_a_walk():
+    ok = {"fell": False, "failed": False, "sim_time_s": 30.0, "distance_m": 5.0,
+          "flight_share": 0.02, "step_length_m": 0.3}
     assert robustness.walked(ok, 30.0)
+    assert not robustness.walked(dict(ok, flight_share=0.27), 30.0)  # a hop
+    assert not robustness.walked(dict(ok, step_length_m=0.07), 30.0)  # a shuffle
     assert not robustness.walked(dict(ok, fell=True), 30.0)
     assert not robustness.walked(dict(ok, failed=True), 30.0)
     assert not robustness.walked(dict(ok, distance_m=robustness.WALKED_M - 0.01), 30.0)
@@ -154,7 +158,7 @@ def test_convergence_cells_equal_hand_run_trials(walker):
     config = convergence.ConvergenceConfig(slopes=[0.0], approximations=["similar"],
                                            numerics=["own", "chosen"], duration=1.0)
     result = convergence.run(walker, config=config)
-    own = walker.plant_config
+    own = walker.numerics.plant
     rows = {(r["numerics"], r["contact_approximation"]): r for r in result["rows"]}
     assert set(rows) == {("own", own.contact_approximation), ("own", "similar"),
                          ("chosen", "similar")}
@@ -189,11 +193,12 @@ def _cli(*args):
 def test_the_commands_end_to_end(tmp_path):
     walker_path = Path(__file__).resolve().parent / "data" / "walker.json"
     out = _cli("analyze", "convergence", walker_path, "--slopes", "0", "--approximations",
-               "similar", "--numerics", "chosen", "--duration", "0.5", "--figure",
-               tmp_path / "c.png", "--json")
+               "similar", "--numerics", "chosen", "--duration", "0.5", "--figures",
+               tmp_path, "--json")
     assert out.returncode == 0, out.stderr
     result = json.loads(out.stdout)
-    assert [len(r["cells"]) for r in result["rows"]] == [4] and (tmp_path / "c.png").stat().st_size
+    assert [len(r["cells"]) for r in result["rows"]] == [4]
+    assert (tmp_path / "convergence.png").stat().st_size
     out = _cli("analyze", "convergence", walker_path, "--approximations", "convex")
     assert out.returncode == 2 and "unknown contact approximation 'convex'" in out.stderr
     assert len(out.stderr.strip().splitlines()) == 1
@@ -202,7 +207,7 @@ def test_the_commands_end_to_end(tmp_path):
     out = _cli("robustness", walker_path, "--quick", "--numerics", "chosen", "--json")
     assert out.returncode == 0, out.stderr
     result = json.loads(out.stdout)
-    assert result["numerics"] == PlantConfig().numerics() and result["quick"]
+    assert result["numerics"] == Numerics().record() and result["quick"]
     assert set(result["family_shares"]) == set(robustness.FAMILIES)
     assert result["cells"] == len(robustness.cells("similar", quick=True))
     assert [r for r in result["rows"] if not r["walked"]] == result["fell"]

@@ -55,7 +55,8 @@ def test_stage1_gait_is_a_periodic_orbit():
 
 
 def _walk(genome, kind, slope, *extra):
-    out = nmcpg("simulate", genome, "--terrain", kind, "--slope-deg", slope,
+    slope_flag = ["--slope-deg", slope] if kind == "slope" else []
+    out = nmcpg("simulate", genome, "--terrain", kind, *slope_flag,
                 "--duration", "30", *extra, "--json")
     assert out.returncode == 0, out.stderr
     return json.loads(out.stdout)

@@ -19,8 +19,9 @@ import time
 
 from .fitness import FitnessConfig, Scenario
 from ..model.genome import Genome
+from ..model.numerics import Numerics
 from ..model.terrain import TerrainConfig
-from ..trial import TrialConfig, TrialRunner
+from ..trial import TrialRunner
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
 class FitnessTask:
@@ -31,29 +32,24 @@ class FitnessTask:
     duration: float  # s, trial length, > 0
     fitness: FitnessConfig  # the score and aggregate (its scenarios are resolved below)
     scenarios: tuple  # the Scenarios walked, in order (FitnessConfig.generation_scenarios)
-    torso_axis: str = "lateral"  # the plant's torso joint axis (biped.TORSO_AXES)
-    numerics: tuple = ()  # the plant's numerics record, as (key, value) pairs
-    #                       (PlantConfig.numerics()); (): the defaults with torso_axis
-    only: tuple = ()  # walk just these scenarios (indices) and return their trials
-    #                   (racing.py); (): all, and the fitness
+    numerics: Numerics = dataclasses.field(default_factory=Numerics)  # what the trials
+    #                 run on, plant and controller (a run's, or a start genome's own)
 
 
-_RUNNERS: dict = {}  # per process: (controller, terrain key) -> TrialRunner
+_RUNNERS: dict = {}  # per process: (controller, terrain, numerics key) -> TrialRunner
 
 
-def trial_runner(controller: str, terrain: TerrainConfig, plant=None) -> TrialRunner:
-    """This process's runner of unlogged trials (fused controller) on ``terrain`` with the
-    ``plant`` numerics (a ``PlantConfig``; default: the current defaults, what evolution
-    runs on), built on first use and reused: fitness evaluation and the analysis sweeps
-    run through it."""
+def trial_runner(controller: str, terrain: TerrainConfig,
+                 numerics: Numerics = Numerics()) -> TrialRunner:
+    """This process's runner of unlogged trials (fused controller) on ``terrain`` with
+    ``numerics`` (default: the chosen ones), built on first use and reused: fitness
+    evaluation and the analysis sweeps run through it."""
     from ..builder import ControllerConfig, CpgBipedDiagram
-    from ..model.biped import PlantConfig
-    plant = plant or PlantConfig()
     key = (controller, terrain.kind, terrain.slope_deg,
            tuple(tuple(segment) for segment in terrain.segments), terrain.friction,
-           tuple(dataclasses.astuple(plant)))
+           numerics.key())
     if key not in _RUNNERS:
-        built = CpgBipedDiagram(controller=controller, terrain=terrain, plant_config=plant,
+        built = CpgBipedDiagram(controller=controller, terrain=terrain, numerics=numerics,
                                 controller_config=ControllerConfig(log_period=0.0, fused=True))
         _RUNNERS[key] = TrialRunner(built)
     return _RUNNERS[key]
@@ -63,13 +59,7 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
     """(fitness, details) of one individual: its scenarios walked in order, each trial
     scored and the scores aggregated (:class:`.fitness.FitnessConfig`). A product or a
     minimum stops at the first score 0, which decides it. Details: ``trials`` (each
-    trial's summary with its scenario's fields) and their ``scores``.
-
-    With ``only``, just those scenarios are walked, every one, and the fitness is NaN:
-    details ``scenarios`` (the indices) and ``trials`` (racing.py)."""
-    if task.only:
-        return float("nan"), {"scenarios": list(task.only),
-                              "trials": [_walk(task, task.scenarios[i]) for i in task.only]}
+    trial's summary with its scenario's fields) and their ``scores``."""
     trials, scores = [], []
     for scenario in task.scenarios:
         trials.append(_walk(task, scenario))
@@ -79,38 +69,15 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
     return task.fitness.combine(scores), {"trials": trials, "scores": scores}
 
 
-def fitness_bounds(task: FitnessTask, trials: dict) -> tuple[float, float, list, list]:
-    """(low, high, walked, scores) of an individual walked on some of its scenarios
-    (``trials``: index -> trial): the bounds of its fitness (``FitnessConfig.bounds``), the
-    walked indices in the task's order and their scores (racing's one computation)."""
-    walked = [i for i in range(len(task.scenarios)) if i in trials]
-    scores = [task.fitness.trial_score(trials[i], task.duration) for i in walked]
-    low, high = task.fitness.bounds(scores, len(task.scenarios) - len(walked))
-    return low, high, walked, scores
-
-
-def fitness_of_trials(task: FitnessTask, trials: dict) -> tuple[float, dict]:
-    """(fitness, details) from the trials of some of the task's scenarios (index ->
-    trial), once they decide it (:func:`fitness_bounds` equal)."""
-    low, high, walked, scores = fitness_bounds(task, trials)
-    if low != high:
-        raise ValueError("the fitness is not yet decided by these trials")
-    return low, {"trials": [trials[i] for i in walked], "scores": scores}
-
-
 def _walk(task: FitnessTask, scenario: Scenario) -> dict:
     """The trial of the task's genome in ``scenario``: its summary, labelled with the
     terrain and the scenario's fields, or, where running it raised (one bad individual
     never stops a run), a failed trial with the reason."""
-    from ..model.biped import PlantConfig
     terrain = scenario.terrain()
     label = dict(scenario.label(), terrain=(
         terrain.kind if scenario.segments else f"{terrain.kind} {terrain.slope_deg:+g}"))
     try:
-        base = (PlantConfig.from_numerics(dict(task.numerics)) if task.numerics
-                else PlantConfig(torso_axis=task.torso_axis))
-        plant = scenario.plant(base)
-        runner = trial_runner(task.controller, terrain, plant)
+        runner = trial_runner(task.controller, terrain, scenario.numerics(task.numerics))
         result = runner.run(Genome(**task.genome), scenario.trial(task.duration))
     except Exception as e:
         return dict(label, failed=True, failure_reason=f"{type(e).__name__}: {e}")

@@ -45,18 +45,15 @@ from pydrake.common.yaml import yaml_load_typed
 
 from .evaluation import FitnessTask
 from .fitness import FitnessConfig
-from .racing import race
+from ..model.numerics import Numerics
 from ..model.genome import (BITS_PER_GENE, Genome, atomic_write_text, chromosome_length,
-                            decode, save_genome, stage_genes)
+                            decode, load_genome, save_genome, stage_genes)
 
 STAGES = ("1", "2", "monolithic")
 CHECKPOINT_NAME = "checkpoint.json"
 HISTORY_NAME = "history.csv"
 CHAMPION_NAME = "champion.json"
 HISTORY_FIELDS = ("generation", "best", "mean", "std", "wall_time_s", "evaluations")
-# A raced run's history also counts its trials: walked, and skipped by racing. Its mean
-# and std are then over each individual's value, exact or (undecided) an upper bound.
-RACING_FIELDS = ("trials", "trials_skipped")
 # With validation scenarios, the best of the generation's elites on them (the champion's
 # choice: the best over generations).
 VALIDATION_FIELDS = ("validation",)
@@ -83,9 +80,10 @@ class EvolutionConfig:
     fitness: FitnessConfig = dataclasses.field(default_factory=FitnessConfig)  # its
     #                 scenarios, score and aggregate (fitness.py); the default is the
     #                 study's fitness of the stage
-    torso_axis: str = "lateral"  # the plant's torso joint axis, biped.TORSO_AXES: "lateral"
-    #                 (ours: it pitches in the sagittal plane) or "forward" (the study's:
-    #                 it rolls, out of the plane)
+    numerics: Numerics | None = None  # what every trial runs on, plant and controller
+    #                 (model.numerics; e.g. {plant: {torso_axis: forward}}, the study's
+    #                 torso); None: the start's, the ``from_dir`` run's champion's record,
+    #                 or the chosen numerics (Numerics()) for a run from random bits
     design: dict[str, int] = dataclasses.field(default_factory=dict)  # genome fields that
     #                 no stage evolves, held by every individual (genome.design_choices:
     #                 receptor_site_34, hip_feedback_frame); {}: their defaults
@@ -125,10 +123,8 @@ class EvolutionConfig:
             if value not in range(int(lo), int(hi) + 1):
                 raise ValueError(f"design {name} must be an integer in [{lo:g}, {hi:g}], got "
                                  f"{value!r}")
-        from ..model.biped import TORSO_AXES
-        if self.torso_axis not in TORSO_AXES:
-            raise ValueError(f"unknown torso_axis {self.torso_axis!r}; choose one of "
-                             f"{', '.join(TORSO_AXES)}")
+        if self.numerics is not None:
+            self.numerics.validate()
 
     @property
     def stage_key(self):
@@ -143,7 +139,7 @@ class Evolution:
     """Runs (or resumes) one evolution into an output folder."""
 
     def __init__(self, config: EvolutionConfig, *, out_dir, evaluator, from_dir=None,
-                 command: str = "", race: bool = True):
+                 command: str = ""):
         config.validate()
         self.config = config
         self.out_dir = Path(out_dir)
@@ -169,16 +165,20 @@ class Evolution:
         self.from_dir = Path(from_dir) if from_dir is not None else None
         if config.stage != "1" and self.from_dir is None:
             raise ValueError(f"stage {config.stage} starts from a stage-1 run: give from_dir")
+        self.numerics, self.numerics_from = self._numerics()
         # Fitness by chromosome: for the whole run, or, with a draw, for one generation
         # (its scenarios); the validation's for the whole run.
         self._cache: dict[bytes, tuple[float, dict]] = {}
         self._validation_cache: dict[bytes, tuple[float, dict]] = {}
         self._commits = [_git_commit()]  # the code a run started (and each resume) with
-        # A bounded score is raced (racing.py); race=False evaluates every individual in
-        # full (the same choices, by construction: tests compare the two).
-        self.racing = config.fitness.bounded and race
         self.scenarios = ()  # the scenarios of the generation being evaluated
-        self.selections: list = []  # per generation made: its elites' and parents' indices
+
+    def _numerics(self) -> tuple[Numerics, str]:
+        start = None
+        if self.from_dir is not None and (self.from_dir / CHAMPION_NAME).exists():
+            start = (load_genome(self.from_dir / CHAMPION_NAME), str(self.from_dir /
+                                                                    CHAMPION_NAME))
+        return run_numerics(self.config.numerics, self.out_dir, start)
 
     # ------------------------------------------------------------------ genomes
     def genome(self, bits) -> Genome:
@@ -211,22 +211,18 @@ class Evolution:
         return np.concatenate([base, evolved], axis=1)
 
     # --------------------------------------------------------------- operators
-    def _tournament(self, rng, fitness, record=None) -> int:
+    def _tournament(self, rng, fitness) -> int:
         picks = rng.integers(0, len(fitness), size=self.config.tournament)
-        if record is not None:
-            record.append([int(i) for i in picks])
         return int(min(picks, key=lambda i: (-fitness[i], i)))
 
-    def _next_generation(self, rng, population, fitness, record=None) -> np.ndarray:
-        """The next population; ``record`` (a list) receives each tournament's picks."""
+    def _next_generation(self, rng, population, fitness) -> np.ndarray:
+        """The next population: the elites, then children of tournament winners."""
         cfg = self.config
         order = np.argsort(-fitness, kind="stable")
         children = [population[i].copy() for i in order[:cfg.elite]]
-        parents = []
         while len(children) < cfg.population:
-            a_i = self._tournament(rng, fitness, record)
-            b_i = self._tournament(rng, fitness, record)
-            parents += [a_i, b_i]
+            a_i = self._tournament(rng, fitness)
+            b_i = self._tournament(rng, fitness)
             a, b = population[a_i].copy(), population[b_i].copy()
             if rng.random() < cfg.crossover_rate:
                 lo, hi = sorted(rng.integers(self.mutable_start, self.length + 1, size=2))
@@ -237,9 +233,6 @@ class Evolution:
                         child[rng.integers(start, stop)] ^= 1
                 if len(children) < cfg.population:
                     children.append(child)
-        if record is None:
-            self.selections.append({"elites": [int(i) for i in order[:cfg.elite]],
-                                    "parents": parents})
         return np.array(children, dtype=np.uint8)
 
     # -------------------------------------------------------------- evaluation
@@ -250,7 +243,7 @@ class Evolution:
             genome=self.genome(ind).to_dict(), controller=cfg.controller,
             duration=cfg.duration, fitness=cfg.fitness,
             scenarios=self.scenarios if scenarios is None else tuple(scenarios),
-            torso_axis=cfg.torso_axis)
+            numerics=self.numerics)
 
     def _validation(self, population, fitness) -> tuple[float, int, dict]:
         """(value, index, details) of the best of this generation's elites (its
@@ -277,37 +270,6 @@ class Evolution:
         if cfg.fitness.draw.count:
             self._cache = {}
 
-    def selection_plan(self, rng, population) -> list:
-        """The individuals each tournament of the next generation compares: drawn on a
-        copy of ``rng`` (its draws do not depend on fitness), ``rng`` left unchanged."""
-        scratch = np.random.default_rng()
-        scratch.bit_generator.state = rng.bit_generator.state
-        picks = []
-        self._next_generation(scratch, population, np.zeros(len(population)), record=picks)
-        return picks
-
-    def _race(self, population, tournaments) -> tuple[np.ndarray, np.ndarray, list, dict]:
-        """(values, exact, details, counts) of a population by racing: the elites' and
-        ``tournaments``' choices decided, on each distinct individual once."""
-        keys = [bytes(ind) for ind in population]
-        unique = list(dict.fromkeys(keys))
-        where = {key: u for u, key in enumerate(unique)}
-        inds = {key: ind for key, ind in zip(keys, population)}
-        known = {where[key]: self._cache[key] for key in unique if key in self._cache}
-        result = race(self.evaluator, [self._task(inds[key]) for key in unique],
-                      tournaments=[[where[keys[i]] for i in members]
-                                   for members in tournaments],
-                      elite=self.config.elite, known=known)
-        for u, key in enumerate(unique):
-            if result.exact[u] and key not in self._cache:
-                self._cache[key] = (float(result.values[u]), result.details[u])
-        index = [where[key] for key in keys]
-        counts = {"evaluations": int(sum(1 for u in range(len(unique))
-                                         if u not in known and result.exact[u])),
-                  "trials": result.trials, "trials_skipped": result.trials_full - result.trials}
-        return (result.values[index], result.exact[index],
-                [result.details[u] for u in index], counts)
-
     # --------------------------------------------------------------------- run
     def run(self, *, resume: bool = False, progress: bool = True) -> dict:
         cfg = self.config
@@ -327,7 +289,8 @@ class Evolution:
             generation = state["generation"]
             self._commits = state.get("commits", []) + self._commits
             # Fitness is deterministic: the last population's exact scores seed the cache
-            # (a raced one's undecided values are upper bounds, not scores), unless the
+            # (in a run raced before racing was retired, an undecided value is an upper
+            # bound, not a score: its tournaments were decided all the same), unless the
             # next generation draws other scenarios.
             exact = state.get("exact", [True] * len(fitness))
             for ind, value, is_exact in zip(population, fitness, exact):
@@ -347,15 +310,8 @@ class Evolution:
                 start = time.perf_counter()
                 self.begin_generation(generation)
                 counts = {}
-                if self.racing:
-                    # The next generation's tournaments, even after the last generation:
-                    # a resume may extend the run.
-                    plan = self.selection_plan(rng, population)
-                    fitness, exact, details, counts = self._race(population, plan)
-                    evaluations = counts.pop("evaluations")
-                else:
-                    fitness, details, evaluations = self._evaluate(population)
-                    exact = np.ones(len(population), dtype=bool)
+                fitness, details, evaluations = self._evaluate(population)
+                exact = np.ones(len(population), dtype=bool)
                 i = int(np.argmax(fitness))
                 value, chosen = float(fitness[i]), details[i]
                 if cfg.fitness.validation:
@@ -389,8 +345,7 @@ class Evolution:
                  "from_dir": str(self.from_dir) if self.from_dir else None}
         atomic_write_text(self.out_dir / CHECKPOINT_NAME, json.dumps(state))
         write_history(self.out_dir, history,
-                      HISTORY_FIELDS + (RACING_FIELDS if self.racing else ())
-                      + (VALIDATION_FIELDS if cfg.fitness.validation else ()))
+                      HISTORY_FIELDS + (VALIDATION_FIELDS if cfg.fitness.validation else ()))
         metadata = {"command": self.command, "stage": cfg.stage, "seed": cfg.seed,
                     "population": cfg.population, "generations": cfg.generations,
                     "generations_done": generation + 1, "crossover_rate": cfg.crossover_rate,
@@ -402,20 +357,10 @@ class Evolution:
                     "commit": self._commits[0],
                     "resumed_at_commits": self._commits[1:], "config": dataclasses.asdict(cfg),
                     "from": str(self.from_dir) if self.from_dir else None,
-                    "numerics": _numerics(cfg.torso_axis)}
+                    "numerics": self.numerics.record(),
+                    "numerics_from": self.numerics_from}
         save_genome(self.out_dir / CHAMPION_NAME, self.genome(_str_to_bits(best["bits"])),
                     controller=cfg.controller, metadata=metadata)
-
-
-def _numerics(torso_axis: str = "lateral") -> dict:
-    """The trial numerics evaluation runs with (its diagram's defaults, with the torso
-    axis a run chose)."""
-    from ..model.biped import PlantConfig
-    from ..builder import ControllerConfig
-    controller = ControllerConfig()
-    return {**PlantConfig(torso_axis=torso_axis).numerics(),
-            "control_period_s": controller.control_period,
-            "cpg_substeps": controller.cpg_substeps}
 
 
 def evaluate_cached(evaluator, cache: dict, keys, items, task
@@ -433,6 +378,23 @@ def evaluate_cached(evaluator, cache: dict, keys, items, task
     return np.array([r[0] for r in results]), [r[1] for r in results], len(todo)
 
 
+def run_numerics(numerics, out_dir, start) -> tuple[Numerics, str]:
+    """(numerics, where they came from) of a run (evolution or refinement) into
+    ``out_dir``: the config's ``numerics`` where given; else, resuming, the run's own (its
+    champion's record: what it was evaluated on so far); else the start's (``start``: a
+    (GenomeFile, label) pair, or None), else the chosen ones (a run from random bits)."""
+    if numerics is not None:
+        return numerics, "config"
+    own = Path(out_dir) / CHAMPION_NAME
+    if own.exists():
+        metadata = load_genome(own).metadata
+        return load_genome(own).numerics, metadata.get("numerics_from", "the run's own record")
+    if start is not None:
+        genome_file, label = start
+        return genome_file.numerics, f"start: {label}"
+    return Numerics(), "chosen"
+
+
 # Options that no kept run used, retired, with the value that meant "off": a checkpoint
 # that holds one at that value resumes; one that used it does not.
 RETIRED_FIELDS = {"survival_exponent": 0.0, "include_flat": False, "slope_deg": 5.0,
@@ -443,7 +405,9 @@ RETIRED_FIELDS = {"survival_exponent": 0.0, "include_flat": False, "slope_deg": 
                   # nmcpg refine's, replaced by its fitness alike
                   "time_share": 0.0, "combine": "sum",
                   # 2026-12-17 (later): no kept run used it (every one at 0, off)
-                  "fall_pitch_deg": 0.0}
+                  "fall_pitch_deg": 0.0,
+                  # 2026-12-17 (night): the torso axis is a field of the numerics now
+                  "torso_axis": "lateral"}
 
 
 def open_checkpoint(out_dir, config, *, resume: bool, extend: str) -> dict | None:
@@ -487,7 +451,10 @@ def _as_json(config) -> dict:
 
 
 def write_history(out_dir, history, fields) -> None:
-    """Writes ``out_dir``/history.csv (atomically): one row per generation."""
+    """Writes ``out_dir``/history.csv (atomically): one row per generation, ``fields``
+    and any other a row holds (a resumed run's older columns, such as the trial counts of
+    a run raced before racing was retired) after them."""
+    fields = list(dict.fromkeys([*fields, *(key for row in history for key in row)]))
     buffer = io.StringIO()
     writer = csv.DictWriter(buffer, fieldnames=fields, lineterminator="\n")
     writer.writeheader()

@@ -10,8 +10,10 @@ scenarios, a score per trial and an aggregate of the scores (:class:`FitnessConf
   whole generation, made from the run's seed and the generation's number (so a resume
   draws the same), the steepest first. With neither, the stage's own: the study's flat
   ground for stage 1, +5 and -5 deg for stage 2 and the monolithic baseline.
-* score: ``"distance"``, the metres walked (the study's D, >= 0), or ``"level"``,
-  :func:`trial_score` in [0, 1] (time walked x distance credit). Either is divided by
+* score: ``"distance"``, the metres walked (the study's D, >= 0), ``"level"``,
+  :func:`trial_score` in [0, 1] (time walked x distance credit), or ``"walk"``, the level
+  score times the trial's ``gait.walk_credit`` (1 for a walk; less for a hop or a
+  shuffle, which a distance alone cannot tell from a walk). Any is divided by
   1 + P / ``recurrence_scale`` when that is > 0, P the trial's recurrence error (0: a
   periodic walk, 1: a fall). A simulation that failed scores 0.
 * aggregate: ``"product"`` (the study's D_up x D_down), ``"mean"``, ``"sum"`` or ``"min"``.
@@ -28,9 +30,10 @@ import math
 
 import numpy as np
 
+from ..gait import walk_credit
 from ..model.terrain import Terrain, TerrainConfig, slope_terrain
 
-SCORES = ("distance", "level")
+SCORES = ("distance", "level", "walk")
 AGGREGATES = {"product": math.prod, "mean": lambda s: sum(s) / len(s), "sum": sum, "min": min}
 MAX_SLOPE_DEG = 30.0  # deg, the steepest scenario
 MAX_START_SPEED = 2.0  # m/s
@@ -100,15 +103,16 @@ class Scenario:
         terrain.friction = float(self.friction)
         return terrain
 
-    def plant(self, base):
-        """The plant numerics of this scenario's trial: ``base`` (a ``PlantConfig``) with
-        its step scaled and its contact approximation replaced where the scenario says."""
+    def numerics(self, base):
+        """The numerics of this scenario's trial: ``base`` (a ``numerics.Numerics``) with
+        its plant step scaled and its contact approximation replaced where the scenario
+        says."""
         changes = {}
         if self.step_scale != 1.0:
-            changes["time_step"] = base.time_step * self.step_scale
+            changes["time_step"] = base.plant.time_step * self.step_scale
         if self.contact_approximation:
             changes["contact_approximation"] = self.contact_approximation
-        return dataclasses.replace(base, **changes) if changes else base
+        return base.with_plant(**changes) if changes else base
 
     def trial(self, duration: float):
         """This scenario's ``TrialConfig`` (its start, push and masses) for ``duration``."""
@@ -187,15 +191,15 @@ class FitnessConfig:
     """A fitness: its scenarios, score and aggregate (see the module's docstring)."""
 
     scenarios: list[Scenario] = dataclasses.field(default_factory=list)  # walked every
-    #                 generation, in this order (racing walks them so: the most telling
-    #                 first); [] with no draw: the stage's own
+    #                 generation, in this order (the most telling first: a product stops
+    #                 at its first 0); [] with no draw: the stage's own
     draw: ScenarioDraw = dataclasses.field(default_factory=ScenarioDraw)  # drawn anew
     validation: list[Scenario] = dataclasses.field(default_factory=list)  # the champion's
     #                 choice; required with a draw; []: the champion is the fittest
     score: str = "distance"  # one of SCORES
     aggregate: str = "product"  # one of AGGREGATES
-    pass_distance: float = 3.0  # m, > 0: "level" score's full distance credit
-    time_share: float = 0.0  # 1, [0, 1): "level" score's part that lasting alone earns
+    pass_distance: float = 3.0  # m, > 0: the level (and walk) score's full distance credit
+    time_share: float = 0.0  # 1, [0, 1): the level score's part that lasting alone earns
     recurrence_scale: float = 0.0  # 1, >= 0; > 0: each score divided by 1 + P / this
 
     def validate(self) -> None:
@@ -222,8 +226,8 @@ class FitnessConfig:
 
     @property
     def bounded(self) -> bool:
-        """Every score is in [0, 1], so a partly walked individual has bounds (racing)."""
-        return self.score == "level"
+        """Every score is in [0, 1] (level and walk): a fitness has a best value."""
+        return self.score != "distance"
 
     def generation_scenarios(self, stage, seed: int, generation: int) -> tuple:
         """The scenarios every individual of ``generation`` walks: the fixed ones (or,
@@ -242,22 +246,14 @@ class FitnessConfig:
         else:
             value = trial_score(trial["distance_m"], trial["sim_time_s"], duration,
                                 self.pass_distance, self.time_share)
+            if self.score == "walk":
+                value *= walk_credit(trial)
         if self.recurrence_scale > 0:
             value /= 1.0 + trial["recurrence"] / self.recurrence_scale
         return float(value)
 
     def combine(self, scores) -> float:
         return float(AGGREGATES[self.aggregate](list(scores)))
-
-    def bounds(self, scores, unwalked: int) -> tuple[float, float]:
-        """The lowest and highest fitness an individual can still have, its ``scores``
-        known and ``unwalked`` scenarios to go (bounded scores only: each counted at 0 and
-        at 1). Equal once it is decided: all walked, or a product's (or min's) zero."""
-        if not self.bounded:
-            raise ValueError("only a bounded (level) score has bounds")
-        scores = list(scores)
-        return (self.combine(scores + [0.0] * unwalked),
-                self.combine(scores + [1.0] * unwalked))
 
     def decided_early(self, score: float) -> bool:
         """A score that fixes the fitness whatever the other scenarios give: 0 under a
@@ -286,6 +282,7 @@ def trial_score(distance_m: float, time_s: float, duration: float, pass_distance
 
 def level_passed(trial: dict, pass_distance: float) -> bool:
     """A trial that passed its level: it neither failed nor fell and went at least
-    ``pass_distance`` (m) (the analysis sweeps' test of a walk)."""
+    ``pass_distance`` (m) (the analysis sweeps' test of a walk; the robustness suite also
+    asks that its gait be a walk, ``gait.walk_credit`` 1)."""
     return (not trial.get("failed") and not trial["fell"]
             and trial["distance_m"] >= pass_distance)

@@ -50,10 +50,11 @@ import numpy as np
 
 from .evaluation import FitnessTask
 from .fitness import FitnessConfig, Scenario
+from ..model.numerics import Numerics
 from ..model.genome import (ADDED_GENES, BITS_PER_GENE, INTEGER_GENES, Genome, GenomeFile,
                             atomic_write_text, gene_range, quantize, save_genome, stage_genes)
 from .evolution import (CHAMPION_NAME, CHECKPOINT_NAME, VALIDATION_FIELDS, _git_commit,
-                        _numerics, evaluate_cached, open_checkpoint, progress_bar,
+                        evaluate_cached, open_checkpoint, progress_bar, run_numerics,
                         write_history)
 
 REFINE_FIELDS = ("generation", "best", "mean", "std", "wall_time_s", "evaluations", "sigma")
@@ -76,6 +77,8 @@ class RefineConfig:
     fitness: FitnessConfig = dataclasses.field(default_factory=lambda: FitnessConfig(
         scenarios=[Scenario(slope_deg=d) for d in DEFAULT_LEVELS], score="level",
         aggregate="sum", time_share=0.5))  # the scenarios, score and aggregate (fitness.py)
+    numerics: Numerics | None = None  # what every trial runs on (model.numerics); None:
+    #                 the start genome's own (its file's record)
 
     @property
     def best_fitness(self) -> float | None:
@@ -103,6 +106,8 @@ class RefineConfig:
         if not (math.isfinite(self.duration) and self.duration > 0):
             raise ValueError(f"duration must be > 0 s, got {self.duration}")
         self.fitness.validate()
+        if self.numerics is not None:
+            self.numerics.validate()
 
 
 def refined_genes(genes: str, controller: str) -> tuple[str, ...]:
@@ -138,6 +143,8 @@ class Refinement:
         self.start_path = str(start_path)
         self.command = command
         self.names = refined_genes(config.genes, start.controller)
+        self.numerics, self.numerics_from = run_numerics(
+            config.numerics, out_dir, (start, start_path or "the start genome"))
         self._ranges = np.array([gene_range(n) for n in self.names], dtype=float)
         self._cache: dict[tuple, tuple[float, dict]] = {}
         self._validation_cache: dict[tuple, tuple[float, dict]] = {}
@@ -168,7 +175,7 @@ class Refinement:
         return FitnessTask(genome=genome.to_dict(), controller=self.start.controller,
                            duration=cfg.duration, fitness=cfg.fitness,
                            scenarios=self.scenarios if scenarios is None else tuple(scenarios),
-                           torso_axis=self.start.plant_config.torso_axis)
+                           numerics=self.numerics)
 
     def begin_iteration(self, iteration: int) -> None:
         """Sets the scenarios ``iteration`` walks; a draw's new ones void the cache."""
@@ -271,6 +278,7 @@ class Refinement:
                     "chosen_on": "validation" if cfg.fitness.validation else "fitness",
                     "commit": self._commits[0], "resumed_at_commits": self._commits[1:],
                     "config": dataclasses.asdict(cfg),
-                    "numerics": _numerics(self.start.plant_config.torso_axis)}
+                    "numerics": self.numerics.record(),
+                    "numerics_from": self.numerics_from}
         save_genome(self.out_dir / CHAMPION_NAME, Genome(**best["genome"]),
                     controller=self.start.controller, metadata=metadata)

@@ -4,6 +4,8 @@
 * :mod:`.terrain`: flat ground, slopes and compound courses as collision geometry.
 * :mod:`.network`: oscillators, neurons, connectivity and receptors as tables.
 * :mod:`.genome`: the evolved parameters with units and ranges, files and chromosomes.
+* :mod:`.numerics`: a trial's numerics, plant and controller, as the one record a genome
+  file stores.
 
 The lowest wing: nothing here imports from :mod:`nmcpg_drake.systems`,
 :mod:`nmcpg_drake.evolve` or :mod:`nmcpg_drake.stability`.

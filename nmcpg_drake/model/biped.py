@@ -17,7 +17,6 @@ about 0 whose stiffness and the joint's viscous damping are context parameters, 
 can set them per genome without rebuilding the diagram.
 """
 
-from __future__ import annotations
 
 import dataclasses
 import math
@@ -74,8 +73,8 @@ class PlantConfig:
     """The plant's numerics (typed config). The defaults are the chosen numerics (since
     2026-12-17, chosen by ``nmcpg analyze convergence``: docs/design.md, "Plant numerics");
     :data:`REFERENCE_PLANT` and :data:`LEGACY_CONTACT` are what genomes made before then
-    were walked on. A genome file records the numerics it was evolved on (:meth:`numerics`)
-    and is walked on them (``GenomeFile.plant_config``).
+    were walked on. A genome file records the numerics it was evolved on (:meth:`numerics`,
+    in its ``numerics.Numerics`` record) and is walked on them (``GenomeFile.numerics``).
 
     The contact of a sole sphere with the ground is a compliant point contact with
     Hunt-Crossley dissipation and regularized Coulomb friction, its parameters named here
@@ -112,7 +111,7 @@ class PlantConfig:
         numerics.pop("penetration_allowance_m", None)
         if legacy:
             numerics = {**LEGACY_CONTACT, **numerics}
-        unknown = set(numerics) - set(_NUMERICS_FIELDS) - _CONTROL_NUMERICS
+        unknown = set(numerics) - set(_NUMERICS_FIELDS)
         if unknown:
             raise ValueError(f"unknown numerics {', '.join(sorted(unknown))}")
         return cls(**{field: kind(numerics[key]) if key in numerics
@@ -152,8 +151,6 @@ _NUMERICS_FIELDS = {"plant_time_step_s": ("time_step", float),
                     "sole_friction": ("sole_friction", float),
                     "sole_contacts": ("sole_contacts", str),
                     "torso_axis": ("torso_axis", str)}
-# The controller's numerics a record also holds (read by ControllerConfig's owner).
-_CONTROL_NUMERICS = {"control_period_s", "cpg_substeps"}
 
 # The contact every genome made before 2026-12-17 walked on (reproduced bit for bit, see
 # tests/model/test_contact.py): Drake's default proximity properties (a geometry stiffness

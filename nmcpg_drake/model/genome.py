@@ -181,37 +181,18 @@ class GenomeFile:
     metadata: dict = dataclasses.field(default_factory=dict)
 
     @property
-    def plant_config(self):
-        """The plant numerics the genome was evolved on (its metadata's ``numerics``; the
-        reference set-up where the file records none): a ``biped.PlantConfig``."""
-        from .biped import PlantConfig
-        numerics = self.metadata.get("numerics")
-        if numerics is not None and not isinstance(numerics, dict):
+    def numerics(self):
+        """The numerics the genome was evolved on, plant and controller (its metadata's
+        ``numerics`` record; the reference set-up where the file records none): a
+        ``numerics.Numerics``."""
+        from .numerics import Numerics
+        record = self.metadata.get("numerics")
+        if record is not None and not isinstance(record, dict):
             raise GenomeError("genome metadata 'numerics' must be an object")
         try:
-            return PlantConfig.from_numerics(numerics)
+            return Numerics.from_record(record)
         except (TypeError, ValueError) as e:
             raise GenomeError(f"bad numerics in genome metadata: {e}") from None
-
-    @property
-    def control_numerics(self) -> dict:
-        """The controller's numerics the genome was evolved on, as ``ControllerConfig``
-        fields: ``control_period`` (s) and ``cpg_substeps`` from its record, or {} where it
-        records none (today's defaults, which every run so far used)."""
-        numerics = self.metadata.get("numerics") or {}
-        out = {}
-        try:
-            if "control_period_s" in numerics:
-                out["control_period"] = float(numerics["control_period_s"])
-            if "cpg_substeps" in numerics:
-                out["cpg_substeps"] = int(numerics["cpg_substeps"])
-        except (TypeError, ValueError) as e:
-            raise GenomeError(f"bad numerics in genome metadata: {e}") from None
-        if not 0 < out.get("control_period", 0.008) <= 0.02 or out.get("cpg_substeps", 1) < 1:
-            raise GenomeError(f"bad numerics in genome metadata: control period "
-                              f"{out.get('control_period')} s, {out.get('cpg_substeps')} "
-                              f"CPG substeps")
-        return out
 
 
 def genome_document(genome: Genome, *, controller: str = "neuromodulated",

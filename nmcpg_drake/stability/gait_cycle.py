@@ -17,11 +17,13 @@ others at 10x the difference step). Floquet multipliers do not depend on where t
 section cuts the orbit, so a section a few millimetres before contact loses nothing.
 """
 
-from __future__ import annotations
+import dataclasses
+import math
 
 import numpy as np
 
-from ..model.biped import SOLE_SPHERE_RADIUS_M, PlantConfig, waist_height_ratio
+from ..model.biped import SOLE_SPHERE_RADIUS_M, waist_height_ratio
+from ..model.numerics import Numerics
 from ..builder import ControllerConfig, CpgBipedDiagram
 from ..model.genome import Genome
 from ..model.network import HIP_L, HIP_R
@@ -70,7 +72,7 @@ class BipedFlow(DrakeFlow):
         self._sole = built.biped.sole_points
         self._query_context = plant.CreateDefaultContext()
         trial = TrialConfig()
-        super().__init__(runner.simulator, dt=built.plant_config.time_step,
+        super().__init__(runner.simulator, dt=built.numerics.plant.time_step,
                          get_state=self._get_state, set_state=self._set_state,
                          section=self._foot_height, direction=-1,
                          min_return_time=min_return_time,
@@ -153,29 +155,68 @@ def walk_returns(flow: BipedFlow, x0, scale, *, max_returns: int = 4,
     return pattern_returns(iterates, scale, max_returns=max_returns)
 
 
-def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "left",
-            clearance: float = 0.005, settle_time: float = 20.0, iterations: int = 20,
-            newton_steps: int = 6, secant_steps: int = 12, eps: float = 1e-5,
-            returns: int = 0, progress=None, near: dict | None = None,
-            perturbation_returns: int = 10, plant_config=None) -> dict:
-    """Limit-cycle analysis of a genome's flat-ground gait; a dict of the results.
-    ``returns`` is the number of strides the map spans (its multipliers are those of that
-    many strides); 0 (default): the walk's own period, from :func:`walk_returns` (with
-    ``near``: the earlier analysis's).
+@dataclasses.dataclass(kw_only=True)
+class LimitCycleConfig:
+    """The analysis' section and solver (typed config; ``nmcpg analyze limit-cycle``)."""
+
+    foot: str = "left"  # the foot whose touchdown is the section, one of FEET
+    clearance: float = 0.005  # m, the section: that foot's sole this high above the ground,
+    #                           descending, [0, 0.1]
+    settle_time: float = 20.0  # s, walked before the search, (0, 600]
+    iterations: int = 20  # return-map iterations first, >= 0
+    secant_steps: int = 12  # then coarse secant (Broyden) steps, >= 0
+    newton_steps: int = 8  # then Newton steps, a fresh Jacobian each, >= 0
+    eps: float = 1e-5  # the difference step, relative to each coordinate's scale, (0, 0.1];
+    #                    checked at a tenth of it
+    returns: int = 0  # strides the map spans, [0, 100]; 0: the walk's own (walk_returns)
+    perturbation_returns: int = 10  # strides perturbations are followed, >= 0; 0: none
+
+    def validate(self) -> None:
+        if self.foot not in FEET:
+            raise ValueError(f"unknown foot {self.foot!r}; choose one of {', '.join(FEET)}")
+        checks = (("clearance", 0.0, 0.1, False), ("settle_time", 0.0, 600.0, True),
+                  ("eps", 0.0, 0.1, True))
+        for name, lo, hi, lo_open in checks:
+            value = getattr(self, name)
+            if not (math.isfinite(value) and (value > lo if lo_open else value >= lo)
+                    and value <= hi):
+                raise ValueError(f"{name} must be in {'(' if lo_open else '['}{lo:g}, "
+                                 f"{hi:g}], got {value}")
+        for name, hi in (("iterations", 10_000), ("secant_steps", 10_000),
+                         ("newton_steps", 10_000), ("returns", 100),
+                         ("perturbation_returns", 1_000)):
+            value = getattr(self, name)
+            if not (isinstance(value, int) and 0 <= value <= hi):
+                raise ValueError(f"{name} must be an integer in [0, {hi}], got {value!r}")
+
+
+FEET = ("left", "right")
+
+
+def analyze(genome: Genome, *, controller: str = "neuromodulated", numerics=None,
+            config: LimitCycleConfig = LimitCycleConfig(), progress=None,
+            near: dict | None = None) -> dict:
+    """Limit-cycle analysis of a genome's flat-ground gait on ``numerics`` (a
+    ``numerics.Numerics``; default: the chosen ones); a dict of the results. The map spans
+    ``config.returns`` strides (its multipliers are those of that many strides); 0: the
+    walk's own period, from :func:`walk_returns` (with ``near``: the earlier analysis's).
 
     Where a periodic orbit is found, perturbations of 1e-6 ... 1e-3 of the state's range
-    are followed for ``perturbation_returns`` strides (``limit_cycle.perturbation_growth``;
-    0: not done): the multipliers describe the map only where it is smooth.
+    are followed for ``config.perturbation_returns`` strides
+    (``limit_cycle.perturbation_growth``; 0: not done): the multipliers describe the map
+    only where it is smooth.
 
     ``near``, the result of an earlier analysis (of a genome a small change away), starts
     the search at its fixed point, with its scale and return time, instead of walking
     ``settle_time`` first: a warm start."""
+    config.validate()
+    foot, clearance, eps, returns = config.foot, config.clearance, config.eps, config.returns
     built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
-                            plant_config=plant_config or PlantConfig(),
+                            numerics=numerics or Numerics(),
                             controller_config=ControllerConfig(log_period=0.0, fused=True))
     flow = BipedFlow(built, genome, foot=foot, clearance=clearance)
     if near is None:
-        x0, scale = flow.settle(settle_time)
+        x0, scale = flow.settle(config.settle_time)
         # Land on the section first.
         x0, _ = return_map(flow, x0, max_time=5.0)
     else:
@@ -190,10 +231,10 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
             if progress:
                 progress(f"the walk repeats every {returns} stride(s) (recurrence error "
                          f"per candidate: {', '.join(f'{e:.2g}' for e in recurrence)})")
-    cycle = find_limit_cycle(flow, x0, scale=scale, max_time=5.0, iterations=iterations,
-                             newton_steps=newton_steps, secant_steps=secant_steps,
-                             eps=eps, valid=flow.upright, progress=progress,
-                             returns=returns)
+    cycle = find_limit_cycle(flow, x0, scale=scale, max_time=5.0,
+                             iterations=config.iterations, newton_steps=config.newton_steps,
+                             secant_steps=config.secant_steps, eps=eps, valid=flow.upright,
+                             progress=progress, returns=returns)
     # Forward travel over one period from the fixed point.
     flow.start(cycle.fixed_point)
     while flow.context.get_time() < cycle.period - 1e-12:
@@ -204,9 +245,9 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
     walking = bool(flow.upright(cycle.fixed_point) and travel / cycle.period > MIN_WALK_SPEED)
     found = bool(cycle.residual < FIXED_POINT_TOLERANCE)
     growth = []
-    if found and perturbation_returns > 0:
+    if found and config.perturbation_returns > 0:
         growth = perturbation_growth(flow, cycle.fixed_point, scale=scale,
-                                     returns_count=perturbation_returns, max_time=5.0,
+                                     returns_count=config.perturbation_returns, max_time=5.0,
                                      valid=flow.upright, returns=returns)
     shrinking = 0.0  # the largest amplitude up to which every perturbation tried shrank
     for row in growth:
@@ -237,8 +278,9 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", foot: str = "
         "section_clearance_m": clearance,
         "min_return_time_s": flow.min_return_time,
         "difference_step": eps,
-        "secant_steps": secant_steps,
-        "newton_steps": newton_steps,
+        "secant_steps": config.secant_steps,
+        "newton_steps": config.newton_steps,
+        "config": dataclasses.asdict(config),
     }
 
 

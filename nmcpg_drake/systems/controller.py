@@ -1,4 +1,5 @@
-"""From a genome to the parameters of each controller LeafSystem."""
+"""From a genome to the parameters of each controller LeafSystem, and the controller's
+parts in one ordered description (:data:`PARTS`)."""
 
 from __future__ import annotations
 
@@ -7,17 +8,22 @@ import math
 
 import numpy as np
 
-from .actuator import ActuatorParams
+from pydrake.systems.primitives import Adder, ConstantVectorSource, MatrixGain
+
+from .actuator import ActuatorParams, AntagonisticActuator
 from ..model.biped import JOINT_GROUPS
-from .diffuser import DiffuserParams
+from .diffuser import NUM_NMS, DiffuserParams, NeuromodulatorDiffuser
 from ..model.genome import Genome
-from .hip_feedback import HipFeedbackParams
-from .incline_feedback import InclineFeedbackParams
-from .incline_neuron import InclineNeuronParams
-from .matsuoka import MatsuokaParams
-from ..model.network import (CONNECTIVITY, HIP_L, HIP_R, ext, flex, per_neuron, receptor_matrix,
+from .ground_incline import GroundInclineSensor
+from .hip_feedback import HipFeedback, HipFeedbackParams
+from .incline_feedback import InclineFeedback, InclineFeedbackParams
+from .incline_neuron import InclineNeuron, InclineNeuronParams
+from .incline_sensor import InclineSensor
+from .matsuoka import MatsuokaCpg, MatsuokaParams
+from ..model.network import (CONNECTIVITY, HIP_L, HIP_R, NUM_NEURONS, ext, flex, per_neuron,
+                             receptor_matrix,
                              weight_matrix)
-from .receptor_synapses import ReceptorParams
+from .receptor_synapses import ReceptorParams, ReceptorSynapses
 
 EFFORT_LIMITS = np.array([30.0, 40.0, 40.0, 40.0, 40.0, 20.0, 20.0])  # N m, as the URDF
 
@@ -74,3 +80,155 @@ def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
         stiffness=per_joint(genome, "k"),
         incline_neuron=InclineNeuronParams(tau=genome.tau_incline, offset=genome.incline_offset,
                                            source=genome.incline_source))
+
+
+# ------------------------------------------------------------------------ the wiring
+@dataclasses.dataclass(frozen=True)
+class Part:
+    """One part of the controller, as the one ordered description (:data:`PARTS`) has it.
+
+    ``name``: its system's name in the diagram of parts; ``params``: its field of
+    :class:`ControllerParams` (None: it has none); ``inputs``: (input port, source) pairs,
+    a source being "plant.state", "plant.body_poses" or "<part>.<output port>", or a tuple
+    of such, the first whose part is in the diagram (an input with no source present, or
+    a port the system does not declare, stays unconnected: e.g. the ground incline of a
+    floating base); ``logs``: (log name, its output port, the fused controller's port of
+    the same signal); ``controllers``: the controller kinds it is in; ``needs``: "planar"
+    (the ground incline sensor: the feet's pitch from the planar state) or
+    "cocontraction"; ``kernel``: the compiled function that computes it in the fused
+    update (``cpg_controller._controller_update``, which calls them in this order: a
+    test holds the two to it); ``make``: (a :class:`PartContext`) -> its system."""
+
+    name: str
+    make: object
+    params: str | None = None
+    inputs: tuple = ()
+    logs: tuple = ()
+    controllers: tuple = ("neuromodulated", "monolithic")
+    needs: str = ""
+    kernel: str = ""
+
+
+@dataclasses.dataclass(frozen=True)
+class PartContext:
+    """What a part's ``make`` builds from: the parameters, the numerics and the plant."""
+
+    params: ControllerParams
+    control_period: float  # s
+    cpg_substeps: int
+    discrete: bool
+    use_cocontraction: bool
+    num_plant_states: int
+    num_joints: int
+    hip_position_indices: np.ndarray
+    joint_position_indices: np.ndarray
+    incline_body_index: int
+    pitch_map: object  # the incline's planar pitch map, or None (read the body's pose)
+    foot_maps: object  # the ground incline sensor's, or None
+    thigh_pitch_maps: object  # the hip feedback's frame 1, or None
+    initial_state: np.ndarray
+
+
+def _make_cpg(c):
+    return MatsuokaCpg(params=c.params.cpg, period=c.control_period if c.discrete else None,
+                       substeps=c.cpg_substeps, initial_state=c.initial_state)
+
+
+def _make_hip_feedback(c):
+    return HipFeedback(params=c.params.hip_feedback, num_plant_states=c.num_plant_states,
+                       hip_position_indices=c.hip_position_indices,
+                       thigh_pitch_maps=c.thigh_pitch_maps)
+
+
+def _make_incline_sensor(c):
+    return InclineSensor(body_index=c.incline_body_index, pitch_map=c.pitch_map)
+
+
+def _make_ground_incline(c):
+    return GroundInclineSensor(foot_maps=c.foot_maps, period=c.control_period)
+
+
+def _make_incline_neuron(c):
+    return InclineNeuron(params=c.params.incline_neuron, period=c.control_period)
+
+
+def _make_incline_feedback(c):
+    return InclineFeedback(params=c.params.incline_feedback)
+
+
+def _make_feedback_sum(c):
+    return Adder(2, NUM_NEURONS)
+
+
+def _make_diffuser(c):
+    return NeuromodulatorDiffuser(params=c.params.diffuser)
+
+
+def _make_no_neuromodulators(c):
+    return ConstantVectorSource(np.zeros(NUM_NMS))
+
+
+def _make_synapses(c):
+    return ReceptorSynapses(params=c.params.synapses)
+
+
+def _make_joint_angles(c):
+    select = np.zeros((c.num_joints, c.num_plant_states))
+    select[np.arange(c.num_joints), c.joint_position_indices] = 1.0
+    return MatrixGain(select)
+
+
+def _make_actuator(c):
+    return AntagonisticActuator(params=c.params.actuator,
+                                use_cocontraction=c.use_cocontraction)
+
+
+# The controller, part by part, in the order the fused update computes them: the one
+# description the diagram of parts is wired from, genomes are written through and logs
+# are named by (builder.add_cpg_controller). A part whose output depends on its state
+# alone (the ground incline sensor's held reading) may come after the parts that read it.
+PARTS = (
+    Part("incline_sensor", _make_incline_sensor,
+         inputs=(("plant_state", "plant.state"), ("body_poses", "plant.body_poses")),
+         logs=(("incline", "incline", "incline"),)),
+    Part("incline_neuron", _make_incline_neuron, params="incline_neuron",
+         inputs=(("incline", "incline_sensor.incline"),
+                 ("ground_incline", "ground_incline.ground_incline")),
+         logs=(("incline_reading", "reading", "incline_reading"),),
+         kernel="_incline_reading"),
+    Part("hip_feedback", _make_hip_feedback, params="hip_feedback",
+         inputs=(("plant_state", "plant.state"),), kernel="_hip_feedback"),
+    Part("incline_feedback", _make_incline_feedback, params="incline_feedback",
+         inputs=(("incline", "incline_sensor.incline"), ("reading", "incline_neuron.reading")),
+         kernel="_incline_feedback"),
+    Part("feedback_sum", _make_feedback_sum,
+         inputs=(("u0", "hip_feedback.feedback"), ("u1", "incline_feedback.feedback"))),
+    Part("diffuser", _make_diffuser, params="diffuser",
+         inputs=(("incline", "incline_neuron.reading"),),
+         logs=(("concentrations", "concentrations", "concentrations"),),
+         controllers=("neuromodulated",), kernel="_diffused_concentrations"),
+    Part("no_neuromodulators", _make_no_neuromodulators, controllers=("monolithic",)),
+    Part("receptor_synapses", _make_synapses, params="synapses",
+         inputs=(("concentrations", ("diffuser.concentrations", "no_neuromodulators.y0")),),
+         logs=(("weights", "weights", "weights"),), kernel="_synapse_weights"),
+    Part("cpg", _make_cpg, params="cpg",
+         inputs=(("feedback", "feedback_sum.sum"),
+                 ("external_weights", "receptor_synapses.weights")),
+         logs=(("cpg_state", "state", "state"), ("neuron_outputs", "y", "y")),
+         kernel="_rk4_advance"),
+    Part("joint_angles", _make_joint_angles, inputs=(("u0", "plant.state"),),
+         needs="cocontraction"),
+    Part("actuator", _make_actuator, params="actuator",
+         inputs=(("neuron_outputs", "cpg.y"), ("joint_angles", "joint_angles.y0")),
+         logs=(("torques", "torques", "torques"),), kernel="_antagonistic_torques"),
+    Part("ground_incline", _make_ground_incline,
+         inputs=(("plant_state", "plant.state"),),
+         logs=(("ground_incline", "ground_incline", "ground_incline"),), needs="planar",
+         kernel="_ground_incline_update"),
+)
+
+
+def parts_of(controller: str, *, planar: bool, cocontraction: bool) -> tuple:
+    """The parts of one controller kind, in :data:`PARTS` order."""
+    have = {"": True, "planar": planar, "cocontraction": cocontraction}
+    return tuple(p for p in PARTS if controller in p.controllers and have[p.needs])

@@ -26,7 +26,7 @@ from .controller import ControllerParams
 from .diffuser import NUM_NMS, _diffused_concentrations, diffused_concentrations
 from .ground_incline import (GroundInclineParams, _ground_incline_start,
                              _ground_incline_update)
-from .hip_feedback import _hip_feedback, check_thigh_maps, sensed_angles
+from .hip_feedback import _hip_feedback, check_thigh_maps
 from .incline_feedback import _incline_feedback
 from .incline_neuron import _incline_reading
 from .incline_sensor import pitch, state_pitch
@@ -37,19 +37,38 @@ from .receptor_synapses import _synapse_weights, synapse_weights
 _NO_NEUROMODULATORS = np.zeros(NUM_NMS)
 
 
+# The controller's state vector (group 0): the CPG's [u; f], then the incline neuron's r,
+# then the ground incline sensor's state (its held reading and the feet's still counts).
+_X = slice(0, 2 * NUM_NEURONS)
+_R = 2 * NUM_NEURONS
+_G = slice(2 * NUM_NEURONS + 1, 2 * NUM_NEURONS + 4)
+STATE_SIZE = 2 * NUM_NEURONS + 4
+
+
 @numba.njit(cache=True)
-def _controller_update(x, r, g, plant_state, foot_maps, still_rate, still_periods,
-                       hip_joint_angles, incline, neuromodulated, h, substeps,
+def _controller_update(state, plant_state, incline, pitch_map, hip_q, thigh_maps, frame,
+                       foot_maps, still_rate, still_periods, neuromodulated, h, substeps,
                        alpha, offset, source, hip_gain, signal, w_e, w_f, posture_gain,
                        thresholds, concentrations, knockout, default_weights, receptors,
                        weights, b, bias, tau_r, tau_a, gains, effort_limits, cocontraction):
-    """One control update (compiled), made of the parts' own kernels in the diagram's
-    order from the sensed hip angles, incline and ground incline: the incline neuron's
-    reading (of the incline, or with source 1 of the ground incline g[0] held in its
-    state), feedback (the hips' fixed incline feedback from the reading), diffusion,
-    synapses, the CPG's RK4 steps, then the torques of the new CPG state, and the ground
-    incline sensor's next state (kept as is without foot maps: a (2, 0) array). Returns
-    (x, torques, the incline neuron's state r, the ground state)."""
+    """One control update (compiled), made of the parts' own kernels in the description's
+    order (``controller.PARTS``): the incline (from the plant state through ``pitch_map``,
+    or, with an empty map, ``incline`` as read from the body's pose), the sensed hip angles
+    (``hip_feedback.sensed_angles``: the hip joints at ``hip_q``, or with ``frame`` 1 the
+    thighs' pitches), then the incline neuron's reading (of the incline, or with source 1 of the ground incline
+    held in the state), feedback (the hips' fixed incline feedback from the reading),
+    diffusion, synapses, the CPG's RK4 steps, then the torques of the new CPG state, and
+    the ground incline sensor's next state (kept as is without foot maps: a (2, 0) array).
+    ``state`` is [x; r; g] (``STATE_SIZE``); returns (the next state, torques)."""
+    n = 2 * NUM_NEURONS
+    x, r, g = state[:n], state[n], state[n + 1:n + 4]
+    if pitch_map.shape[0] > 0:
+        incline = state_pitch(plant_state, pitch_map)
+    if frame == 1:
+        hip_joint_angles = np.array([state_pitch(plant_state, thigh_maps[0]),
+                                     state_pitch(plant_state, thigh_maps[1])])
+    else:
+        hip_joint_angles = plant_state[hip_q]
     reading, r = _incline_reading(r, g[0] if source == 1 else incline, alpha, offset)
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
             + _incline_feedback(incline, reading, signal, w_e, w_f, posture_gain))
@@ -63,7 +82,11 @@ def _controller_update(x, r, g, plant_state, foot_maps, still_rate, still_period
                                     cocontraction, _NO_ANGLES, False)
     if foot_maps.shape[1] > 0:
         g = _ground_incline_update(g, plant_state, foot_maps, still_rate, still_periods)
-    return x, torques, r, g
+    out = np.empty(n + 4)
+    out[:n] = x
+    out[n] = r
+    out[n + 1:] = g
+    return out, torques
 
 
 def _kernel_args(params: ControllerParams) -> tuple:
@@ -113,7 +136,7 @@ class CpgController(ParamsMixin, LeafSystem):
       torques (7): joint torques T_j (N m), ``biped.JOINTS`` order, held between control
         updates: a state output port (the torque state below).
       y (14): neuron outputs (1). Depends on the state only.
-      state (28): [u (14); f (14)] (1).
+      state (28): [u (14); f (14)] (1), from the state.
       incline (1): [0] the incline sensor's reading (rad), from the current inputs.
       incline_reading (1): [0] the incline neuron's reading (rad), what the NMs are
         diffused from and the monolithic baseline's hip feedback reads
@@ -126,17 +149,18 @@ class CpgController(ParamsMixin, LeafSystem):
         monolithic controller).
       weights (14): external-input synapse weights (1), from the current inputs.
 
-    State (discrete): group 0, the CPG's [u; f] (28), advanced every ``period`` s by
-    ``substeps`` RK4 steps with the inputs sampled at the update; group 1, the torques (7,
-    N m) of the actuators for that CPG state, T = antagonistic_torques(max(u, 0)), written
-    by the same update, by :meth:`set_state`, and by an initialization event (so that a
-    context reset to its defaults and given new parameters holds the right torques once
-    the Simulator is initialized); group 2, the incline neuron's state r (1, rad), advanced
-    by the same update and set to the incline by the initialization event (to the ground
-    incline where the neuron's source is 1); group 3, the ground incline sensor's state
-    (3: its held reading, rad, and the two feet's still counts, ``ground_incline``), kept
-    given ``foot_maps`` (the planar base) and set at initialization to [the feet's mean
-    pitch, 0, 0]. Parameters: one ``ControllerParams``.
+    State (discrete), two groups (one read and two writes an update: each costs a call
+    into Drake): group 0 (``STATE_SIZE`` = 32), [0:28] the CPG's [u; f], advanced every
+    ``period`` s by ``substeps`` RK4 steps with the inputs sampled at the update, [28] the
+    incline neuron's state r (rad), advanced by the same update and set to the incline by
+    an initialization event (to the ground incline where the neuron's source is 1), and
+    [29:32] the ground incline sensor's state (its held reading, rad, and the two feet's
+    still counts, ``ground_incline``), kept given ``foot_maps`` (the planar base) and set
+    at initialization to [the feet's mean pitch, 0, 0]; group 1, the torques (7, N m) of
+    the actuators for the CPG state, T = antagonistic_torques(max(u, 0)), written by the
+    same update, by :meth:`set_state`, and by the initialization event (so that a context
+    reset to its defaults and given new parameters holds the right torques once the
+    Simulator is initialized). Parameters: one ``ControllerParams``.
     """
 
     def __init__(self, *, params: ControllerParams, neuromodulated: bool, period: float,
@@ -157,36 +181,42 @@ class CpgController(ParamsMixin, LeafSystem):
         self._substeps = substeps
         self._hip_q = np.asarray(hip_position_indices, dtype=int)
         self._thigh_maps = check_thigh_maps(thigh_pitch_maps, num_plant_states)
+        self._kernel_thigh_maps = (np.zeros((2, 0)) if self._thigh_maps is None
+                                   else np.ascontiguousarray(self._thigh_maps, dtype=float))
+        self._cached_args = (None, ())
         self._incline_body = int(incline_body_index)
         self._declare_params(params)
         self._state_input = self.DeclareVectorInputPort("plant_state", num_plant_states)
         self._pitch_map = None if pitch_map is None else np.asarray(pitch_map, dtype=float)
         if self._pitch_map is not None and self._pitch_map.size != num_plant_states:
             raise ValueError(f"pitch_map needs {num_plant_states} values")
+        self._kernel_pitch_map = (np.zeros(0) if self._pitch_map is None
+                                  else self._pitch_map)
         self._poses_input = None
         if pitch_map is None:
             self._poses_input = self.DeclareAbstractInputPort(
                 "body_poses", AbstractValue.Make([RigidTransform()]))
-        self._state_index = self.DeclareDiscreteState(BasicVector(x0))
+        state0 = np.zeros(STATE_SIZE)
+        state0[_X] = x0
+        self._state_index = self.DeclareDiscreteState(BasicVector(state0))
         self._torques_index = self.DeclareDiscreteState(NUM_OSCILLATORS)
-        self._neuron_index = self.DeclareDiscreteState(1)
         self._foot_maps = None if foot_maps is None else np.asarray(foot_maps, dtype=float)
         self._kernel_foot_maps = (np.zeros((2, 0)) if self._foot_maps is None
                                   else self._foot_maps)
         self._ground = GroundInclineParams()
-        self._ground_index = self.DeclareDiscreteState(3)
         self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._discrete_update)
         self.DeclareInitializationDiscreteUpdateEvent(self._initialize_torques)
         self._torques_output = self.DeclareStateOutputPort("torques", self._torques_index)
         self._y_output = self.DeclareVectorOutputPort(
             "y", NUM_NEURONS, self._calc_y, prerequisites_of_calc={self.xd_ticket()})
-        self._state_output = self.DeclareStateOutputPort("state", self._state_index)
+        self._state_output = self.DeclareVectorOutputPort(
+            "state", 2 * NUM_NEURONS, self._calc_state, prerequisites_of_calc={self.xd_ticket()})
         self._incline_output = self.DeclareVectorOutputPort("incline", 1, self._calc_incline)
         self._reading_output = self.DeclareVectorOutputPort(
             "incline_reading", 1, self._calc_incline_reading)
         self._ground_output = self.DeclareVectorOutputPort(
             "ground_incline", 1, self._calc_ground_incline,
-            prerequisites_of_calc={self.discrete_state_ticket(self._ground_index)})
+            prerequisites_of_calc={self.discrete_state_ticket(self._state_index)})
         self._concentrations_output = self.DeclareVectorOutputPort(
             "concentrations", NUM_NMS, self._calc_concentrations)
         self._weights_output = self.DeclareVectorOutputPort(
@@ -229,12 +259,14 @@ class CpgController(ParamsMixin, LeafSystem):
 
     # State.
     def get_state(self, context) -> np.ndarray:
-        return context.get_discrete_state(self._state_index).CopyToVector()
+        return context.get_discrete_state(self._state_index).value()[_X].copy()
 
     def set_state(self, context, x) -> None:
         """Sets the CPG state [u; f] and the torques it commands (with the context's
         parameters)."""
-        context.SetDiscreteState(self._state_index, x)
+        state = context.get_discrete_state(self._state_index).CopyToVector()
+        state[_X] = x
+        context.SetDiscreteState(self._state_index, state)
         context.SetDiscreteState(self._torques_index, self._torques(
             np.asarray(x, dtype=float), self.get_params(context)))
 
@@ -257,12 +289,12 @@ class CpgController(ParamsMixin, LeafSystem):
         """The incline neuron's input: the incline, or (source 1) the ground incline held
         in the state."""
         if params.incline_neuron.source == 1:
-            return context.get_discrete_state(self._ground_index).GetAtIndex(0)
+            return context.get_discrete_state(self._state_index).GetAtIndex(_G.start)
         return self._incline(context)
 
     def _reading(self, context, params: ControllerParams) -> float:
         alpha, offset, _ = self._neuron_args(params)
-        return _incline_reading(context.get_discrete_state(self._neuron_index).GetAtIndex(0),
+        return _incline_reading(context.get_discrete_state(self._state_index).GetAtIndex(_R),
                                 self._neuron_input(context, params), alpha, offset)[0]
 
     def _concentrations(self, incline: float, params: ControllerParams) -> np.ndarray:
@@ -270,40 +302,51 @@ class CpgController(ParamsMixin, LeafSystem):
             return _NO_NEUROMODULATORS
         return diffused_concentrations(incline, params.diffuser)
 
+    def _update_args(self, params: ControllerParams) -> tuple:
+        """The arguments of :func:`_controller_update` after the state, the plant state and
+        the incline: this system's maps and numerics and ``params``' values, packed once
+        per parameter object (a trial's) and kept."""
+        cached, args = self._cached_args
+        if cached is not params:
+            if params.hip_feedback.frame == 1 and self._thigh_maps is None:
+                raise ValueError("hip feedback frame 1 (the thigh to the vertical) needs the "
+                                 "thighs' pitch maps: a planar base")
+            args = ((self._kernel_pitch_map, self._hip_q, self._kernel_thigh_maps,
+                     int(params.hip_feedback.frame), self._kernel_foot_maps,
+                     self._ground.still_rate, self._ground.still_periods,
+                     self._neuromodulated, self._h, self._substeps)
+                    + self._neuron_args(params) + _kernel_args(params))
+            self._cached_args = (params, args)
+        return args
+
     def _discrete_update(self, context, discrete_state):
-        # The plant state is read once: the hip angles and (planar) the incline from it.
+        # One read of the plant state (the incline and the hip angles come from it in the
+        # kernel; with a floating base the incline from the body's pose, here), one of the
+        # state, one write of each state group.
         plant_state = self._state_input.Eval(context)
-        incline = (state_pitch(plant_state, self._pitch_map) if self._poses_input is None
+        incline = (0.0 if self._poses_input is None
                    else pitch(self._poses_input.Eval(context)[self._incline_body]))
-        params = self.get_params(context)
-        x, torques, r, g = _controller_update(
-            context.get_discrete_state(self._state_index).value(),
-            context.get_discrete_state(self._neuron_index).GetAtIndex(0),
-            context.get_discrete_state(self._ground_index).value(), plant_state,
-            self._kernel_foot_maps, self._ground.still_rate, self._ground.still_periods,
-            sensed_angles(plant_state, self._hip_q, self._thigh_maps, params.hip_feedback.frame),
-            incline, self._neuromodulated, self._h,
-            self._substeps, *self._neuron_args(params), *_kernel_args(params))
-        discrete_state.set_value(self._state_index, x)
+        state, torques = _controller_update(
+            context.get_discrete_state(self._state_index).value(), plant_state, incline,
+            *self._update_args(self.get_params(context)))
+        discrete_state.set_value(self._state_index, state)
         discrete_state.set_value(self._torques_index, torques)
-        discrete_state.get_mutable_vector(self._neuron_index).SetAtIndex(0, r)
-        discrete_state.set_value(self._ground_index, g)
 
     @staticmethod
     def _torques(x, params: ControllerParams) -> np.ndarray:
         return antagonistic_torques(np.maximum(x[:NUM_NEURONS], 0.0), params.actuator)
 
     def _initialize_torques(self, context, discrete_state):
-        discrete_state.set_value(self._torques_index, self._torques(
-            context.get_discrete_state(self._state_index).value(), self.get_params(context)))
+        state = context.get_discrete_state(self._state_index).CopyToVector()
         params = self.get_params(context)
+        discrete_state.set_value(self._torques_index, self._torques(state, params))
         if self._foot_maps is not None:
-            g = _ground_incline_start(self._state_input.Eval(context), self._foot_maps)
-            discrete_state.set_value(self._ground_index, g)
+            state[_G] = _ground_incline_start(self._state_input.Eval(context), self._foot_maps)
         elif params.incline_neuron.source == 1:
             raise ValueError("the ground incline (source 1) needs foot_maps (a planar base)")
-        discrete_state.get_mutable_vector(self._neuron_index).SetAtIndex(
-            0, g[0] if params.incline_neuron.source == 1 else self._incline(context))
+        state[_R] = state[_G.start] if params.incline_neuron.source == 1 else self._incline(
+            context)
+        discrete_state.set_value(self._state_index, state)
 
     def _y(self, context) -> np.ndarray:
         return np.maximum(context.get_discrete_state(self._state_index).value()[:NUM_NEURONS],
@@ -316,7 +359,11 @@ class CpgController(ParamsMixin, LeafSystem):
         output.SetAtIndex(0, self._incline(context))
 
     def _calc_ground_incline(self, context, output):
-        output.SetAtIndex(0, context.get_discrete_state(self._ground_index).GetAtIndex(0))
+        output.SetAtIndex(0, context.get_discrete_state(self._state_index).GetAtIndex(
+            _G.start))
+
+    def _calc_state(self, context, output):
+        output.SetFromVector(context.get_discrete_state(self._state_index).value()[_X])
 
     def _calc_incline_reading(self, context, output):
         output.SetAtIndex(0, self._reading(context, self.get_params(context)))

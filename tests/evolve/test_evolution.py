@@ -270,8 +270,9 @@ def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference)
     import shutil
     shutil.copytree(tmp / "ref", tmp_path / "old")
     state = json.loads((tmp_path / "old" / "checkpoint.json").read_text())
-    for field in ("evolve_base", "base_mutation_rate", "fitness", "torso_axis"):
+    for field in ("evolve_base", "base_mutation_rate", "fitness", "numerics"):
         state["config"].pop(field)
+    state["config"]["torso_axis"] = "lateral"  # retired since: its "off" value resumes
     (tmp_path / "old" / "checkpoint.json").write_text(json.dumps(state))
     config = EvolutionConfig(**dict(SMALL, generations=4))
     Evolution(config, out_dir=tmp_path / "old", evaluator=SerialEvaluator()).run(
@@ -365,32 +366,51 @@ def test_workers_exit_when_the_run_is_killed(tmp_path):
         run.kill()
 
 
-def test_the_torso_axis_is_the_plant_the_fitness_walks(tmp_path):
-    """A run's torso axis reaches its trials and its champion's numerics record."""
-    stage1 = load_genome(REPO / "models" / "genomes" / "stage1.json").genome.to_dict()
-    task = study_task(stage1, duration=3.0)
-    lateral, details = evaluate_task(task)
-    forward, forward_details = evaluate_task(dataclasses.replace(task, torso_axis="forward"))
-    # The oracle: the same trial walked by hand on each plant.
+def test_a_runs_numerics_are_the_plant_and_controller_its_fitness_walks(tmp_path):
+    """A run's numerics (the config's, e.g. the study's torso axis and a longer control
+    period) reach its trials and its champion's record, which reads back the same."""
     from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
     from nmcpg_drake.model.biped import PlantConfig
+    from nmcpg_drake.model.numerics import Numerics
     from nmcpg_drake.trial import TrialConfig, TrialRunner
-    for axis, fitness, trials in (("lateral", lateral, details), ("forward", forward,
-                                                                  forward_details)):
-        built = CpgBipedDiagram(plant_config=PlantConfig(torso_axis=axis),
+    stage1 = load_genome(REPO / "models" / "genomes" / "stage1.json").genome.to_dict()
+    task = study_task(stage1, duration=3.0)
+    other = Numerics(plant=PlantConfig(torso_axis="forward"), control_period=0.01,
+                     cpg_substeps=5)
+    lateral, details = evaluate_task(task)
+    forward, forward_details = evaluate_task(dataclasses.replace(task, numerics=other))
+    # The oracle: the same trial walked by hand on each.
+    for numerics, fitness, trials in ((Numerics(), lateral, details),
+                                      (other, forward, forward_details)):
+        built = CpgBipedDiagram(numerics=numerics,
                                 controller_config=ControllerConfig(fused=True, log_period=0))
+        assert built.systems["controller"]._period == numerics.control_period
         result = TrialRunner(built).run(Genome(**stage1), TrialConfig(duration=3.0))
         assert fitness == pytest.approx(max(0.0, result.distance_m), rel=1e-12)
         assert trials["trials"][0]["distance_m"] == result.distance_m
     assert details["trials"][0]["distance_m"] != forward_details["trials"][0]["distance_m"]
     config = EvolutionConfig(population=4, generations=1, duration=0.5, seed=3,
-                             torso_axis="forward")
+                             numerics=other)
     Evolution(config, out_dir=tmp_path / "forward", evaluator=SerialEvaluator()).run(
         progress=False)
     champion = load_genome(tmp_path / "forward" / "champion.json")
-    assert champion.plant_config.torso_axis == "forward"
+    assert champion.numerics == other and champion.metadata["numerics_from"] == "config"
+    # Seeded from that run with no numerics of its own: the start's, said so.
+    seeded = EvolutionConfig(population=4, generations=1, duration=0.5, seed=4)
+    Evolution(seeded, out_dir=tmp_path / "seeded", evaluator=SerialEvaluator(),
+              from_dir=tmp_path / "forward").run(progress=False)
+    champion = load_genome(tmp_path / "seeded" / "champion.json")
+    assert champion.numerics == other
+    assert champion.metadata["numerics_from"] == f"start: {tmp_path / 'forward' / 'champion.json'}"
+    # From random bits: the chosen numerics.
+    Evolution(dataclasses.replace(seeded, seed=5), out_dir=tmp_path / "fresh",
+              evaluator=SerialEvaluator()).run(progress=False)
+    champion = load_genome(tmp_path / "fresh" / "champion.json")
+    assert champion.numerics == Numerics() and champion.metadata["numerics_from"] == "chosen"
     with pytest.raises(ValueError, match="unknown torso_axis 'up'"):
-        EvolutionConfig(torso_axis="up").validate()
+        EvolutionConfig(numerics=Numerics(plant=PlantConfig(torso_axis="up"))).validate()
+    with pytest.raises(ValueError, match="control_period must be in"):
+        EvolutionConfig(numerics=Numerics(control_period=0.5)).validate()
 
 
 def test_a_runs_design_choices_are_held_by_every_individual(tmp_path):

@@ -35,6 +35,18 @@ def test_trial_scores_by_hand():
     assert dut.trial_score(_trial(3.0, 10.0, recurrence=0.02), 10.0) == pytest.approx(1.0)
 
 
+def test_the_walk_score_is_the_level_score_times_the_walk_credit():
+    walk = dict(_trial(1.5, 5.0), flight_share=0.05, step_length_m=0.3)
+    level = FitnessConfig(score="level", pass_distance=3.0)
+    dut = FitnessConfig(score="walk", pass_distance=3.0)
+    assert dut.bounded
+    assert dut.trial_score(walk, 10.0) == level.trial_score(walk, 10.0) == 0.25
+    # A hop-shuffle: flight 0.325 and 7.5-cm steps, credit 0.5 x 0.5.
+    shuffle = dict(walk, flight_share=0.325, step_length_m=0.075)
+    assert dut.trial_score(shuffle, 10.0) == pytest.approx(0.25 * 0.25)
+    assert dut.trial_score(dict(walk, failed=True), 10.0) == 0.0
+
+
 def test_aggregates_and_early_decision_by_hand():
     scores = [0.5, 0.2, 0.8]
     expected = {"product": 0.08, "mean": 0.5, "sum": 1.5, "min": 0.2}
@@ -134,9 +146,8 @@ def test_a_drawn_evolution_walks_each_generations_draw_and_chooses_on_validation
                             score="level", aggregate="mean", pass_distance=0.2)
     config = EvolutionConfig(population=6, generations=3, duration=1.0, seed=5, elite=2,
                              fitness=fitness)
-    # Unraced, so that every stored fitness is exact (a raced one may be a bound).
-    result = Evolution(config, out_dir=tmp_path / "drawn", evaluator=SerialEvaluator(),
-                       race=False).run(progress=False)
+    result = Evolution(config, out_dir=tmp_path / "drawn", evaluator=SerialEvaluator()
+                       ).run(progress=False)
     state = json.loads((tmp_path / "drawn" / "checkpoint.json").read_text())
     history = read_history(tmp_path / "drawn" / "history.csv")
     champion = load_genome(tmp_path / "drawn" / "champion.json")

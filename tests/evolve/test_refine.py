@@ -76,6 +76,46 @@ def test_level_fitness_by_hand(start, combine):
     assert trial_score(3.0, 4.0, 4.0, 3.0, 0.5) == 1.0
 
 
+def test_refine_walks_the_start_genome_on_its_own_numerics_as_simulate_does(tmp_path):
+    """``nmcpg refine FILE``: the start genome's fitness is its trial exactly as ``nmcpg
+    simulate FILE`` walks it (on the file's own numerics, here 2 ms and "lagged", not
+    today's), and the champion records the numerics it was evaluated on, and whence."""
+    import json
+    import subprocess
+    import sys
+    path = REPO / "tests" / "data" / "walker.json"
+    walker = load_genome_named(str(path))
+    from nmcpg_drake.model.numerics import Numerics
+    assert walker.numerics != Numerics()  # not the chosen ones
+    config = tmp_path / "refine.yaml"
+    config.write_text("popsize: 4\niterations: 1\nduration: 2.0\nsigma: 0.01\n"
+                      "fitness: {scenarios: [{speed: 0.3}], score: distance, time_share: 0.0}\n")
+    cli = [sys.executable, "-m", "nmcpg_drake.cli"]
+    out = subprocess.run(cli + ["refine", str(path), "--config", str(config), "--out",
+                                str(tmp_path / "r"), "--workers", "1", "--no-progress"],
+                         capture_output=True, text=True, timeout=900)
+    assert out.returncode == 0, out.stderr
+    state = read_checkpoint(tmp_path / "r")
+    champion = load_genome_named(str(tmp_path / "r" / "champion.json"))
+    assert champion.numerics == walker.numerics
+    assert champion.metadata["numerics_from"] == f"start: {path}"
+    simulated = subprocess.run(cli + ["simulate", str(path), "--duration", "2", "--json"],
+                               capture_output=True, text=True, timeout=900)
+    assert simulated.returncode == 0, simulated.stderr
+    walked = json.loads(simulated.stdout)
+    assert walked["numerics"] == walker.numerics.record()
+    # The start genome is CMA-ES's mean at iteration 0: evaluated through the same task.
+    refinement = Refinement(RefineConfig(popsize=4, iterations=1, duration=2.0,
+                                         fitness=FitnessConfig(scenarios=[Scenario()])),
+                            start=walker, out_dir=tmp_path / "again",
+                            evaluator=SerialEvaluator(), start_path=str(path))
+    refinement.begin_iteration(0)
+    value, details = evaluate_task(refinement._task(walker.genome))
+    assert details["trials"][0]["distance_m"] == walked["distance_m"]
+    assert value == max(0.0, walked["distance_m"])
+    assert state["config"]["numerics"] is None
+
+
 def test_best_fitness_is_every_level_passed():
     assert RefineConfig(fitness=levels_fitness([0.0, 5.0, -5.0])).best_fitness == 3.0
     assert RefineConfig(fitness=levels_fitness([0.0, 5.0, -5.0], aggregate="product")
@@ -101,7 +141,8 @@ def test_a_drawn_refinement_walks_each_iterations_draw_and_chooses_on_validation
     # The oracle: the champion walked on the validation scenario by itself.
     value, _ = evaluate_task(FitnessTask(genome=champion.genome.to_dict(),
                                          controller="neuromodulated", duration=1.5,
-                                         fitness=fitness, scenarios=(Scenario(slope_deg=2.0),)))
+                                         fitness=fitness, scenarios=(Scenario(slope_deg=2.0),),
+                                         numerics=champion.numerics))
     assert champion.metadata["fitness"] == value == result["best"]["fitness"]
     assert max(h["validation"] for h in result["history"]) == value
     # Each iteration walked its own draw: the last one's are in the details of its trials.
@@ -141,7 +182,8 @@ def test_outputs_and_candidates_on_the_chromosome_grid(tmp_path, start, referenc
     assert quantize(champion.genome, names) == champion.genome
     fitness, _ = evaluate_task(FitnessTask(
         genome=champion.genome.to_dict(), controller="neuromodulated", duration=1.5,
-        fitness=SMALL["fitness"], scenarios=tuple(SMALL["fitness"].scenarios)))
+        fitness=SMALL["fitness"], scenarios=tuple(SMALL["fitness"].scenarios),
+        numerics=champion.numerics))  # the numerics it records: its start's own
     assert fitness == result["best"]["fitness"]
     # It differs from the start, in the searched genes only.
     start_values = start.genome.to_dict()

@@ -105,7 +105,7 @@ def test_the_penetration_allowance_a_legacy_record_holds_is_read_and_dropped():
     with_pa = PlantConfig.from_numerics({"penetration_allowance_m": 0.01})
     assert with_pa == PlantConfig.from_numerics({}) == REFERENCE_PLANT
     file = GenomeFile(genome=Genome(), metadata={"numerics": PlantConfig().numerics()})
-    assert file.plant_config == PlantConfig()
+    assert file.numerics.plant == PlantConfig()
 
 
 @pytest.mark.parametrize("field, value, message", [

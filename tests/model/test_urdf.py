@@ -125,12 +125,12 @@ def test_numerics_round_trip_and_what_a_genome_file_reads():
     chosen = PlantConfig()
     assert PlantConfig.from_numerics(chosen.numerics()) == chosen
     # A file that records no numerics, or only some, was made on the reference.
-    assert GenomeFile(genome=Genome()).plant_config == REFERENCE_PLANT
+    assert GenomeFile(genome=Genome()).numerics.plant == REFERENCE_PLANT
     partial = GenomeFile(genome=Genome(), metadata={"numerics": {"plant_time_step_s": 0.003}})
-    assert partial.plant_config == dataclasses.replace(REFERENCE_PLANT, time_step=0.003)
+    assert partial.numerics.plant == dataclasses.replace(REFERENCE_PLANT, time_step=0.003)
     with pytest.raises(GenomeError, match="bad numerics"):
         GenomeFile(genome=Genome(),
-                   metadata={"numerics": {"plant_time_step_s": "fast"}}).plant_config
+                   metadata={"numerics": {"plant_time_step_s": "fast"}}).numerics
 
 
 def test_torso_axis_lateral_pitches_in_the_plane_and_forward_rolls_out_of_it():

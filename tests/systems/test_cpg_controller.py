@@ -216,3 +216,38 @@ def test_fused_equals_parts_bit_for_bit(controller, terrain, genes, trial, examp
                                 (7, g.wd_knee_flex, 3), (9, g.wd_knee_flex, 3)):
             np.testing.assert_allclose(weights[:, neuron], w_d + c[:, nm], atol=1e-12)
         assert np.all(c[len(c) // 2:, 2:] == [genes["c_nm3"], genes["c_nm4"]])
+
+
+def test_the_fused_update_computes_the_parts_in_the_descriptions_order():
+    """One source for the wiring: the compiled update calls each part's kernel of
+    controller.PARTS, in PARTS order (a part added to the description and not to the
+    fused update, or computed out of order, fails here)."""
+    import ast
+    import inspect
+    import textwrap
+    from nmcpg_drake.systems import cpg_controller
+    from nmcpg_drake.systems.controller import PARTS
+    source = textwrap.dedent(inspect.getsource(cpg_controller._controller_update.py_func))
+    kernels = {part.kernel for part in PARTS if part.kernel}
+    calls = sorted((node.lineno, node.func.id) for node in ast.walk(ast.parse(source))
+                   if isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
+                   and node.func.id in kernels)  # by line: ast.walk is breadth-first
+    assert [name for _, name in calls] == [part.kernel for part in PARTS if part.kernel]
+
+
+@pytest.mark.parametrize("controller", ["neuromodulated", "monolithic"])
+def test_the_parts_and_the_fused_controller_log_the_descriptions_signals(controller):
+    """Both diagrams log the same signals by the same names (PARTS' logs), of the same
+    sizes, and the diagram of parts holds exactly the description's systems."""
+    from nmcpg_drake.systems.controller import parts_of
+    parts = CpgBipedDiagram(controller=controller,
+                            controller_config=ControllerConfig(log_period=0.0))
+    fused = CpgBipedDiagram(controller=controller,
+                            controller_config=ControllerConfig(log_period=0.0, fused=True))
+    mine, theirs = parts.controller_handles.log_sources, fused.controller_handles.log_sources
+    assert set(mine) == set(theirs) == {name for part in parts_of(
+        controller, planar=True, cocontraction=False) for name, _, _ in part.logs}
+    for name in mine:
+        assert mine[name].size() == theirs[name].size(), name
+    assert set(parts.controller_handles.systems) == {
+        part.name for part in parts_of(controller, planar=True, cocontraction=False)}
