@@ -56,12 +56,13 @@ class NeuromodulatorDiffuser(ParamsMixin, LeafSystem):
 
         name: NeuromodulatorDiffuser
         input_ports:
-        - incline
+        - incline_reading
         output_ports:
         - concentrations
 
     Input ports:
-      incline (1): [0] incline sensor activity y (rad).
+      incline_reading (1): [0] the incline sensory neuron's reading y (rad; the incline
+        sensor's, the torso's pitch, in the study's circuit: InclineNeuron with tau = 0).
 
     Output ports:
       concentrations (4): [k] c_NM(k+1)(t) (1), k = 0..3.
@@ -70,11 +71,11 @@ class NeuromodulatorDiffuser(ParamsMixin, LeafSystem):
     def __init__(self, *, params: DiffuserParams):
         super().__init__()
         self._declare_params(params)
-        self._incline_input = self.DeclareVectorInputPort("incline", 1)
+        self._incline_input = self.DeclareVectorInputPort("incline_reading", 1)
         self._concentrations_output = self.DeclareVectorOutputPort(
             "concentrations", NUM_NMS, self._calc_concentrations)
 
-    def get_incline_input_port(self):
+    def get_incline_reading_input_port(self):
         return self._incline_input
 
     def get_concentrations_output_port(self):

@@ -56,13 +56,13 @@ class InclineFeedback(ParamsMixin, LeafSystem):
         name: InclineFeedback
         input_ports:
         - incline
-        - reading
+        - incline_reading
         output_ports:
         - feedback
 
     Input ports:
       incline (1): [0] the incline sensor's reading, the torso's pitch (rad).
-      reading (1): [0] the incline sensory neuron's reading y (rad).
+      incline_reading (1): [0] the incline sensory neuron's reading y (rad).
 
     Output ports:
       feedback (14): feed per neuron (1); zero except the hip and torso neurons.
@@ -72,14 +72,14 @@ class InclineFeedback(ParamsMixin, LeafSystem):
         super().__init__()
         self._declare_params(params)
         self._incline_input = self.DeclareVectorInputPort("incline", 1)
-        self._reading_input = self.DeclareVectorInputPort("reading", 1)
+        self._reading_input = self.DeclareVectorInputPort("incline_reading", 1)
         self._feedback_output = self.DeclareVectorOutputPort(
             "feedback", NUM_NEURONS, self._calc_feedback)
 
     def get_incline_input_port(self):
         return self._incline_input
 
-    def get_reading_input_port(self):
+    def get_incline_reading_input_port(self):
         return self._reading_input
 
     def get_feedback_output_port(self):

@@ -71,7 +71,7 @@ class InclineNeuron(ParamsMixin, LeafSystem):
         - incline
         - ground_incline
         output_ports:
-        - reading
+        - incline_reading
 
     Input ports:
       incline (1): [0] the incline sensor's reading (rad, positive leaning forward): x
@@ -80,7 +80,7 @@ class InclineNeuron(ParamsMixin, LeafSystem):
         downhill): x where the source is 1. Only the one read need be connected.
 
     Output ports:
-      reading (1): [0] y = r_k - offset (rad), with r_k the state the current input
+      incline_reading (1): [0] y = r_k - offset (rad), with r_k the state the current input
         advances it to (so with tau = 0 and offset = 0, y = x, the study's reading).
 
     State (discrete, 1): r (rad), advanced every ``period`` s and set to the input by an
@@ -99,7 +99,8 @@ class InclineNeuron(ParamsMixin, LeafSystem):
         self._state_index = self.DeclareDiscreteState(BasicVector(np.zeros(1)))
         self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._discrete_update)
         self.DeclareInitializationDiscreteUpdateEvent(self._initialize)
-        self._reading_output = self.DeclareVectorOutputPort("reading", 1, self._calc_reading)
+        self._reading_output = self.DeclareVectorOutputPort("incline_reading", 1,
+                                                           self._calc_incline_reading)
 
     def get_incline_input_port(self):
         return self._incline_input
@@ -107,7 +108,7 @@ class InclineNeuron(ParamsMixin, LeafSystem):
     def get_ground_incline_input_port(self):
         return self._ground_input
 
-    def get_reading_output_port(self):
+    def get_incline_reading_output_port(self):
         return self._reading_output
 
     def _input(self, context, params) -> float:
@@ -119,7 +120,7 @@ class InclineNeuron(ParamsMixin, LeafSystem):
                                 self._input(context, params), params.alpha(self._period),
                                 params.offset)
 
-    def _calc_reading(self, context, output):
+    def _calc_incline_reading(self, context, output):
         output.SetAtIndex(0, self._step(context)[0])
 
     def _discrete_update(self, context, discrete_state):

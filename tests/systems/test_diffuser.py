@@ -12,7 +12,7 @@ def concentrations(y, **kwargs):
     dut = NeuromodulatorDiffuser(params=DiffuserParams(thresholds=THRESHOLDS, concentrations=C,
                                                        **kwargs))
     context = dut.CreateDefaultContext()
-    dut.get_incline_input_port().FixValue(context, [y])
+    dut.get_incline_reading_input_port().FixValue(context, [y])
     return dut.get_concentrations_output_port().Eval(context)
 
 
@@ -34,7 +34,7 @@ def test_zero_thresholds_need_strict_sign():
     dut = NeuromodulatorDiffuser(params=DiffuserParams(**dut_params))
     context = dut.CreateDefaultContext()
     for y, on in ((0.0, (0, 0, 0, 0)), (EPS, (1, 1, 0, 0)), (-EPS, (0, 0, 1, 1))):
-        dut.get_incline_input_port().FixValue(context, [y])
+        dut.get_incline_reading_input_port().FixValue(context, [y])
         np.testing.assert_allclose(dut.get_concentrations_output_port().Eval(context),
                                    np.array(on) * np.array(C))
 

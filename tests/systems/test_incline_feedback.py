@@ -10,7 +10,7 @@ def test_eqs_9_10_from_the_reading_and_the_reflex_from_the_incline(signal):
                                                        posture_gain=2.0))
     context = dut.CreateDefaultContext()
     dut.get_incline_input_port().FixValue(context, [0.1])  # the torso's pitch
-    dut.get_reading_input_port().FixValue(context, [-0.04])  # the incline neuron's
+    dut.get_incline_reading_input_port().FixValue(context, [-0.04])  # the incline neuron's
     expected = np.zeros(14)
     expected[[2, 4]] = signal * 3.0 * -0.04  # hip extensors (eq 9), from the reading
     expected[[3, 5]] = -signal * 5.0 * -0.04  # hip flexors (eq 10)

@@ -26,7 +26,7 @@ def _run(params, inputs):
         port.FixValue(context, [x])
         simulator.AdvanceTo((k + 0.5) * PERIOD)  # the update at k P has happened
         states.append(context.get_discrete_state_vector().GetAtIndex(0))
-        readings.append(dut.get_reading_output_port().Eval(context)[0])
+        readings.append(dut.get_incline_reading_output_port().Eval(context)[0])
     return np.array(readings), np.array(states)
 
 
@@ -57,7 +57,7 @@ def test_the_reading_is_the_state_the_input_advances_it_to_minus_the_offset():
     dut.get_incline_input_port().FixValue(context, [0.6])
     alpha = 1 - math.exp(-PERIOD / 1.0)
     assert params.alpha(PERIOD) == pytest.approx(alpha, rel=1e-15)
-    np.testing.assert_allclose(dut.get_reading_output_port().Eval(context),
+    np.testing.assert_allclose(dut.get_incline_reading_output_port().Eval(context),
                                [0.2 + alpha * (0.6 - 0.2) - 0.25], rtol=1e-15)
 
 
@@ -81,7 +81,7 @@ def test_source_1_reads_the_ground_incline_input():
     context = dut.CreateDefaultContext()
     dut.get_incline_input_port().FixValue(context, [0.4])
     dut.get_ground_incline_input_port().FixValue(context, [-0.08])
-    np.testing.assert_allclose(dut.get_reading_output_port().Eval(context), [-0.08 - 0.05],
+    np.testing.assert_allclose(dut.get_incline_reading_output_port().Eval(context), [-0.08 - 0.05],
                                rtol=1e-15)
 
 
