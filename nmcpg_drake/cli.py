@@ -136,6 +136,15 @@ def _genome_argument(p, command: str, default: str | None = None) -> None:
                            f"nmcpg {command} {{value}}")
 
 
+def _to_stderr(message: str) -> None:
+    print(message, file=sys.stderr)
+
+
+def _progress(quiet: bool):
+    """A run's progress callback: lines on stderr, or None when its output is JSON."""
+    return None if quiet else _to_stderr
+
+
 def _command(p, plan, do) -> None:
     """Registers a sub-command as ``plan`` (args -> dict of everything its run depends on:
     typed configs, inputs, outputs) and ``do`` (that dict -> the run). A flag reaches the
@@ -704,8 +713,7 @@ def _bench(plan):
     quiet = plan["json"]
     result = run(config=plan["config"], genome=genome_file.genome,
                  controller=genome_file.controller,
-                 progress=(lambda _: None) if quiet else
-                 (lambda message: print(message, file=sys.stderr)))
+                 progress=(lambda _: None) if quiet else _to_stderr)
     result["genome"] = plan["genome"]
     text = json.dumps(result, indent=2)
     if plan["out"]:
@@ -829,8 +837,7 @@ def _analyze_convergence(plan):
     from . import convergence
     genome_file = resolve_genome(plan["genome"])
     result = convergence.run(genome_file, config=plan["config"],
-                             progress=None if plan["json"] else (
-                                 lambda m: print(m, file=sys.stderr)))
+                             progress=_progress(plan["json"]))
     result["genome"] = plan["genome"]
     figure = plan["figure"]
     if figure:
@@ -875,8 +882,7 @@ def _robustness(plan):
     from . import robustness
     genome_file = resolve_genome(plan["genome"])
     result = robustness.run(genome_file, config=plan["config"],
-                            progress=None if plan["json"] else (
-                                lambda m: print(m, file=sys.stderr)))
+                            progress=_progress(plan["json"]))
     result["genome"] = plan["genome"]
     if plan["json"]:
         print(json.dumps(result, default=float))
@@ -903,8 +909,7 @@ def _analyze_limit_cycle(plan):
     try:
         result = analyze(genome_file.genome, controller=genome_file.controller,
                          numerics=genome_file.numerics, config=config,
-                         progress=None if plan["json"] else (
-                             lambda m: print(m, file=sys.stderr)))
+                         progress=_progress(plan["json"]))
     except (ValueError, SectionNotReached) as e:
         raise UsageError(str(e)) from None
     if plan["figures"]:
@@ -966,7 +971,7 @@ def _report(plan):
     from .report import build
     try:
         index = build(plan["out"], quick=plan["quick"],
-                      progress=lambda m: print(m, file=sys.stderr))
+                      progress=_to_stderr)
     except (GenomeError, FileNotFoundError) as e:
         raise UsageError(str(e)) from None
     print(f"wrote {index}")

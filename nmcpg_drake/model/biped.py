@@ -19,7 +19,6 @@ can set them per genome without rebuilding the diagram.
 
 
 import dataclasses
-import math
 import re
 
 import numpy as np
@@ -30,6 +29,7 @@ from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, Multibod
 from pydrake.multibody.tree import FixedOffsetFrame, PlanarJoint, RevoluteSpring
 
 from ..resources import urdf_path
+from .intervals import check_intervals
 from .terrain import Terrain
 
 JOINTS = ("torso_joint", "left_hip", "right_hip", "left_knee", "right_knee",
@@ -119,15 +119,11 @@ class PlantConfig:
                       for key, (field, kind) in _NUMERICS_FIELDS.items()})
 
     def validate(self) -> None:
-        checks = (("time_step", 0.0, 0.01, True), ("contact_stiffness", 0.0, 1e7, True),
-                  ("contact_dissipation", 0.0, 100.0, False),
-                  ("stiction_tolerance", 0.0, 0.1, True), ("sole_friction", 0.0, 3.0, False))
-        for name, lo, hi, lo_open in checks:
-            value = getattr(self, name)
-            if not (math.isfinite(value) and (value > lo if lo_open else value >= lo)
-                    and value <= hi):
-                raise ValueError(f"plant {name} must be in {'(' if lo_open else '['}{lo:g}, "
-                                 f"{hi:g}], got {value}")
+        check_intervals(self, (("time_step", 0.0, 0.01, True),
+                               ("contact_stiffness", 0.0, 1e7, True),
+                               ("contact_dissipation", 0.0, 100.0, False),
+                               ("stiction_tolerance", 0.0, 0.1, True),
+                               ("sole_friction", 0.0, 3.0, False)), label="plant ")
         for name, choices in (("contact_approximation", CONTACT_APPROXIMATIONS),
                               ("sole_contacts", SOLE_LAYOUTS), ("torso_axis", TORSO_AXES),
                               ("base", BASE_MOBILITIES)):

@@ -8,9 +8,9 @@ controller config assembled by hand.
 """
 
 import dataclasses
-import math
 
 from .biped import PlantConfig
+from .intervals import check_intervals
 
 MAX_CONTROL_PERIOD_S = 0.02  # s, the longest control period
 
@@ -30,10 +30,7 @@ class Numerics:
 
     def validate(self) -> None:
         self.plant.validate()
-        if not (math.isfinite(self.control_period)
-                and 0 < self.control_period <= MAX_CONTROL_PERIOD_S):
-            raise ValueError(f"control_period must be in (0, {MAX_CONTROL_PERIOD_S:g}] s, got "
-                             f"{self.control_period}")
+        check_intervals(self, (("control_period", 0.0, MAX_CONTROL_PERIOD_S, True),))
         if not (isinstance(self.cpg_substeps, int) and self.cpg_substeps >= 1):
             raise ValueError(f"cpg_substeps must be an integer >= 1, got {self.cpg_substeps}")
 

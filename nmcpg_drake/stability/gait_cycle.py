@@ -18,11 +18,11 @@ section cuts the orbit, so a section a few millimetres before contact loses noth
 """
 
 import dataclasses
-import math
 
 import numpy as np
 
 from ..model.biped import SOLE_SPHERE_RADIUS_M, waist_height_ratio
+from ..model.intervals import check_intervals
 from ..model.numerics import Numerics
 from ..builder import ControllerConfig, CpgBipedDiagram
 from ..model.genome import Genome
@@ -174,14 +174,8 @@ class LimitCycleConfig:
     def validate(self) -> None:
         if self.foot not in FEET:
             raise ValueError(f"unknown foot {self.foot!r}; choose one of {', '.join(FEET)}")
-        checks = (("clearance", 0.0, 0.1, False), ("settle_time", 0.0, 600.0, True),
-                  ("eps", 0.0, 0.1, True))
-        for name, lo, hi, lo_open in checks:
-            value = getattr(self, name)
-            if not (math.isfinite(value) and (value > lo if lo_open else value >= lo)
-                    and value <= hi):
-                raise ValueError(f"{name} must be in {'(' if lo_open else '['}{lo:g}, "
-                                 f"{hi:g}], got {value}")
+        check_intervals(self, (("clearance", 0.0, 0.1, False),
+                               ("settle_time", 0.0, 600.0, True), ("eps", 0.0, 0.1, True)))
         for name, hi in (("iterations", 10_000), ("secant_steps", 10_000),
                          ("newton_steps", 10_000), ("returns", 100),
                          ("perturbation_returns", 1_000)):

@@ -1,0 +1,44 @@
+# configs/stage1_walk_varied.yaml with the hip feedback reading the thighs' angles to the
+# vertical (hip_feedback_frame 1, a design choice no stage evolves): the same seed
+# population, fitness and budget, so the two runs compare the feedback's frame alone:
+#   nmcpg evolve --config configs/stage1_walk_varied_vertical.yaml --from runs/stage1_walk_flat --out runs/stage1_walk_varied_vertical --workers 1
+stage: "1"
+population: 30
+generations: 200
+crossover_rate: 0.2
+mutation_rate: 0.1
+elite: 2
+tournament: 3
+seed: 35
+design: {hip_feedback_frame: 1}
+bits: 10
+duration: 30.0
+numerics: {}  # the chosen numerics (the start's own too)
+fitness:
+  scenarios:
+    - {speed: 0.30, step_scale: 0.5}
+  draw:
+    count: 4
+    slope_deg: [-2.0, 2.0]
+    speed: [0.22, 0.38]
+    friction: [0.6, 1.4]
+    mass_scale: [0.9, 1.1]
+    push_force: [-7.0, 7.0]
+  validation:
+    - {speed: 0.25}
+    - {speed: 0.30}
+    - {speed: 0.35}
+    - {slope_deg: 1.0}
+    - {slope_deg: -1.0}
+    - {push_force: 5.0}
+    - {push_force: -5.0}
+    - {friction: 0.5}
+    - {friction: 1.5}
+    - {mass_scale: 0.9}
+    - {mass_scale: 1.1}
+    - {step_scale: 0.5}
+  score: walk
+  aggregate: product
+  pass_distance: 6.0
+  time_share: 0.05
+  recurrence_scale: 0.05
