@@ -1,7 +1,7 @@
-# configs/stage1_walk_varied.yaml with the hip feedback reading the thighs' angles to the
-# vertical (hip_feedback_frame 1, a design choice no stage evolves): the same seed
-# population, fitness and budget, so the two runs compare the feedback's frame alone:
-#   nmcpg evolve --config configs/stage1_walk_varied_vertical.yaml --from runs/stage1_walk_flat --out runs/stage1_walk_varied_vertical --workers 1
+# configs/stage1_walk_varied.yaml with the mean of the scenarios' scores instead of their
+# product: a walker that falls in one drawn scenario (a push, low friction) keeps the
+# credit of the others, so that partial robustness is graded. The same seed population:
+#   nmcpg evolve --config configs/stage1_walk_varied_mean.yaml --from runs/stage1_walk_flat --out runs/stage1_walk_varied_mean --workers 1
 stage: "1"
 population: 30
 generations: 200
@@ -10,7 +10,6 @@ mutation_rate: 0.1
 elite: 2
 tournament: 3
 seed: 35
-design: {hip_feedback_frame: 1}
 bits: 10
 duration: 30.0
 numerics: {}  # the chosen numerics (the start's own too)
@@ -38,7 +37,7 @@ fitness:
     - {mass_scale: 1.1}
     - {step_scale: 0.5}
   score: walk
-  aggregate: product
+  aggregate: mean
   pass_distance: 6.0
   time_share: 0.05
   recurrence_scale: 0.05
