@@ -5,6 +5,7 @@ import json
 
 import numpy as np
 import pytest
+from pydrake.common.yaml import yaml_load_typed
 
 from nmcpg_drake.evolve.evaluation import (DaskEvaluator, FitnessTask, LocalEvaluator,
                                            SerialEvaluator, evaluate_task)
@@ -428,3 +429,19 @@ def test_a_runs_design_choices_are_held_by_every_individual(tmp_path):
                             ({"hip_feedback_frame": 2}, "must be an integer in")):
         with pytest.raises(ValueError, match=message):
             EvolutionConfig(design=design).validate()
+
+
+@pytest.mark.parametrize("path", sorted((REPO / "configs").glob("*.yaml")), ids=lambda p: p.name)
+def test_every_kept_config_loads_as_a_typed_config(path):
+    """Each config in configs/ is an EvolutionConfig or a RefineConfig of this build (a
+    retired field in one fails here, not when someone reruns it)."""
+    from nmcpg_drake.evolve.refine import RefineConfig
+    errors = []
+    for schema in (EvolutionConfig, RefineConfig):
+        try:
+            config = yaml_load_typed(schema=schema, filename=str(path))
+            config.validate()
+            return
+        except Exception as e:  # Drake's YAML reader raises several types
+            errors.append(f"{schema.__name__}: {e}")
+    raise AssertionError(f"{path.name}: " + "; ".join(errors))
