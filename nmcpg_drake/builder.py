@@ -207,6 +207,8 @@ class CpgControllerHandles:
         where the controller has them).
       torques_port: the output port of the joint torques (connected to the plant's
         actuation input).
+      parts: the ``controller.PARTS`` entries this controller has (its kind, its plant),
+        in their order: the systems of the diagram of parts, the logs of both.
     """
 
     def __init__(self, builder, biped, *, controller: str, genome: Genome,
