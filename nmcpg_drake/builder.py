@@ -56,6 +56,7 @@ from .systems.cpg_controller import CpgController
 from .systems.foot_contact import FootContactSensor
 from .model.genome import CONTROLLERS, Genome
 from .systems.ground_incline import foot_pitch_maps
+from .systems.hip_feedback import check_frame
 from .systems.incline_sensor import planar_pitch_map
 from .model.network import HIP_L, HIP_R, NUM_NEURONS, ext, flex
 from .model.terrain import Terrain, TerrainConfig
@@ -345,9 +346,7 @@ class CpgControllerHandles:
                                  hip_default_weights=hip_default_weights)
         if params.incline_neuron.source == 1 and self._foot_maps is None:
             raise ValueError("incline_source 1 (the ground incline) needs the planar base")
-        if params.hip_feedback.frame == 1 and self._thigh_maps is None:
-            raise ValueError("hip_feedback_frame 1 (the thigh to the vertical) needs the "
-                             "planar base")
+        check_frame(params.hip_feedback.frame, self._thigh_maps)
         if self.controller_config.fused:
             controller = self.systems["controller"]
             controller.set_params(controller.GetMyMutableContextFromRoot(context), params)

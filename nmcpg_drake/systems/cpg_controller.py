@@ -26,7 +26,7 @@ from .controller import ControllerParams
 from .diffuser import NUM_NMS, _diffused_concentrations, diffused_concentrations
 from .ground_incline import (GroundInclineParams, _ground_incline_start,
                              _ground_incline_update)
-from .hip_feedback import _hip_feedback, check_thigh_maps
+from .hip_feedback import _hip_feedback, _sensed_angles, check_frame, check_thigh_maps
 from .incline_feedback import _incline_feedback
 from .incline_neuron import _incline_reading
 from .incline_sensor import pitch, state_pitch
@@ -54,9 +54,9 @@ def _controller_update(state, plant_state, incline, pitch_map, hip_q, thigh_maps
     """One control update (compiled), made of the parts' own kernels in the description's
     order (``controller.PARTS``): the incline (from the plant state through ``pitch_map``,
     or, with an empty map, ``incline`` as read from the body's pose), the sensed hip angles
-    (``hip_feedback.sensed_angles``: the hip joints at ``hip_q``, or with ``frame`` 1 the
-    thighs' pitches), then the incline neuron's reading (of the incline, or with source 1 of the ground incline
-    held in the state), feedback (the hips' fixed incline feedback from the reading),
+    (``hip_feedback._sensed_angles``: the hip joints at ``hip_q``, or with ``frame`` 1 the
+    thighs' pitches), then the incline neuron's reading (of the incline, or with source 1
+    of the ground incline held in the state), feedback (the hips' fixed incline feedback from the reading),
     diffusion, synapses, the CPG's RK4 steps, then the torques of the new CPG state, and
     the ground incline sensor's next state (kept as is without foot maps: a (2, 0) array).
     ``state`` is [x; r; g] (``STATE_SIZE``); returns (the next state, torques)."""
@@ -64,11 +64,7 @@ def _controller_update(state, plant_state, incline, pitch_map, hip_q, thigh_maps
     x, r, g = state[:n], state[n], state[n + 1:n + 4]
     if pitch_map.shape[0] > 0:
         incline = state_pitch(plant_state, pitch_map)
-    if frame == 1:
-        hip_joint_angles = np.array([state_pitch(plant_state, thigh_maps[0]),
-                                     state_pitch(plant_state, thigh_maps[1])])
-    else:
-        hip_joint_angles = plant_state[hip_q]
+    hip_joint_angles = _sensed_angles(plant_state, hip_q, thigh_maps, frame)
     reading, r = _incline_reading(r, g[0] if source == 1 else incline, alpha, offset)
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
             + _incline_feedback(incline, reading, signal, w_e, w_f, posture_gain))
@@ -308,9 +304,7 @@ class CpgController(ParamsMixin, LeafSystem):
         per parameter object (a trial's) and kept."""
         cached, args = self._cached_args
         if cached is not params:
-            if params.hip_feedback.frame == 1 and self._thigh_maps is None:
-                raise ValueError("hip feedback frame 1 (the thigh to the vertical) needs the "
-                                 "thighs' pitch maps: a planar base")
+            check_frame(params.hip_feedback.frame, self._thigh_maps)
             args = ((self._kernel_pitch_map, self._hip_q, self._kernel_thigh_maps,
                      int(params.hip_feedback.frame), self._kernel_foot_maps,
                      self._ground.still_rate, self._ground.still_periods,

@@ -98,16 +98,34 @@ def check_thigh_maps(thigh_pitch_maps, num_plant_states: int):
     return maps
 
 
+def check_frame(frame: int, thigh_pitch_maps) -> None:
+    """Refuses frame 1 (the thigh to the vertical) without the thighs' pitch maps."""
+    if frame == 1 and thigh_pitch_maps is None:
+        raise ValueError("hip feedback frame 1 (the thigh to the vertical) needs the thighs' "
+                         "pitch maps: a planar base")
+
+
+@numba.njit(cache=True)
+def _sensed_angles(plant_state, hip_position_indices, thigh_pitch_maps, frame):
+    """The angles of :func:`sensed_angles` (compiled; ``thigh_pitch_maps`` (2, n), unread
+    in frame 0)."""
+    if frame == 1:
+        return np.array([state_pitch(plant_state, thigh_pitch_maps[0]),
+                         state_pitch(plant_state, thigh_pitch_maps[1])])
+    return plant_state[hip_position_indices]
+
+
+_NO_THIGH_MAPS = np.zeros((2, 0))
+
+
 def sensed_angles(plant_state, hip_position_indices, thigh_pitch_maps, frame: int):
     """The two angles (rad, extension-positive, left and right) the feedback reads: the hip
     joints' (frame 0) or the thighs' pitches (frame 1, which needs the pitch maps)."""
-    if frame == 0:
-        return plant_state[hip_position_indices]
-    if thigh_pitch_maps is None:
-        raise ValueError("hip feedback frame 1 (the thigh to the vertical) needs the thighs' "
-                         "pitch maps: a planar base")
-    return np.array([state_pitch(plant_state, thigh_pitch_maps[0]),
-                     state_pitch(plant_state, thigh_pitch_maps[1])])
+    check_frame(frame, thigh_pitch_maps)
+    return _sensed_angles(np.asarray(plant_state, dtype=float),
+                          np.asarray(hip_position_indices, dtype=np.int64),
+                          _NO_THIGH_MAPS if thigh_pitch_maps is None
+                          else np.asarray(thigh_pitch_maps, dtype=float), int(frame))
 
 
 _HIP_EXT = np.array([ext(j) for j in HIPS])
