@@ -123,12 +123,9 @@ class _Retired(argparse.Action):
         parser.error(self.message.format(value=values if values is not None else "..."))
 
 
-def _genome_argument(p, command: str, default: str | None = None) -> None:
-    """The genome, positional in every command (a file or a shipped name); the old
-    ``--genome G`` of demo and bench is a clear error."""
-    if default is None:
-        p.add_argument("genome", help="genome file or shipped name")
-        return
+def _optional_genome(p, command: str, default: str) -> None:
+    """The genome of demo and bench: positional as in every command (a file or a shipped
+    name), optional with ``default``; their old ``--genome G`` is a clear error."""
     p.add_argument("genome", nargs="?", default=default,
                    help=f"genome file or shipped name (default {default})")
     p.add_argument("--genome", dest="retired_genome", action=_Retired,
@@ -149,7 +146,7 @@ def _command(p, plan, do) -> None:
     """Registers a sub-command as ``plan`` (args -> dict of everything its run depends on:
     typed configs, inputs, outputs) and ``do`` (that dict -> the run). A flag reaches the
     run only through the plan, so a flag that changes nothing shows there
-    (tests/test_cli.py walks every flag of every command through it)."""
+    (tests/test_cli_flags.py walks every flag of every command through it)."""
     p.set_defaults(func=lambda args: do(plan(args)), plan=plan, run=do)
 
 
@@ -553,7 +550,7 @@ def _add_demo(sub):
                        description="Walk the shipped evolved genome on flat ground, +5 and -5 "
                                    "deg slopes and the compound course; write a summary, a "
                                    "Meshcat replay, a plot and the diagram.")
-    _genome_argument(p, "demo", default="stage2")
+    _optional_genome(p, "demo", "stage2")
     p.add_argument("--duration", type=_duration, default=30.0, help="s per terrain")
     p.add_argument("--out", default="out/demo", type=_out_dir("summary.json, a replay, a "
                                                               "plot and the diagram"),
@@ -687,7 +684,7 @@ def _add_bench(sub):
                                    "plant step, a 30-s trial's real-time factor, the half-step "
                                    "trial, a generation's throughput with 1 and 2 workers, a "
                                    "per-system breakdown.")
-    _genome_argument(p, "bench", default="stage1")
+    _optional_genome(p, "bench", "stage1")
     p.add_argument("--duration", type=_duration, default=30.0, help="trial length, s")
     p.add_argument("--generation-size", type=_count(4, 10_000), default=100)
     p.add_argument("--workers", type=_workers, nargs="+", default=[1, 2])

@@ -387,8 +387,8 @@ def run_numerics(numerics, out_dir, start) -> tuple[Numerics, str]:
         return numerics, "config"
     own = Path(out_dir) / CHAMPION_NAME
     if own.exists():
-        metadata = load_genome(own).metadata
-        return load_genome(own).numerics, metadata.get("numerics_from", "the run's own record")
+        recorded = load_genome(own)
+        return recorded.numerics, recorded.metadata.get("numerics_from", "the run's own record")
     if start is not None:
         genome_file, label = start
         return genome_file.numerics, f"start: {label}"
