@@ -5,6 +5,9 @@ Measured in one run (nothing here is a timed test):
 * bare plant: the same plant, contact model, time step and initial state driven by the
   closed loop's recorded torques through Drake's C++ systems (a zero-order-hold
   ``TrajectorySource``), no Python in the loop; microseconds per plant step;
+* the same bare plant beside a Python LeafSystem whose periodic discrete update (at the
+  control period) does nothing: what Drake's dispatch of one Python event costs, the floor
+  under any Python controller's ``closed_over_bare``;
 * full closed loop, as trials run it (the fused ``CpgController``): microseconds per plant
   step, and the ratio; the same with one LeafSystem per part, for comparison. The three
   simulations advance side by side, 0.1 s at a time in turn (``paired_step_costs``), so
@@ -43,6 +46,7 @@ from .evolve.fitness import FitnessConfig, Scenario
 from .evolve.evolution import Evolution, EvolutionConfig
 from .model.genome import Genome
 from .model.terrain import Terrain, TerrainConfig
+from .systems.noop_event import NoOpEvent
 from .trial import TrialConfig, TrialRunner, initial_joint_angles
 
 CALLBACK_MODULES = {"cpg_controller.py": "CpgController (fused: its own code)",
@@ -79,9 +83,10 @@ def _closed_loop(genome, controller, *, duration, plant: PlantConfig, log_period
     return built, runner, result
 
 
-def _bare_plant(result_logs, built, genome, *, plant: PlantConfig):
+def _bare_plant(result_logs, built, genome, *, plant: PlantConfig, noop_event=False):
     """(simulator, reset, waist_x) of the plant alone driven by a trial's recorded torques:
-    ``reset()`` puts it at the trial's initial state, ``waist_x()`` reads where it is."""
+    ``reset()`` puts it at the trial's initial state, ``waist_x()`` reads where it is. With
+    ``noop_event`` a :class:`NoOpEvent` at the control period sits beside it."""
     control_period = built.numerics.control_period
     times = result_logs["time"]
     torques = result_logs["torques"]
@@ -101,6 +106,8 @@ def _bare_plant(result_logs, built, genome, *, plant: PlantConfig):
         breaks, np.hstack([torques, torques[:, -1:]]))))
     builder.Connect(source.get_output_port(), biped.plant.get_actuation_input_port())
     builder.ExportInput(biped.plant.get_applied_spatial_force_input_port(), "push")
+    if noop_event:
+        builder.AddNamedSystem("noop_event", NoOpEvent(period=control_period))
     diagram = builder.Build()
     simulator = Simulator(diagram)
     context = simulator.get_mutable_context()
@@ -206,6 +213,9 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
         bare_simulator, bare_reset, bare_x = _bare_plant(logged.logs, built, genome,
                                                          plant=plant)
         simulations[f"bare_{label}"] = (bare_simulator, bare_reset)
+        if label == "chosen":
+            simulations["noop_event_chosen"] = _bare_plant(logged.logs, built, genome,
+                                                           plant=plant, noop_event=True)[:2]
         simulations[f"fused_{label}"] = _closed(runner, genome, config.duration)
         bare_x_by[label] = bare_x
     _, parts_runner, parts = _closed_loop(genome, controller, duration=config.duration,
@@ -226,6 +236,15 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
     out["trial_speedup_vs_previous"] = (per_second["fused_previous"]
                                         / per_second["fused_chosen"])
     out["us_per_simulated_s"] = {key: value for key, value in per_second.items()}
+    # Drake's dispatch of one Python event (a no-op periodic discrete update) beside the
+    # bare plant: per event, and as the floor under the closed loop's ratio.
+    events_per_s = 1.0 / log_period
+    out["python_event_us"] = (per_second["noop_event_chosen"]
+                              - per_second["bare_chosen"]) / events_per_s
+    out["python_event_floor_over_bare"] = (per_second["noop_event_chosen"]
+                                           / per_second["bare_chosen"])
+    out["closed_loop_update_us"] = (per_second["fused_chosen"]
+                                    - per_second["noop_event_chosen"]) / events_per_s
     for label, plant in labelled:
         steps = 1.0 / plant.time_step  # plant steps per simulated second
         logged = logged_by[label]

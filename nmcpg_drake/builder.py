@@ -58,7 +58,7 @@ from .model.genome import CONTROLLERS, Genome
 from .systems.ground_incline import foot_pitch_maps
 from .systems.hip_feedback import check_frame
 from .systems.incline_sensor import planar_pitch_map
-from .model.network import HIP_L, HIP_R, NUM_NEURONS, ext, flex
+from .model.network import HIP_L, HIP_R, LEGS, NUM_NEURONS, ext, flex
 from .model.terrain import Terrain, TerrainConfig
 
 
@@ -257,7 +257,9 @@ class CpgControllerHandles:
             joint_position_indices=biped.joint_position_indices,
             incline_body_index=int(plant.GetBodyByName(cc.incline_body).index()),
             pitch_map=self._pitch_map(), foot_maps=self._foot_maps,
-            thigh_pitch_maps=self._thigh_maps, initial_state=INITIAL_CPG_STATE)
+            thigh_pitch_maps=self._thigh_maps, initial_state=INITIAL_CPG_STATE,
+            num_velocities=plant.num_velocities(self._instance),
+            leg_velocity_indices=self._leg_velocity_indices())
 
     def _add_parts(self, builder, params) -> dict:
         """One system per part of :data:`controller.PARTS` (this controller's), wired as
@@ -271,7 +273,8 @@ class CpgControllerHandles:
         self.systems = {part.name: builder.AddNamedSystem(part.name, part.make(context))
                         for part in self.parts}
         plant_ports = {"plant.state": plant.get_state_output_port(),
-                       "plant.body_poses": plant.get_body_poses_output_port()}
+                       "plant.body_poses": plant.get_body_poses_output_port(),
+                       "plant.contact_forces": self._contact_forces_port()}
 
         def source(names):
             for name in (names,) if isinstance(names, str) else names:
@@ -309,9 +312,12 @@ class CpgControllerHandles:
             initial_state=INITIAL_CPG_STATE, num_plant_states=plant.num_multibody_states(),
             hip_position_indices=biped.joint_position_indices[[HIP_L, HIP_R]],
             incline_body_index=int(plant.GetBodyByName(cc.incline_body).index()),
+            num_velocities=plant.num_velocities(self._instance),
+            leg_velocity_indices=self._leg_velocity_indices(),
             pitch_map=self._pitch_map(), foot_maps=self._foot_maps,
             thigh_pitch_maps=self._thigh_maps))
         builder.Connect(plant.get_state_output_port(), controller.get_plant_state_input_port())
+        builder.Connect(self._contact_forces_port(), controller.get_contact_forces_input_port())
         if controller.get_body_poses_input_port() is not None:
             builder.Connect(plant.get_body_poses_output_port(),
                             controller.get_body_poses_input_port())
@@ -323,6 +329,23 @@ class CpgControllerHandles:
                               cocontraction=False)
         return {name: controller.GetOutputPort(fused_port)
                 for part in self.parts for name, _, fused_port in part.logs}
+
+    @property
+    def _instance(self):
+        return self.biped.joints[0].model_instance()
+
+    def _contact_forces_port(self):
+        """The plant's generalized contact forces on the robot (its model instance)."""
+        return self.biped.plant.get_generalized_contact_forces_output_port(self._instance)
+
+    def _leg_velocity_indices(self) -> np.ndarray:
+        """(2, 3): each leg's hip, knee and ankle joints in the robot's velocities (the
+        generalized contact forces' order), left then right."""
+        plant = self.biped.plant
+        own = list(plant.GetVelocitiesFromArray(
+            self._instance, np.arange(plant.num_velocities(), dtype=float)).astype(int))
+        return np.array([[own.index(self.biped.joints[j].velocity_start()) for j in leg]
+                         for leg in LEGS])
 
     def _pitch_map(self):
         """The incline read from the plant state where the base allows (planar), else None

@@ -6,6 +6,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import DiscreteTimeDelay
 
 from nmcpg_drake.bench import paired_step_costs
+from nmcpg_drake.systems.noop_event import NoOpEvent
 
 
 def _discrete_system():
@@ -36,3 +37,21 @@ def test_paired_step_costs_advances_each_simulation_to_the_end():
     for simulator, resets in ((a_sim, a_resets), (b_sim, b_resets)):
         assert simulator.get_context().get_time() == pytest.approx(0.35)
         assert len(resets) == 2  # reset before each repeat
+
+
+def test_the_no_op_event_fires_at_its_period_and_changes_nothing():
+    dut = NoOpEvent(period=0.008)
+    assert dut.num_input_ports() == 0 and dut.num_output_ports() == 0
+    # Its one event is a periodic discrete update at the period, from t = 0.
+    attribute = dut.GetUniquePeriodicDiscreteUpdateAttribute()
+    assert (attribute.period_sec(), attribute.offset_sec()) == (0.008, 0.0)
+    simulator = Simulator(dut)
+    context = simulator.get_mutable_context()
+    context.SetDiscreteState([3.5])
+    simulator.AdvanceTo(0.1)
+    assert context.get_discrete_state_vector().GetAtIndex(0) == 3.5
+
+
+def test_the_no_op_event_refuses_a_period_that_is_not_positive():
+    with pytest.raises(ValueError, match="period must be > 0 s"):
+        NoOpEvent(period=0.0)

@@ -269,6 +269,13 @@ def test_bench_json(tmp_path):
         costs["bare_previous"] / costs["bare_chosen"])
     assert result["trial_speedup_vs_previous"] == pytest.approx(
         costs["fused_previous"] / costs["fused_chosen"])
+    # The floor: the bare plant beside a no-op Python event at the control period (125/s).
+    assert result["python_event_floor_over_bare"] == pytest.approx(
+        costs["noop_event_chosen"] / costs["bare_chosen"])
+    assert result["python_event_us"] == pytest.approx(
+        (costs["noop_event_chosen"] - costs["bare_chosen"]) / 125)
+    assert result["closed_loop_update_us"] == pytest.approx(
+        (costs["fused_chosen"] - costs["noop_event_chosen"]) / 125)
     for label in ("reference", "previous", "chosen"):  # each replay ends where its loop did
         row = result[label]
         assert row["bare_plant_replay_x_m"] == pytest.approx(row["closed_loop_x_m"], abs=1e-6)

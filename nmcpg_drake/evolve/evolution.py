@@ -47,7 +47,7 @@ from .evaluation import FitnessTask
 from .fitness import FitnessConfig
 from ..model.numerics import Numerics
 from ..model.genome import (BITS_PER_GENE, Genome, atomic_write_text, chromosome_length,
-                            decode, load_genome, save_genome, stage_genes)
+                            decode, encode, load_genome, save_genome, stage_genes)
 
 STAGES = ("1", "2", "monolithic")
 CHECKPOINT_NAME = "checkpoint.json"
@@ -86,7 +86,8 @@ class EvolutionConfig:
     #                 or the chosen numerics (Numerics()) for a run from random bits
     design: dict[str, int] = dataclasses.field(default_factory=dict)  # genome fields that
     #                 no stage evolves, held by every individual (genome.design_choices:
-    #                 receptor_site_34, hip_feedback_frame); {}: their defaults
+    #                 receptor_site_34, hip_feedback_frame, stance_feedback); {}: their
+    #                 defaults. stance_feedback 1 adds the stance gains to stage 1's genes
 
     def validate(self) -> None:
         if self.stage not in STAGES:
@@ -145,8 +146,8 @@ class Evolution:
         self.out_dir = Path(out_dir)
         self.evaluator = evaluator
         self.command = command
-        self.base_names = () if config.stage == "1" else stage_genes(1)
-        self.evolved_names = stage_genes(config.stage_key)
+        self.base_names = () if config.stage == "1" else stage_genes(1, config.design)
+        self.evolved_names = stage_genes(config.stage_key, config.design)
         self.names = self.base_names + self.evolved_names
         self.n_base = chromosome_length(self.base_names, config.bits)
         self.length = chromosome_length(self.names, config.bits)
@@ -198,6 +199,20 @@ class Evolution:
         if checkpoint["config"]["bits"] != cfg.bits:
             raise ValueError(f"{self.from_dir} used a different number of bits per gene")
         base = np.array([_str_to_bits(b) for b in checkpoint["population"]])
+        # The seed's genes (those of its stage and design: a run without a design choice
+        # that this one makes lacks the genes it brings), read into this run's: a gene the
+        # seed lacks takes this design's default (the stance gains' 0, which leaves the
+        # seed's walk as it was).
+        seed_design = checkpoint["config"].get("design") or {}
+        seed_names = stage_genes(1, seed_design)
+        names = self.base_names if seed_stage != cfg.stage else self.names
+        if seed_stage == cfg.stage and cfg.stage != "1":
+            seed_names += stage_genes(cfg.stage_key, seed_design)
+        if (base.shape[1] == chromosome_length(seed_names, cfg.bits)
+                and seed_names != names):
+            design = Genome(**cfg.design)
+            base = np.array([encode(decode(c, seed_names, base=design, bits=cfg.bits), names,
+                                    cfg.bits) for c in base])
         expected = self.n_base if seed_stage != cfg.stage else self.length
         if base.shape[1] != expected:
             raise ValueError(f"{self.from_dir}'s chromosomes have {base.shape[1]} bits where "

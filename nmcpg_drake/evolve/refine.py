@@ -110,12 +110,13 @@ class RefineConfig:
             self.numerics.validate()
 
 
-def refined_genes(genes: str, controller: str) -> tuple[str, ...]:
+def refined_genes(genes: str, controller: str, design=None) -> tuple[str, ...]:
     """Names of the genes a refinement searches (never the integer ones, ``signal`` and
-    ``incline_source``)."""
+    ``incline_source``), in the start genome's ``design`` (``genome.stage_genes``)."""
     own = "monolithic" if controller == "monolithic" else 2
     key = {"all": None, "1": 1, "2": 2, "monolithic": "monolithic"}[genes]
-    names = stage_genes(1) + stage_genes(own) if key is None else stage_genes(key)
+    names = (stage_genes(1, design) + stage_genes(own, design) if key is None
+             else stage_genes(key, design))
     return tuple(n for n in names if n not in INTEGER_GENES)
 
 
@@ -142,7 +143,7 @@ class Refinement:
         self.evaluator = evaluator
         self.start_path = str(start_path)
         self.command = command
-        self.names = refined_genes(config.genes, start.controller)
+        self.names = refined_genes(config.genes, start.controller, start.genome)
         self.numerics, self.numerics_from = run_numerics(
             config.numerics, out_dir, (start, start_path or "the start genome"))
         self._ranges = np.array([gene_range(n) for n in self.names], dtype=float)

@@ -19,6 +19,7 @@ can set them per genome without rebuilding the diagram.
 
 
 import dataclasses
+import math
 import re
 
 import numpy as np
@@ -54,10 +55,15 @@ _X_WF = RigidTransform(RollPitchYaw(-np.pi / 2, 0.0, 0.0), [0.0, 0.0, 0.0])
 
 # Sole contact geometry, the (x, y) of each sole sphere's centre in the foot's frame (m):
 # "corners", the URDF's four, or "heel_toe", two on the sole's centre line (for the planar
-# base the left and right corners are redundant: they lie on the same pitch axis).
+# base the left and right corners are redundant: they lie on the same pitch axis), both on
+# the URDF's 0.10-m-long foot; "long_heel_toe", heel and toe of a 0.36-m-long foot about the
+# same centre (0.02 m ahead of the ankle): the study's table gives the foot as 0.10 x 0.36
+# (d x w), which may mean a 0.36-m length (two 0.36-m-wide feet would overlap). The long
+# foot keeps the URDF foot's mass and inertia (a light sole plate); its drawing is its length.
 SOLE_LAYOUTS = {
     "corners": ((-0.03, 0.07), (-0.03, -0.07), (0.07, 0.07), (0.07, -0.07)),
     "heel_toe": ((-0.03, 0.0), (0.07, 0.0)),
+    "long_heel_toe": ((-0.16, 0.0), (0.20, 0.0)),
 }
 SOLE_Z_M = -0.04  # m, the sole spheres' centre height in the foot's frame
 
@@ -278,6 +284,10 @@ class Biped:
 
 
 _SOLE_RE = re.compile(r"\s*<collision name=\"sole_\d+\">.*?</collision>", re.S)
+# A foot's visual: its origin's x and its box's length (the URDF's 0.10 m).
+_FOOT_VISUAL_RE = re.compile(
+    r"(<visual>\s*<origin xyz=\")[-\d.]+( [^\"]*\"/>\s*<geometry><box size=\")[\d.]+( )", re.S)
+_URDF_FOOT_LENGTH_M = 0.10
 
 
 _TORSO_AXIS_RE = re.compile(
@@ -307,10 +317,17 @@ def _urdf_text(layout, torso_axis: str, material: str = "") -> str:
         f'\n    <collision name="sole_{i}">\n      <origin xyz="{x:g} {y:g} {SOLE_Z_M:g}"/>'
         f'\n      <geometry><sphere radius="{SOLE_SPHERE_RADIUS_M:g}"/></geometry>'
         f"\n      {material}\n    </collision>" for i, (x, y) in enumerate(layout))
+    # The foot drawn as long as its sole (from heel sphere to toe sphere): the URDF's box
+    # for its own layouts.
+    xs = [x for x, _ in layout]
+    length, centre = max(xs) - min(xs), (max(xs) + min(xs)) / 2
     out, count = [], 0
     for part in re.split(r"(<link name=\"(?:left|right)_foot\">.*?</link>)", text, flags=re.S):
         if re.match(r"<link name=\"(left|right)_foot\">", part):
             stripped = _SOLE_RE.sub("", part)
+            if not math.isclose(length, _URDF_FOOT_LENGTH_M):
+                stripped = _FOOT_VISUAL_RE.sub(
+                    rf"\g<1>{centre:g}\g<2>{length:g}\g<3>", stripped)
             part = stripped.replace("</link>", spheres + "\n  </link>")
             count += 1
         out.append(part)

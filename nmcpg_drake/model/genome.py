@@ -42,16 +42,23 @@ class GenomeError(ValueError):
 
 # Genes that take integer values only, every one of their range's (a chromosome codes each
 # value as one level).
-INTEGER_GENES = ("signal", "incline_source", "receptor_site_34", "hip_feedback_frame")
+INTEGER_GENES = ("signal", "incline_source", "receptor_site_34", "hip_feedback_frame",
+                 "stance_feedback")
+# Real genes with a range symmetric about 0 that code 2**bits - 1 levels (the last code reads
+# as the top level), so that 0, where they act not at all, is a level: a population seeded
+# without them takes them at exactly 0.
+CENTRED_GENES = ("stance_hip", "stance_knee", "stance_ankle")
 
 
-def _gene(default, lo, hi, unit, stage, doc):
+def _gene(default, lo, hi, unit, stage, doc, *, needs=None):
     """A gene's field; ``stage`` is the stage (1, 2, "monolithic") that evolves it, or a
     tuple of them (the incline neuron's genes: both controllers read through it), or ()
-    for a design choice that no stage evolves (``receptor_site_34``)."""
+    for a design choice that no stage evolves (``receptor_site_34``). ``needs`` (a design
+    choice's name, its value): the stage evolves the gene only in a design with that
+    choice (the stance gains, with ``stance_feedback`` 1)."""
     stages = stage if isinstance(stage, tuple) else (stage,)
     return dataclasses.field(default=default, metadata=dict(
-        range=(lo, hi), unit=unit, stage=stages, doc=doc))
+        range=(lo, hi), unit=unit, stage=stages, doc=doc, needs=needs))
 
 
 _SENSING = (2, "monolithic")  # the stages that evolve the incline neuron's genes
@@ -124,6 +131,19 @@ class Genome:
     # (EvolutionConfig.design).
     hip_feedback_frame: int = _gene(0, 0, 1, "1", (),
                                     "hip feedback angle: 0 thigh to waist, 1 to vertical")
+    # Stance feedback (ours, since 2026-12-18; systems/stance_feedback.py): a leg whose foot
+    # stands excites its hip, knee and ankle extensors and inhibits their flexors by these
+    # gains. A design choice (0 off: the study's circuit, the gains unread); a run with it
+    # on (EvolutionConfig.design) evolves the three gains with stage 1's genes.
+    # The gains are signed: positive, the standing leg's extensors excited and flexors
+    # inhibited; negative, the reverse.
+    stance_feedback: int = _gene(0, 0, 1, "1", (), "stance feedback: 0 off, 1 on")
+    stance_hip: float = _gene(0.0, -2.0, 2.0, "1", 1, "stance -> +hip ext, -hip flex",
+                              needs=("stance_feedback", 1))
+    stance_knee: float = _gene(0.0, -2.0, 2.0, "1", 1, "stance -> +knee ext, -knee flex",
+                               needs=("stance_feedback", 1))
+    stance_ankle: float = _gene(0.0, -2.0, 2.0, "1", 1, "stance -> +ankle ext, -ankle flex",
+                                needs=("stance_feedback", 1))
     # The monolithic baseline (SPEC eqs 9-10).
     signal: int = _gene(0, -1, 1, "1", "monolithic", "incline feedback sign {-1, 0, 1}")
     w_e: float = _gene(0.0, 0.0, 20.0, "1/rad", "monolithic", "incline -> hip extensors")
@@ -157,15 +177,28 @@ GENE_NAMES = tuple(f.name for f in GENES)
 # Genes added after files of this version were first written, with the value that keeps
 # such a file's genome as it was: a file without them reads these.
 ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
-               "receptor_site_34": 0, "hip_feedback_frame": 0}
+               "receptor_site_34": 0, "hip_feedback_frame": 0, "stance_feedback": 0,
+               "stance_hip": 0.0, "stance_knee": 0.0, "stance_ankle": 0.0}
 
 
-def stage_genes(stage) -> tuple[str, ...]:
-    """Names of the genes a stage evolves: 1, 2 or "monolithic"."""
-    names = tuple(f.name for f in GENES if stage in f.metadata["stage"])
+def stage_genes(stage, design=None) -> tuple[str, ...]:
+    """Names of the genes a stage evolves: 1, 2 or "monolithic", in a ``design`` (a dict of
+    design choices, the defaults for those it leaves out; or a Genome, its own): a gene
+    that ``needs`` a design choice is evolved where the design makes that choice."""
+    if isinstance(design, Genome):
+        design = design_of(design)
+    design = {**design_of(Genome()), **(design or {})}
+    names = tuple(f.name for f in GENES if stage in f.metadata["stage"]
+                  and (f.metadata["needs"] is None
+                       or design[f.metadata["needs"][0]] == f.metadata["needs"][1]))
     if not names:
         raise ValueError(f"unknown stage {stage!r}")
     return names
+
+
+def design_of(genome: Genome) -> dict:
+    """A genome's design choices (the fields that no stage evolves), by name."""
+    return {name: getattr(genome, name) for name in design_choices()}
 
 
 def gene_range(name: str) -> tuple[float, float]:
@@ -293,6 +326,8 @@ def _levels(name: str, bits: int) -> int:
     if name in INTEGER_GENES:
         lo, hi = gene_range(name)
         return hi - lo + 1
+    if name in CENTRED_GENES:
+        return 2 ** bits - 1
     return 2 ** bits
 
 
@@ -363,5 +398,5 @@ def decode(chromosome, names, *, base: Genome, bits: int = BITS_PER_GENE) -> Gen
         if name in INTEGER_GENES:
             values[name] = int(lo + min(level, top))
         else:
-            values[name] = float(lo + (hi - lo) * level / top)
+            values[name] = float(lo + (hi - lo) * min(level, top) / top)
     return base.replace(**values)

@@ -9,8 +9,14 @@
 * :mod:`.receptor_synapses`: receptor-carrying hip input synapses (``ReceptorSynapses``).
 * :mod:`.incline_feedback`: the monolithic baseline's fixed incline feedback
   (``InclineFeedback``).
+* :mod:`.ground_incline`: the ground's incline under a standing foot, and which feet stand
+  (``GroundInclineSensor``; ours).
+* :mod:`.stance_feedback`: a standing leg's feedback to its oscillators
+  (``StanceFeedback``; ours).
 * :mod:`.actuator`: antagonistic muscle-like actuators (``AntagonisticActuator``).
 * :mod:`.foot_contact`: foot contact forces for logging (``FootContactSensor``).
+* :mod:`.noop_event`: a periodic event that does nothing, the benchmark's probe of what one
+  Python event costs (``NoOpEvent``).
 * :mod:`.cpg_controller`: all of the above fused into one discrete system (``CpgController``),
   the fast path that trials run on.
 
@@ -30,7 +36,9 @@ from .incline_feedback import InclineFeedback, InclineFeedbackParams
 from .incline_neuron import InclineNeuron, InclineNeuronParams
 from .incline_sensor import InclineSensor
 from .matsuoka import MatsuokaCpg, MatsuokaParams
+from .noop_event import NoOpEvent
 from .receptor_synapses import ReceptorParams, ReceptorSynapses
+from .stance_feedback import StanceFeedback, StanceFeedbackParams
 
 # The public surface: every LeafSystem and its parameters' class, for one's own diagram.
 __all__ = [
@@ -38,5 +46,6 @@ __all__ = [
     "DiffuserParams", "FootContactSensor", "GroundInclineParams", "GroundInclineSensor",
     "HipFeedback", "HipFeedbackParams", "InclineFeedback", "InclineFeedbackParams",
     "InclineNeuron", "InclineNeuronParams", "InclineSensor", "MatsuokaCpg", "MatsuokaParams",
-    "NeuromodulatorDiffuser", "ReceptorParams", "ReceptorSynapses", "controller_params",
+    "NeuromodulatorDiffuser", "NoOpEvent", "ReceptorParams", "ReceptorSynapses", "StanceFeedback",
+    "StanceFeedbackParams", "controller_params",
 ]

@@ -24,6 +24,7 @@ from ..model.network import (CONNECTIVITY, HIP_L, HIP_R, NUM_NEURONS, ext, flex,
                              receptor_matrix,
                              weight_matrix)
 from .receptor_synapses import ReceptorParams, ReceptorSynapses
+from .stance_feedback import StanceFeedback, StanceFeedbackParams
 
 EFFORT_LIMITS = np.array([30.0, 40.0, 40.0, 40.0, 40.0, 20.0, 20.0])  # N m, as the URDF
 
@@ -43,6 +44,7 @@ class ControllerParams:
     incline_feedback: InclineFeedbackParams
     stiffness: np.ndarray  # N m/rad, (7,) passive joint stiffness, JOINTS order
     incline_neuron: InclineNeuronParams = InclineNeuronParams()
+    stance_feedback: StanceFeedbackParams = StanceFeedbackParams()
 
 
 def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
@@ -79,7 +81,10 @@ def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
                                                w_f=genome.w_f, posture_gain=genome.posture_gain),
         stiffness=per_joint(genome, "k"),
         incline_neuron=InclineNeuronParams(tau=genome.tau_incline, offset=genome.incline_offset,
-                                           source=genome.incline_source))
+                                           source=genome.incline_source),
+        stance_feedback=StanceFeedbackParams(
+            gains=(genome.stance_hip, genome.stance_knee, genome.stance_ankle)
+            if genome.stance_feedback else (0.0, 0.0, 0.0)))
 
 
 # ------------------------------------------------------------------------ the wiring
@@ -89,7 +94,8 @@ class Part:
 
     ``name``: its system's name in the diagram of parts; ``params``: its field of
     :class:`ControllerParams` (None: it has none); ``inputs``: (input port, source) pairs,
-    a source being "plant.state", "plant.body_poses" or "<part>.<output port>", or a tuple
+    a source being "plant.state", "plant.body_poses", "plant.contact_forces" (the robot's
+    generalized contact forces) or "<part>.<output port>", or a tuple
     of such, the first whose part is in the diagram (an input with no source present, or
     a port the system does not declare, stays unconnected: e.g. the ground incline of a
     floating base); ``logs``: (log name, its output port, the fused controller's port of
@@ -127,6 +133,8 @@ class PartContext:
     foot_maps: object  # the ground incline sensor's, or None
     thigh_pitch_maps: object  # the hip feedback's frame 1, or None
     initial_state: np.ndarray
+    num_velocities: int  # of the robot's generalized contact forces
+    leg_velocity_indices: np.ndarray  # (2, 3) the legs' hip, knee, ankle in those forces
 
 
 def _make_cpg(c):
@@ -156,8 +164,13 @@ def _make_incline_feedback(c):
     return InclineFeedback(params=c.params.incline_feedback)
 
 
+def _make_stance_feedback(c):
+    return StanceFeedback(params=c.params.stance_feedback, num_velocities=c.num_velocities,
+                          leg_velocity_indices=c.leg_velocity_indices)
+
+
 def _make_feedback_sum(c):
-    return Adder(2, NUM_NEURONS)
+    return Adder(3, NUM_NEURONS)
 
 
 def _make_diffuser(c):
@@ -202,8 +215,11 @@ PARTS = (
          inputs=(("incline", "incline_sensor.incline"),
                  ("incline_reading", "incline_neuron.incline_reading")),
          kernel="_incline_feedback"),
+    Part("stance_feedback", _make_stance_feedback, params="stance_feedback",
+         inputs=(("contact_forces", "plant.contact_forces"),), kernel="_stance_feedback"),
     Part("feedback_sum", _make_feedback_sum,
-         inputs=(("u0", "hip_feedback.feedback"), ("u1", "incline_feedback.feedback"))),
+         inputs=(("u0", "hip_feedback.feedback"), ("u1", "incline_feedback.feedback"),
+                 ("u2", "stance_feedback.feedback"))),
     Part("diffuser", _make_diffuser, params="diffuser",
          inputs=(("incline_reading", "incline_neuron.incline_reading"),),
          logs=(("concentrations", "concentrations", "concentrations"),),

@@ -2,8 +2,8 @@
 
 The same controller as the diagram of one system per part (``builder`` with
 ``ControllerConfig(fused=False)``: HipFeedback, InclineSensor, InclineFeedback,
-NeuromodulatorDiffuser, ReceptorSynapses, MatsuokaCpg, AntagonisticActuator), computed by
-the same compiled kernels of those modules (numba), in the same order, on the same samples:
+StanceFeedback, NeuromodulatorDiffuser, ReceptorSynapses, MatsuokaCpg,
+AntagonisticActuator), computed by the same compiled kernels of those modules (numba), in the same order, on the same samples:
 the two give bit-identical trajectories (``tests/systems/test_cpg_controller.py``). What it saves
 is the framework's work between the parts and the interpreter's between the kernels: one
 Python callback per control period, which makes one call into compiled code, instead of
@@ -33,6 +33,7 @@ from .incline_sensor import pitch, state_pitch
 from .matsuoka import _rk4_advance
 from ..model.network import NUM_NEURONS, NUM_OSCILLATORS
 from .receptor_synapses import _synapse_weights, synapse_weights
+from .stance_feedback import _stance_feedback, check_leg_indices
 
 _NO_NEUROMODULATORS = np.zeros(NUM_NMS)
 
@@ -46,17 +47,20 @@ STATE_SIZE = 2 * NUM_NEURONS + 4
 
 
 @numba.njit(cache=True)
-def _controller_update(state, plant_state, incline, pitch_map, hip_q, thigh_maps, frame,
-                       foot_maps, still_rate, still_periods, neuromodulated, h, substeps,
-                       alpha, offset, source, hip_gain, signal, w_e, w_f, posture_gain,
-                       thresholds, concentrations, knockout, default_weights, receptors,
+def _controller_update(state, plant_state, incline, contact_forces, pitch_map, hip_q,
+                       thigh_maps, frame, foot_maps, leg_v, still_rate, still_periods,
+                       neuromodulated, h, substeps, alpha, offset, source, hip_gain, signal,
+                       w_e, w_f, posture_gain, stance_threshold, stance_gains, thresholds,
+                       concentrations, knockout, default_weights, receptors,
                        weights, b, bias, tau_r, tau_a, gains, effort_limits, cocontraction):
     """One control update (compiled), made of the parts' own kernels in the description's
     order (``controller.PARTS``): the incline (from the plant state through ``pitch_map``,
     or, with an empty map, ``incline`` as read from the body's pose), the sensed hip angles
     (``hip_feedback._sensed_angles``: the hip joints at ``hip_q``, or with ``frame`` 1 the
     thighs' pitches), then the incline neuron's reading (of the incline, or with source 1
-    of the ground incline held in the state), feedback (the hips' fixed incline feedback from the reading),
+    of the ground incline held in the state), feedback (the hips' from their angles, the
+    fixed incline feedback from the reading, the legs' stance feedback from the generalized
+    ``contact_forces`` at ``leg_v``),
     diffusion, synapses, the CPG's RK4 steps, then the torques of the new CPG state, and
     the ground incline sensor's next state (kept as is without foot maps: a (2, 0) array).
     ``state`` is [x; r; g] (``STATE_SIZE``); returns (the next state, torques)."""
@@ -67,7 +71,8 @@ def _controller_update(state, plant_state, incline, pitch_map, hip_q, thigh_maps
     hip_joint_angles = _sensed_angles(plant_state, hip_q, thigh_maps, frame)
     reading, r = _incline_reading(r, g[0] if source == 1 else incline, alpha, offset)
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
-            + _incline_feedback(incline, reading, signal, w_e, w_f, posture_gain))
+            + _incline_feedback(incline, reading, signal, w_e, w_f, posture_gain)
+            + _stance_feedback(contact_forces, leg_v, stance_threshold, stance_gains))
     if neuromodulated:
         c = _diffused_concentrations(reading, thresholds, concentrations, knockout)
     else:
@@ -92,7 +97,7 @@ def _kernel_args(params: ControllerParams) -> tuple:
     if args is None:
         cpg, actuator = params.cpg, params.actuator
         args = ((float(params.hip_feedback.gain),) + params.incline_feedback.kernel_args
-                + params.diffuser.kernel_args
+                + params.stance_feedback.kernel_args + params.diffuser.kernel_args
                 + (params.synapses.default_weights, params.synapses.receptors, cpg.weights,
                    float(cpg.b), float(cpg.bias), float(cpg.tau_r), float(cpg.tau_a),
                    actuator.gains, actuator.effort_limits, actuator.cocontraction))
@@ -108,6 +113,7 @@ class CpgController(ParamsMixin, LeafSystem):
         name: CpgController
         input_ports:
         - plant_state
+        - contact_forces
         - body_poses (without a pitch_map)
         output_ports:
         - torques
@@ -123,6 +129,10 @@ class CpgController(ParamsMixin, LeafSystem):
       plant_state (nq + nv): the MultibodyPlant's state; hip angles at
         ``hip_position_indices`` (left, right), or the thighs' pitches through
         ``thigh_pitch_maps`` where the hip feedback's frame is 1 (``HipFeedback``).
+      contact_forces (nv): the plant's generalized contact forces on the robot (N m), for
+        the stance feedback (``StanceFeedback``: the legs' joints at
+        ``leg_velocity_indices``); read only where the parameters' stance gains are not all
+        zero, so it may stay unconnected in a controller without stance feedback.
       body_poses (abstract, list of RigidTransform): the plant's ``body_poses``; the incline
         is the pitch of body ``incline_body_index``. Declared only without a ``pitch_map``;
         with one (``incline_sensor.planar_pitch_map``) the incline is read from
@@ -161,8 +171,8 @@ class CpgController(ParamsMixin, LeafSystem):
 
     def __init__(self, *, params: ControllerParams, neuromodulated: bool, period: float,
                  substeps: int, initial_state, num_plant_states: int,
-                 hip_position_indices, incline_body_index: int, pitch_map=None,
-                 foot_maps=None, thigh_pitch_maps=None):
+                 hip_position_indices, incline_body_index: int, num_velocities: int,
+                 leg_velocity_indices, pitch_map=None, foot_maps=None, thigh_pitch_maps=None):
         super().__init__()
         if not period > 0:
             raise ValueError(f"period must be > 0 s, got {period}")
@@ -183,6 +193,9 @@ class CpgController(ParamsMixin, LeafSystem):
         self._incline_body = int(incline_body_index)
         self._declare_params(params)
         self._state_input = self.DeclareVectorInputPort("plant_state", num_plant_states)
+        self._legs = check_leg_indices(leg_velocity_indices, num_velocities)
+        self._no_contact = np.zeros(num_velocities)
+        self._forces_input = self.DeclareVectorInputPort("contact_forces", num_velocities)
         self._pitch_map = None if pitch_map is None else np.asarray(pitch_map, dtype=float)
         if self._pitch_map is not None and self._pitch_map.size != num_plant_states:
             raise ValueError(f"pitch_map needs {num_plant_states} values")
@@ -224,6 +237,9 @@ class CpgController(ParamsMixin, LeafSystem):
 
     def get_body_poses_input_port(self):
         return self._poses_input
+
+    def get_contact_forces_input_port(self):
+        return self._forces_input
 
     def get_torques_output_port(self):
         return self._torques_output
@@ -306,7 +322,7 @@ class CpgController(ParamsMixin, LeafSystem):
         if cached is not params:
             check_frame(params.hip_feedback.frame, self._thigh_maps)
             args = ((self._kernel_pitch_map, self._hip_q, self._kernel_thigh_maps,
-                     int(params.hip_feedback.frame), self._kernel_foot_maps,
+                     int(params.hip_feedback.frame), self._kernel_foot_maps, self._legs,
                      self._ground.still_rate, self._ground.still_periods,
                      self._neuromodulated, self._h, self._substeps)
                     + self._neuron_args(params) + _kernel_args(params))
@@ -316,13 +332,17 @@ class CpgController(ParamsMixin, LeafSystem):
     def _discrete_update(self, context, discrete_state):
         # One read of the plant state (the incline and the hip angles come from it in the
         # kernel; with a floating base the incline from the body's pose, here), one of the
-        # state, one write of each state group.
+        # contact forces where the stance feedback acts, one of the state, one write of
+        # each state group.
+        params = self.get_params(context)
         plant_state = self._state_input.Eval(context)
         incline = (0.0 if self._poses_input is None
                    else pitch(self._poses_input.Eval(context)[self._incline_body]))
+        forces = (self._forces_input.Eval(context) if params.stance_feedback.active
+                  else self._no_contact)
         state, torques = _controller_update(
             context.get_discrete_state(self._state_index).value(), plant_state, incline,
-            *self._update_args(self.get_params(context)))
+            forces, *self._update_args(params))
         discrete_state.set_value(self._state_index, state)
         discrete_state.set_value(self._torques_index, torques)
 

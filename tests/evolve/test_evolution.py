@@ -212,6 +212,34 @@ def test_base_mutation_rate_applies_to_the_stage1_genes(tmp_path, reference):
                 assert rate == 1.0 and int(np.sum(parent[start:stop] != kid[start:stop])) == 1
 
 
+def test_a_run_with_stance_feedback_reads_a_seed_without_it_gene_by_gene(tmp_path, reference):
+    """A stage-1 run whose design turns the stance feedback on, seeded from a run without
+    it: each seed's genes as they were, the three gains it lacks at 0 (its walk unchanged);
+    then the gains evolve."""
+    from nmcpg_drake.evolve.evolution import _str_to_bits
+    from nmcpg_drake.model.genome import decode, stage_genes
+    tmp, _ = reference
+    stage1 = read_checkpoint(tmp / "ref")
+    config = EvolutionConfig(population=8, generations=2, duration=0.5, seed=4,
+                             mutation_rate=1.0, design={"stance_feedback": 1})
+    evolution = Evolution(config, out_dir=tmp_path / "stance", evaluator=SerialEvaluator(),
+                          from_dir=tmp / "ref")
+    assert evolution.names == stage_genes(1) + ("stance_hip", "stance_knee", "stance_ankle")
+    seeded = evolution._initial_population(np.random.default_rng(0))
+    old = {tuple(decode(_str_to_bits(b), stage_genes(1), base=Genome()).to_dict().items())
+           for b in stage1["population"]}
+    for bits in seeded:
+        genome = evolution.genome(bits)
+        assert genome.stance_feedback == 1
+        assert (genome.stance_hip, genome.stance_knee, genome.stance_ankle) == (0, 0, 0)
+        assert tuple(genome.replace(stance_feedback=0).to_dict().items()) in old
+    evolution.run(progress=False)
+    state = read_checkpoint(tmp_path / "stance")
+    gains = {(g.stance_hip, g.stance_knee, g.stance_ankle) for g in
+             (evolution.genome(_str_to_bits(b)) for b in state["population"])}
+    assert gains != {(0.0, 0.0, 0.0)}  # mutation reaches the new genes
+
+
 def test_stage1_seeded_from_another_run_with_recurrence_fitness(tmp_path, reference):
     tmp, _ = reference
     stage1 = read_checkpoint(tmp / "ref")

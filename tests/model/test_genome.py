@@ -15,7 +15,8 @@ def test_every_field_has_range_unit_stage():
         stages = field.metadata["stage"]
         assert lo < hi and field.metadata["unit"] and set(stages) <= {1, 2, "monolithic"}
         # The design choices, held by a genome and evolved by no stage.
-        assert stages or field.name in ("receptor_site_34", "hip_feedback_frame")
+        assert stages or field.name in ("receptor_site_34", "hip_feedback_frame",
+                                        "stance_feedback")
     assert gene_range("tau_r") == (0.01, 0.075) and gene_range("tau_a") == (0.04, 0.75)
     assert gene_range("b") == (1.25, 2.0) and gene_range("bias") == (0.0, 5.0)
     assert gene_range("theta_nm3") == (-1.0, 0.0) and gene_range("c_nm2") == (-1.5, 4.0)
@@ -25,6 +26,15 @@ def test_every_field_has_range_unit_stage():
     assert stage_genes("monolithic") == ("tau_incline", "incline_offset", "incline_source",
                                          "signal", "w_e", "w_f")
     assert not set(stage_genes(1)) & (set(stage_genes(2)) | set(stage_genes("monolithic")))
+
+
+def test_the_stance_gains_are_stage_1_genes_of_a_design_with_stance_feedback_only():
+    stance = ("stance_hip", "stance_knee", "stance_ankle")
+    assert not set(stance) & set(stage_genes(1))  # the study's circuit, and every old run
+    with_stance = stage_genes(1, {"stance_feedback": 1})
+    assert with_stance == stage_genes(1) + stance
+    assert stage_genes(1, Genome(stance_feedback=1)) == with_stance  # a genome's own design
+    assert stage_genes(2, {"stance_feedback": 1}) == stage_genes(2)
 
 
 def test_json_round_trip(tmp_path):
@@ -114,10 +124,23 @@ def test_a_file_written_before_a_gene_was_added_reads_its_neutral_value(tmp_path
     genome = load_genome(path).genome
     assert genome.theta_nm1 == 0.4
     assert {name: getattr(genome, name) for name in ADDED_GENES} == ADDED_GENES
-    # the study's reading (the torso's pitch, instantaneous), receptors (all on the hips)
-    # and hip feedback (the hip angle)
+    # the study's reading (the torso's pitch, instantaneous), receptors (all on the hips),
+    # hip feedback (the hip angle) and no stance feedback
     assert ADDED_GENES == {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
-                           "receptor_site_34": 0, "hip_feedback_frame": 0}
+                           "receptor_site_34": 0, "hip_feedback_frame": 0,
+                           "stance_feedback": 0, "stance_hip": 0.0, "stance_knee": 0.0,
+                           "stance_ankle": 0.0}
+
+
+def test_a_centred_gene_codes_0_exactly_and_both_ends():
+    names = ("stance_hip",)
+    assert decode(encode(Genome(stance_hip=0.0), names), names, base=Genome()).stance_hip == 0.0
+    assert gene_range("stance_hip") == (-2.0, 2.0)
+    top = np.array([int(b) for b in np.binary_repr(1022 ^ (1022 >> 1), 10)])  # Gray of 1022
+    assert decode(top, names, base=Genome()).stance_hip == 2.0
+    last = np.array([int(b) for b in np.binary_repr(1023 ^ (1023 >> 1), 10)])  # reads as top
+    assert decode(last, names, base=Genome()).stance_hip == 2.0
+    assert decode(np.zeros(10, dtype=int), names, base=Genome()).stance_hip == -2.0
 
 
 def test_integer_genes_take_one_level_a_value():

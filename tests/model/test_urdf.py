@@ -115,6 +115,20 @@ def test_sole_contacts_corners_are_the_urdfs_and_heel_toe_their_centre_line():
     expected = [(-0.03, 0.0, -0.04), (0.07, 0.0, -0.04)]
     assert heel_toe == {"left_foot": expected, "right_foot": expected}
     np.testing.assert_allclose(sorted(map(tuple, biped.sole_points.T)), expected)
+    # The long foot: heel and toe of a 0.36-m sole about the same centre, drawn as long.
+    long_foot, biped = _sole_spheres(PlantConfig(sole_contacts="long_heel_toe"))
+    expected = [(-0.16, 0.0, -0.04), (0.2, 0.0, -0.04)]
+    assert long_foot == {"left_foot": expected, "right_foot": expected}
+    inspector = biped.scene_graph.model_inspector()
+    from pydrake.geometry import Box, Role
+    for foot in biped.feet:
+        (visual,) = inspector.GetGeometries(biped.plant.GetBodyFrameIdOrThrow(foot.index()),
+                                            Role.kIllustration)
+        box = inspector.GetShape(visual)
+        assert isinstance(box, Box) and (box.width(), box.depth()) == (0.36, 0.16)
+        assert inspector.GetPoseInFrame(visual).translation()[0] == pytest.approx(0.02)
+    assert PlantConfig.from_numerics(PlantConfig(sole_contacts="long_heel_toe").numerics()
+                                     ).sole_contacts == "long_heel_toe"
     with pytest.raises(ValueError, match="unknown sole_contacts 'spikes'"):
         _sole_spheres(PlantConfig(sole_contacts="spikes"))
 

@@ -13,12 +13,14 @@ from nmcpg_drake.builder import INITIAL_CPG_STATE, ControllerConfig, CpgBipedDia
 from nmcpg_drake.systems.controller import controller_params
 from nmcpg_drake.systems.cpg_controller import CpgController
 from nmcpg_drake.model.genome import Genome
-from nmcpg_drake.model.network import HIP_L, HIP_R, NUM_NEURONS, TORSO, ext, flex
+from nmcpg_drake.model.network import HIP_L, HIP_R, LEGS, NUM_NEURONS, TORSO, ext, flex
 from nmcpg_drake.model.terrain import TerrainConfig
 from nmcpg_drake.trial import PushConfig, TrialConfig, TrialRunner
 
 NUM_STATES = 20
 HIP_INDICES = (4, 5)  # where this test puts the hips in its made-up plant state
+NUM_VELOCITIES = 10
+LEG_VELOCITIES = ((2, 4, 6), (3, 5, 7))  # its legs' hip, knee, ankle in the contact forces
 PERIOD = 0.004
 
 # NMs that do diffuse at a forward lean of 0.1 rad (NM1, NM2) and not the others.
@@ -30,23 +32,32 @@ def make_dut(genome, *, neuromodulated=True, substeps=2):
     return CpgController(params=controller_params(genome), neuromodulated=neuromodulated,
                          period=PERIOD, substeps=substeps, initial_state=INITIAL_CPG_STATE,
                          num_plant_states=NUM_STATES, hip_position_indices=HIP_INDICES,
-                         incline_body_index=1)
+                         incline_body_index=1, num_velocities=NUM_VELOCITIES,
+                         leg_velocity_indices=LEG_VELOCITIES)
 
 
-def fix_inputs(dut, context, *, hips, lean):
+def fix_inputs(dut, context, *, hips, lean, contact_forces=None):
     state = np.zeros(NUM_STATES)
     state[list(HIP_INDICES)] = hips
     dut.get_plant_state_input_port().FixValue(context, state)
+    if contact_forces is not None:
+        dut.get_contact_forces_input_port().FixValue(context, contact_forces)
     poses = [RigidTransform(), RigidTransform(RotationMatrix.MakeYRotation(lean), [0, 0, 1])]
     dut.get_body_poses_input_port().FixValue(context, poses)
 
 
-def oracle_step(genome, x0, *, hips, lean, neuromodulated=True):
-    """x after one control period, by solve_ivp on eqs 1-3 with hand-built inputs."""
+def oracle_step(genome, x0, *, hips, lean, neuromodulated=True, standing=(False, False)):
+    """x after one control period, by solve_ivp on eqs 1-3 with hand-built inputs (the
+    legs ``standing`` fed the stance feedback's gains)."""
     feed = np.zeros(NUM_NEURONS)
     for hip, angle in zip((HIP_L, HIP_R), hips):
         feed[ext(hip)] = genome.feedback_gain * -angle  # hip flexion = -joint angle
         feed[flex(hip)] = -genome.feedback_gain * -angle
+    gains = (genome.stance_hip, genome.stance_knee, genome.stance_ankle)
+    for leg, stands in zip(LEGS, standing):
+        for joint, gain in zip(leg, gains):
+            feed[ext(joint)] += gain * stands * genome.stance_feedback
+            feed[flex(joint)] -= gain * stands * genome.stance_feedback
     feed[ext(TORSO)] = genome.posture_gain * lean
     feed[flex(TORSO)] = -genome.posture_gain * lean
     w_ext = controller_params(genome).synapses.default_weights.copy()
@@ -88,6 +99,30 @@ def test_one_control_period_against_solve_ivp(neuromodulated):
     np.testing.assert_allclose(c, [1.5, 0, 0, 0] if neuromodulated else [0, 0, 0, 0])
 
 
+def test_a_standing_leg_feeds_its_oscillators_against_solve_ivp():
+    """The stance feedback on: the left leg's contact torques sum to 1.3 N m (> 1 N m, it
+    stands), the right's to 0.9 (it does not); a force at a torso index counts for neither."""
+    genome = Genome(feedback_gain=1.5, stance_feedback=1, stance_hip=1.2, stance_knee=0.4,
+                    stance_ankle=2.0)
+    dut = make_dut(genome, neuromodulated=False)
+    simulator = Simulator(dut)
+    context = simulator.get_mutable_context()
+    u0 = np.where(np.arange(NUM_NEURONS) % 3 == 0, -1.5, np.linspace(0.8, 1.6, NUM_NEURONS))
+    x0 = np.concatenate([u0, np.linspace(0.1, 0.5, NUM_NEURONS)])
+    dut.set_state(context, x0)
+    forces = np.zeros(NUM_VELOCITIES)
+    forces[[2, 4, 6]] = (0.5, -0.3, 0.5)
+    forces[[3, 5, 7]] = (0.3, 0.3, -0.3)
+    forces[0] = 50.0
+    fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.0, contact_forces=forces)
+    simulator.AdvanceTo(PERIOD / 2)
+    expected = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.0, neuromodulated=False,
+                           standing=(True, False))
+    np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
+    without = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.0, neuromodulated=False)
+    assert np.max(np.abs(expected - without)) > 1e-3  # the feedback's effect is measurable
+
+
 def test_torques_and_outputs_by_hand():
     genome = Genome(p_torso=1.0, p_hip=30.0, p_knee=5.0, p_ankle=2.0)
     dut = make_dut(genome)
@@ -125,7 +160,8 @@ def test_incline_from_a_pitch_map():
     dut = CpgController(params=controller_params(genome), neuromodulated=True, period=PERIOD,
                         substeps=2, initial_state=INITIAL_CPG_STATE,
                         num_plant_states=NUM_STATES, hip_position_indices=HIP_INDICES,
-                        incline_body_index=1, pitch_map=pitch_map)
+                        incline_body_index=1, num_velocities=NUM_VELOCITIES,
+                        leg_velocity_indices=LEG_VELOCITIES, pitch_map=pitch_map)
     assert dut.get_body_poses_input_port() is None
     simulator = Simulator(dut)
     context = simulator.get_mutable_context()
@@ -143,7 +179,13 @@ def test_bad_parameters():
     with pytest.raises(ValueError, match="period must be > 0"):
         CpgController(params=controller_params(Genome()), neuromodulated=True, period=0.0,
                       substeps=2, initial_state=INITIAL_CPG_STATE, num_plant_states=20,
-                      hip_position_indices=HIP_INDICES, incline_body_index=1)
+                      hip_position_indices=HIP_INDICES, incline_body_index=1,
+                      num_velocities=NUM_VELOCITIES, leg_velocity_indices=LEG_VELOCITIES)
+    with pytest.raises(ValueError, match="leg_velocity_indices"):
+        CpgController(params=controller_params(Genome()), neuromodulated=True, period=PERIOD,
+                      substeps=2, initial_state=INITIAL_CPG_STATE, num_plant_states=20,
+                      hip_position_indices=HIP_INDICES, incline_body_index=1,
+                      num_velocities=NUM_VELOCITIES, leg_velocity_indices=((2, 4, 10),) * 2)
     with pytest.raises(ValueError, match="substeps"):
         make_dut(Genome(), substeps=0)
     with pytest.raises(ValueError, match="fused controller is discrete"):
@@ -178,6 +220,10 @@ CASES = [
     # The hip feedback reading the thighs' angles to the vertical (frame 1), with a push.
     ("neuromodulated", dict(kind="slope", slope_deg=3.0), dict(hip_feedback_frame=1),
      TrialConfig(duration=2.0, push=PushConfig(force=-20.0, start=0.5, end=0.9))),
+    # The stance feedback on (its gains), with a push: the feet's stance in both.
+    ("neuromodulated", dict(kind="flat"),
+     dict(stance_feedback=1, stance_hip=1.5, stance_knee=0.5, stance_ankle=1.0),
+     TrialConfig(duration=2.0, push=PushConfig(force=20.0, start=0.5, end=0.9))),
     # The baseline's fixed hip feedback reading the ground through the same neuron.
     ("monolithic", dict(kind="slope", slope_deg=-5.0),
      dict(signal=-1, w_e=8.0, w_f=3.0, incline_source=1, tau_incline=0.2),
@@ -196,6 +242,9 @@ def test_fused_equals_parts_bit_for_bit(controller, terrain, genes, trial, examp
         results.append(TrialRunner(built).run(genome, trial))
     parts, fused = results
     assert fused.distance_m == parts.distance_m and fused.fell == parts.fell
+    if genes.get("stance_feedback"):  # the feet stand and the gains act: not the walk without
+        off = TrialRunner(built).run(genome.replace(stance_feedback=0), trial)
+        assert not np.array_equal(off.logs["cpg_state"], fused.logs["cpg_state"])
     assert set(fused.logs) == set(parts.logs)
     for name in parts.logs:
         np.testing.assert_array_equal(fused.logs[name], parts.logs[name], err_msg=name)
