@@ -395,7 +395,8 @@ def _add_simulate(sub):
     p.add_argument("--knockout", type=_real(1, 4, integer=True), nargs="+", default=[],
                    metavar="NM",
                    help="remove these neuromodulators (1-4)")
-    p.add_argument("--base", default="planar", help="planar (default) or floating")
+    p.add_argument("--base", help="planar or floating (default: the genome's own, its "
+                   "numerics record's)")
     p.add_argument("--log", metavar="OUT.npz", type=_output_file,
                    help="write the logged signals here")
     p.add_argument("--meshcat-html", metavar="OUT.html", type=_output_file,
@@ -455,7 +456,7 @@ def _plan_simulate(args) -> dict:
         terrain.slope_deg = 5.0 if args.slope_deg is None else args.slope_deg
     if args.segments is not None:
         terrain.segments = parse_segments(args.segments)
-    if args.base not in BASE_MOBILITIES:
+    if args.base is not None and args.base not in BASE_MOBILITIES:
         raise UsageError(f"unknown base {args.base!r}; choose one of {', '.join(BASE_MOBILITIES)}")
     push = None
     if args.push_force != 0.0:
@@ -487,7 +488,8 @@ def _simulate(plan) -> None:
     built = CpgBipedDiagram(
         controller=genome_file.controller,
         terrain=terrain,
-        numerics=genome_file.numerics.with_plant(base=plan["base"]),
+        numerics=(genome_file.numerics if plan["base"] is None
+                  else genome_file.numerics.with_plant(base=plan["base"])),
         controller_config=ControllerConfig(
             log_period=0.01 if plan["log"] or plan["gait"] or plan["json"] else 0.0,
             fused=True),
@@ -516,7 +518,7 @@ def _simulate(plan) -> None:
                    terrain=terrain.kind, slope_deg=terrain.slope_deg
                    if terrain.kind == "slope" else None, knockout=list(trial.knockout),
                    outputs=outputs, initial_speed=trial.forward_velocity,
-                   numerics=genome_file.numerics.record())
+                   numerics=built.numerics.record())  # what it walked on
     if terrain.kind == "compound":
         summary["segments"] = [list(segment) for segment in terrain.segments]
     if plan["json"]:

@@ -6,6 +6,7 @@ import math
 import time
 
 import numpy as np
+from pydrake.math import RollPitchYaw
 from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.systems.analysis import Simulator
@@ -93,6 +94,12 @@ class TrialResult:
     #                            neither foot on the ground (gait.step_census); 1 with none
     steps: int = 0  # touchdowns after the first second, from the same checks
     step_length_m: float = 0.0  # m, the distance walked after the first second / steps
+    # Out of the sagittal plane (the floating base; None on the planar one), from the same
+    # checks: half the torso's peak-to-peak roll after the first second, the waist's
+    # largest heading change from the start, and its sideways drift at the end.
+    roll_amplitude_deg: float | None = None  # deg
+    heading_drift_deg: float | None = None  # deg, max |yaw(t) - yaw(0)|
+    lateral_drift_m: float | None = None  # m, y(end) - y(0), + to the robot's left
     logs: dict = dataclasses.field(default_factory=dict, repr=False)
     replay_html: str = dataclasses.field(default="", repr=False)  # a Meshcat replay, where
     #   the walk recorded one (experiments.walk)
@@ -102,6 +109,17 @@ class TrialResult:
         out.pop("logs")
         out.pop("replay_html")
         return out
+
+
+def _out_of_plane_metrics(t, samples, start) -> dict:
+    """The TrialResult's roll, heading and lateral fields from the checks' (torso roll,
+    waist yaw, waist y) ``samples`` at times ``t`` and their value at the ``start``."""
+    roll, yaw, y = samples.T
+    late = roll[t >= 1.0] if np.any(t >= 1.0) else roll
+    return {"roll_amplitude_deg": float(np.degrees(np.ptp(late) / 2)),
+            "heading_drift_deg": float(np.degrees(np.max(np.abs(
+                np.angle(np.exp(1j * (yaw - start[1]))))))),
+            "lateral_drift_m": float(y[-1] - start[2])}
 
 
 def initial_joint_angles(config: TrialConfig, slope: float = 0.0) -> np.ndarray:
@@ -135,6 +153,14 @@ class TrialRunner:
         push.p_BoBq_B = np.zeros(3)
         push.F_Bq_W = SpatialForce(np.zeros(3), np.array([force, 0.0, 0.0]))
         return [push]
+
+    def _out_of_plane(self, plant_context) -> tuple:
+        """(the torso's roll, the waist's yaw (rad), the waist's y (m)) in the world."""
+        plant = self.built.biped.plant
+        torso = RollPitchYaw(plant.EvalBodyPoseInWorld(plant_context, self._torso).rotation())
+        X_WW = plant.EvalBodyPoseInWorld(plant_context, self.built.biped.waist)
+        return (torso.roll_angle(), RollPitchYaw(X_WW.rotation()).yaw_angle(),
+                X_WW.translation()[1])
 
     def reset(self, genome: Genome, config: TrialConfig) -> None:
         built, context = self.built, self.context
@@ -172,6 +198,8 @@ class TrialRunner:
         min_ratio = math.inf
         shape_index = biped.shape_position_indices
         samples_t, samples_q, samples_x, clearances = [], [], [], []
+        lateral = biped.base != "planar"  # the walk out of the plane: roll, yaw, y
+        samples_3d = [self._out_of_plane(plant_context)] if lateral else []
         start = time.perf_counter()
         try:
             simulator.Initialize()
@@ -192,6 +220,8 @@ class TrialRunner:
                 samples_q.append(q[shape_index])
                 samples_x.append(biped.base_xz(q)[0])
                 clearances.append(biped.sole_clearances(plant_context))
+                if lateral:
+                    samples_3d.append(self._out_of_plane(plant_context))
                 if ratio < config.fall_height_ratio or (
                         config.fall_pitch > 0 and abs(pitch(plant.EvalBodyPoseInWorld(
                             plant_context, self._torso))) > config.fall_pitch):
@@ -214,6 +244,9 @@ class TrialRunner:
         if not failed and samples_t:
             census = step_census(np.array(samples_t), np.array(clearances).T,
                                  terrain.distance_along(np.array(samples_x)))
+        if lateral and len(samples_3d) > 1:
+            census.update(_out_of_plane_metrics(np.array(samples_t),
+                                                np.array(samples_3d[1:]), samples_3d[0]))
         logs = {}
         for name, logger in built.loggers.items():
             log = logger.FindLog(context)

@@ -71,6 +71,27 @@ def test_diagram_without_graphviz_writes_dot(tmp_path):
     assert "MatsuokaCpg" in (tmp_path / "diagram.dot").read_text()
 
 
+def test_a_genome_recorded_on_the_floating_base_walks_on_it_unless_told(tmp_path):
+    """The base is in a genome file's numerics record: simulate walks the file's own (3D
+    here, with its roll, heading and sideways drift), and --base overrides it."""
+    from nmcpg_drake.model.genome import load_genome, save_genome
+    from nmcpg_drake.model.numerics import Numerics
+    example = load_genome(genome_path("example"))
+    floating = Numerics().with_plant(base="floating", sole_contacts="corners",
+                                     torso_axis="forward")
+    path = tmp_path / "g3d.json"
+    save_genome(path, example.genome, metadata={"numerics": floating.record()})
+    out = nmcpg("simulate", path, "--duration", "0.5", "--json")
+    assert out.returncode == 0, out.stderr
+    summary = json.loads(out.stdout)
+    assert summary["numerics"]["base"] == "floating"
+    assert summary["roll_amplitude_deg"] is not None
+    assert summary["heading_drift_deg"] is not None and summary["lateral_drift_m"] is not None
+    out = nmcpg("simulate", path, "--duration", "0.5", "--json", "--base", "planar")
+    summary = json.loads(out.stdout)
+    assert summary["numerics"]["base"] == "planar" and summary["roll_amplitude_deg"] is None
+
+
 def test_simulate_compound_segments(tmp_path):
     # 1 m of flat ground, then 5 deg uphill: the course given is the course walked.
     out = nmcpg("simulate", genome_path("example"), "--terrain", "compound", "--segments",

@@ -101,7 +101,8 @@ class PlantConfig:
     base: str = "planar"  # one of BASE_MOBILITIES
 
     def numerics(self) -> dict:
-        """The numerics a genome file records (the base mobility is the user's choice)."""
+        """The numerics a genome file records, the robot's base mobility among them (since
+        2026-12-18; a file without it was made on the planar base)."""
         return {key: getattr(self, field) for key, (field, _) in _NUMERICS_FIELDS.items()}
 
     @classmethod
@@ -152,7 +153,8 @@ _NUMERICS_FIELDS = {"plant_time_step_s": ("time_step", float),
                     "stiction_tolerance_m_per_s": ("stiction_tolerance", float),
                     "sole_friction": ("sole_friction", float),
                     "sole_contacts": ("sole_contacts", str),
-                    "torso_axis": ("torso_axis", str)}
+                    "torso_axis": ("torso_axis", str),
+                    "base": ("base", str)}
 
 # The contact every genome made before 2026-12-17 walked on (reproduced bit for bit, see
 # tests/model/test_contact.py): Drake's default proximity properties (a geometry stiffness
