@@ -75,17 +75,23 @@ def oracle_step(genome, x0, *, hips, lean, neuromodulated=True, standing=(False,
     return solve_ivp(rate, (0, PERIOD), x0, rtol=1e-12, atol=1e-12, method="DOP853").y[:, -1]
 
 
-@pytest.mark.parametrize("neuromodulated", [True, False])
-def test_one_control_period_against_solve_ivp(neuromodulated):
-    genome = Genome(**ACTIVE_NM, posture_gain=2.0, feedback_gain=1.5)
+def _started(genome, *, neuromodulated):
+    """(dut, simulator, context, x0): the controller set to the CPG state x0, whose
+    membrane potentials are well away from 0 (y = max(0, u) has a kink there, which would
+    limit RK4's accuracy): some neurons firing, some silent."""
     dut = make_dut(genome, neuromodulated=neuromodulated)
     simulator = Simulator(dut)
     context = simulator.get_mutable_context()
-    # Membrane potentials well away from 0 (y = max(0, u) has a kink there, which would
-    # limit RK4's accuracy): some neurons firing, some silent.
     u0 = np.where(np.arange(NUM_NEURONS) % 3 == 0, -1.5, np.linspace(0.8, 1.6, NUM_NEURONS))
     x0 = np.concatenate([u0, np.linspace(0.1, 0.5, NUM_NEURONS)])
     dut.set_state(context, x0)
+    return dut, simulator, context, x0
+
+
+@pytest.mark.parametrize("neuromodulated", [True, False])
+def test_one_control_period_against_solve_ivp(neuromodulated):
+    genome = Genome(**ACTIVE_NM, posture_gain=2.0, feedback_gain=1.5)
+    dut, simulator, context, x0 = _started(genome, neuromodulated=neuromodulated)
     hips, lean = (0.2, -0.1), 0.1
     fix_inputs(dut, context, hips=hips, lean=lean)
     simulator.AdvanceTo(PERIOD / 2)  # the update at t = 0 has happened, the next not yet
@@ -104,12 +110,7 @@ def test_a_standing_leg_feeds_its_oscillators_against_solve_ivp():
     stands), the right's to 0.9 (it does not); a force at a torso index counts for neither."""
     genome = Genome(feedback_gain=1.5, stance_feedback=1, stance_hip=1.2, stance_knee=0.4,
                     stance_ankle=2.0)
-    dut = make_dut(genome, neuromodulated=False)
-    simulator = Simulator(dut)
-    context = simulator.get_mutable_context()
-    u0 = np.where(np.arange(NUM_NEURONS) % 3 == 0, -1.5, np.linspace(0.8, 1.6, NUM_NEURONS))
-    x0 = np.concatenate([u0, np.linspace(0.1, 0.5, NUM_NEURONS)])
-    dut.set_state(context, x0)
+    dut, simulator, context, x0 = _started(genome, neuromodulated=False)
     forces = np.zeros(NUM_VELOCITIES)
     forces[[2, 4, 6]] = (0.5, -0.3, 0.5)
     forces[[3, 5, 7]] = (0.3, 0.3, -0.3)
