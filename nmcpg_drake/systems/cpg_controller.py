@@ -3,12 +3,13 @@
 The same controller as the diagram of one system per part (``builder`` with
 ``ControllerConfig(fused=False)``: HipFeedback, InclineSensor, InclineFeedback,
 StanceFeedback, NeuromodulatorDiffuser, ReceptorSynapses, MatsuokaCpg,
-AntagonisticActuator), computed by the same compiled kernels of those modules (numba), in the same order, on the same samples:
-the two give bit-identical trajectories (``tests/systems/test_cpg_controller.py``). What it saves
-is the framework's work between the parts and the interpreter's between the kernels: one
-Python callback per control period, which makes one call into compiled code, instead of
-seven callbacks plus one for the torques. The torques it holds are state (computed in the
-same update from the new CPG state, by the same kernel), so the plant reads them through a
+AntagonisticActuator), computed by the same compiled kernels of those modules (numba), in
+the same order, on the same samples: the two give bit-identical trajectories
+(``tests/systems/test_cpg_controller.py``). What it saves is the framework's work between
+the parts and the interpreter's between the kernels: one Python callback per control
+period, which makes one call into compiled code, instead of seven callbacks plus one for
+the torques. The torques it holds are state (computed in the same update from the new CPG
+state, by the same kernel), so the plant reads them through a
 state output port with no Python at all between control updates.
 """
 
@@ -189,7 +190,7 @@ class CpgController(ParamsMixin, LeafSystem):
         self._thigh_maps = check_thigh_maps(thigh_pitch_maps, num_plant_states)
         self._kernel_thigh_maps = (np.zeros((2, 0)) if self._thigh_maps is None
                                    else np.ascontiguousarray(self._thigh_maps, dtype=float))
-        self._cached_args = (None, ())
+        self._cached_args = (None, False, ())
         self._incline_body = int(incline_body_index)
         self._declare_params(params)
         self._state_input = self.DeclareVectorInputPort("plant_state", num_plant_states)
@@ -315,34 +316,36 @@ class CpgController(ParamsMixin, LeafSystem):
         return diffused_concentrations(incline, params.diffuser)
 
     def _update_args(self, params: ControllerParams) -> tuple:
-        """The arguments of :func:`_controller_update` after the state, the plant state and
-        the incline: this system's maps and numerics and ``params``' values, packed once
-        per parameter object (a trial's) and kept."""
-        cached, args = self._cached_args
+        """(whether the update reads the contact forces, the arguments of
+        :func:`_controller_update` after the state, the plant state, the incline and the
+        contact forces): this system's maps and numerics and ``params``' values, packed once
+        per parameter object (a trial's) and kept. The forces are read only where the
+        stance feedback acts (a gain not 0)."""
+        cached, reads_forces, args = self._cached_args
         if cached is not params:
             check_frame(params.hip_feedback.frame, self._thigh_maps)
+            reads_forces = params.stance_feedback.active
             args = ((self._kernel_pitch_map, self._hip_q, self._kernel_thigh_maps,
                      int(params.hip_feedback.frame), self._kernel_foot_maps, self._legs,
                      self._ground.still_rate, self._ground.still_periods,
                      self._neuromodulated, self._h, self._substeps)
                     + self._neuron_args(params) + _kernel_args(params))
-            self._cached_args = (params, args)
-        return args
+            self._cached_args = (params, reads_forces, args)
+        return reads_forces, args
 
     def _discrete_update(self, context, discrete_state):
         # One read of the plant state (the incline and the hip angles come from it in the
         # kernel; with a floating base the incline from the body's pose, here), one of the
         # contact forces where the stance feedback acts, one of the state, one write of
         # each state group.
-        params = self.get_params(context)
+        reads_forces, args = self._update_args(self.get_params(context))
         plant_state = self._state_input.Eval(context)
         incline = (0.0 if self._poses_input is None
                    else pitch(self._poses_input.Eval(context)[self._incline_body]))
-        forces = (self._forces_input.Eval(context) if params.stance_feedback.active
-                  else self._no_contact)
+        forces = self._forces_input.Eval(context) if reads_forces else self._no_contact
         state, torques = _controller_update(
             context.get_discrete_state(self._state_index).value(), plant_state, incline,
-            forces, *self._update_args(params))
+            forces, *args)
         discrete_state.set_value(self._state_index, state)
         discrete_state.set_value(self._torques_index, torques)
 
