@@ -259,7 +259,8 @@ class CpgControllerHandles:
             pitch_map=self._pitch_map(), foot_maps=self._foot_maps,
             thigh_pitch_maps=self._thigh_maps, initial_state=INITIAL_CPG_STATE,
             num_velocities=plant.num_velocities(self._instance),
-            leg_velocity_indices=self._leg_velocity_indices())
+            leg_velocity_indices=self._leg_velocity_indices(),
+            forward_speed_index=biped.forward_speed_index)
 
     def _add_parts(self, builder, params) -> dict:
         """One system per part of :data:`controller.PARTS` (this controller's), wired as
@@ -314,7 +315,7 @@ class CpgControllerHandles:
             incline_body_index=int(plant.GetBodyByName(cc.incline_body).index()),
             num_velocities=plant.num_velocities(self._instance),
             leg_velocity_indices=self._leg_velocity_indices(),
-            pitch_map=self._pitch_map(), foot_maps=self._foot_maps,
+            forward_speed_index=biped.forward_speed_index, pitch_map=self._pitch_map(), foot_maps=self._foot_maps,
             thigh_pitch_maps=self._thigh_maps))
         builder.Connect(plant.get_state_output_port(), controller.get_plant_state_input_port())
         builder.Connect(self._contact_forces_port(), controller.get_contact_forces_input_port())

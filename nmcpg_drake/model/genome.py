@@ -47,15 +47,16 @@ INTEGER_GENES = ("signal", "incline_source", "receptor_site_34", "hip_feedback_f
 # Real genes with a range symmetric about 0 that code 2**bits - 1 levels (the last code reads
 # as the top level), so that 0, where they act not at all, is a level: a population seeded
 # without them takes them at exactly 0.
-CENTRED_GENES = ("stance_hip", "stance_knee", "stance_ankle")
+CENTRED_GENES = ("stance_hip", "stance_knee", "stance_ankle", "speed_gain")
 
 
 def _gene(default, lo, hi, unit, stage, doc, *, needs=None):
     """A gene's field; ``stage`` is the stage (1, 2, "monolithic") that evolves it, or a
     tuple of them (the incline neuron's genes: both controllers read through it), or ()
     for a design choice that no stage evolves (``receptor_site_34``). ``needs`` (a design
-    choice's name, its value): the stage evolves the gene only in a design with that
-    choice (the stance gains, with ``stance_feedback`` 1)."""
+    choice's name, a value): the stage evolves the gene only in a design whose choice is
+    at least that value (the stance gains, with ``stance_feedback`` 1 or 2; the speed
+    feedback's, with 2)."""
     stages = stage if isinstance(stage, tuple) else (stage,)
     return dataclasses.field(default=default, metadata=dict(
         range=(lo, hi), unit=unit, stage=stages, doc=doc, needs=needs))
@@ -137,13 +138,20 @@ class Genome:
     # on (EvolutionConfig.design) evolves the three gains with stage 1's genes.
     # The gains are signed: positive, the standing leg's extensors excited and flexors
     # inhibited; negative, the reverse.
-    stance_feedback: int = _gene(0, 0, 1, "1", (), "stance feedback: 0 off, 1 on")
+    # With 2, the swing leg's hip is also fed the waist's forward speed less a reference
+    # (foot placement): +gain (v - ref) to its flexor, the opposite to its extensor.
+    stance_feedback: int = _gene(0, 0, 2, "1", (),
+                                 "stance feedback: 0 off, 1 stance, 2 and swing speed")
     stance_hip: float = _gene(0.0, -2.0, 2.0, "1", 1, "stance -> +hip ext, -hip flex",
                               needs=("stance_feedback", 1))
     stance_knee: float = _gene(0.0, -2.0, 2.0, "1", 1, "stance -> +knee ext, -knee flex",
                                needs=("stance_feedback", 1))
     stance_ankle: float = _gene(0.0, -2.0, 2.0, "1", 1, "stance -> +ankle ext, -ankle flex",
                                 needs=("stance_feedback", 1))
+    speed_gain: float = _gene(0.0, -1.0, 1.0, "s/m", 1, "swing: +(v - ref) -> hip flex",
+                              needs=("stance_feedback", 2))
+    speed_ref: float = _gene(0.3, 0.0, 0.6, "m/s", 1, "swing hip's reference speed",
+                             needs=("stance_feedback", 2))
     # The monolithic baseline (SPEC eqs 9-10).
     signal: int = _gene(0, -1, 1, "1", "monolithic", "incline feedback sign {-1, 0, 1}")
     w_e: float = _gene(0.0, 0.0, 20.0, "1/rad", "monolithic", "incline -> hip extensors")
@@ -178,7 +186,8 @@ GENE_NAMES = tuple(f.name for f in GENES)
 # such a file's genome as it was: a file without them reads these.
 ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
                "receptor_site_34": 0, "hip_feedback_frame": 0, "stance_feedback": 0,
-               "stance_hip": 0.0, "stance_knee": 0.0, "stance_ankle": 0.0}
+               "stance_hip": 0.0, "stance_knee": 0.0, "stance_ankle": 0.0,
+               "speed_gain": 0.0, "speed_ref": 0.3}
 
 
 def stage_genes(stage, design=None) -> tuple[str, ...]:
@@ -190,7 +199,7 @@ def stage_genes(stage, design=None) -> tuple[str, ...]:
     design = {**design_of(Genome()), **(design or {})}
     names = tuple(f.name for f in GENES if stage in f.metadata["stage"]
                   and (f.metadata["needs"] is None
-                       or design[f.metadata["needs"][0]] == f.metadata["needs"][1]))
+                       or design[f.metadata["needs"][0]] >= f.metadata["needs"][1]))
     if not names:
         raise ValueError(f"unknown stage {stage!r}")
     return names

@@ -84,7 +84,9 @@ def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
                                            source=genome.incline_source),
         stance_feedback=StanceFeedbackParams(
             gains=(genome.stance_hip, genome.stance_knee, genome.stance_ankle)
-            if genome.stance_feedback else (0.0, 0.0, 0.0)))
+            if genome.stance_feedback >= 1 else (0.0, 0.0, 0.0),
+            speed_gain=genome.speed_gain if genome.stance_feedback >= 2 else 0.0,
+            speed_ref=genome.speed_ref))
 
 
 # ------------------------------------------------------------------------ the wiring
@@ -135,6 +137,7 @@ class PartContext:
     initial_state: np.ndarray
     num_velocities: int  # of the robot's generalized contact forces
     leg_velocity_indices: np.ndarray  # (2, 3) the legs' hip, knee, ankle in those forces
+    forward_speed_index: int  # the waist's forward velocity in the plant state
 
 
 def _make_cpg(c):
@@ -166,7 +169,9 @@ def _make_incline_feedback(c):
 
 def _make_stance_feedback(c):
     return StanceFeedback(params=c.params.stance_feedback, num_velocities=c.num_velocities,
-                          leg_velocity_indices=c.leg_velocity_indices)
+                          leg_velocity_indices=c.leg_velocity_indices,
+                          num_plant_states=c.num_plant_states,
+                          forward_speed_index=c.forward_speed_index)
 
 
 def _make_feedback_sum(c):
@@ -216,7 +221,8 @@ PARTS = (
                  ("incline_reading", "incline_neuron.incline_reading")),
          kernel="_incline_feedback"),
     Part("stance_feedback", _make_stance_feedback, params="stance_feedback",
-         inputs=(("contact_forces", "plant.contact_forces"),), kernel="_stance_feedback"),
+         inputs=(("contact_forces", "plant.contact_forces"), ("plant_state", "plant.state")),
+         kernel="_stance_feedback"),
     Part("feedback_sum", _make_feedback_sum,
          inputs=(("u0", "hip_feedback.feedback"), ("u1", "incline_feedback.feedback"),
                  ("u2", "stance_feedback.feedback"))),

@@ -34,7 +34,7 @@ from .incline_sensor import pitch, state_pitch
 from .matsuoka import _rk4_advance
 from ..model.network import NUM_NEURONS, NUM_OSCILLATORS
 from .receptor_synapses import _synapse_weights, synapse_weights
-from .stance_feedback import _stance_feedback, check_leg_indices
+from .stance_feedback import _stance_feedback, check_leg_indices, check_speed_index
 
 _NO_NEUROMODULATORS = np.zeros(NUM_NMS)
 
@@ -49,9 +49,10 @@ STATE_SIZE = 2 * NUM_NEURONS + 4
 
 @numba.njit(cache=True)
 def _controller_update(state, plant_state, incline, contact_forces, pitch_map, hip_q,
-                       thigh_maps, frame, foot_maps, leg_v, still_rate, still_periods,
-                       neuromodulated, h, substeps, alpha, offset, source, hip_gain, signal,
-                       w_e, w_f, posture_gain, stance_threshold, stance_gains, thresholds,
+                       thigh_maps, frame, foot_maps, leg_v, speed_index, still_rate,
+                       still_periods, neuromodulated, h, substeps, alpha, offset, source,
+                       hip_gain, signal, w_e, w_f, posture_gain, stance_threshold,
+                       stance_gains, speed_gain, speed_ref, thresholds,
                        concentrations, knockout, default_weights, receptors,
                        weights, b, bias, tau_r, tau_a, gains, effort_limits, cocontraction):
     """One control update (compiled), made of the parts' own kernels in the description's
@@ -61,7 +62,7 @@ def _controller_update(state, plant_state, incline, contact_forces, pitch_map, h
     thighs' pitches), then the incline neuron's reading (of the incline, or with source 1
     of the ground incline held in the state), feedback (the hips' from their angles, the
     fixed incline feedback from the reading, the legs' stance feedback from the generalized
-    ``contact_forces`` at ``leg_v``),
+    ``contact_forces`` at ``leg_v`` and the forward speed at ``plant_state[speed_index]``),
     diffusion, synapses, the CPG's RK4 steps, then the torques of the new CPG state, and
     the ground incline sensor's next state (kept as is without foot maps: a (2, 0) array).
     ``state`` is [x; r; g] (``STATE_SIZE``); returns (the next state, torques)."""
@@ -73,7 +74,8 @@ def _controller_update(state, plant_state, incline, contact_forces, pitch_map, h
     reading, r = _incline_reading(r, g[0] if source == 1 else incline, alpha, offset)
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
             + _incline_feedback(incline, reading, signal, w_e, w_f, posture_gain)
-            + _stance_feedback(contact_forces, leg_v, stance_threshold, stance_gains))
+            + _stance_feedback(contact_forces, leg_v, plant_state[speed_index],
+                               stance_threshold, stance_gains, speed_gain, speed_ref))
     if neuromodulated:
         c = _diffused_concentrations(reading, thresholds, concentrations, knockout)
     else:
@@ -132,8 +134,9 @@ class CpgController(ParamsMixin, LeafSystem):
         ``thigh_pitch_maps`` where the hip feedback's frame is 1 (``HipFeedback``).
       contact_forces (nv): the plant's generalized contact forces on the robot (N m), for
         the stance feedback (``StanceFeedback``: the legs' joints at
-        ``leg_velocity_indices``); read only where the parameters' stance gains are not all
-        zero, so it may stay unconnected in a controller without stance feedback.
+        ``leg_velocity_indices``, the forward speed at ``plant_state[forward_speed_index]``);
+        read only where the parameters' stance or speed gains are not all zero, so it may
+        stay unconnected in a controller without stance feedback.
       body_poses (abstract, list of RigidTransform): the plant's ``body_poses``; the incline
         is the pitch of body ``incline_body_index``. Declared only without a ``pitch_map``;
         with one (``incline_sensor.planar_pitch_map``) the incline is read from
@@ -173,7 +176,8 @@ class CpgController(ParamsMixin, LeafSystem):
     def __init__(self, *, params: ControllerParams, neuromodulated: bool, period: float,
                  substeps: int, initial_state, num_plant_states: int,
                  hip_position_indices, incline_body_index: int, num_velocities: int,
-                 leg_velocity_indices, pitch_map=None, foot_maps=None, thigh_pitch_maps=None):
+                 leg_velocity_indices, forward_speed_index: int, pitch_map=None,
+                 foot_maps=None, thigh_pitch_maps=None):
         super().__init__()
         if not period > 0:
             raise ValueError(f"period must be > 0 s, got {period}")
@@ -195,6 +199,7 @@ class CpgController(ParamsMixin, LeafSystem):
         self._declare_params(params)
         self._state_input = self.DeclareVectorInputPort("plant_state", num_plant_states)
         self._legs = check_leg_indices(leg_velocity_indices, num_velocities)
+        self._speed_index = check_speed_index(forward_speed_index, num_plant_states)
         self._no_contact = np.zeros(num_velocities)
         self._forces_input = self.DeclareVectorInputPort("contact_forces", num_velocities)
         self._pitch_map = None if pitch_map is None else np.asarray(pitch_map, dtype=float)
@@ -327,7 +332,7 @@ class CpgController(ParamsMixin, LeafSystem):
             reads_forces = params.stance_feedback.active
             args = ((self._kernel_pitch_map, self._hip_q, self._kernel_thigh_maps,
                      int(params.hip_feedback.frame), self._kernel_foot_maps, self._legs,
-                     self._ground.still_rate, self._ground.still_periods,
+                     self._speed_index, self._ground.still_rate, self._ground.still_periods,
                      self._neuromodulated, self._h, self._substeps)
                     + self._neuron_args(params) + _kernel_args(params))
             self._cached_args = (params, reads_forces, args)

@@ -3,10 +3,10 @@ import json
 import numpy as np
 import pytest
 
-from nmcpg_drake.model.genome import (BITS_PER_GENE, GENE_NAMES, GENES, Genome, GenomeError,
-                                      chromosome_length, decode, encode, gene_range,
-                                      genome_document, load_genome, quantize, save_genome,
-                                      stage_genes)
+from nmcpg_drake.model.genome import (BITS_PER_GENE, CENTRED_GENES, GENE_NAMES, GENES,
+                                      Genome, GenomeError, chromosome_length, decode, encode,
+                                      gene_bits, gene_range, genome_document, load_genome,
+                                      quantize, save_genome, stage_genes)
 
 
 def test_every_field_has_range_unit_stage():
@@ -35,6 +35,11 @@ def test_the_stance_gains_are_stage_1_genes_of_a_design_with_stance_feedback_onl
     assert with_stance == stage_genes(1) + stance
     assert stage_genes(1, Genome(stance_feedback=1)) == with_stance  # a genome's own design
     assert stage_genes(2, {"stance_feedback": 1}) == stage_genes(2)
+    # 2 adds the swing hip's speed feedback to them.
+    assert stage_genes(1, {"stance_feedback": 2}) == with_stance + ("speed_gain", "speed_ref")
+    assert gene_range("speed_gain") == (-1.0, 1.0) and gene_range("speed_ref") == (0.0, 0.6)
+    with pytest.raises(GenomeError, match="stance_feedback must be one of 0, 1, 2, got 3"):
+        Genome(stance_feedback=3)
 
 
 def test_json_round_trip(tmp_path):
@@ -85,10 +90,12 @@ def test_chromosome_round_trip():
         bits = rng.integers(0, 2, chromosome_length(names), dtype=np.uint8)
         genome = decode(bits, names, base=Genome())
         again = encode(genome, names)
-        # Exact except the signal's redundant 4th code (levels 2 and 3 both mean +1).
-        signal_at = chromosome_length(names[:names.index("signal")])
+        # Exact except the redundant codes: a 3-valued gene's 4th (the signal's levels 2
+        # and 3 both mean +1) and a centred gene's last (it reads as the top level).
         mask = np.ones(len(bits), bool)
-        mask[signal_at:signal_at + 2] = False
+        for name in ("signal", "stance_feedback", *CENTRED_GENES):
+            at = chromosome_length(names[:names.index(name)])
+            mask[at:at + gene_bits(name)] = False
         np.testing.assert_array_equal(again[mask], bits[mask])
         assert decode(again, names, base=Genome()) == genome
 
@@ -129,10 +136,12 @@ def test_a_file_written_before_a_gene_was_added_reads_its_neutral_value(tmp_path
     assert ADDED_GENES == {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
                            "receptor_site_34": 0, "hip_feedback_frame": 0,
                            "stance_feedback": 0, "stance_hip": 0.0, "stance_knee": 0.0,
-                           "stance_ankle": 0.0}
+                           "stance_ankle": 0.0, "speed_gain": 0.0, "speed_ref": 0.3}
 
 
 def test_a_centred_gene_codes_0_exactly_and_both_ends():
+    names = ("speed_gain",)
+    assert decode(encode(Genome(speed_gain=0.0), names), names, base=Genome()).speed_gain == 0.0
     names = ("stance_hip",)
     assert decode(encode(Genome(stance_hip=0.0), names), names, base=Genome()).stance_hip == 0.0
     assert gene_range("stance_hip") == (-2.0, 2.0)

@@ -21,6 +21,7 @@ NUM_STATES = 20
 HIP_INDICES = (4, 5)  # where this test puts the hips in its made-up plant state
 NUM_VELOCITIES = 10
 LEG_VELOCITIES = ((2, 4, 6), (3, 5, 7))  # its legs' hip, knee, ankle in the contact forces
+SPEED_INDEX = 10  # its waist's forward velocity in the plant state
 PERIOD = 0.004
 
 # NMs that do diffuse at a forward lean of 0.1 rad (NM1, NM2) and not the others.
@@ -33,12 +34,13 @@ def make_dut(genome, *, neuromodulated=True, substeps=2):
                          period=PERIOD, substeps=substeps, initial_state=INITIAL_CPG_STATE,
                          num_plant_states=NUM_STATES, hip_position_indices=HIP_INDICES,
                          incline_body_index=1, num_velocities=NUM_VELOCITIES,
-                         leg_velocity_indices=LEG_VELOCITIES)
+                         leg_velocity_indices=LEG_VELOCITIES, forward_speed_index=SPEED_INDEX)
 
 
-def fix_inputs(dut, context, *, hips, lean, contact_forces=None):
+def fix_inputs(dut, context, *, hips, lean, contact_forces=None, speed=0.0):
     state = np.zeros(NUM_STATES)
     state[list(HIP_INDICES)] = hips
+    state[SPEED_INDEX] = speed
     dut.get_plant_state_input_port().FixValue(context, state)
     if contact_forces is not None:
         dut.get_contact_forces_input_port().FixValue(context, contact_forces)
@@ -46,9 +48,11 @@ def fix_inputs(dut, context, *, hips, lean, contact_forces=None):
     dut.get_body_poses_input_port().FixValue(context, poses)
 
 
-def oracle_step(genome, x0, *, hips, lean, neuromodulated=True, standing=(False, False)):
+def oracle_step(genome, x0, *, hips, lean, neuromodulated=True, standing=(False, False),
+                speed=0.0):
     """x after one control period, by solve_ivp on eqs 1-3 with hand-built inputs (the
-    legs ``standing`` fed the stance feedback's gains)."""
+    legs ``standing`` fed the stance feedback's gains, the others, with stance feedback 2,
+    the speed error ``speed`` - speed_ref at their hips)."""
     feed = np.zeros(NUM_NEURONS)
     for hip, angle in zip((HIP_L, HIP_R), hips):
         feed[ext(hip)] = genome.feedback_gain * -angle  # hip flexion = -joint angle
@@ -56,8 +60,12 @@ def oracle_step(genome, x0, *, hips, lean, neuromodulated=True, standing=(False,
     gains = (genome.stance_hip, genome.stance_knee, genome.stance_ankle)
     for leg, stands in zip(LEGS, standing):
         for joint, gain in zip(leg, gains):
-            feed[ext(joint)] += gain * stands * genome.stance_feedback
-            feed[flex(joint)] -= gain * stands * genome.stance_feedback
+            feed[ext(joint)] += gain * stands * (genome.stance_feedback >= 1)
+            feed[flex(joint)] -= gain * stands * (genome.stance_feedback >= 1)
+        swing = (not stands) * (genome.stance_feedback == 2) * genome.speed_gain * (
+            speed - genome.speed_ref)
+        feed[ext(leg[0])] -= swing
+        feed[flex(leg[0])] += swing
     feed[ext(TORSO)] = genome.posture_gain * lean
     feed[flex(TORSO)] = -genome.posture_gain * lean
     w_ext = controller_params(genome).synapses.default_weights.copy()
@@ -124,6 +132,24 @@ def test_a_standing_leg_feeds_its_oscillators_against_solve_ivp():
     assert np.max(np.abs(expected - without)) > 1e-3  # the feedback's effect is measurable
 
 
+def test_the_swing_hip_is_fed_the_speed_against_solve_ivp():
+    """Stance feedback 2: the left leg stands (its gains), the right swings, its hip fed
+    the speed error 0.55 - 0.3 m/s times 0.8 s/m."""
+    genome = Genome(feedback_gain=1.5, stance_feedback=2, stance_hip=1.2, stance_knee=0.4,
+                    stance_ankle=2.0, speed_gain=0.8, speed_ref=0.3)
+    dut, simulator, context, x0 = _started(genome, neuromodulated=False)
+    forces = np.zeros(NUM_VELOCITIES)
+    forces[[2, 4, 6]] = (0.5, -0.3, 0.5)
+    fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.0, contact_forces=forces, speed=0.55)
+    simulator.AdvanceTo(PERIOD / 2)
+    expected = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.0, neuromodulated=False,
+                           standing=(True, False), speed=0.55)
+    np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
+    stance_only = oracle_step(genome.replace(stance_feedback=1), x0, hips=(0.2, -0.1),
+                              lean=0.0, neuromodulated=False, standing=(True, False))
+    assert np.max(np.abs(expected - stance_only)) > 1e-3  # the speed's effect is measurable
+
+
 def test_torques_and_outputs_by_hand():
     genome = Genome(p_torso=1.0, p_hip=30.0, p_knee=5.0, p_ankle=2.0)
     dut = make_dut(genome)
@@ -162,7 +188,8 @@ def test_incline_from_a_pitch_map():
                         substeps=2, initial_state=INITIAL_CPG_STATE,
                         num_plant_states=NUM_STATES, hip_position_indices=HIP_INDICES,
                         incline_body_index=1, num_velocities=NUM_VELOCITIES,
-                        leg_velocity_indices=LEG_VELOCITIES, pitch_map=pitch_map)
+                        leg_velocity_indices=LEG_VELOCITIES, forward_speed_index=SPEED_INDEX,
+                        pitch_map=pitch_map)
     assert dut.get_body_poses_input_port() is None
     simulator = Simulator(dut)
     context = simulator.get_mutable_context()
@@ -181,12 +208,14 @@ def test_bad_parameters():
         CpgController(params=controller_params(Genome()), neuromodulated=True, period=0.0,
                       substeps=2, initial_state=INITIAL_CPG_STATE, num_plant_states=20,
                       hip_position_indices=HIP_INDICES, incline_body_index=1,
-                      num_velocities=NUM_VELOCITIES, leg_velocity_indices=LEG_VELOCITIES)
+                      num_velocities=NUM_VELOCITIES, leg_velocity_indices=LEG_VELOCITIES,
+                      forward_speed_index=SPEED_INDEX)
     with pytest.raises(ValueError, match="leg_velocity_indices"):
         CpgController(params=controller_params(Genome()), neuromodulated=True, period=PERIOD,
                       substeps=2, initial_state=INITIAL_CPG_STATE, num_plant_states=20,
                       hip_position_indices=HIP_INDICES, incline_body_index=1,
-                      num_velocities=NUM_VELOCITIES, leg_velocity_indices=((2, 4, 10),) * 2)
+                      num_velocities=NUM_VELOCITIES, leg_velocity_indices=((2, 4, 10),) * 2,
+                      forward_speed_index=SPEED_INDEX)
     with pytest.raises(ValueError, match="substeps"):
         make_dut(Genome(), substeps=0)
     with pytest.raises(ValueError, match="fused controller is discrete"):
@@ -225,6 +254,10 @@ CASES = [
     ("neuromodulated", dict(kind="flat"),
      dict(stance_feedback=1, stance_hip=1.5, stance_knee=0.5, stance_ankle=1.0),
      TrialConfig(duration=2.0, push=PushConfig(force=20.0, start=0.5, end=0.9))),
+    # And the swing hip's speed feedback, up a slope with a push back.
+    ("neuromodulated", dict(kind="slope", slope_deg=2.0),
+     dict(stance_feedback=2, stance_knee=-0.2, speed_gain=0.6, speed_ref=0.35),
+     TrialConfig(duration=2.0, push=PushConfig(force=-20.0, start=0.5, end=0.9))),
     # The baseline's fixed hip feedback reading the ground through the same neuron.
     ("monolithic", dict(kind="slope", slope_deg=-5.0),
      dict(signal=-1, w_e=8.0, w_f=3.0, incline_source=1, tau_incline=0.2),
