@@ -43,11 +43,12 @@ class GenomeError(ValueError):
 # Genes that take integer values only, every one of their range's (a chromosome codes each
 # value as one level).
 INTEGER_GENES = ("signal", "incline_source", "receptor_site_34", "hip_feedback_frame",
-                 "stance_feedback")
+                 "stance_feedback", "roll_feedback")
 # Real genes with a range symmetric about 0 that code 2**bits - 1 levels (the last code reads
 # as the top level), so that 0, where they act not at all, is a level: a population seeded
 # without them takes them at exactly 0.
-CENTRED_GENES = ("stance_hip", "stance_knee", "stance_ankle", "speed_gain")
+CENTRED_GENES = ("stance_hip", "stance_knee", "stance_ankle", "speed_gain", "roll_hip",
+                 "roll_torso")
 
 
 def _gene(default, lo, hi, unit, stage, doc, *, needs=None):
@@ -148,10 +149,19 @@ class Genome:
                                needs=("stance_feedback", 1))
     stance_ankle: float = _gene(0.0, -2.0, 2.0, "1", 1, "stance -> +ankle ext, -ankle flex",
                                 needs=("stance_feedback", 1))
-    speed_gain: float = _gene(0.0, -1.0, 1.0, "s/m", 1, "swing: +(v - ref) -> hip flex",
+    speed_gain: float = _gene(0.0, -0.25, 0.25, "s/m", 1, "swing: +(v - ref) -> hip flex",
                               needs=("stance_feedback", 2))
     speed_ref: float = _gene(0.3, 0.0, 0.6, "m/s", 1, "swing hip's reference speed",
                              needs=("stance_feedback", 2))
+    # Sway feedback (ours, since 2026-12-18; systems/incline_feedback.py, for the robot in
+    # 3D): the waist's roll to the hips, antisymmetrically (leaning right swings the left
+    # leg), and to the torso. A design choice (0 off: the study's circuit, the gains unread;
+    # on the planar base the roll is 0).
+    roll_feedback: int = _gene(0, 0, 1, "1", (), "sway feedback: 0 off, 1 on")
+    roll_hip: float = _gene(0.0, -8.0, 8.0, "1/rad", 1, "roll -> +left hip flex, +right ext",
+                            needs=("roll_feedback", 1))
+    roll_torso: float = _gene(0.0, -8.0, 8.0, "1/rad", 1, "roll -> +torso ext, -torso flex",
+                              needs=("roll_feedback", 1))
     # The monolithic baseline (SPEC eqs 9-10).
     signal: int = _gene(0, -1, 1, "1", "monolithic", "incline feedback sign {-1, 0, 1}")
     w_e: float = _gene(0.0, 0.0, 20.0, "1/rad", "monolithic", "incline -> hip extensors")
@@ -187,7 +197,8 @@ GENE_NAMES = tuple(f.name for f in GENES)
 ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
                "receptor_site_34": 0, "hip_feedback_frame": 0, "stance_feedback": 0,
                "stance_hip": 0.0, "stance_knee": 0.0, "stance_ankle": 0.0,
-               "speed_gain": 0.0, "speed_ref": 0.3}
+               "speed_gain": 0.0, "speed_ref": 0.3, "roll_feedback": 0, "roll_hip": 0.0,
+               "roll_torso": 0.0}
 
 
 def stage_genes(stage, design=None) -> tuple[str, ...]:

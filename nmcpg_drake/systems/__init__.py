@@ -3,12 +3,14 @@
 * :mod:`.matsuoka`: the Matsuoka oscillator network (``MatsuokaCpg``).
 * :mod:`.hip_feedback`: hip-angle sensory feedback to the hip oscillators (``HipFeedback``).
 * :mod:`.incline_sensor`: a body's sagittal pitch relative to gravity (``InclineSensor``).
+* :mod:`.roll_sensor`: a body's lateral tilt relative to gravity (``RollSensor``; ours, for
+  the robot in 3D).
 * :mod:`.incline_neuron`: the incline sensory neuron's leaky, offset reading
   (``InclineNeuron``; the study's instantaneous reading with tau = 0, offset = 0).
 * :mod:`.diffuser`: the incline neuron's neuromodulator diffusion (``NeuromodulatorDiffuser``).
 * :mod:`.receptor_synapses`: receptor-carrying hip input synapses (``ReceptorSynapses``).
-* :mod:`.incline_feedback`: the monolithic baseline's fixed incline feedback
-  (``InclineFeedback``).
+* :mod:`.incline_feedback`: the monolithic baseline's fixed incline feedback, the torso's
+  posture reflex and the sway feedback (``InclineFeedback``).
 * :mod:`.ground_incline`: the ground's incline under a standing foot, and which feet stand
   (``GroundInclineSensor``; ours).
 * :mod:`.stance_feedback`: a standing leg's feedback to its oscillators
@@ -38,6 +40,7 @@ from .incline_sensor import InclineSensor
 from .matsuoka import MatsuokaCpg, MatsuokaParams
 from .noop_event import NoOpEvent
 from .receptor_synapses import ReceptorParams, ReceptorSynapses
+from .roll_sensor import RollSensor
 from .stance_feedback import StanceFeedback, StanceFeedbackParams
 
 # The public surface: every LeafSystem and its parameters' class, for one's own diagram.
@@ -46,6 +49,6 @@ __all__ = [
     "DiffuserParams", "FootContactSensor", "GroundInclineParams", "GroundInclineSensor",
     "HipFeedback", "HipFeedbackParams", "InclineFeedback", "InclineFeedbackParams",
     "InclineNeuron", "InclineNeuronParams", "InclineSensor", "MatsuokaCpg", "MatsuokaParams",
-    "NeuromodulatorDiffuser", "NoOpEvent", "ReceptorParams", "ReceptorSynapses", "StanceFeedback",
-    "StanceFeedbackParams", "controller_params",
+    "NeuromodulatorDiffuser", "NoOpEvent", "ReceptorParams", "ReceptorSynapses", "RollSensor",
+    "StanceFeedback", "StanceFeedbackParams", "controller_params",
 ]

@@ -24,6 +24,7 @@ from ..model.network import (CONNECTIVITY, HIP_L, HIP_R, NUM_NEURONS, ext, flex,
                              receptor_matrix,
                              weight_matrix)
 from .receptor_synapses import ReceptorParams, ReceptorSynapses
+from .roll_sensor import RollSensor
 from .stance_feedback import StanceFeedback, StanceFeedbackParams
 
 EFFORT_LIMITS = np.array([30.0, 40.0, 40.0, 40.0, 40.0, 20.0, 20.0])  # N m, as the URDF
@@ -77,8 +78,11 @@ def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
                                 receptors=receptor_matrix(genome.receptor_site_34)),
         actuator=ActuatorParams(gains=per_joint(genome, "p"), effort_limits=EFFORT_LIMITS,
                                 cocontraction=cocontraction),
-        incline_feedback=InclineFeedbackParams(signal=genome.signal, w_e=genome.w_e,
-                                               w_f=genome.w_f, posture_gain=genome.posture_gain),
+        incline_feedback=InclineFeedbackParams(
+            signal=genome.signal, w_e=genome.w_e, w_f=genome.w_f,
+            posture_gain=genome.posture_gain,
+            roll_hip_gain=genome.roll_hip if genome.roll_feedback else 0.0,
+            roll_torso_gain=genome.roll_torso if genome.roll_feedback else 0.0),
         stiffness=per_joint(genome, "k"),
         incline_neuron=InclineNeuronParams(tau=genome.tau_incline, offset=genome.incline_offset,
                                            source=genome.incline_source),
@@ -131,6 +135,7 @@ class PartContext:
     hip_position_indices: np.ndarray
     joint_position_indices: np.ndarray
     incline_body_index: int
+    roll_body_index: int  # the body whose roll the sway feedback reads (the waist)
     pitch_map: object  # the incline's planar pitch map, or None (read the body's pose)
     foot_maps: object  # the ground incline sensor's, or None
     thigh_pitch_maps: object  # the hip feedback's frame 1, or None
@@ -153,6 +158,10 @@ def _make_hip_feedback(c):
 
 def _make_incline_sensor(c):
     return InclineSensor(body_index=c.incline_body_index, pitch_map=c.pitch_map)
+
+
+def _make_roll_sensor(c):
+    return RollSensor(body_index=c.roll_body_index)
 
 
 def _make_ground_incline(c):
@@ -209,6 +218,7 @@ PARTS = (
     Part("incline_sensor", _make_incline_sensor,
          inputs=(("plant_state", "plant.state"), ("body_poses", "plant.body_poses")),
          logs=(("incline", "incline", "incline"),)),
+    Part("roll_sensor", _make_roll_sensor, inputs=(("body_poses", "plant.body_poses"),)),
     Part("incline_neuron", _make_incline_neuron, params="incline_neuron",
          inputs=(("incline", "incline_sensor.incline"),
                  ("ground_incline", "ground_incline.ground_incline")),
@@ -218,7 +228,8 @@ PARTS = (
          inputs=(("plant_state", "plant.state"),), kernel="_hip_feedback"),
     Part("incline_feedback", _make_incline_feedback, params="incline_feedback",
          inputs=(("incline", "incline_sensor.incline"),
-                 ("incline_reading", "incline_neuron.incline_reading")),
+                 ("incline_reading", "incline_neuron.incline_reading"),
+                 ("roll", "roll_sensor.roll")),
          kernel="_incline_feedback"),
     Part("stance_feedback", _make_stance_feedback, params="stance_feedback",
          inputs=(("contact_forces", "plant.contact_forces"), ("plant_state", "plant.state")),

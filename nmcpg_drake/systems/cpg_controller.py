@@ -31,6 +31,7 @@ from .hip_feedback import _hip_feedback, _sensed_angles, check_frame, check_thig
 from .incline_feedback import _incline_feedback
 from .incline_neuron import _incline_reading
 from .incline_sensor import pitch, state_pitch
+from .roll_sensor import roll as body_roll
 from .matsuoka import _rk4_advance
 from ..model.network import NUM_NEURONS, NUM_OSCILLATORS
 from .receptor_synapses import _synapse_weights, synapse_weights
@@ -48,10 +49,11 @@ STATE_SIZE = 2 * NUM_NEURONS + 4
 
 
 @numba.njit(cache=True)
-def _controller_update(state, plant_state, incline, contact_forces, pitch_map, hip_q,
+def _controller_update(state, plant_state, incline, roll, contact_forces, pitch_map, hip_q,
                        thigh_maps, frame, foot_maps, leg_v, speed_index, still_rate,
                        still_periods, neuromodulated, h, substeps, alpha, offset, source,
-                       hip_gain, signal, w_e, w_f, posture_gain, stance_threshold,
+                       hip_gain, signal, w_e, w_f, posture_gain, roll_hip, roll_torso,
+                       stance_threshold,
                        stance_gains, speed_gain, speed_ref, thresholds,
                        concentrations, knockout, default_weights, receptors,
                        weights, b, bias, tau_r, tau_a, gains, effort_limits, cocontraction):
@@ -61,7 +63,8 @@ def _controller_update(state, plant_state, incline, contact_forces, pitch_map, h
     (``hip_feedback._sensed_angles``: the hip joints at ``hip_q``, or with ``frame`` 1 the
     thighs' pitches), then the incline neuron's reading (of the incline, or with source 1
     of the ground incline held in the state), feedback (the hips' from their angles, the
-    fixed incline feedback from the reading, the legs' stance feedback from the generalized
+    fixed incline feedback from the reading and the sway from the waist's ``roll`` (0 on
+    the planar base), the legs' stance feedback from the generalized
     ``contact_forces`` at ``leg_v`` and the forward speed at ``plant_state[speed_index]``),
     diffusion, synapses, the CPG's RK4 steps, then the torques of the new CPG state, and
     the ground incline sensor's next state (kept as is without foot maps: a (2, 0) array).
@@ -73,7 +76,8 @@ def _controller_update(state, plant_state, incline, contact_forces, pitch_map, h
     hip_joint_angles = _sensed_angles(plant_state, hip_q, thigh_maps, frame)
     reading, r = _incline_reading(r, g[0] if source == 1 else incline, alpha, offset)
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
-            + _incline_feedback(incline, reading, signal, w_e, w_f, posture_gain)
+            + _incline_feedback(incline, reading, roll, signal, w_e, w_f, posture_gain,
+                                roll_hip, roll_torso)
             + _stance_feedback(contact_forces, leg_v, plant_state[speed_index],
                                stance_threshold, stance_gains, speed_gain, speed_ref))
     if neuromodulated:
@@ -138,7 +142,9 @@ class CpgController(ParamsMixin, LeafSystem):
         read only where the parameters' stance or speed gains are not all zero, so it may
         stay unconnected in a controller without stance feedback.
       body_poses (abstract, list of RigidTransform): the plant's ``body_poses``; the incline
-        is the pitch of body ``incline_body_index``. Declared only without a ``pitch_map``;
+        is the pitch of body ``incline_body_index``, the sway the roll of body
+        ``roll_body_index`` (``RollSensor``; 0 with a pitch map, the planar base, where it is
+        0). Declared only without a ``pitch_map``;
         with one (``incline_sensor.planar_pitch_map``) the incline is read from
         plant_state, as ``InclineSensor`` does with the same map.
 
@@ -175,7 +181,8 @@ class CpgController(ParamsMixin, LeafSystem):
 
     def __init__(self, *, params: ControllerParams, neuromodulated: bool, period: float,
                  substeps: int, initial_state, num_plant_states: int,
-                 hip_position_indices, incline_body_index: int, num_velocities: int,
+                 hip_position_indices, incline_body_index: int, roll_body_index: int,
+                 num_velocities: int,
                  leg_velocity_indices, forward_speed_index: int, pitch_map=None,
                  foot_maps=None, thigh_pitch_maps=None):
         super().__init__()
@@ -196,6 +203,7 @@ class CpgController(ParamsMixin, LeafSystem):
                                    else np.ascontiguousarray(self._thigh_maps, dtype=float))
         self._cached_args = (None, False, ())
         self._incline_body = int(incline_body_index)
+        self._roll_body = int(roll_body_index)
         self._declare_params(params)
         self._state_input = self.DeclareVectorInputPort("plant_state", num_plant_states)
         self._legs = check_leg_indices(leg_velocity_indices, num_velocities)
@@ -340,17 +348,21 @@ class CpgController(ParamsMixin, LeafSystem):
 
     def _discrete_update(self, context, discrete_state):
         # One read of the plant state (the incline and the hip angles come from it in the
-        # kernel; with a floating base the incline from the body's pose, here), one of the
+        # kernel; with a floating base the incline and the roll from the bodies' poses,
+        # here), one of the
         # contact forces where the stance feedback acts, one of the state, one write of
         # each state group.
         reads_forces, args = self._update_args(self.get_params(context))
         plant_state = self._state_input.Eval(context)
-        incline = (0.0 if self._poses_input is None
-                   else pitch(self._poses_input.Eval(context)[self._incline_body]))
+        incline = roll = 0.0
+        if self._poses_input is not None:
+            poses = self._poses_input.Eval(context)
+            incline = pitch(poses[self._incline_body])
+            roll = body_roll(poses[self._roll_body])
         forces = self._forces_input.Eval(context) if reads_forces else self._no_contact
         state, torques = _controller_update(
             context.get_discrete_state(self._state_index).value(), plant_state, incline,
-            forces, *args)
+            roll, forces, *args)
         discrete_state.set_value(self._state_index, state)
         discrete_state.set_value(self._torques_index, torques)
 

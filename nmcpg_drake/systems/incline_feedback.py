@@ -1,10 +1,12 @@
 """Fixed incline feedback: the monolithic baseline's to the hips (SPEC eqs 9-10), from the
-incline sensory neuron's reading, and a posture reflex to the torso oscillator from the
-torso's pitch (ours, in both controllers)."""
+incline sensory neuron's reading, a posture reflex to the torso oscillator from the
+torso's pitch (ours, in both controllers), and the body's lateral sway fed to the hip and
+torso oscillators (ours, since 2026-12-18, for the robot in 3D)."""
 
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numba
 import numpy as np
@@ -20,6 +22,8 @@ class InclineFeedbackParams:
     w_e: float  # 1/rad, extensor weight, >= 0; evolved in [0, 20]
     w_f: float  # 1/rad, flexor weight, >= 0; evolved in [0, 20]
     posture_gain: float = 0.0  # 1/rad, torso posture reflex k_p, >= 0; evolved in [0, 5]
+    roll_hip_gain: float = 0.0  # 1/rad, the waist's roll to the hips k_rh, signed; in [-8, 8]
+    roll_torso_gain: float = 0.0  # 1/rad, the waist's roll to the torso k_rt, signed; [-8, 8]
 
     def __post_init__(self):
         if self.signal not in (-1, 0, 1):
@@ -28,12 +32,17 @@ class InclineFeedbackParams:
             raise ValueError("incline feedback weights w_e, w_f must be >= 0")
         if not self.posture_gain >= 0:
             raise ValueError(f"posture gain must be >= 0, got {self.posture_gain}")
+        if not (math.isfinite(self.roll_hip_gain) and math.isfinite(self.roll_torso_gain)):
+            raise ValueError(f"roll gains must be finite, got {self.roll_hip_gain} and "
+                             f"{self.roll_torso_gain}")
 
     @property
     def kernel_args(self) -> tuple:
-        """(signal, w_e, w_f, posture_gain) as the compiled kernel takes them."""
+        """(signal, w_e, w_f, posture_gain, roll_hip_gain, roll_torso_gain) as the compiled
+        kernel takes them."""
         return (float(self.signal), float(self.w_e), float(self.w_f),
-                float(self.posture_gain))
+                float(self.posture_gain), float(self.roll_hip_gain),
+                float(self.roll_torso_gain))
 
 
 class InclineFeedback(ParamsMixin, LeafSystem):
@@ -51,18 +60,28 @@ class InclineFeedback(ParamsMixin, LeafSystem):
     drives the torso back (torso extension leans it back). Its output is added to the hip
     feedback.
 
+    Sway (ours, for the robot in 3D, where the study's torso joint turns about the forward
+    axis): the waist's roll phi (``roll_sensor``; 0 on the planar base) fed to the hips
+    antisymmetrically, +k_rh phi to the left hip's flexor and the right hip's extensor and
+    -k_rh phi to the left hip's extensor and the right hip's flexor (leaning right, onto
+    the right foot, swings the left leg forward), and +k_rt phi to the torso extensor, -k_rt
+    phi to its flexor: how a 3D CPG walker locks its stepping to its lateral rocking
+    (Miyakoshi, Taga et al. 1998).
+
     .. pydrake_system::
 
         name: InclineFeedback
         input_ports:
         - incline
         - incline_reading
+        - roll
         output_ports:
         - feedback
 
     Input ports:
       incline (1): [0] the incline sensor's reading, the torso's pitch (rad).
       incline_reading (1): [0] the incline sensory neuron's reading y (rad).
+      roll (1): [0] the waist's roll phi (rad, positive leaning right; ``RollSensor``).
 
     Output ports:
       feedback (14): feed per neuron (1); zero except the hip and torso neurons.
@@ -73,6 +92,7 @@ class InclineFeedback(ParamsMixin, LeafSystem):
         self._declare_params(params)
         self._incline_input = self.DeclareVectorInputPort("incline", 1)
         self._reading_input = self.DeclareVectorInputPort("incline_reading", 1)
+        self._roll_input = self.DeclareVectorInputPort("roll", 1)
         self._feedback_output = self.DeclareVectorOutputPort(
             "feedback", NUM_NEURONS, self._calc_feedback)
 
@@ -82,12 +102,16 @@ class InclineFeedback(ParamsMixin, LeafSystem):
     def get_incline_reading_input_port(self):
         return self._reading_input
 
+    def get_roll_input_port(self):
+        return self._roll_input
+
     def get_feedback_output_port(self):
         return self._feedback_output
 
     def _calc_feedback(self, context, output):
         output.SetFromVector(incline_feedback(self._incline_input.Eval(context)[0],
                                               self._reading_input.Eval(context)[0],
+                                              self._roll_input.Eval(context)[0],
                                               self.get_params(context)))
 
 
@@ -98,21 +122,28 @@ _HIP_FLEX = np.array([flex(j) for j in HIPS])
 _TORSO_EXT, _TORSO_FLEX = ext(TORSO), flex(TORSO)
 
 
+_HIP_SIDE = np.array([1.0, -1.0])  # the sway's sign at each hip (HIPS: left, right)
+
+
 @numba.njit(cache=True)
-def _incline_feedback(incline, reading, signal, w_e, w_f, posture_gain):
-    """Eqs 9-10 from the incline neuron's reading and the posture reflex from the incline
-    (compiled, both rad): feed (14)."""
+def _incline_feedback(incline, reading, roll, signal, w_e, w_f, posture_gain, roll_hip,
+                      roll_torso):
+    """Eqs 9-10 from the incline neuron's reading, the posture reflex from the incline and
+    the sway from the roll (compiled, all rad): feed (14)."""
     feed = np.zeros(NUM_NEURONS)
     for k in range(_HIP_EXT.shape[0]):
-        feed[_HIP_EXT[k]] = signal * w_e * reading
-        feed[_HIP_FLEX[k]] = -signal * w_f * reading
-    feed[_TORSO_EXT] = posture_gain * incline
-    feed[_TORSO_FLEX] = -posture_gain * incline
+        sway = _HIP_SIDE[k] * roll_hip * roll
+        feed[_HIP_EXT[k]] = signal * w_e * reading - sway
+        feed[_HIP_FLEX[k]] = -signal * w_f * reading + sway
+    feed[_TORSO_EXT] = posture_gain * incline + roll_torso * roll
+    feed[_TORSO_FLEX] = -posture_gain * incline - roll_torso * roll
     return feed
 
 
-def incline_feedback(incline: float, reading: float, params: InclineFeedbackParams
-                     ) -> np.ndarray:
-    """feed (14) to the hip neurons from the incline neuron's ``reading`` and to the torso
-    neurons from the ``incline`` (the torso's pitch), both rad."""
-    return _incline_feedback(float(incline), float(reading), *params.kernel_args)
+def incline_feedback(incline: float, reading: float, roll: float,
+                     params: InclineFeedbackParams) -> np.ndarray:
+    """feed (14) to the hip neurons from the incline neuron's ``reading`` and the waist's
+    ``roll``, and to the torso neurons from the ``incline`` (the torso's pitch) and the
+    roll, all rad."""
+    return _incline_feedback(float(incline), float(reading), float(roll),
+                             *params.kernel_args)

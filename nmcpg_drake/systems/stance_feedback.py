@@ -50,7 +50,7 @@ NUM_LEG_JOINTS = 3  # hip, knee, ankle
 class StanceFeedbackParams:
     gains: tuple = (0.0, 0.0, 0.0)  # 1, (hip, knee, ankle) gains k_j, signed; evolved in [-2, 2]
     threshold: float = 1.0  # N m, a leg stands above this sum of |contact torques|, > 0
-    speed_gain: float = 0.0  # s/m, the swing hip's speed gain k_v, signed; evolved in [-1, 1]
+    speed_gain: float = 0.0  # s/m, the swing hip's speed gain k_v, signed; evolved in [-0.25, 0.25]
     speed_ref: float = 0.3  # m/s, the speed v_ref it holds, finite; evolved in [0, 0.6]
 
     def __post_init__(self):

@@ -12,7 +12,9 @@ from scipy.integrate import solve_ivp
 from nmcpg_drake.builder import INITIAL_CPG_STATE, ControllerConfig, CpgBipedDiagram
 from nmcpg_drake.systems.controller import controller_params
 from nmcpg_drake.systems.cpg_controller import CpgController
+from nmcpg_drake.model.biped import PlantConfig
 from nmcpg_drake.model.genome import Genome
+from nmcpg_drake.model.numerics import Numerics
 from nmcpg_drake.model.network import HIP_L, HIP_R, LEGS, NUM_NEURONS, TORSO, ext, flex
 from nmcpg_drake.model.terrain import TerrainConfig
 from nmcpg_drake.trial import PushConfig, TrialConfig, TrialRunner
@@ -33,23 +35,25 @@ def make_dut(genome, *, neuromodulated=True, substeps=2):
     return CpgController(params=controller_params(genome), neuromodulated=neuromodulated,
                          period=PERIOD, substeps=substeps, initial_state=INITIAL_CPG_STATE,
                          num_plant_states=NUM_STATES, hip_position_indices=HIP_INDICES,
-                         incline_body_index=1, num_velocities=NUM_VELOCITIES,
+                         incline_body_index=1, roll_body_index=2,
+                         num_velocities=NUM_VELOCITIES,
                          leg_velocity_indices=LEG_VELOCITIES, forward_speed_index=SPEED_INDEX)
 
 
-def fix_inputs(dut, context, *, hips, lean, contact_forces=None, speed=0.0):
+def fix_inputs(dut, context, *, hips, lean, contact_forces=None, speed=0.0, roll=0.0):
     state = np.zeros(NUM_STATES)
     state[list(HIP_INDICES)] = hips
     state[SPEED_INDEX] = speed
     dut.get_plant_state_input_port().FixValue(context, state)
     if contact_forces is not None:
         dut.get_contact_forces_input_port().FixValue(context, contact_forces)
-    poses = [RigidTransform(), RigidTransform(RotationMatrix.MakeYRotation(lean), [0, 0, 1])]
+    poses = [RigidTransform(), RigidTransform(RotationMatrix.MakeYRotation(lean), [0, 0, 1]),
+             RigidTransform(RotationMatrix.MakeXRotation(roll), [0, 0, 1])]  # body 2 rolls
     dut.get_body_poses_input_port().FixValue(context, poses)
 
 
 def oracle_step(genome, x0, *, hips, lean, neuromodulated=True, standing=(False, False),
-                speed=0.0):
+                speed=0.0, roll=0.0):
     """x after one control period, by solve_ivp on eqs 1-3 with hand-built inputs (the
     legs ``standing`` fed the stance feedback's gains, the others, with stance feedback 2,
     the speed error ``speed`` - speed_ref at their hips)."""
@@ -68,6 +72,13 @@ def oracle_step(genome, x0, *, hips, lean, neuromodulated=True, standing=(False,
         feed[flex(leg[0])] += swing
     feed[ext(TORSO)] = genome.posture_gain * lean
     feed[flex(TORSO)] = -genome.posture_gain * lean
+    if genome.roll_feedback:  # leaning right (roll > 0) swings the left leg
+        feed[flex(HIP_L)] += genome.roll_hip * roll
+        feed[ext(HIP_L)] -= genome.roll_hip * roll
+        feed[flex(HIP_R)] -= genome.roll_hip * roll
+        feed[ext(HIP_R)] += genome.roll_hip * roll
+        feed[ext(TORSO)] += genome.roll_torso * roll
+        feed[flex(TORSO)] -= genome.roll_torso * roll
     w_ext = controller_params(genome).synapses.default_weights.copy()
     if neuromodulated:  # lean 0.1 > theta_nm1 = 0.05, < theta_nm2 = 0.2: only NM1 diffuses
         for hip in (HIP_L, HIP_R):
@@ -134,20 +145,35 @@ def test_a_standing_leg_feeds_its_oscillators_against_solve_ivp():
 
 def test_the_swing_hip_is_fed_the_speed_against_solve_ivp():
     """Stance feedback 2: the left leg stands (its gains), the right swings, its hip fed
-    the speed error 0.55 - 0.3 m/s times 0.8 s/m."""
+    the speed error 0.9 - 0.3 m/s times 0.25 s/m."""
     genome = Genome(feedback_gain=1.5, stance_feedback=2, stance_hip=1.2, stance_knee=0.4,
-                    stance_ankle=2.0, speed_gain=0.8, speed_ref=0.3)
+                    stance_ankle=2.0, speed_gain=0.25, speed_ref=0.3)
     dut, simulator, context, x0 = _started(genome, neuromodulated=False)
     forces = np.zeros(NUM_VELOCITIES)
     forces[[2, 4, 6]] = (0.5, -0.3, 0.5)
-    fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.0, contact_forces=forces, speed=0.55)
+    fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.0, contact_forces=forces, speed=0.9)
     simulator.AdvanceTo(PERIOD / 2)
     expected = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.0, neuromodulated=False,
-                           standing=(True, False), speed=0.55)
+                           standing=(True, False), speed=0.9)
     np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
     stance_only = oracle_step(genome.replace(stance_feedback=1), x0, hips=(0.2, -0.1),
                               lean=0.0, neuromodulated=False, standing=(True, False))
     assert np.max(np.abs(expected - stance_only)) > 1e-3  # the speed's effect is measurable
+
+
+def test_the_waists_roll_feeds_the_hips_and_torso_against_solve_ivp():
+    """The sway feedback on: body 2 (the waist here) rolls 0.12 rad to the right."""
+    genome = Genome(feedback_gain=1.5, posture_gain=2.0, roll_feedback=1, roll_hip=3.0,
+                    roll_torso=-2.5)
+    dut, simulator, context, x0 = _started(genome, neuromodulated=False)
+    fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.05, roll=0.12)
+    simulator.AdvanceTo(PERIOD / 2)
+    expected = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.05, neuromodulated=False,
+                           roll=0.12)
+    np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
+    without = oracle_step(genome.replace(roll_feedback=0), x0, hips=(0.2, -0.1), lean=0.05,
+                          neuromodulated=False, roll=0.12)
+    assert np.max(np.abs(expected - without)) > 1e-3  # the sway's effect is measurable
 
 
 def test_torques_and_outputs_by_hand():
@@ -187,7 +213,8 @@ def test_incline_from_a_pitch_map():
     dut = CpgController(params=controller_params(genome), neuromodulated=True, period=PERIOD,
                         substeps=2, initial_state=INITIAL_CPG_STATE,
                         num_plant_states=NUM_STATES, hip_position_indices=HIP_INDICES,
-                        incline_body_index=1, num_velocities=NUM_VELOCITIES,
+                        incline_body_index=1, roll_body_index=2,
+                        num_velocities=NUM_VELOCITIES,
                         leg_velocity_indices=LEG_VELOCITIES, forward_speed_index=SPEED_INDEX,
                         pitch_map=pitch_map)
     assert dut.get_body_poses_input_port() is None
@@ -207,13 +234,13 @@ def test_bad_parameters():
     with pytest.raises(ValueError, match="period must be > 0"):
         CpgController(params=controller_params(Genome()), neuromodulated=True, period=0.0,
                       substeps=2, initial_state=INITIAL_CPG_STATE, num_plant_states=20,
-                      hip_position_indices=HIP_INDICES, incline_body_index=1,
+                      hip_position_indices=HIP_INDICES, incline_body_index=1, roll_body_index=2,
                       num_velocities=NUM_VELOCITIES, leg_velocity_indices=LEG_VELOCITIES,
                       forward_speed_index=SPEED_INDEX)
     with pytest.raises(ValueError, match="leg_velocity_indices"):
         CpgController(params=controller_params(Genome()), neuromodulated=True, period=PERIOD,
                       substeps=2, initial_state=INITIAL_CPG_STATE, num_plant_states=20,
-                      hip_position_indices=HIP_INDICES, incline_body_index=1,
+                      hip_position_indices=HIP_INDICES, incline_body_index=1, roll_body_index=2,
                       num_velocities=NUM_VELOCITIES, leg_velocity_indices=((2, 4, 10),) * 2,
                       forward_speed_index=SPEED_INDEX)
     with pytest.raises(ValueError, match="substeps"):
@@ -256,13 +283,33 @@ CASES = [
      TrialConfig(duration=2.0, push=PushConfig(force=20.0, start=0.5, end=0.9))),
     # And the swing hip's speed feedback, up a slope with a push back.
     ("neuromodulated", dict(kind="slope", slope_deg=2.0),
-     dict(stance_feedback=2, stance_knee=-0.2, speed_gain=0.6, speed_ref=0.35),
+     dict(stance_feedback=2, stance_knee=-0.2, speed_gain=0.25, speed_ref=0.35),
      TrialConfig(duration=2.0, push=PushConfig(force=-20.0, start=0.5, end=0.9))),
     # The baseline's fixed hip feedback reading the ground through the same neuron.
     ("monolithic", dict(kind="slope", slope_deg=-5.0),
      dict(signal=-1, w_e=8.0, w_f=3.0, incline_source=1, tau_incline=0.2),
      TrialConfig(duration=2.0)),
 ]
+
+
+def test_fused_equals_parts_bit_for_bit_in_3d_with_the_sway_feedback(example_genome):
+    """The floating base, the study's torso axis, corner soles: the incline and the roll
+    read from the bodies' poses in both, the roll acting on the hips and torso."""
+    numerics = Numerics(plant=PlantConfig(base="floating", torso_axis="forward",
+                                          sole_contacts="corners"))
+    genome = example_genome.replace(roll_feedback=1, roll_hip=4.0, roll_torso=-3.0)
+    trial = TrialConfig(duration=1.5, push=PushConfig(force=15.0, start=0.3, end=0.6))
+    results = [TrialRunner(CpgBipedDiagram(
+        numerics=numerics, controller_config=ControllerConfig(log_period=0.01, fused=fused)))
+        .run(genome, trial) for fused in (False, True)]
+    parts, fused = results
+    assert fused.distance_m == parts.distance_m and fused.fell == parts.fell
+    for name in parts.logs:
+        np.testing.assert_array_equal(fused.logs[name], parts.logs[name], err_msg=name)
+    built = CpgBipedDiagram(numerics=numerics,
+                            controller_config=ControllerConfig(log_period=0.01, fused=True))
+    off = TrialRunner(built).run(genome.replace(roll_feedback=0), trial)
+    assert not np.array_equal(off.logs["cpg_state"], fused.logs["cpg_state"])
 
 
 @pytest.mark.parametrize("controller, terrain, genes, trial", CASES)

@@ -1,0 +1,49 @@
+"""RollSensor against rotations set by hand, and in the plant."""
+
+import numpy as np
+import pytest
+from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
+
+from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
+from nmcpg_drake.model.biped import PlantConfig
+from nmcpg_drake.model.numerics import Numerics
+from nmcpg_drake.systems.roll_sensor import RollSensor
+
+
+def _roll(pose, body_index=1):
+    dut = RollSensor(body_index=body_index)
+    context = dut.CreateDefaultContext()
+    dut.get_body_poses_input_port().FixValue(context, [RigidTransform(), pose])
+    return dut.get_roll_output_port().Eval(context)[0]
+
+
+@pytest.mark.parametrize("angle", [-0.6, -0.05, 0.0, 0.1, 0.9])
+def test_hand_set_rolls(angle):
+    # A rotation about +x (forward) lifts the left (+y) side: the body leans right, > 0.
+    assert _roll(RigidTransform(RotationMatrix.MakeXRotation(angle), [1, 2, 3])) == (
+        pytest.approx(angle, abs=1e-12))
+
+
+@pytest.mark.parametrize("angle", [-0.3, 0.0, 0.25])
+def test_pitch_and_heading_do_not_change_the_roll(angle):
+    # Rolled, then pitched 0.4 rad, then turned 1.1 rad: the roll is the body's own.
+    assert _roll(RigidTransform(RollPitchYaw(angle, 0.4, 1.1), [0, 0, 0])) == (
+        pytest.approx(angle, abs=1e-12))
+
+
+def test_leaning_right_in_the_plant():
+    """The 3D robot's waist rolled by hand: the sensor wired in the diagram of parts reads
+    it, and its up axis tilts towards -y (its right)."""
+    built = CpgBipedDiagram(numerics=Numerics(plant=PlantConfig(base="floating")),
+                            controller_config=ControllerConfig(log_period=0.0))
+    plant = built.biped.plant
+    context = built.diagram.CreateDefaultContext()
+    plant_context = plant.GetMyMutableContextFromRoot(context)
+    q = plant.GetPositions(plant_context)
+    q[:4] = RollPitchYaw(0.2, 0.0, 0.0).ToQuaternion().wxyz()
+    plant.SetPositions(plant_context, q)
+    up = plant.EvalBodyPoseInWorld(plant_context, built.biped.waist).rotation().matrix()[:, 2]
+    assert up[1] < 0
+    sensor = built.systems["roll_sensor"]
+    assert sensor.get_roll_output_port().Eval(
+        sensor.GetMyContextFromRoot(context))[0] == pytest.approx(0.2, abs=1e-12)
