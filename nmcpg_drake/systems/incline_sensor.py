@@ -14,9 +14,13 @@ from pydrake.systems.framework import LeafSystem
 class InclineSensor(LeafSystem):
     """Pitch (rad) of one body's up axis from the vertical, positive leaning forward.
 
-    pitch = atan2(z_B . x_W, z_B . z_W): the angle, in the world's x-z plane, from the world's
-    up axis to the body's up axis z_B; +x is forward, so a body leaning forward reads > 0.
-    It is independent of the ground under the robot: on a slope an upright body reads 0.
+    pitch = atan2(z_B . x_H, z_B . z_W): the angle, in the body's sagittal plane (the
+    vertical plane across its lateral axis y_B), from the world's up axis to the body's up
+    axis z_B, x_H being that plane's forward direction (y_B x z_W, normalized). A body
+    leaning forward reads > 0, whatever its heading (a robot in 3D that has turned still
+    reads its own lean; on the planar base x_H is the world's x and this is
+    atan2(z_B . x_W, z_B . z_W)). It is independent of the ground under the robot: on a
+    slope an upright body reads 0.
 
     Two ways to read it, the same angle: from the body's pose (any base), or, given a
     ``pitch_map`` (:func:`planar_pitch_map`: a robot whose every joint turns about the
@@ -73,9 +77,14 @@ class InclineSensor(LeafSystem):
 
 
 def pitch(X_WB: RigidTransform) -> float:
-    """A body's pitch (rad) from its pose in the world, positive leaning forward."""
-    rotation = X_WB.rotation().matrix()
-    return math.atan2(rotation[0, 2], rotation[2, 2])
+    """A body's pitch (rad) from its pose in the world, positive leaning forward, in its own
+    sagittal plane (0 if its lateral axis is vertical: the plane is then undefined)."""
+    r = X_WB.rotation().matrix()
+    lateral_x, lateral_y = r[0, 1], r[1, 1]  # y_B's horizontal part; x_H = (y, -x) / norm
+    norm = math.hypot(lateral_x, lateral_y)
+    if norm < 1e-12:
+        return 0.0
+    return math.atan2((r[0, 2] * lateral_y - r[1, 2] * lateral_x) / norm, r[2, 2])
 
 
 @numba.njit(cache=True)

@@ -20,6 +20,18 @@ def test_hand_set_rotations(pitch):
     np.testing.assert_allclose(dut.get_incline_output_port().Eval(context), [pitch], atol=1e-12)
 
 
+@pytest.mark.parametrize("heading", [0.5, 1.5708, -2.5, 3.1])
+@pytest.mark.parametrize("lean", [-0.4, 0.0, 0.3])
+def test_a_turned_body_reads_its_own_lean(heading, lean):
+    """In 3D: leaning forward by ``lean`` after turning by ``heading`` reads ``lean`` (the
+    world's x-z plane would read less, nothing at 90 deg)."""
+    dut = InclineSensor(body_index=0)
+    context = dut.CreateDefaultContext()
+    dut.get_body_poses_input_port().FixValue(
+        context, [RigidTransform(RollPitchYaw(0.0, lean, heading), [0, 0, 0])])
+    np.testing.assert_allclose(dut.get_incline_output_port().Eval(context), [lean], atol=1e-12)
+
+
 def test_roll_and_yaw_do_not_read_as_pitch():
     dut = InclineSensor(body_index=0)
     context = dut.CreateDefaultContext()
