@@ -5,8 +5,8 @@
 # That search, and the same with the stance feedback (configs/stage1_3d_stance.yaml), held
 # their best (0.107) from generation 27 and for 15 more: the champion's feet never leave
 # the ground (a corner of each stays down), its centre of mass sways +-1.6 cm. Run with the
-# incline read in the body's own sagittal plane (since 2026-12-18), under which that champion
-# falls at 3.1-6.3 s (it had read cos(heading) of its lean as it turned):
+# incline read the same at any heading (since 2026-12-18), under which that champion falls
+# at 3.1-5.1 s (it had read cos(heading) of its lean as it turned):
 #   nmcpg evolve --config configs/stage1_3d_sway.yaml --from runs/stage1_3d --out runs/stage1_3d_sway --workers 1
 stage: "1"
 population: 30

@@ -14,13 +14,14 @@ from pydrake.systems.framework import LeafSystem
 class InclineSensor(LeafSystem):
     """Pitch (rad) of one body's up axis from the vertical, positive leaning forward.
 
-    pitch = atan2(z_B . x_H, z_B . z_W): the angle, in the body's sagittal plane (the
-    vertical plane across its lateral axis y_B), from the world's up axis to the body's up
-    axis z_B, x_H being that plane's forward direction (y_B x z_W, normalized). A body
-    leaning forward reads > 0, whatever its heading (a robot in 3D that has turned still
-    reads its own lean; on the planar base x_H is the world's x and this is
-    atan2(z_B . x_W, z_B . z_W)). It is independent of the ground under the robot: on a
-    slope an upright body reads 0.
+    pitch = atan2(-x_B . z_W, +-|(y_B . z_W, z_B . z_W)|), the sign that of z_B . z_W: the
+    pitch of the body's roll-pitch-yaw angles (the tilt of its forward axis x_B below the
+    horizontal), taken over (-pi, pi] with the roll within +-90 deg. It reads the world's
+    up axis in the body's frame only, so it is the same whatever the body's heading (a robot
+    in 3D that has turned still reads its own lean) and its roll (the study's torso, rolling
+    on the forward axis, still reads the waist's pitch); on the planar base it is
+    atan2(z_B . x_W, z_B . z_W), the angle in the world's x-z plane. It is independent of
+    the ground under the robot: on a slope an upright body reads 0.
 
     Two ways to read it, the same angle: from the body's pose (any base), or, given a
     ``pitch_map`` (:func:`planar_pitch_map`: a robot whose every joint turns about the
@@ -77,14 +78,10 @@ class InclineSensor(LeafSystem):
 
 
 def pitch(X_WB: RigidTransform) -> float:
-    """A body's pitch (rad) from its pose in the world, positive leaning forward, in its own
-    sagittal plane (0 if its lateral axis is vertical: the plane is then undefined)."""
-    r = X_WB.rotation().matrix()
-    lateral_x, lateral_y = r[0, 1], r[1, 1]  # y_B's horizontal part; x_H = (y, -x) / norm
-    norm = math.hypot(lateral_x, lateral_y)
-    if norm < 1e-12:
-        return 0.0
-    return math.atan2((r[0, 2] * lateral_y - r[1, 2] * lateral_x) / norm, r[2, 2])
+    """A body's pitch (rad) from its pose in the world, positive leaning forward, whatever
+    its heading and roll."""
+    up = X_WB.rotation().matrix()[2]  # the world's up axis in the body's frame
+    return math.atan2(-up[0], math.copysign(math.hypot(up[1], up[2]), up[2]))
 
 
 @numba.njit(cache=True)

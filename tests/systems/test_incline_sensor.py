@@ -32,6 +32,18 @@ def test_a_turned_body_reads_its_own_lean(heading, lean):
     np.testing.assert_allclose(dut.get_incline_output_port().Eval(context), [lean], atol=1e-12)
 
 
+@pytest.mark.parametrize("roll", [-0.5, 0.2])
+@pytest.mark.parametrize("lean", [-0.4, 0.3, 2.0])
+def test_a_rolled_body_reads_its_own_lean(roll, lean):
+    """The study's torso rolls on the forward axis: its pitch is still its forward axis's
+    (beyond 90 deg too, the roll taken within +-90 deg)."""
+    dut = InclineSensor(body_index=0)
+    context = dut.CreateDefaultContext()
+    rotation = RotationMatrix.MakeYRotation(lean) @ RotationMatrix.MakeXRotation(roll)
+    dut.get_body_poses_input_port().FixValue(context, [RigidTransform(rotation, [0, 0, 0])])
+    np.testing.assert_allclose(dut.get_incline_output_port().Eval(context), [lean], atol=1e-12)
+
+
 def test_roll_and_yaw_do_not_read_as_pitch():
     dut = InclineSensor(body_index=0)
     context = dut.CreateDefaultContext()
