@@ -305,20 +305,18 @@ class CpgControllerHandles:
                 for part in self.parts for name, port, _ in part.logs}
 
     def _add_fused(self, builder, params) -> dict:
-        """The controller as one CpgController; returns the ports to log by name."""
-        cc, biped, numerics = self.controller_config, self.biped, self.numerics
-        plant = biped.plant
+        """The controller as one CpgController, made from the same PartContext as the parts;
+        returns the ports to log by name."""
+        plant = self.biped.plant
+        c = self._part_context(params)
         controller = builder.AddNamedSystem("controller", CpgController(
             params=params, neuromodulated=self.controller == "neuromodulated",
-            period=numerics.control_period, substeps=numerics.cpg_substeps,
-            initial_state=INITIAL_CPG_STATE, num_plant_states=plant.num_multibody_states(),
-            hip_position_indices=biped.joint_position_indices[[HIP_L, HIP_R]],
-            incline_body_index=int(plant.GetBodyByName(cc.incline_body).index()),
-            roll_body_index=int(biped.waist.index()),
-            num_velocities=plant.num_velocities(self._instance),
-            leg_velocity_indices=self._leg_velocity_indices(),
-            forward_speed_index=biped.forward_speed_index, pitch_map=self._pitch_map(), foot_maps=self._foot_maps,
-            thigh_pitch_maps=self._thigh_maps))
+            period=c.control_period, substeps=c.cpg_substeps, initial_state=c.initial_state,
+            num_plant_states=c.num_plant_states, hip_position_indices=c.hip_position_indices,
+            incline_body_index=c.incline_body_index, roll_body_index=c.roll_body_index,
+            num_velocities=c.num_velocities, leg_velocity_indices=c.leg_velocity_indices,
+            forward_speed_index=c.forward_speed_index, pitch_map=c.pitch_map,
+            foot_maps=c.foot_maps, thigh_pitch_maps=c.thigh_pitch_maps))
         builder.Connect(plant.get_state_output_port(), controller.get_plant_state_input_port())
         builder.Connect(self._contact_forces_port(), controller.get_contact_forces_input_port())
         if controller.get_body_poses_input_port() is not None:

@@ -53,10 +53,9 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, pitch_
                        thigh_maps, frame, foot_maps, leg_v, speed_index, still_rate,
                        still_periods, neuromodulated, h, substeps, alpha, offset, source,
                        hip_gain, signal, w_e, w_f, posture_gain, roll_hip, roll_torso,
-                       stance_threshold,
-                       stance_gains, speed_gain, speed_ref, thresholds,
-                       concentrations, knockout, default_weights, receptors,
-                       weights, b, bias, tau_r, tau_a, gains, effort_limits, cocontraction):
+                       stance_threshold, stance_gains, speed_gain, speed_ref, thresholds,
+                       concentrations, knockout, default_weights, receptors, weights, b,
+                       bias, tau_r, tau_a, gains, effort_limits, cocontraction):
     """One control update (compiled), made of the parts' own kernels in the description's
     order (``controller.PARTS``): the incline (from the plant state through ``pitch_map``,
     or, with an empty map, ``incline`` as read from the body's pose), the sensed hip angles
@@ -64,8 +63,8 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, pitch_
     thighs' pitches), then the incline neuron's reading (of the incline, or with source 1
     of the ground incline held in the state), feedback (the hips' from their angles, the
     fixed incline feedback from the reading and the sway from the waist's ``roll`` (0 on
-    the planar base), the legs' stance feedback from the generalized
-    ``contact_forces`` at ``leg_v`` and the forward speed at ``plant_state[speed_index]``),
+    the planar base), the legs' stance feedback from the generalized ``contact_forces`` at
+    ``leg_v`` and the forward speed at ``plant_state[speed_index]``),
     diffusion, synapses, the CPG's RK4 steps, then the torques of the new CPG state, and
     the ground incline sensor's next state (kept as is without foot maps: a (2, 0) array).
     ``state`` is [x; r; g] (``STATE_SIZE``); returns (the next state, torques)."""
@@ -143,8 +142,9 @@ class CpgController(ParamsMixin, LeafSystem):
         stay unconnected in a controller without stance feedback.
       body_poses (abstract, list of RigidTransform): the plant's ``body_poses``; the incline
         is the pitch of body ``incline_body_index``, the sway the roll of body
-        ``roll_body_index`` (``RollSensor``; 0 with a pitch map, the planar base, where it is
-        0). Declared only without a ``pitch_map``;
+        ``roll_body_index`` (``RollSensor``; read only where the sway gains are not both
+        zero, and taken as 0 with a pitch map: the planar base, where it is 0). Declared
+        only without a ``pitch_map``;
         with one (``incline_sensor.planar_pitch_map``) the incline is read from
         plant_state, as ``InclineSensor`` does with the same map.
 
@@ -182,9 +182,8 @@ class CpgController(ParamsMixin, LeafSystem):
     def __init__(self, *, params: ControllerParams, neuromodulated: bool, period: float,
                  substeps: int, initial_state, num_plant_states: int,
                  hip_position_indices, incline_body_index: int, roll_body_index: int,
-                 num_velocities: int,
-                 leg_velocity_indices, forward_speed_index: int, pitch_map=None,
-                 foot_maps=None, thigh_pitch_maps=None):
+                 num_velocities: int, leg_velocity_indices, forward_speed_index: int,
+                 pitch_map=None, foot_maps=None, thigh_pitch_maps=None):
         super().__init__()
         if not period > 0:
             raise ValueError(f"period must be > 0 s, got {period}")
@@ -201,7 +200,7 @@ class CpgController(ParamsMixin, LeafSystem):
         self._thigh_maps = check_thigh_maps(thigh_pitch_maps, num_plant_states)
         self._kernel_thigh_maps = (np.zeros((2, 0)) if self._thigh_maps is None
                                    else np.ascontiguousarray(self._thigh_maps, dtype=float))
-        self._cached_args = (None, False, ())
+        self._cached_args = (None, False, False, ())
         self._incline_body = int(incline_body_index)
         self._roll_body = int(roll_body_index)
         self._declare_params(params)
@@ -329,36 +328,38 @@ class CpgController(ParamsMixin, LeafSystem):
         return diffused_concentrations(incline, params.diffuser)
 
     def _update_args(self, params: ControllerParams) -> tuple:
-        """(whether the update reads the contact forces, the arguments of
-        :func:`_controller_update` after the state, the plant state, the incline and the
-        contact forces): this system's maps and numerics and ``params``' values, packed once
-        per parameter object (a trial's) and kept. The forces are read only where the
-        stance feedback acts (a gain not 0)."""
-        cached, reads_forces, args = self._cached_args
+        """(whether the update reads the contact forces, whether it reads the roll, the
+        arguments of :func:`_controller_update` after the state, the plant state, the
+        incline, the roll and the contact forces): this system's maps and numerics and
+        ``params``' values, packed once per parameter object (a trial's) and kept. The
+        forces are read only where the stance feedback acts (a gain not 0), the roll only
+        where the sway feedback does."""
+        cached, reads_forces, reads_roll, args = self._cached_args
         if cached is not params:
             check_frame(params.hip_feedback.frame, self._thigh_maps)
             reads_forces = params.stance_feedback.active
+            reads_roll = params.incline_feedback.sways
             args = ((self._kernel_pitch_map, self._hip_q, self._kernel_thigh_maps,
                      int(params.hip_feedback.frame), self._kernel_foot_maps, self._legs,
                      self._speed_index, self._ground.still_rate, self._ground.still_periods,
                      self._neuromodulated, self._h, self._substeps)
                     + self._neuron_args(params) + _kernel_args(params))
-            self._cached_args = (params, reads_forces, args)
-        return reads_forces, args
+            self._cached_args = (params, reads_forces, reads_roll, args)
+        return reads_forces, reads_roll, args
 
     def _discrete_update(self, context, discrete_state):
         # One read of the plant state (the incline and the hip angles come from it in the
-        # kernel; with a floating base the incline and the roll from the bodies' poses,
-        # here), one of the
-        # contact forces where the stance feedback acts, one of the state, one write of
-        # each state group.
-        reads_forces, args = self._update_args(self.get_params(context))
+        # kernel; with a floating base the incline, and where the sway feedback acts the
+        # roll, from the bodies' poses, here), one of the contact forces where the stance
+        # feedback acts, one of the state, one write of each state group.
+        reads_forces, reads_roll, args = self._update_args(self.get_params(context))
         plant_state = self._state_input.Eval(context)
         incline = roll = 0.0
         if self._poses_input is not None:
             poses = self._poses_input.Eval(context)
             incline = pitch(poses[self._incline_body])
-            roll = body_roll(poses[self._roll_body])
+            if reads_roll:
+                roll = body_roll(poses[self._roll_body])
         forces = self._forces_input.Eval(context) if reads_forces else self._no_contact
         state, torques = _controller_update(
             context.get_discrete_state(self._state_index).value(), plant_state, incline,

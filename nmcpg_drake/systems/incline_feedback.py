@@ -37,6 +37,11 @@ class InclineFeedbackParams:
                              f"{self.roll_torso_gain}")
 
     @property
+    def sways(self) -> bool:
+        """Whether the roll feeds anything (is read) at all."""
+        return self.roll_hip_gain != 0.0 or self.roll_torso_gain != 0.0
+
+    @property
     def kernel_args(self) -> tuple:
         """(signal, w_e, w_f, posture_gain, roll_hip_gain, roll_torso_gain) as the compiled
         kernel takes them."""

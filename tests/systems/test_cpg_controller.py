@@ -294,22 +294,24 @@ CASES = [
 
 def test_fused_equals_parts_bit_for_bit_in_3d_with_the_sway_feedback(example_genome):
     """The floating base, the study's torso axis, corner soles: the incline and the roll
-    read from the bodies' poses in both, the roll acting on the hips and torso."""
+    read from the bodies' poses in both, the roll acting on the hips and torso; and with the
+    sway feedback off (the fused controller then does not read the roll, the parts do)."""
     numerics = Numerics(plant=PlantConfig(base="floating", torso_axis="forward",
                                           sole_contacts="corners"))
     genome = example_genome.replace(roll_feedback=1, roll_hip=4.0, roll_torso=-3.0)
     trial = TrialConfig(duration=1.5, push=PushConfig(force=15.0, start=0.3, end=0.6))
-    results = [TrialRunner(CpgBipedDiagram(
+    runners = [TrialRunner(CpgBipedDiagram(
         numerics=numerics, controller_config=ControllerConfig(log_period=0.01, fused=fused)))
-        .run(genome, trial) for fused in (False, True)]
-    parts, fused = results
-    assert fused.distance_m == parts.distance_m and fused.fell == parts.fell
-    for name in parts.logs:
-        np.testing.assert_array_equal(fused.logs[name], parts.logs[name], err_msg=name)
-    built = CpgBipedDiagram(numerics=numerics,
-                            controller_config=ControllerConfig(log_period=0.01, fused=True))
-    off = TrialRunner(built).run(genome.replace(roll_feedback=0), trial)
-    assert not np.array_equal(off.logs["cpg_state"], fused.logs["cpg_state"])
+        for fused in (False, True)]
+    for roll_feedback in (1, 0):
+        parts, fused = (runner.run(genome.replace(roll_feedback=roll_feedback), trial)
+                        for runner in runners)
+        assert fused.distance_m == parts.distance_m and fused.fell == parts.fell
+        for name in parts.logs:
+            np.testing.assert_array_equal(fused.logs[name], parts.logs[name], err_msg=name)
+        if roll_feedback:
+            on = fused
+    assert not np.array_equal(fused.logs["cpg_state"], on.logs["cpg_state"])  # the sway acts
 
 
 @pytest.mark.parametrize("controller, terrain, genes, trial", CASES)
