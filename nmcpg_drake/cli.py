@@ -278,8 +278,9 @@ def _add_refine(sub):
                         "scenarios, score and aggregate, is set there only; default: flat "
                         "ground and +-2, +-3.5, +-5 deg, each level's score summed); the "
                         "flags below override its fields")
-    p.add_argument("--genes", choices=("all", "1", "2", "monolithic"),
-                   help="the genes searched (default all: stage 1 and the controller's own)")
+    p.add_argument("--genes", choices=("all", "1", "2", "monolithic", "feedback"),
+                   help="the genes searched (default all: stage 1 and the controller's own; "
+                        "feedback: the gains the start's design turns on, its gait held)")
     p.add_argument("--sigma", type=_real(0.0, 0.5, lo_open=True),
                    help="initial step, a fraction of each gene's range (default 0.03)")
     p.add_argument("--popsize", type=_count(2, 10_000),

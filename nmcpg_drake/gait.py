@@ -108,16 +108,21 @@ def step_census(t: np.ndarray, clearances: np.ndarray, distance: np.ndarray, *,
     stance where < 0) at times ``t`` (s), ``distance`` the waist's distance along the
     ground then (m). After ``settle_time``: ``flight_share``, the share of samples with
     neither foot down; ``steps``, the touchdowns (the gaps and scuffs of
-    :func:`gait_metrics`); ``step_length_m``, the distance walked over those steps (0 with
-    none). 1, 0 and 0 with fewer than three samples after ``settle_time``."""
+    :func:`gait_metrics`); ``fewer_foot_steps``, those of the foot that stepped fewer
+    times (as many as ``steps`` / 2 for alternating steps, 0 for a hop on one foot);
+    ``step_length_m``, the distance walked over the steps (0 with none). 1, 0, 0 and 0
+    with fewer than three samples after ``settle_time``."""
     keep = np.asarray(t) >= settle_time
     if keep.sum() < 3:
-        return {"flight_share": 1.0, "steps": 0, "step_length_m": 0.0}
+        return {"flight_share": 1.0, "steps": 0, "fewer_foot_steps": 0,
+                "step_length_m": 0.0}
     t = np.asarray(t)[keep]
     stance = np.asarray(clearances)[:, keep] < 0.0
     distance = np.asarray(distance)[keep]
-    steps = len(_touchdowns(stance, t, MIN_SWING_S, MIN_STANCE_S)[0])
+    sides = [side for _, side in _touchdowns(stance, t, MIN_SWING_S, MIN_STANCE_S)[0]]
+    steps = len(sides)
     return {"flight_share": float(np.mean(~stance[0] & ~stance[1])), "steps": steps,
+            "fewer_foot_steps": min(sides.count(0), sides.count(1)),
             "step_length_m": float(max(0.0, distance[-1] - distance[0]) / steps)
             if steps else 0.0}
 

@@ -93,6 +93,7 @@ class TrialResult:
     flight_share: float = 1.0  # 1, the share of fall checks after the first second with
     #                            neither foot on the ground (gait.step_census); 1 with none
     steps: int = 0  # touchdowns after the first second, from the same checks
+    fewer_foot_steps: int = 0  # those of the foot that stepped fewer times
     step_length_m: float = 0.0  # m, the distance walked after the first second / steps
     # Out of the sagittal plane (the floating base; None on the planar one), from the same
     # checks: half the torso's peak-to-peak roll after the first second, the waist's

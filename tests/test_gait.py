@@ -118,16 +118,20 @@ def test_the_step_census_counts_a_patterns_steps_and_flight():
     dt = 0.02
     stride = "L" * 15 + "B" * 3 + "R" * 15 + "B" * 3
     hop = "B" * 10 + "." * 10
-    for pattern, steps, flight in ((stride * 5, 9, 0.0), (hop * 6, 10, 0.5)):
+    one_foot = "L" * 10 + "." * 10  # a hop on the left foot, the right never down
+    for pattern, steps, fewer, flight in ((stride * 5, 9, 4, 0.0), (hop * 6, 10, 5, 0.5),
+                                          (one_foot * 6, 5, 0, 0.5)):
         t = np.arange(len(pattern)) * dt
         clear = np.array([[-1e-4 if c in foot + "B" else 0.01 for c in pattern]
                           for foot in "LR"])
         census = step_census(t, clear, 0.5 * t, settle_time=0.0)
         assert census["steps"] == steps
+        assert census["fewer_foot_steps"] == fewer
         assert census["flight_share"] == pytest.approx(flight, abs=1e-12)
         assert census["step_length_m"] == pytest.approx(0.5 * t[-1] / steps)
     short = step_census(np.array([0.0, 0.5, 1.0]), np.zeros((2, 3)), np.zeros(3))
-    assert short == {"flight_share": 1.0, "steps": 0, "step_length_m": 0.0}
+    assert short == {"flight_share": 1.0, "steps": 0, "fewer_foot_steps": 0,
+                     "step_length_m": 0.0}
 
 
 def test_walk_credit_by_hand():
@@ -150,5 +154,8 @@ def test_an_unlogged_trials_census_matches_its_logged_gait():
     built, result = walk(load("stage2"), terrain=slope_terrain(0.0), duration=12.0)
     logged = gait_metrics(result.logs, built)
     assert result.steps == pytest.approx(logged["steps"], abs=1)
+    assert result.fewer_foot_steps == pytest.approx(
+        min(logged["steps_left"], logged["steps_right"]), abs=1)
+    assert result.fewer_foot_steps >= 6  # 11 s of alternating steps (7 here)
     assert result.flight_share == pytest.approx(logged["flight_fraction"], abs=0.01)
     assert result.step_length_m > WALK_MIN_STEP_M

@@ -13,6 +13,9 @@ Scheme (documented choices):
   the range as CMA-ES's bounds. Every candidate is rounded to the nearest chromosome level
   (``bits`` per gene) before it is walked, so a refined genome is still a chromosome of the
   GA's. The other genes, and the discrete ``signal``, keep the start genome's values.
+  ``feedback`` searches only the gains the start's design turns on (stance, speed, sway:
+  the genes that ``need`` a design choice), its evolved gait held: small signed gains
+  that the GA's bit flips reach and undo in one jump.
 * Start: the mean is the start genome; ``sigma`` is the initial step, as a fraction of
   each gene's range.
 * Fitness: a fitness over scenarios (:class:`.fitness.FitnessConfig`, ``fitness``). The
@@ -58,7 +61,7 @@ from .evolution import (CHAMPION_NAME, CHECKPOINT_NAME, VALIDATION_FIELDS, _git_
                         write_history)
 
 REFINE_FIELDS = ("generation", "best", "mean", "std", "wall_time_s", "evaluations", "sigma")
-GENE_SETS = ("all", "1", "2", "monolithic")
+GENE_SETS = ("all", "1", "2", "monolithic", "feedback")
 DEFAULT_LEVELS = (0.0, 2.0, -2.0, 3.5, -3.5, 5.0, -5.0)  # deg, the default fitness's slopes
 
 
@@ -67,7 +70,9 @@ class RefineConfig:
     """A CMA-ES refinement (typed config, ``yaml_load_typed``)."""
 
     genes: str = "all"  # one of GENE_SETS: "all" = the stage-1 genes and the controller's
-    #                     own (NM genes, or w_e / w_f); "1", "2" or "monolithic": that set
+    #                     own (NM genes, or w_e / w_f); "1", "2" or "monolithic": that set;
+    #                     "feedback": the gains the start's design turns on (stance, speed,
+    #                     sway), its gait held
     sigma: float = 0.03  # 1, initial step as a fraction of each gene's range, (0, 0.5]
     popsize: int = 12  # candidates per iteration, >= 4
     iterations: int = 100  # CMA-ES iterations, >= 1
@@ -114,6 +119,13 @@ def refined_genes(genes: str, controller: str, design=None) -> tuple[str, ...]:
     """Names of the genes a refinement searches (never the integer ones, ``signal`` and
     ``incline_source``), in the start genome's ``design`` (``genome.stage_genes``)."""
     own = "monolithic" if controller == "monolithic" else 2
+    if genes == "feedback":
+        names = tuple(n for n in stage_genes(1, design)
+                      if Genome.__dataclass_fields__[n].metadata["needs"] is not None)
+        if not names:
+            raise ValueError("genes 'feedback': the start genome's design turns on no "
+                             "feedback (stance_feedback and roll_feedback are 0)")
+        return names
     key = {"all": None, "1": 1, "2": 2, "monolithic": "monolithic"}[genes]
     names = (stage_genes(1, design) + stage_genes(own, design) if key is None
              else stage_genes(key, design))

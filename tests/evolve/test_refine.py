@@ -158,6 +158,15 @@ def test_refined_genes_by_controller():
     # The baseline refines the incline neuron's real genes too: it reads through it.
     assert set(refined_genes("all", "monolithic")) == set(stage_genes(1)) | {
         "tau_incline", "incline_offset", "w_e", "w_f"}
+    # "feedback": the gains the design turns on, none of the gait's genes.
+    assert refined_genes("feedback", "neuromodulated", {"stance_feedback": 1}) == (
+        "stance_hip", "stance_knee", "stance_ankle")
+    assert refined_genes("feedback", "neuromodulated",
+                         {"stance_feedback": 2, "roll_feedback": 1}) == (
+        "stance_hip", "stance_knee", "stance_ankle", "speed_gain", "speed_ref", "roll_hip",
+        "roll_torso")
+    with pytest.raises(ValueError, match="turns on no feedback"):
+        refined_genes("feedback", "neuromodulated")
 
 
 def test_same_seed_same_history(tmp_path, start, reference):
