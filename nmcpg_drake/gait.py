@@ -13,7 +13,7 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 
 from .model.biped import waist_height_ratio
-from .model.network import HIPS, KNEES, ext, flex
+from .model.network import HIPS, KNEES, TORSO, ext, flex
 
 GAIT_SETTLE_S = 1.0  # s, the metrics skip the start's first second
 MIN_SWING_S = 0.06  # s, a foot's contact gaps shorter than this are closed
@@ -83,7 +83,17 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
     distance = terrain.distance_along(waist[0][-1]) - terrain.distance_along(waist[0][0])
     if "torques" in logs and distance > 0:
         cost_of_transport = work / (mass * 9.81 * distance)
-    return {
+    # On the floating base, the lateral sway: the torso joint's angle (the torso's roll on
+    # the waist, about the joint's axis) and the waist's roll, each as half its range and
+    # as the phase of its peak in the left foot's stride (peak_phase).
+    sway = {}
+    if biped.base != "planar":
+        left = np.array([time for time, side in touchdowns if side == 0])
+        torso = state[biped.joint_position_indices[TORSO]]
+        for name, roll in (("torso_joint", torso), ("waist", waist_roll(state[:4]))):
+            sway[f"{name}_roll_amplitude_deg"] = float(np.degrees(0.5 * np.ptp(roll)))
+            sway[f"{name}_roll_peak_phase_deg"] = peak_phase(t, roll, left)
+    return {**sway,
         "steps": len(touchdowns),
         "steps_left": sides.count(0),
         "steps_right": sides.count(1),
@@ -99,6 +109,31 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
         "speed_mps": float(distance / duration) if duration > 0 else 0.0,
         "cadence_steps_per_s": len(touchdowns) / duration if duration > 0 else 0.0,
     }
+
+
+def waist_roll(quaternions: np.ndarray) -> np.ndarray:
+    """The roll (rad) about its forward axis of a body whose orientations are the unit
+    quaternions [w, x, y, z] in the columns of ``quaternions`` (4 x samples; the floating
+    base's first four positions): roll-pitch-yaw's roll, as ``RollSensor`` reads it."""
+    w, x, y, z = quaternions
+    return np.arctan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+
+
+def peak_phase(t: np.ndarray, signal: np.ndarray, touchdowns: np.ndarray) -> float | None:
+    """Where in a foot's stride ``signal`` peaks (deg, 0 at the foot's touchdown, 360 at
+    its next): each stride's time of the signal's maximum as a fraction of the stride, the
+    circular mean over the strides between consecutive ``touchdowns`` (s); None with fewer
+    than two touchdowns."""
+    phases = []
+    for start, end in zip(touchdowns[:-1], touchdowns[1:]):
+        inside = (t >= start) & (t < end)
+        if inside.sum() >= 2:
+            peak = t[inside][np.argmax(signal[inside])]
+            phases.append(2.0 * np.pi * (peak - start) / (end - start))
+    if not phases:
+        return None
+    mean = np.arctan2(np.mean(np.sin(phases)), np.mean(np.cos(phases)))
+    return float(np.degrees(mean) % 360.0)
 
 
 def step_census(t: np.ndarray, clearances: np.ndarray, distance: np.ndarray, *,

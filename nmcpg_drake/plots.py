@@ -8,7 +8,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .model.network import HIP_L, HIP_R, KNEE_L, ext, flex  # noqa: E402
+from .gait import waist_roll  # noqa: E402
+from .model.network import HIP_L, HIP_R, KNEE_L, TORSO, ext, flex  # noqa: E402
 
 
 def save_figure(fig, path, *, dpi: int = 110) -> None:
@@ -21,15 +22,23 @@ def save_figure(fig, path, *, dpi: int = 110) -> None:
 def plot_walk(logs: dict, built, path, *, title: str = "") -> None:
     """Hip angles, hip oscillator outputs, modulated hip weights (and the knees', where
     they move), and the ground's slope with the torso's pitch and the incline neuron's
-    reading."""
+    reading; on the floating base, also the lateral sway: the torso's roll on the waist and
+    the waist's roll, on the hip angles' time axis."""
     t = logs["time"]
     biped = built.biped
-    q = logs["plant_state"][biped.joint_position_indices]
-    x = logs["plant_state"][0]
-    fig, axes = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
+    state = logs["plant_state"]
+    q = state[biped.joint_position_indices]
+    x, _ = biped.base_xz(state)
+    sways = biped.base != "planar"
+    fig, axes = plt.subplots(5 if sways else 4, 1, figsize=(9, 11 if sways else 9),
+                             sharex=True)
     axes[0].plot(t, -q[HIP_L], label="left hip flexion")
     axes[0].plot(t, -q[HIP_R], label="right hip flexion")
     axes[0].set_ylabel("rad")
+    if sways:
+        axes[-1].plot(t, np.degrees(q[TORSO]), label="torso roll on the waist (torso joint)")
+        axes[-1].plot(t, np.degrees(waist_roll(state[:4])), label="waist roll")
+        axes[-1].set_ylabel("deg")
     y = logs["neuron_outputs"]
     for j, side in ((HIP_L, "left"), (HIP_R, "right")):
         axes[1].plot(t, y[ext(j)], label=f"{side} hip extensor")
@@ -47,7 +56,7 @@ def plot_walk(logs: dict, built, path, *, title: str = "") -> None:
     axes[3].plot(t, np.degrees(logs["incline_reading"][0]),
                  label="incline neuron's reading (what the NMs see)")
     axes[3].set_ylabel("deg")
-    axes[3].set_xlabel("time (s)")
+    axes[-1].set_xlabel("time (s)")
     for ax in axes:
         ax.legend(loc="upper right", fontsize=7)
         ax.grid(alpha=0.3)

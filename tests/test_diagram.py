@@ -346,3 +346,37 @@ def test_a_genome_files_numerics_travel_with_it_whole():
                       config=PlantConfig(time_step=0.002))
     with pytest.raises(ValueError, match="build both from one Numerics"):
         add_cpg_controller(builder, biped, numerics=numerics)
+
+
+def test_the_waist_roll_from_quaternions_against_drakes_roll_pitch_yaw():
+    from pydrake.math import RollPitchYaw
+    from nmcpg_drake.gait import waist_roll
+    angles = [(0.3, 0.0, 0.0), (-0.4, 0.2, 1.0), (0.1, -0.5, -2.5), (1.2, 0.3, 3.0)]
+    quaternions = np.array([RollPitchYaw(*a).ToQuaternion().wxyz() for a in angles]).T
+    np.testing.assert_allclose(waist_roll(quaternions), [a[0] for a in angles], atol=1e-12)
+
+
+def test_the_walk_figure_adds_the_sway_on_the_floating_base(example_genome, tmp_path):
+    """On the floating base the figure has a fifth panel, the lateral sway: a taller
+    image (11 against 9 inches at 110 dpi)."""
+    from matplotlib.image import imread
+    from nmcpg_drake.gait import gait_metrics, waist_roll
+    from nmcpg_drake.plots import plot_walk
+    heights = {}
+    for base in ("planar", "floating"):
+        built = CpgBipedDiagram(numerics=Numerics(plant=PlantConfig(
+            base=base, torso_axis="forward")), controller_config=ControllerConfig(
+                log_period=0.01, fused=True))
+        result = TrialRunner(built).run(example_genome, TrialConfig(duration=1.5))
+        plot_walk(result.logs, built, tmp_path / f"{base}.png")
+        heights[base] = imread(tmp_path / f"{base}.png").shape[0]
+        # The gait's sway metrics: on the floating base only, half the waist's roll range
+        # after the first second.
+        metrics = gait_metrics(result.logs, built)
+        assert ("waist_roll_amplitude_deg" in metrics) == (base == "floating")
+        if base == "floating":
+            keep = result.logs["time"] >= 1.0
+            roll = waist_roll(result.logs["plant_state"][:4, keep])
+            assert metrics["waist_roll_amplitude_deg"] == pytest.approx(
+                np.degrees(0.5 * np.ptp(roll)), rel=1e-12)
+    assert heights == {"planar": 990, "floating": 1210}

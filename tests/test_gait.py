@@ -5,7 +5,7 @@ import pytest
 
 from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
 from nmcpg_drake.gait import (WALK_MAX_FLIGHT_SHARE, WALK_MIN_STEP_M, _close_gaps,
-                              gait_metrics, step_census, walk_credit)
+                              gait_metrics, peak_phase, step_census, walk_credit)
 
 
 @pytest.fixture(scope="module")
@@ -159,3 +159,17 @@ def test_an_unlogged_trials_census_matches_its_logged_gait():
     assert result.fewer_foot_steps >= 6  # 11 s of alternating steps (7 here)
     assert result.flight_share == pytest.approx(logged["flight_fraction"], abs=0.01)
     assert result.step_length_m > WALK_MIN_STEP_M
+
+
+def test_the_peak_phase_of_a_signal_in_a_stride_by_hand():
+    """A sine of the stride's period peaking a quarter of the way through each 1.2-s
+    stride: 90 deg; the circular mean wraps (strides peaking at 350 and 10 deg: 0)."""
+    t = np.arange(0.0, 12.0, 0.001)
+    touchdowns = np.arange(0.5, 11.0, 1.2)
+    signal = np.cos(2 * np.pi * (t - 0.5 - 0.3) / 1.2)
+    assert peak_phase(t, signal, touchdowns) == pytest.approx(90.0, abs=0.5)
+    wrapped = np.where((t // 1.0) % 2 == 0, np.cos(2 * np.pi * (t - 0.9722)),
+                       np.cos(2 * np.pi * (t - 0.0278)))
+    assert min(peak_phase(t, wrapped, np.arange(0.0, 11.0)) % 360.0,
+               360.0 - peak_phase(t, wrapped, np.arange(0.0, 11.0)) % 360.0) < 0.5
+    assert peak_phase(t, signal, np.array([0.5])) is None
