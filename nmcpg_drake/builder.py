@@ -298,7 +298,7 @@ class CpgControllerHandles:
                 origin = source(named[port.get_name()])
                 if origin is not None:
                     builder.Connect(origin, port)
-        builder.Connect(self.systems["actuator"].get_torques_output_port(),
+        builder.Connect(self.systems["torque_sum"].get_output_port(),
                         plant.get_actuation_input_port())
         self.cpg = self.systems["cpg"]
         return {name: self.systems[part.name].GetOutputPort(port)

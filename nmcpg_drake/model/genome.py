@@ -43,12 +43,12 @@ class GenomeError(ValueError):
 # Genes that take integer values only, every one of their range's (a chromosome codes each
 # value as one level).
 INTEGER_GENES = ("signal", "incline_source", "receptor_site_34", "hip_feedback_frame",
-                 "stance_feedback", "roll_feedback")
+                 "stance_feedback", "roll_feedback", "placement_reflex")
 # Real genes with a range symmetric about 0 that code 2**bits - 1 levels (the last code reads
 # as the top level), so that 0, where they act not at all, is a level: a population seeded
 # without them takes them at exactly 0.
 CENTRED_GENES = ("stance_hip", "stance_knee", "stance_ankle", "speed_gain", "roll_hip",
-                 "roll_torso")
+                 "roll_torso", "placement_fast", "placement_slow")
 
 
 def _gene(default, lo, hi, unit, stage, doc, *, needs=None):
@@ -162,6 +162,19 @@ class Genome:
                             needs=("roll_feedback", 1))
     roll_torso: float = _gene(0.0, -8.0, 8.0, "1/rad", 1, "roll -> +torso ext, -torso flex",
                               needs=("roll_feedback", 1))
+    # Foot placement (ours, since 2026-12-21; systems/placement_reflex.py): a torque on the
+    # swing leg's hip from the waist's forward speed less a reference, -k (v - ref), beside
+    # the CPG (added to the actuators' torques), k one gain above the reference and one
+    # below. A design choice (0 off: the study's controller, the gains unread).
+    placement_reflex: int = _gene(0, 0, 1, "1", (), "placement reflex: 0 off, 1 on")
+    placement_fast: float = _gene(0.0, -8.0, 8.0, "N m s/m", 1,
+                                  "swing hip torque -k (v - ref), v above ref",
+                                  needs=("placement_reflex", 1))
+    placement_slow: float = _gene(0.0, -8.0, 8.0, "N m s/m", 1,
+                                  "swing hip torque -k (v - ref), v at or below ref",
+                                  needs=("placement_reflex", 1))
+    placement_ref: float = _gene(0.3, 0.0, 0.6, "m/s", 1, "placement reflex's reference speed",
+                                 needs=("placement_reflex", 1))
     # The monolithic baseline (SPEC eqs 9-10).
     signal: int = _gene(0, -1, 1, "1", "monolithic", "incline feedback sign {-1, 0, 1}")
     w_e: float = _gene(0.0, 0.0, 20.0, "1/rad", "monolithic", "incline -> hip extensors")
@@ -198,7 +211,8 @@ ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
                "receptor_site_34": 0, "hip_feedback_frame": 0, "stance_feedback": 0,
                "stance_hip": 0.0, "stance_knee": 0.0, "stance_ankle": 0.0,
                "speed_gain": 0.0, "speed_ref": 0.3, "roll_feedback": 0, "roll_hip": 0.0,
-               "roll_torso": 0.0}
+               "roll_torso": 0.0, "placement_reflex": 0, "placement_fast": 0.0,
+               "placement_slow": 0.0, "placement_ref": 0.3}
 
 
 def stage_genes(stage, design=None) -> tuple[str, ...]:

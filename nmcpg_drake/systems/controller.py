@@ -23,6 +23,7 @@ from .matsuoka import MatsuokaCpg, MatsuokaParams
 from ..model.network import (CONNECTIVITY, HIP_L, HIP_R, NUM_NEURONS, ext, flex, per_neuron,
                              receptor_matrix,
                              weight_matrix)
+from .placement_reflex import PlacementReflex, PlacementReflexParams
 from .receptor_synapses import ReceptorParams, ReceptorSynapses
 from .roll_sensor import RollSensor
 from .stance_feedback import StanceFeedback, StanceFeedbackParams
@@ -46,6 +47,7 @@ class ControllerParams:
     stiffness: np.ndarray  # N m/rad, (7,) passive joint stiffness, JOINTS order
     incline_neuron: InclineNeuronParams = InclineNeuronParams()
     stance_feedback: StanceFeedbackParams = StanceFeedbackParams()
+    placement_reflex: PlacementReflexParams = PlacementReflexParams()
 
 
 def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
@@ -90,7 +92,11 @@ def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
             gains=(genome.stance_hip, genome.stance_knee, genome.stance_ankle)
             if genome.stance_feedback >= 1 else (0.0, 0.0, 0.0),
             speed_gain=genome.speed_gain if genome.stance_feedback >= 2 else 0.0,
-            speed_ref=genome.speed_ref))
+            speed_ref=genome.speed_ref),
+        placement_reflex=PlacementReflexParams(
+            fast_gain=genome.placement_fast if genome.placement_reflex else 0.0,
+            slow_gain=genome.placement_slow if genome.placement_reflex else 0.0,
+            speed_ref=genome.placement_ref))
 
 
 # ------------------------------------------------------------------------ the wiring
@@ -210,6 +216,18 @@ def _make_actuator(c):
                                 use_cocontraction=c.use_cocontraction)
 
 
+def _make_placement_reflex(c):
+    return PlacementReflex(params=c.params.placement_reflex, num_velocities=c.num_velocities,
+                           leg_velocity_indices=c.leg_velocity_indices,
+                           num_plant_states=c.num_plant_states,
+                           forward_speed_index=c.forward_speed_index,
+                           period=c.control_period)
+
+
+def _make_torque_sum(c):
+    return Adder(2, c.num_joints)
+
+
 # The controller, part by part, in the order the fused update computes them: the one
 # description the diagram of parts is wired from, genomes are written through and logs
 # are named by (builder.add_cpg_controller). A part whose output depends on its state
@@ -254,7 +272,13 @@ PARTS = (
          needs="cocontraction"),
     Part("actuator", _make_actuator, params="actuator",
          inputs=(("neuron_outputs", "cpg.y"), ("joint_angles", "joint_angles.y0")),
-         logs=(("torques", "torques", "torques"),), kernel="_antagonistic_torques"),
+         kernel="_antagonistic_torques"),
+    Part("placement_reflex", _make_placement_reflex, params="placement_reflex",
+         inputs=(("contact_forces", "plant.contact_forces"), ("plant_state", "plant.state")),
+         kernel="_placement_torques"),
+    Part("torque_sum", _make_torque_sum,
+         inputs=(("u0", "actuator.torques"), ("u1", "placement_reflex.torques")),
+         logs=(("torques", "sum", "torques"),)),
     Part("ground_incline", _make_ground_incline,
          inputs=(("plant_state", "plant.state"),),
          logs=(("ground_incline", "ground_incline", "ground_incline"),), needs="planar",

@@ -16,7 +16,8 @@ def test_every_field_has_range_unit_stage():
         assert lo < hi and field.metadata["unit"] and set(stages) <= {1, 2, "monolithic"}
         # The design choices, held by a genome and evolved by no stage.
         assert stages or field.name in ("receptor_site_34", "hip_feedback_frame",
-                                        "stance_feedback", "roll_feedback")
+                                        "stance_feedback", "roll_feedback",
+                                        "placement_reflex")
     assert gene_range("tau_r") == (0.01, 0.075) and gene_range("tau_a") == (0.04, 0.75)
     assert gene_range("b") == (1.25, 2.0) and gene_range("bias") == (0.0, 5.0)
     assert gene_range("theta_nm3") == (-1.0, 0.0) and gene_range("c_nm2") == (-1.5, 4.0)
@@ -46,6 +47,9 @@ def test_the_sway_gains_are_stage_1_genes_of_a_design_with_roll_feedback():
     assert stage_genes(1, {"roll_feedback": 1}) == stage_genes(1) + ("roll_hip", "roll_torso")
     assert stage_genes(1, {"roll_feedback": 1, "stance_feedback": 1}) == (
         stage_genes(1, {"stance_feedback": 1}) + ("roll_hip", "roll_torso"))
+    # The placement reflex's two gains and reference, with its design choice alone.
+    assert stage_genes(1, {"placement_reflex": 1}) == stage_genes(1) + (
+        "placement_fast", "placement_slow", "placement_ref")
     assert gene_range("roll_hip") == (-8.0, 8.0)
 
 
@@ -139,12 +143,14 @@ def test_a_file_written_before_a_gene_was_added_reads_its_neutral_value(tmp_path
     assert genome.theta_nm1 == 0.4
     assert {name: getattr(genome, name) for name in ADDED_GENES} == ADDED_GENES
     # the study's reading (the torso's pitch, instantaneous), receptors (all on the hips),
-    # hip feedback (the hip angle) and no stance feedback
+    # hip feedback (the hip angle), no stance feedback and no placement reflex
     assert ADDED_GENES == {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
                            "receptor_site_34": 0, "hip_feedback_frame": 0,
                            "stance_feedback": 0, "stance_hip": 0.0, "stance_knee": 0.0,
                            "stance_ankle": 0.0, "speed_gain": 0.0, "speed_ref": 0.3,
-                           "roll_feedback": 0, "roll_hip": 0.0, "roll_torso": 0.0}
+                           "roll_feedback": 0, "roll_hip": 0.0, "roll_torso": 0.0,
+                           "placement_reflex": 0, "placement_fast": 0.0,
+                           "placement_slow": 0.0, "placement_ref": 0.3}
 
 
 def test_a_centred_gene_codes_0_exactly_and_both_ends():

@@ -176,6 +176,27 @@ def test_the_waists_roll_feeds_the_hips_and_torso_against_solve_ivp():
     assert np.max(np.abs(expected - without)) > 1e-3  # the sway's effect is measurable
 
 
+def test_the_placement_reflex_adds_its_torque_to_the_swing_hips():
+    """The left leg stands, the right swings at 0.9 m/s against 0.3: after one update the
+    torques are the actuators' for the new CPG state (solve_ivp) plus -2 x 0.6 N m on the
+    right hip; the CPG itself is not fed."""
+    genome = Genome(feedback_gain=1.5, p_hip=3.0, placement_reflex=1, placement_fast=2.0,
+                    placement_slow=-5.0, placement_ref=0.3)
+    dut, simulator, context, x0 = _started(genome, neuromodulated=False)
+    forces = np.zeros(NUM_VELOCITIES)
+    forces[[2, 4, 6]] = (0.5, -0.3, 0.5)
+    fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.0, contact_forces=forces, speed=0.9)
+    simulator.AdvanceTo(PERIOD / 2)
+    x = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.0, neuromodulated=False)
+    np.testing.assert_allclose(dut.get_state(context), x, rtol=0, atol=1e-5)
+    y = np.maximum(x[:NUM_NEURONS], 0)
+    p = controller_params(genome).actuator
+    expected = np.clip(p.gains * (y[0::2] - y[1::2]), -p.effort_limits, p.effort_limits)
+    expected[HIP_R] += -2.0 * (0.9 - 0.3)
+    np.testing.assert_allclose(dut.get_torques_output_port().Eval(context), expected,
+                               rtol=0, atol=1e-4)
+
+
 def test_torques_and_outputs_by_hand():
     genome = Genome(p_torso=1.0, p_hip=30.0, p_knee=5.0, p_ankle=2.0)
     dut = make_dut(genome)
@@ -285,6 +306,10 @@ CASES = [
     ("neuromodulated", dict(kind="slope", slope_deg=2.0),
      dict(stance_feedback=2, stance_knee=-0.2, speed_gain=0.25, speed_ref=0.35),
      TrialConfig(duration=2.0, push=PushConfig(force=-20.0, start=0.5, end=0.9))),
+    # The placement reflex on (its torques beside the CPG's), with a push forward.
+    ("neuromodulated", dict(kind="flat"),
+     dict(placement_reflex=1, placement_fast=4.0, placement_slow=-3.0, placement_ref=0.35),
+     TrialConfig(duration=2.0, push=PushConfig(force=20.0, start=0.5, end=0.9))),
     # The baseline's fixed hip feedback reading the ground through the same neuron.
     ("monolithic", dict(kind="slope", slope_deg=-5.0),
      dict(signal=-1, w_e=8.0, w_f=3.0, incline_source=1, tau_incline=0.2),
@@ -325,8 +350,10 @@ def test_fused_equals_parts_bit_for_bit(controller, terrain, genes, trial, examp
         results.append(TrialRunner(built).run(genome, trial))
     parts, fused = results
     assert fused.distance_m == parts.distance_m and fused.fell == parts.fell
-    if genes.get("stance_feedback"):  # the feet stand and the gains act: not the walk without
-        off = TrialRunner(built).run(genome.replace(stance_feedback=0), trial)
+    if genes.get("stance_feedback") or genes.get("placement_reflex"):  # the feet stand and
+        # the gains act: not the walk without
+        off = TrialRunner(built).run(genome.replace(stance_feedback=0, placement_reflex=0),
+                                     trial)
         assert not np.array_equal(off.logs["cpg_state"], fused.logs["cpg_state"])
     assert set(fused.logs) == set(parts.logs)
     for name in parts.logs:
