@@ -31,7 +31,7 @@ from pydrake.systems.framework import LeafSystem
 
 from ._params import ParamsMixin
 from ..model.network import LEGS, NUM_OSCILLATORS
-from .stance_feedback import check_leg_indices, check_speed_index
+from .stance_feedback import _stands, check_leg_indices, check_speed_index
 
 _SWING_HIPS = np.array([leg[0] for leg in LEGS])  # each leg's hip, in the torques' order
 
@@ -74,10 +74,7 @@ def _placement_torques(contact_forces, leg_indices, forward_speed, threshold, fa
     excess = forward_speed - speed_ref
     torque = -(fast_gain if excess > 0.0 else slow_gain) * excess
     for f in range(leg_indices.shape[0]):
-        load = 0.0
-        for k in range(leg_indices.shape[1]):
-            load += abs(contact_forces[leg_indices[f, k]])
-        if load <= threshold:
+        if not _stands(contact_forces, leg_indices, f, threshold):
             torques[_SWING_HIPS[f]] = torque
     return torques
 
@@ -104,12 +101,9 @@ class PlacementReflex(ParamsMixin, LeafSystem):
         output_ports:
         - torques
 
-    Input ports:
-      contact_forces (nv): the plant's generalized contact forces on the robot (N m at the
-        joints; its ``generalized_contact_forces`` output of the robot's model instance).
-        Leg f's joints are at ``leg_velocity_indices[f]`` (hip, knee, ankle; left, right).
-      plant_state (nq + nv): the plant's state; [forward_speed_index] is the waist's
-        forward velocity v (m/s, the world's x).
+    Input ports: contact_forces (nv) and plant_state (nq + nv), as ``StanceFeedback``'s
+    (leg f's joints at ``leg_velocity_indices[f]``; the waist's forward velocity v, m/s, at
+    [forward_speed_index]).
 
     Output ports:
       torques (7): T_j (N m, extension-positive, ``biped.JOINTS`` order), the reflex's

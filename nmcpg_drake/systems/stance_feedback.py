@@ -83,6 +83,16 @@ _LEG_FLEX = np.array([[flex(j) for j in leg] for leg in LEGS])
 
 
 @numba.njit(cache=True)
+def _stands(contact_forces, leg_indices, f, threshold):
+    """Whether leg f stands (compiled): the magnitudes of the generalized contact forces at
+    ``leg_indices[f]`` (its hip, knee, ankle) sum above ``threshold``."""
+    load = 0.0
+    for k in range(leg_indices.shape[1]):
+        load += abs(contact_forces[leg_indices[f, k]])
+    return load > threshold
+
+
+@numba.njit(cache=True)
 def _stance_feedback(contact_forces, leg_indices, forward_speed, threshold, gains,
                      speed_gain, speed_ref):
     """feed (14) (compiled) from the generalized contact forces and the waist's forward
@@ -91,10 +101,7 @@ def _stance_feedback(contact_forces, leg_indices, forward_speed, threshold, gain
     feed = np.zeros(NUM_NEURONS)
     swing = speed_gain * (forward_speed - speed_ref)
     for f in range(_LEG_EXT.shape[0]):
-        load = 0.0
-        for k in range(leg_indices.shape[1]):
-            load += abs(contact_forces[leg_indices[f, k]])
-        if load > threshold:
+        if _stands(contact_forces, leg_indices, f, threshold):
             for k in range(_LEG_EXT.shape[1]):
                 feed[_LEG_EXT[f, k]] = gains[k]
                 feed[_LEG_FLEX[f, k]] = -gains[k]
