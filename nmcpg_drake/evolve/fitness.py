@@ -16,14 +16,14 @@ scenarios, a score per trial and an aggregate of the scores (:class:`FitnessConf
   shuffle, which a distance alone cannot tell from a walk), or ``"step"``, the level
   score with its distance credit replaced by a stepping credit times (0.5 + 0.5 x the
   signed distance credit, in [-1, 1]: walking backward earns less than stepping on the
-  spot, so there is a gradient through 0): a stage for a robot that must learn to lift
-  its feet before it can
-  walk (the 3D biped, which rocks on both feet). The stepping credit is the touchdowns of
-  the foot that stepped fewer times (``fewer_foot_steps``) over ``STEP_RATE`` a second
-  after the first, clipped to 1: alternating steps on the spot earn half of it, a hop on
-  one foot nothing. Out of the sagittal plane it is also times a heading credit: 1 for a
-  walk that keeps its heading within ``HEADING_KEPT_DEG``, down linearly to 0 at
-  ``HEADING_LOST_DEG``. Any is divided by
+  spot, so there is a gradient through 0). The step score is a stage for a robot that
+  must learn to lift its feet before it can walk (the 3D biped, which rocks on both
+  feet). Its stepping credit is the touchdowns of the foot that stepped fewer times
+  (``fewer_foot_steps``) over ``STEP_RATE`` a second after the first, clipped to 1:
+  alternating steps on the spot earn half the score, a hop on one foot nothing. Out of
+  the sagittal plane it is also times a heading credit: 1 for a walk that keeps its
+  heading within ``HEADING_KEPT_DEG``, down linearly to 0 at ``HEADING_LOST_DEG``. Any
+  is divided by
   1 + P / ``recurrence_scale`` when that is > 0, P the trial's recurrence error (0: a
   periodic walk, 1: a fall). A simulation that failed scores 0.
 * aggregate: ``"product"`` (the study's D_up x D_down), ``"mean"``, ``"sum"`` or ``"min"``.

@@ -13,9 +13,9 @@ Scheme (documented choices):
   the range as CMA-ES's bounds. Every candidate is rounded to the nearest chromosome level
   (``bits`` per gene) before it is walked, so a refined genome is still a chromosome of the
   GA's. The other genes, and the discrete ``signal``, keep the start genome's values.
-  ``feedback`` searches only the gains the start's design turns on (stance, speed, sway:
-  the genes that ``need`` a design choice), its evolved gait held: small signed gains
-  that the GA's bit flips reach and undo in one jump.
+  ``feedback`` searches only the gains the start's design turns on (stance, speed, sway,
+  placement: the genes that ``need`` a design choice), its evolved gait held: small
+  signed gains that the GA's bit flips reach and undo in one jump.
 * Start: the mean is the start genome; ``sigma`` is the initial step, as a fraction of
   each gene's range.
 * Fitness: a fitness over scenarios (:class:`.fitness.FitnessConfig`, ``fitness``). The
@@ -72,7 +72,7 @@ class RefineConfig:
     genes: str = "all"  # one of GENE_SETS: "all" = the stage-1 genes and the controller's
     #                     own (NM genes, or w_e / w_f); "1", "2" or "monolithic": that set;
     #                     "feedback": the gains the start's design turns on (stance, speed,
-    #                     sway), its gait held
+    #                     sway, placement), its gait held
     sigma: float = 0.03  # 1, initial step as a fraction of each gene's range, (0, 0.5]
     popsize: int = 12  # candidates per iteration, >= 4
     iterations: int = 100  # CMA-ES iterations, >= 1
@@ -124,7 +124,8 @@ def refined_genes(genes: str, controller: str, design=None) -> tuple[str, ...]:
                       if Genome.__dataclass_fields__[n].metadata["needs"] is not None)
         if not names:
             raise ValueError("genes 'feedback': the start genome's design turns on no "
-                             "feedback (stance_feedback and roll_feedback are 0)")
+                             "feedback (stance_feedback, roll_feedback and "
+                             "placement_reflex are 0)")
         return names
     key = {"all": None, "1": 1, "2": 2, "monolithic": "monolithic"}[genes]
     names = (stage_genes(1, design) + stage_genes(own, design) if key is None

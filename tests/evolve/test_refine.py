@@ -165,6 +165,8 @@ def test_refined_genes_by_controller():
                          {"stance_feedback": 2, "roll_feedback": 1}) == (
         "stance_hip", "stance_knee", "stance_ankle", "speed_gain", "speed_ref", "roll_hip",
         "roll_torso")
+    assert refined_genes("feedback", "neuromodulated", {"placement_reflex": 1}) == (
+        "placement_fast", "placement_slow", "placement_ref")
     with pytest.raises(ValueError, match="turns on no feedback"):
         refined_genes("feedback", "neuromodulated")
 
