@@ -298,11 +298,12 @@ class CpgControllerHandles:
                 origin = source(named[port.get_name()])
                 if origin is not None:
                     builder.Connect(origin, port)
-        builder.Connect(self.systems["torque_sum"].get_output_port(),
-                        plant.get_actuation_input_port())
-        self.cpg = self.systems["cpg"]
-        return {name: self.systems[part.name].GetOutputPort(port)
+        logs = {name: self.systems[part.name].GetOutputPort(port)
                 for part in self.parts for name, port, _ in part.logs}
+        # The joint torques the description logs are the plant's actuation.
+        builder.Connect(logs["torques"], plant.get_actuation_input_port())
+        self.cpg = self.systems["cpg"]
+        return logs
 
     def _add_fused(self, builder, params) -> dict:
         """The controller as one CpgController, made from the same PartContext as the parts;

@@ -257,13 +257,13 @@ class FitnessConfig:
             return 0.0
         if self.score == "distance":
             value = max(0.0, trial["distance_m"])
+        elif self.score == "step":
+            value = step_score(trial, duration, self.pass_distance, self.time_share)
         else:
             value = trial_score(trial["distance_m"], trial["sim_time_s"], duration,
                                 self.pass_distance, self.time_share)
             if self.score == "walk":
                 value *= walk_credit(trial)
-            elif self.score == "step":
-                value = step_score(trial, duration, self.pass_distance, self.time_share)
         if self.recurrence_scale > 0:
             value /= 1.0 + trial["recurrence"] / self.recurrence_scale
         return float(value)

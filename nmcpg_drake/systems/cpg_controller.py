@@ -183,11 +183,11 @@ class CpgController(ParamsMixin, LeafSystem):
     still counts, ``ground_incline``), kept given ``foot_maps`` (the planar base) and set
     at initialization to [the feet's mean pitch, 0, 0]; group 1, the torques (7, N m) of
     the actuators for the CPG state, T = antagonistic_torques(max(u, 0)) plus the
-    placement reflex's, written by the same update, and without the reflex's by
-    :meth:`set_state` and by the initialization event (as ``PlacementReflex``'s state, 0
-    until its first update) (so that a context
-    reset to its defaults and given new parameters holds the right torques once the
-    Simulator is initialized). Parameters: one ``ControllerParams``.
+    placement reflex's, written by the same update; :meth:`set_state` and the
+    initialization event write it without the reflex's (as ``PlacementReflex``'s state is
+    0 until its first update), so that a context reset to its defaults and given new
+    parameters holds the right torques once the Simulator is initialized. Parameters: one
+    ``ControllerParams``.
     """
 
     def __init__(self, *, params: ControllerParams, neuromodulated: bool, period: float,
