@@ -14,6 +14,8 @@ Measured in one run (nothing here is a timed test):
   that the machine's drifting speed does not fall on one of them only;
 * a 30-s flat trial of the genome: wall time and real-time factor on one core;
 * the same trial at half the plant time step: distance and its relative difference;
+* the shipped 3D walker's (``stage1_3d``: the floating base) 30-s flat trial on its own
+  numerics beside the planar one: wall time per plant step and real-time factor of each;
 * one generation of early stage 1 (random genomes: many falls, early stops) with 1 and 2
   workers: evaluations/s and parallel efficiency;
 * a per-system breakdown of one trial (cProfile of the Python callbacks; the rest is Drake's
@@ -172,6 +174,35 @@ def _trial_row(trial) -> dict:
             "wall_time_s": trial.wall_time_s, "real_time_factor": trial.real_time_factor}
 
 
+def _cost_row(trial, time_step: float) -> dict:
+    """A trial's outcome and its cost: wall time per plant step (us) and real-time factor."""
+    return {**_trial_row(trial), "time_step_s": time_step,
+            "us_per_plant_step": trial.wall_time_s / (trial.sim_time_s / time_step) * 1e6
+            if trial.sim_time_s > 0 else None}
+
+
+def _floating_base_row(planar_trial, planar: PlantConfig, config: BenchConfig) -> dict | None:
+    """The shipped 3D walker's trial on its own numerics beside the planar trial (the
+    bench genome's on the chosen numerics), and the ratio of their costs per plant step;
+    None where no 3D walker is shipped."""
+    from .resources import models_dir
+    from .model.genome import load_genome
+    path = models_dir() / "genomes" / "stage1_3d.json"
+    if not path.exists():
+        return None
+    genome_file = load_genome(path)
+    plant = genome_file.numerics.plant
+    _, _, trial = _closed_loop(genome_file.genome, genome_file.controller,
+                               duration=config.duration, plant=plant, log_period=0.0,
+                               repeats=config.repeats)
+    rows = {"planar": _cost_row(planar_trial, planar.time_step),
+            "floating": {**_cost_row(trial, plant.time_step), "genome": "stage1_3d",
+                         "numerics": plant.numerics()}}
+    rows["floating_over_planar_us_per_step"] = (rows["floating"]["us_per_plant_step"]
+                                                / rows["planar"]["us_per_plant_step"])
+    return rows
+
+
 def per_system_breakdown(runner, genome, duration) -> dict:
     profile = cProfile.Profile()
     start = time.perf_counter()
@@ -278,6 +309,8 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
                         "fell": half.fell,
                         "relative_difference": abs(half.distance_m - trial.distance_m)
                         / max(abs(trial.distance_m), 1e-9)}
+    progress("the 3D walker's trial ...")
+    out["floating_base"] = _floating_base_row(trial, chosen, config)
     progress("contact approximations and time steps ...")
     sweep = []
     for approximation in ("lagged", "sap", "similar"):  # TAMSI is deprecated in Drake 1.51
@@ -286,12 +319,12 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
                                         contact_approximation=approximation)
             _, _, r = _closed_loop(genome, controller, duration=config.duration,
                                    plant=plant, log_period=0.0)
+            row = _cost_row(r, step)
             sweep.append({"contact_approximation": approximation, "time_step_s": step,
                           "sole_contacts": plant.sole_contacts,
                           "distance_m": r.distance_m, "fell": r.fell, "failed": r.failed,
                           "real_time_factor": r.real_time_factor,
-                          "us_per_plant_step": r.wall_time_s / (r.sim_time_s / step) * 1e6
-                          if r.sim_time_s > 0 else None})
+                          "us_per_plant_step": row["us_per_plant_step"]})
     out["numerics_sweep"] = sweep
     progress("per-system breakdown ...")
     out["breakdown"] = per_system_breakdown(chosen_runner, genome, min(config.duration, 10.0))

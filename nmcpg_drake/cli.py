@@ -372,7 +372,7 @@ def _add_simulate(sub):
     p = sub.add_parser("simulate", help="walk one genome on one terrain",
                        description="Simulate one genome walking one terrain.")
     p.add_argument("genome", help="genome JSON file, or the name of a shipped genome "
-                                  "(stage1, stage2, stage2_graded, monolithic, example)")
+                                  "(stage1, stage2, stage2_graded, monolithic, example, stage1_3d)")
     p.add_argument("--terrain", default="flat", help="flat, slope or compound")
     p.add_argument("--slope-deg", type=_slope,
                    help="--terrain slope: its angle, deg, uphill +, (-45, 45), default 5")
@@ -578,8 +578,11 @@ def _demo(plan):
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     meshcat = Meshcat()
+    # The replay and the figure: of the compound course, or of flat ground for a genome
+    # that stage 1 made (a flat-ground walker).
+    shown = "flat" if str(genome_file.metadata.get("stage")) == "1" else "compound"
     for kind, slope in DEMO_TERRAINS:
-        replay = kind == "compound"
+        replay = kind == shown
         built = CpgBipedDiagram.from_genome_file(
             genome_file, terrain=TerrainConfig(kind=kind, slope_deg=slope),
             controller_config=ControllerConfig(log_period=0.01, fused=True),
@@ -592,9 +595,10 @@ def _demo(plan):
         row = dict(terrain=label, **result.summary(), gait=gait_metrics(result.logs, built))
         rows.append(row)
         if replay:
-            (out / "compound_replay.html").write_text(built.finish_replay(runner.context))
-            plot_walk(result.logs, built, out / "compound_walk.png",
-                      title=f"{plan['genome']} on the compound course")
+            (out / f"{shown}_replay.html").write_text(built.finish_replay(runner.context))
+            plot_walk(result.logs, built, out / f"{shown}_walk.png",
+                      title=f"{plan['genome']} on "
+                            + ("flat ground" if shown == "flat" else "the compound course"))
             write_diagram(built.diagram, out / "diagram.svg")
     summary = {"genome": plan["genome"], "controller": genome_file.controller,
                "genome_metadata": genome_file.metadata, "duration_s": plan["duration"],
@@ -606,8 +610,8 @@ def _demo(plan):
         print(f"{row['terrain']:<16} {row['distance_m']:>10.2f} {str(row['fell']):>6} "
               f"{row['gait'].get('speed_mps', 0):>9.2f} {row['gait']['steps']:>6} "
               f"{row['real_time_factor']:>6.1f}")
-    print(f"outputs in {out}/: summary.json, compound_replay.html (open in a browser), "
-          "compound_walk.png, diagram.svg")
+    print(f"outputs in {out}/: summary.json, {shown}_replay.html (open in a browser), "
+          f"{shown}_walk.png, diagram.svg")
 
 
 # ------------------------------------------------------------------------ diagram
@@ -739,6 +743,12 @@ def _bench(plan):
     half = result["half_step"]
     print(f"half time step      {half['distance_m']:8.2f} m "
           f"({100 * half['relative_difference']:.1f}% difference)")
+    floating = result.get("floating_base")
+    if floating is not None:
+        print(f"3D trial (stage1_3d) {floating['floating']['us_per_plant_step']:7.1f} us/step, "
+              f"{floating['floating']['real_time_factor']:.1f}x real time, x"
+              f"{floating['floating_over_planar_us_per_step']:.2f} the planar trial's "
+              f"{floating['planar']['us_per_plant_step']:.1f} us/step")
     for workers, row in result["generation"].items():
         print(f"generation, {workers} worker(s) {row['evaluations_per_s']:6.2f} evaluations/s")
     if "parallel_efficiency" in result:

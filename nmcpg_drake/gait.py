@@ -83,16 +83,17 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
     distance = terrain.distance_along(waist[0][-1]) - terrain.distance_along(waist[0][0])
     if "torques" in logs and distance > 0:
         cost_of_transport = work / (mass * 9.81 * distance)
-    # On the floating base, the lateral sway: the torso joint's angle (the torso's roll on
-    # the waist, about the joint's axis) and the waist's roll, each as half its range and
-    # as the phase of its peak in the left foot's stride (peak_phase).
+    # On the floating base, the lateral sway: the torso joint's angle (the torso's turn on
+    # the waist about the joint's axis: a roll with the study's axis, a pitch with ours) and
+    # the waist's roll, each as half its range and as the phase of its peak in the left
+    # foot's stride (peak_phase).
     sway = {}
     if biped.base != "planar":
         left = np.array([time for time, side in touchdowns if side == 0])
         torso = state[biped.joint_position_indices[TORSO]]
-        for name, roll in (("torso_joint", torso), ("waist", waist_roll(state[:4]))):
-            sway[f"{name}_roll_amplitude_deg"] = float(np.degrees(0.5 * np.ptp(roll)))
-            sway[f"{name}_roll_peak_phase_deg"] = peak_phase(t, roll, left)
+        for name, angle in (("torso_joint", torso), ("waist_roll", waist_roll(state[:4]))):
+            sway[f"{name}_amplitude_deg"] = float(np.degrees(0.5 * np.ptp(angle)))
+            sway[f"{name}_peak_phase_deg"] = peak_phase(t, angle, left)
     return {**sway,
         "steps": len(touchdowns),
         "steps_left": sides.count(0),

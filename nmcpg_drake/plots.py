@@ -22,8 +22,9 @@ def save_figure(fig, path, *, dpi: int = 110) -> None:
 def plot_walk(logs: dict, built, path, *, title: str = "") -> None:
     """Hip angles, hip oscillator outputs, modulated hip weights (and the knees', where
     they move), and the ground's slope with the torso's pitch and the incline neuron's
-    reading; on the floating base, also the lateral sway: the torso's roll on the waist and
-    the waist's roll, on the hip angles' time axis."""
+    reading; on the floating base, also the lateral sway: the torso joint's angle (a roll
+    on the waist with the study's torso axis, a pitch with ours) and the waist's roll, on
+    the hip angles' time axis."""
     t = logs["time"]
     biped = built.biped
     state = logs["plant_state"]
@@ -36,7 +37,8 @@ def plot_walk(logs: dict, built, path, *, title: str = "") -> None:
     axes[0].plot(t, -q[HIP_R], label="right hip flexion")
     axes[0].set_ylabel("rad")
     if sways:
-        axes[-1].plot(t, np.degrees(q[TORSO]), label="torso roll on the waist (torso joint)")
+        turn = "roll" if built.numerics.plant.torso_axis == "forward" else "pitch"
+        axes[-1].plot(t, np.degrees(q[TORSO]), label=f"torso {turn} on the waist (torso joint)")
         axes[-1].plot(t, np.degrees(waist_roll(state[:4])), label="waist roll")
         axes[-1].set_ylabel("deg")
     y = logs["neuron_outputs"]

@@ -159,6 +159,30 @@ def robustness_table(*, quick: bool) -> dict:
     return out
 
 
+def walk_3d(out: Path, *, duration: float) -> dict | None:
+    """The shipped 3D walker (``stage1_3d``, #34) on flat ground from the evolution's start:
+    its outcome, heading drift, sideways drift, sway and feet overlap, and its walk figure
+    (OUT/walk_3d.png: the hips, the CPG and the sway); None where it is not shipped."""
+    from .experiments import outcome, shipped, walk
+    from .model.terrain import TerrainConfig
+    from .plots import plot_walk
+    if not (models_dir() / "genomes" / "stage1_3d.json").exists():
+        return None
+    built, result = walk(shipped("stage1_3d"), terrain=TerrainConfig(kind="flat"),
+                         duration=duration)
+    plot_walk(result.logs, built, out / "walk_3d.png",
+              title=f"stage1_3d on flat ground in 3D, {duration:g} s")
+    summary = outcome(result, built)
+    gait = summary.pop("gait", {})
+    summary.update({key: getattr(result, key) for key in (
+        "heading_drift_deg", "lateral_drift_m", "roll_amplitude_deg", "feet_overlap_share")})
+    summary.update({key: gait.get(key) for key in (
+        "steps", "double_support_fraction", "waist_roll_amplitude_deg",
+        "waist_roll_peak_phase_deg", "torso_joint_amplitude_deg")})
+    summary["figures"] = ["walk_3d.png"]
+    return summary
+
+
 def _img(path: Path) -> str:
     data = base64.b64encode(path.read_bytes()).decode()
     caption = CAPTIONS.get(path.name, path.name)
@@ -222,6 +246,10 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
     start = time.perf_counter()
     results["robustness"] = robustness_table(quick=quick)
     timings["robustness"] = time.perf_counter() - start
+    progress("report: the 3D walk ...")
+    start = time.perf_counter()
+    results["walk_3d"] = walk_3d(out, duration=4.0 if quick else 30.0)
+    timings["walk_3d"] = time.perf_counter() - start
     groups = comparison_groups()
     if groups:
         plot_histories(groups, out / "comparison.png", title="neuromodulated vs monolithic")
@@ -313,6 +341,20 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
     else:
         sections.append("<h2>6. Neuromodulated vs monolithic</h2><p>No stored comparison runs "
                         "under runs/comparison_ground/ yet.</p>")
+    three_d = results["walk_3d"]
+    if three_d is not None:
+        sections.append(
+            "<h2>7. The biped in 3D</h2><p>The shipped <code>stage1_3d</code> on the floating "
+            "base, on the study's foot table read literally (0.36-m-wide feet, which overlap "
+            "under the midline; <code>feet_overlap_share</code> is the share of checks in "
+            "which the two feet's boxes may intersect), from 0.30 m/s on flat ground. Its "
+            "torso joint pitches (ours); the sway panel shows it and the waist's roll.</p>"
+            + _table([three_d], ["distance_m", "fell", "sim_time_s", "heading_drift_deg",
+                                 "lateral_drift_m", "roll_amplitude_deg",
+                                 "waist_roll_amplitude_deg", "waist_roll_peak_phase_deg",
+                                 "torso_joint_amplitude_deg", "steps",
+                                 "double_support_fraction", "feet_overlap_share"])
+            + "".join(_img(out / f) for f in three_d["figures"]))
     sections.append("<h2>Timings</h2>" + _table(
         [{"experiment": k, "wall_s": v} for k, v in timings.items()], ["experiment", "wall_s"]))
     contents = _contents(sections)

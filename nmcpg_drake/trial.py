@@ -101,6 +101,8 @@ class TrialResult:
     roll_amplitude_deg: float | None = None  # deg
     heading_drift_deg: float | None = None  # deg, max |yaw(t) - yaw(0)|
     lateral_drift_m: float | None = None  # m, y(end) - y(0), + to the robot's left
+    feet_overlap_share: float | None = None  # 1, the share of checks in which the feet's
+    #   boxes may intersect (Biped.feet_overlap; the model lets them pass through)
     logs: dict = dataclasses.field(default_factory=dict, repr=False)
     replay_html: str = dataclasses.field(default="", repr=False)  # a Meshcat replay, where
     #   the walk recorded one (experiments.walk)
@@ -113,14 +115,16 @@ class TrialResult:
 
 
 def _out_of_plane_metrics(t, samples, start) -> dict:
-    """The TrialResult's roll, heading and lateral fields from the checks' (torso roll,
-    waist yaw, waist y) ``samples`` at times ``t`` and their value at the ``start``."""
-    roll, yaw, y = samples.T
+    """The TrialResult's roll, heading, lateral and feet fields from the checks' (torso
+    roll, waist yaw, waist y, feet overlap) ``samples`` at times ``t`` and their value at
+    the ``start``."""
+    roll, yaw, y, overlap = samples.T
     late = roll[t >= 1.0] if np.any(t >= 1.0) else roll
     return {"roll_amplitude_deg": float(np.degrees(np.ptp(late) / 2)),
             "heading_drift_deg": float(np.degrees(np.max(np.abs(
                 np.angle(np.exp(1j * (yaw - start[1]))))))),
-            "lateral_drift_m": float(y[-1] - start[2])}
+            "lateral_drift_m": float(y[-1] - start[2]),
+            "feet_overlap_share": float(np.mean(overlap))}
 
 
 def initial_joint_angles(config: TrialConfig, slope: float = 0.0) -> np.ndarray:
@@ -156,12 +160,14 @@ class TrialRunner:
         return [push]
 
     def _out_of_plane(self, plant_context) -> tuple:
-        """(the torso's roll, the waist's yaw (rad), the waist's y (m)) in the world."""
-        plant = self.built.biped.plant
+        """(the torso's roll, the waist's yaw (rad), the waist's y (m) in the world, and 1.0
+        where the feet's boxes may intersect, else 0.0)."""
+        biped = self.built.biped
+        plant = biped.plant
         torso = RollPitchYaw(plant.EvalBodyPoseInWorld(plant_context, self._torso).rotation())
-        X_WW = plant.EvalBodyPoseInWorld(plant_context, self.built.biped.waist)
+        X_WW = plant.EvalBodyPoseInWorld(plant_context, biped.waist)
         return (torso.roll_angle(), RollPitchYaw(X_WW.rotation()).yaw_angle(),
-                X_WW.translation()[1])
+                X_WW.translation()[1], float(biped.feet_overlap(plant_context)))
 
     def reset(self, genome: Genome, config: TrialConfig) -> None:
         built, context = self.built, self.context

@@ -309,6 +309,14 @@ def test_bench_json(tmp_path):
         result["reference"]["bare_plant_us_per_step"] / REFERENCE_PLANT.time_step
         / (result["chosen"]["bare_plant_us_per_step"] / chosen.time_step))
     assert result["half_step"]["time_step_s"] == chosen.time_step / 2
+    # The 3D walker's trial beside the planar one, each cost its wall time per plant step.
+    floating = result["floating_base"]
+    assert floating["floating"]["numerics"]["base"] == "floating"
+    for row in (floating["planar"], floating["floating"]):
+        assert row["us_per_plant_step"] == pytest.approx(
+            row["wall_time_s"] / (row["sim_time_s"] / row["time_step_s"]) * 1e6)
+    assert floating["floating_over_planar_us_per_step"] == pytest.approx(
+        floating["floating"]["us_per_plant_step"] / floating["planar"]["us_per_plant_step"])
     assert len(result["numerics_sweep"]) == 9
     assert all(r["contact_approximation"] != "tamsi" for r in result["numerics_sweep"])
     assert "racing" not in result and "racing_wall_share" not in result  # retired

@@ -115,10 +115,11 @@ def test_monolithic_and_floating_base_run(example_genome):
     # Out of the plane: the roll, heading and sideways drift, measured (None in the plane).
     assert all(math.isfinite(v) for v in (result.roll_amplitude_deg, result.heading_drift_deg,
                                           result.lateral_drift_m))
+    assert result.feet_overlap_share == 0.0  # the URDF's feet never share a y
     planar = TrialRunner(CpgBipedDiagram(controller_config=ControllerConfig(log_period=0.0)))
     flat = planar.run(example_genome, TrialConfig(duration=1.0))
-    assert (flat.roll_amplitude_deg, flat.heading_drift_deg, flat.lateral_drift_m) == (
-        None, None, None)
+    assert (flat.roll_amplitude_deg, flat.heading_drift_deg, flat.lateral_drift_m,
+            flat.feet_overlap_share) == (None, None, None, None)
     # The ground incline reads the feet's pitch from the planar state: refused here.
     with pytest.raises(ValueError, match="incline_source 1 .* needs the planar base"):
         floating.run(example_genome.replace(incline_source=1), TrialConfig(duration=1.0))
@@ -138,21 +139,23 @@ def test_the_out_of_plane_readings_against_poses_set_by_hand(example_genome):
         RollPitchYaw(0.0, 0.0, 0.3), [1.0, -0.25, 1.0]))
     torso_joint = built.biped.joints[0]
     torso_joint.set_angle(context, 0.2)
-    roll, yaw, y = runner._out_of_plane(context)
+    roll, yaw, y, overlap = runner._out_of_plane(context)
     assert abs(roll) == pytest.approx(0.2, abs=1e-12)  # the joint's sign is the URDF axis'
     assert yaw == pytest.approx(0.3, abs=1e-12) and y == pytest.approx(-0.25, abs=1e-12)
+    assert overlap == 0.0  # the URDF's feet, side by side
 
 
 def test_the_out_of_plane_metrics_by_hand():
     from nmcpg_drake.trial import _out_of_plane_metrics
     t = np.array([0.5, 1.0, 1.5, 2.0])
-    samples = np.array([[0.9, 0.0, 0.0],  # before 1 s: not in the roll's amplitude
-                        [0.1, 0.1, 0.01], [-0.3, -0.2, 0.02], [0.2, 3.1, 0.05]])
+    samples = np.array([[0.9, 0.0, 0.0, 0.0],  # before 1 s: not in the roll's amplitude
+                        [0.1, 0.1, 0.01, 1.0], [-0.3, -0.2, 0.02, 0.0], [0.2, 3.1, 0.05, 0.0]])
     metrics = _out_of_plane_metrics(t, samples, (0.0, 3.0, 0.0))
     assert metrics["roll_amplitude_deg"] == pytest.approx(math.degrees(0.25))
     # yaw from 3.0 rad: to 0.1 is 2.9, to -0.2 wraps to 2 pi - 3.2 = 3.083, to 3.1 is 0.1
     assert metrics["heading_drift_deg"] == pytest.approx(math.degrees(2 * math.pi - 3.2))
     assert metrics["lateral_drift_m"] == pytest.approx(0.05)
+    assert metrics["feet_overlap_share"] == pytest.approx(0.25)  # 1 of the 4 checks
 
 
 def test_continuous_and_discrete_cpg_agree_at_first(example_genome):

@@ -28,7 +28,7 @@ def test_report_loads_in_a_browser(tmp_path):
     index = tmp_path / "index.html"
     page = index.read_text()
     for heading in ("1. Stage-1 gait", "2. Stage-2 gait", "3. Compound course", "4. Push",
-                    "5. Knock-out", "6. Neuromodulated vs monolithic"):
+                    "5. Knock-out", "6. Neuromodulated vs monolithic", "7. The biped in 3D"):
         assert heading in page
     assert (tmp_path / "compound_replay.html").exists()
     assert (tmp_path / "push_replay.html").exists()

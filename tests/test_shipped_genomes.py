@@ -32,6 +32,40 @@ def test_stage1_walks_flat_ground_with_alternating_steps(speed):
     assert gait["flight_fraction"] < 0.2 and gait["mean_waist_height_ratio"] > 0.9
 
 
+@pytest.mark.parametrize("speed", ["0.25", "0.3", "0.35"])
+def test_stage1_3d_walks_30_s_in_3d_keeping_its_heading(speed):
+    # Issue #34's must-show: the 3D robot (the floating base, the wide feet) walks 30 s on
+    # flat ground from each start, with alternating steps, its heading within 20 deg; the
+    # JSON reports the torso's roll and the heading drift.
+    out = nmcpg("simulate", "stage1_3d", "--duration", "30", "--gait", "--initial-speed",
+                speed, "--json")
+    assert out.returncode == 0, out.stderr
+    result = json.loads(out.stdout)
+    assert result["numerics"]["base"] == "floating"
+    assert not result["fell"] and result["sim_time_s"] == pytest.approx(30.0)
+    assert result["distance_m"] >= 6.0
+    assert result["heading_drift_deg"] <= 20.0 and result["roll_amplitude_deg"] is not None
+    gait = result["gait"]
+    # Both legs step, mostly in turn (0.88-0.90 measured: a left foot that sets down twice
+    # in a stride now and then), the waist up.
+    assert gait["steps_left"] >= 10 and gait["steps_right"] >= 10
+    assert gait["alternation"] >= 0.85 and gait["flight_fraction"] < 0.2
+    assert gait["mean_waist_height_ratio"] > 0.9
+
+
+def test_stage1_3d_walk_converges_as_the_plant_step_shrinks():
+    # The physics issue's criterion: the same outcome at h, h/2 and h/4, each distance
+    # within 10 % of the h/4 one.
+    out = nmcpg("analyze", "convergence", "stage1_3d", "--slopes", "0", "--approximations",
+                "similar", "--numerics", "own", "--json", timeout=900)
+    assert out.returncode == 0, out.stderr
+    (row,) = json.loads(out.stdout)["rows"]
+    assert row["converged"]
+    cells = {cell["time_step_s"]: cell for cell in row["cells"]}
+    assert not any(cells[h]["fell"] for h in (0.004, 0.002, 0.001))
+    assert abs(cells[0.004]["distance_m"] / cells[0.001]["distance_m"] - 1) <= 0.1
+
+
 def test_stage1_gait_is_a_periodic_orbit():
     out = nmcpg("analyze", "limit-cycle", "stage1", "--json", timeout=1500)
     assert out.returncode == 0, out.stderr
@@ -156,3 +190,17 @@ def test_demo_walks_the_shipped_stage2_and_writes_its_outputs(tmp_path):
     for name in ("compound_replay.html", "compound_walk.png"):
         assert (tmp_path / name).stat().st_size > 0
     assert (tmp_path / "diagram.svg").exists() or (tmp_path / "diagram.dot").exists()
+
+
+def test_demo_of_a_stage_1_genome_replays_and_plots_its_flat_walk(tmp_path):
+    # Issue #34: `nmcpg demo stage1_3d` shows the 3D walk: the replay and the figure (with
+    # the sway panel) are of flat ground, the terrain stage 1 evolves on.
+    out = nmcpg("demo", "stage1_3d", "--duration", "2", "--out", tmp_path, timeout=600)
+    assert out.returncode == 0, out.stderr
+    for name in ("flat_replay.html", "flat_walk.png", "summary.json"):
+        assert (tmp_path / name).stat().st_size > 0
+    assert not (tmp_path / "compound_replay.html").exists()
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    flat = summary["trials"][0]
+    assert flat["terrain"] == "flat" and not flat["fell"]
+    assert flat["heading_drift_deg"] is not None and "waist_roll_amplitude_deg" in flat["gait"]

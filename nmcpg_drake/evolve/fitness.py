@@ -13,17 +13,10 @@ scenarios, a score per trial and an aggregate of the scores (:class:`FitnessConf
 * score: ``"distance"``, the metres walked (the study's D, >= 0), ``"level"``,
   :func:`trial_score` in [0, 1] (time walked x distance credit), or ``"walk"``, the level
   score times the trial's ``gait.walk_credit`` (1 for a walk; less for a hop or a
-  shuffle, which a distance alone cannot tell from a walk), or ``"step"``, the level
-  score with its distance credit replaced by a stepping credit times (0.5 + 0.5 x the
-  signed distance credit, in [-1, 1]: walking backward earns less than stepping on the
-  spot, so there is a gradient through 0). The step score is a stage for a robot that
-  must learn to lift its feet before it can walk (the 3D biped, which rocks on both
-  feet). Its stepping credit is the touchdowns of the foot that stepped fewer times
-  (``fewer_foot_steps``) over ``STEP_RATE`` a second after the first, clipped to 1:
-  alternating steps on the spot earn half the score, a hop on one foot nothing. Out of
-  the sagittal plane it is also times a heading credit: 1 for a walk that keeps its
-  heading within ``HEADING_KEPT_DEG``, down linearly to 0 at ``HEADING_LOST_DEG``. Any
-  is divided by
+  shuffle, which a distance alone cannot tell from a walk; out of the sagittal plane
+  also times the heading credit, :func:`heading_credit`: 1 for a walk that keeps its
+  heading within ``HEADING_KEPT_DEG``, down linearly to 0 at ``HEADING_LOST_DEG``; since
+  2026-12-21). Any is divided by
   1 + P / ``recurrence_scale`` when that is > 0, P the trial's recurrence error (0: a
   periodic walk, 1: a fall). A simulation that failed scores 0.
 * aggregate: ``"product"`` (the study's D_up x D_down), ``"mean"``, ``"sum"`` or ``"min"``.
@@ -40,13 +33,11 @@ import math
 
 import numpy as np
 
-from ..gait import GAIT_SETTLE_S, walk_credit
+from ..gait import walk_credit
 from ..model.terrain import Terrain, TerrainConfig, slope_terrain
 
-SCORES = ("distance", "level", "walk", "step")
-STEP_RATE = 0.4  # 1/s, each foot's touchdowns a second for full stepping credit (the
-#                  shipped planar walks step about 0.45 times a second a foot)
-HEADING_KEPT_DEG = 20.0  # deg, the step score's heading credit is 1 within this (#34)
+SCORES = ("distance", "level", "walk")
+HEADING_KEPT_DEG = 20.0  # deg, the heading credit is 1 within this (#34)
 HEADING_LOST_DEG = 90.0  # deg, and 0 beyond this
 AGGREGATES = {"product": math.prod, "mean": lambda s: sum(s) / len(s), "sum": sum, "min": min}
 MAX_SLOPE_DEG = 30.0  # deg, the steepest scenario
@@ -240,7 +231,7 @@ class FitnessConfig:
 
     @property
     def bounded(self) -> bool:
-        """Every score is in [0, 1] (level, walk and step): a fitness has a best value."""
+        """Every score but the distance is in [0, 1] (level, walk): a fitness has a best value."""
         return self.score != "distance"
 
     def generation_scenarios(self, stage, seed: int, generation: int) -> tuple:
@@ -257,13 +248,11 @@ class FitnessConfig:
             return 0.0
         if self.score == "distance":
             value = max(0.0, trial["distance_m"])
-        elif self.score == "step":
-            value = step_score(trial, duration, self.pass_distance, self.time_share)
         else:
             value = trial_score(trial["distance_m"], trial["sim_time_s"], duration,
                                 self.pass_distance, self.time_share)
             if self.score == "walk":
-                value *= walk_credit(trial)
+                value *= walk_credit(trial) * heading_credit(trial)
         if self.recurrence_scale > 0:
             value /= 1.0 + trial["recurrence"] / self.recurrence_scale
         return float(value)
@@ -296,25 +285,14 @@ def trial_score(distance_m: float, time_s: float, duration: float, pass_distance
     return time_part * (time_share + (1.0 - time_share) * distance_part)
 
 
-def step_score(trial: dict, duration: float, pass_distance: float,
-               time_share: float = 0.0) -> float:
-    """A stepping trial's credit in [0, 1] (module docstring, ``"step"``): (time walked /
-    duration) x (time_share + (1 - time_share) x stepping x (0.5 + 0.5 x distance)), the
-    time and stepping fractions clipped to [0, 1], the distance (over ``pass_distance``)
-    to [-1, 1]; stepping is ``fewer_foot_steps`` over ``STEP_RATE`` x
-    (duration - the first second); times the heading credit where the trial has a
-    ``heading_drift_deg`` (the floating base). A trial without a census (a failure) steps
-    0."""
-    time_part = min(1.0, max(0.0, trial["sim_time_s"] / duration))
-    distance_part = min(1.0, max(-1.0, trial["distance_m"] / pass_distance))
-    target = STEP_RATE * max(duration - GAIT_SETTLE_S, 1.0)
-    stepping = min(1.0, trial.get("fewer_foot_steps", 0) / target)
-    heading = 1.0
-    if trial.get("heading_drift_deg") is not None:
-        heading = min(1.0, max(0.0, (HEADING_LOST_DEG - trial["heading_drift_deg"])
-                               / (HEADING_LOST_DEG - HEADING_KEPT_DEG)))
-    return time_part * (time_share + (1.0 - time_share) * stepping * heading
-                        * (0.5 + 0.5 * distance_part))
+def heading_credit(trial: dict) -> float:
+    """How well a trial kept its heading, in [0, 1]: 1 within ``HEADING_KEPT_DEG`` of
+    heading drift, down linearly to 0 at ``HEADING_LOST_DEG``; 1 for a trial without a
+    ``heading_drift_deg`` (the planar base, where the heading cannot drift)."""
+    if trial.get("heading_drift_deg") is None:
+        return 1.0
+    return min(1.0, max(0.0, (HEADING_LOST_DEG - trial["heading_drift_deg"])
+                        / (HEADING_LOST_DEG - HEADING_KEPT_DEG)))
 
 
 def level_passed(trial: dict, pass_distance: float) -> bool:

@@ -19,7 +19,6 @@ can set them per genome without rebuilding the diagram.
 
 
 import dataclasses
-import math
 import re
 
 import numpy as np
@@ -60,12 +59,21 @@ _X_WF = RigidTransform(RollPitchYaw(-np.pi / 2, 0.0, 0.0), [0.0, 0.0, 0.0])
 # same centre (0.02 m ahead of the ankle): the study's table gives the foot as 0.10 x 0.36
 # (d x w), which may mean a 0.36-m length (two 0.36-m-wide feet would overlap). The long
 # foot keeps the URDF foot's mass and inertia (a light sole plate); its drawing is its length.
+# "wide_corners", the corners of a 0.36-m-wide foot (the table read literally: d x w with 0.36
+# the width; #34), the URDF foot's length, mass and inertia. Two such feet overlap under the
+# midline by 0.18 m, so in single support the centre of mass lies over the stance foot with
+# no sway (on the URDF's feet the inner spheres are 0.02 m off the midline). Only the sole
+# spheres collide, and those of the two feet stay 0.16 m apart sideways, so in the model the
+# feet pass through each other; a real robot with such feet would have to lift the swing
+# foot over the stance foot. Drawn as wide.
 SOLE_LAYOUTS = {
     "corners": ((-0.03, 0.07), (-0.03, -0.07), (0.07, 0.07), (0.07, -0.07)),
     "heel_toe": ((-0.03, 0.0), (0.07, 0.0)),
     "long_heel_toe": ((-0.16, 0.0), (0.20, 0.0)),
+    "wide_corners": ((-0.03, 0.17), (-0.03, -0.17), (0.07, 0.17), (0.07, -0.17)),
 }
 SOLE_Z_M = -0.04  # m, the sole spheres' centre height in the foot's frame
+FOOT_THICKNESS_M = 0.04  # m, the foot's box, from the spheres' bottom up
 
 # The torso joint's axis in the waist's frame: "lateral" (the URDF's; the torso pitches in
 # the sagittal plane, a top-heavy pendulum the CPG must balance) or "forward" (the torso
@@ -210,6 +218,7 @@ class Biped:
     torso: object
     feet: list
     sole_points: np.ndarray  # (3, n) sole sphere centres in a foot's frame (n = 4 or 2)
+    foot_corners: np.ndarray  # (3, 8) the corners of a foot's box (as drawn), same frame
 
     @property
     def bodies(self) -> list:
@@ -248,6 +257,20 @@ class Biped:
         for spring, joint, k, d in zip(self.springs, self.joints, stiffness, damping):
             spring.SetStiffness(plant_context, k)
             joint.SetDamping(plant_context, d)
+
+    def feet_overlap(self, plant_context) -> bool:
+        """Whether the two feet's boxes (as drawn) may intersect: in each foot's frame the
+        other's corners span a box that overlaps its own (the separating-axis test on the
+        six face normals, so an upper bound). Only the sole spheres collide, with the
+        ground, so in the model the feet pass through each other; where this is True a
+        real robot's feet could touch (#34: the wide feet overlap under the midline)."""
+        low, high = self.foot_corners.min(axis=1), self.foot_corners.max(axis=1)
+        for a, b in (self.feet, self.feet[::-1]):
+            p = self.plant.CalcPointsPositions(plant_context, b.body_frame(), self.foot_corners,
+                                               a.body_frame())
+            if np.any((p.min(axis=1) >= high) | (p.max(axis=1) <= low)):
+                return False
+        return True
 
     def sole_clearances(self, plant_context) -> list:
         """Each foot's (``feet`` order) lowest sole sphere above the ground under it (m;
@@ -291,10 +314,11 @@ class Biped:
 
 
 _SOLE_RE = re.compile(r"\s*<collision name=\"sole_\d+\">.*?</collision>", re.S)
-# A foot's visual: its origin's x and its box's length (the URDF's 0.10 m).
+# A foot's visual: its origin's x and its box's length and width (the URDF's 0.10 x 0.16 m).
 _FOOT_VISUAL_RE = re.compile(
-    r"(<visual>\s*<origin xyz=\")[-\d.]+( [^\"]*\"/>\s*<geometry><box size=\")[\d.]+( )", re.S)
-_URDF_FOOT_LENGTH_M = 0.10
+    r"(<visual>\s*<origin xyz=\")[-\d.]+( [^\"]*\"/>\s*<geometry><box size=\")[\d.]+ [\d.]+( )",
+    re.S)
+_URDF_FOOT_SIZE_M = (0.10, 0.16)
 
 
 _TORSO_AXIS_RE = re.compile(
@@ -312,6 +336,16 @@ def _sole_material(config: PlantConfig, friction: float) -> str:
             + "</drake:proximity_properties>")
 
 
+def _foot_box(layout) -> tuple[float, float, float]:
+    """The foot's box for a sole layout (its centre's x, its length and width; m): as long
+    as its sole (heel sphere to toe sphere) and at least as wide as the URDF's, spanning
+    its spheres; the URDF's box for the URDF's own layouts. The foot is drawn so."""
+    xs = [x for x, _ in layout]
+    width = max(_URDF_FOOT_SIZE_M[1],
+                2 * (max(abs(y) for _, y in layout) + SOLE_SPHERE_RADIUS_M))
+    return (max(xs) + min(xs)) / 2, max(xs) - min(xs), width
+
+
 def _urdf_text(layout, torso_axis: str, material: str = "") -> str:
     """The URDF's text with each foot's sole spheres replaced by ``layout``'s (each with
     the proximity properties ``material``) and the torso joint's axis by
@@ -324,17 +358,14 @@ def _urdf_text(layout, torso_axis: str, material: str = "") -> str:
         f'\n    <collision name="sole_{i}">\n      <origin xyz="{x:g} {y:g} {SOLE_Z_M:g}"/>'
         f'\n      <geometry><sphere radius="{SOLE_SPHERE_RADIUS_M:g}"/></geometry>'
         f"\n      {material}\n    </collision>" for i, (x, y) in enumerate(layout))
-    # The foot drawn as long as its sole (from heel sphere to toe sphere): the URDF's box
-    # for its own layouts.
-    xs = [x for x, _ in layout]
-    length, centre = max(xs) - min(xs), (max(xs) + min(xs)) / 2
+    centre, length, width = _foot_box(layout)
     out, count = [], 0
     for part in re.split(r"(<link name=\"(?:left|right)_foot\">.*?</link>)", text, flags=re.S):
         if re.match(r"<link name=\"(left|right)_foot\">", part):
             stripped = _SOLE_RE.sub("", part)
-            if not math.isclose(length, _URDF_FOOT_LENGTH_M):
+            if not np.allclose((length, width), _URDF_FOOT_SIZE_M):
                 stripped = _FOOT_VISUAL_RE.sub(
-                    rf"\g<1>{centre:g}\g<2>{length:g}\g<3>", stripped)
+                    rf"\g<1>{centre:g}\g<2>{length:g} {width:g}\g<3>", stripped)
             part = stripped.replace("</link>", spheres + "\n  </link>")
             count += 1
         out.append(part)
@@ -368,7 +399,12 @@ def add_biped(builder, *, terrain: Terrain, config: PlantConfig = PlantConfig())
     actuators = [plant.GetJointActuatorByName(f"{name}_motor") for name in JOINTS]
     plant.Finalize()
     sole = np.array([[x, y, SOLE_Z_M] for x, y in layout]).T
+    centre, length, width = _foot_box(layout)
+    bottom = SOLE_Z_M - SOLE_SPHERE_RADIUS_M
+    corners = np.array([[centre + a * length / 2, b * width / 2, bottom + c * FOOT_THICKNESS_M]
+                        for a in (-1, 1) for b in (-1, 1) for c in (0, 1)]).T
     return Biped(plant=plant, scene_graph=scene_graph, terrain=terrain, base=config.base,
                  joints=joints, actuators=actuators, springs=springs, waist=waist,
                  torso=plant.GetBodyByName("torso"),
-                 feet=[plant.GetBodyByName(name) for name in FEET], sole_points=sole)
+                 feet=[plant.GetBodyByName(name) for name in FEET], sole_points=sole,
+                 foot_corners=corners)

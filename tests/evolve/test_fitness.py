@@ -45,31 +45,11 @@ def test_the_walk_score_is_the_level_score_times_the_walk_credit():
     shuffle = dict(walk, flight_share=0.325, step_length_m=0.075)
     assert dut.trial_score(shuffle, 10.0) == pytest.approx(0.25 * 0.25)
     assert dut.trial_score(dict(walk, failed=True), 10.0) == 0.0
-
-
-def test_the_step_score_credits_alternating_steps_and_a_kept_heading_by_hand():
-    # 30-s trials: full stepping credit at 0.4 x 29 = 11.6 touchdowns of the fewer foot.
-    dut = FitnessConfig(score="step", pass_distance=6.0, time_share=0.1)
-    assert dut.bounded
-    stepping = dict(_trial(0.0, 30.0), fewer_foot_steps=12)  # on the spot, 30 s
-    assert dut.trial_score(stepping, 30.0) == pytest.approx(0.1 + 0.9 * 0.5)
-    walking = dict(stepping, distance_m=6.0)
-    assert dut.trial_score(walking, 30.0) == pytest.approx(1.0)
-    # 5.8 steps of the fewer foot, 3 m, half the time: 0.5 x (0.1 + 0.9 x 0.5 x 0.75).
-    half = dict(_trial(3.0, 15.0), fewer_foot_steps=5.8)
-    assert dut.trial_score(half, 30.0) == pytest.approx(0.5 * (0.1 + 0.9 * 0.5 * 0.75))
-    # Backward: less than on the spot, 0 stepping credit from 6 m back.
-    assert dut.trial_score(dict(stepping, distance_m=-3.0), 30.0) == pytest.approx(
-        0.1 + 0.9 * 0.25)
-    assert dut.trial_score(dict(stepping, distance_m=-9.0), 30.0) == pytest.approx(0.1)
-    hop = dict(walking, fewer_foot_steps=0)  # one foot only: lasting alone
-    assert dut.trial_score(hop, 30.0) == pytest.approx(0.1)
-    # In 3D the heading: full within 20 deg, half at 55, none from 90.
+    # In 3D also times the heading credit: full within 20 deg, half at 55, none from 90.
     for drift, credit in ((0.0, 1.0), (20.0, 1.0), (55.0, 0.5), (90.0, 0.0), (120.0, 0.0)):
-        assert dut.trial_score(dict(walking, heading_drift_deg=drift), 30.0) == (
-            pytest.approx(0.1 + 0.9 * credit))
-    assert dut.trial_score(dict(walking, failed=True), 30.0) == 0.0
-    assert dut.trial_score(_trial(6.0, 30.0), 30.0) == pytest.approx(0.1)  # no census
+        assert dut.trial_score(dict(walk, heading_drift_deg=drift), 10.0) == (
+            pytest.approx(0.25 * credit))
+    assert not FitnessConfig(score="distance").bounded
 
 
 def test_aggregates_and_early_decision_by_hand():

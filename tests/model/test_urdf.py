@@ -112,6 +112,20 @@ def _sole_spheres(config):
     return out, biped
 
 
+def _foot_drawings(biped):
+    """[(box, pose in the foot's frame)] of each foot's one visual, a Box."""
+    from pydrake.geometry import Box, Role
+    inspector = biped.scene_graph.model_inspector()
+    out = []
+    for foot in biped.feet:
+        (visual,) = inspector.GetGeometries(biped.plant.GetBodyFrameIdOrThrow(foot.index()),
+                                            Role.kIllustration)
+        box = inspector.GetShape(visual)
+        assert isinstance(box, Box)
+        out.append((box, inspector.GetPoseInFrame(visual)))
+    return out
+
+
 def test_sole_contacts_corners_are_the_urdfs_and_heel_toe_their_centre_line():
     corners, biped = _sole_spheres(PlantConfig(sole_contacts="corners"))
     expected = sorted((x, y, -0.04) for x in (-0.03, 0.07) for y in (-0.07, 0.07))
@@ -125,16 +139,18 @@ def test_sole_contacts_corners_are_the_urdfs_and_heel_toe_their_centre_line():
     long_foot, biped = _sole_spheres(PlantConfig(sole_contacts="long_heel_toe"))
     expected = [(-0.16, 0.0, -0.04), (0.2, 0.0, -0.04)]
     assert long_foot == {"left_foot": expected, "right_foot": expected}
-    inspector = biped.scene_graph.model_inspector()
-    from pydrake.geometry import Box, Role
-    for foot in biped.feet:
-        (visual,) = inspector.GetGeometries(biped.plant.GetBodyFrameIdOrThrow(foot.index()),
-                                            Role.kIllustration)
-        box = inspector.GetShape(visual)
-        assert isinstance(box, Box) and (box.width(), box.depth()) == (0.36, 0.16)
-        assert inspector.GetPoseInFrame(visual).translation()[0] == pytest.approx(0.02)
+    for box, pose in _foot_drawings(biped):
+        assert (box.width(), box.depth()) == (0.36, 0.16)
+        assert pose.translation()[0] == pytest.approx(0.02)
     assert PlantConfig.from_numerics(PlantConfig(sole_contacts="long_heel_toe").numerics()
                                      ).sole_contacts == "long_heel_toe"
+    # The wide foot: the corners of a 0.36-m-wide sole of the URDF's length, drawn as wide;
+    # the two feet's spheres 2 x 0.09 - 2 x 0.17 = -0.16 m apart (they cross the midline).
+    wide, biped = _sole_spheres(PlantConfig(sole_contacts="wide_corners", base="floating"))
+    expected = sorted((x, y, -0.04) for x in (-0.03, 0.07) for y in (-0.17, 0.17))
+    assert wide == {"left_foot": expected, "right_foot": expected}
+    for box, _ in _foot_drawings(biped):
+        np.testing.assert_allclose((box.width(), box.depth()), (0.10, 0.36))
     with pytest.raises(ValueError, match="unknown sole_contacts 'spikes'"):
         _sole_spheres(PlantConfig(sole_contacts="spikes"))
 
@@ -178,3 +194,22 @@ def test_torso_axis_lateral_pitches_in_the_plane_and_forward_rolls_out_of_it():
     # A genome file records the axis; a file without it was made with the lateral one.
     assert PlantConfig.from_numerics({"torso_axis": "forward"}).torso_axis == "forward"
     assert PlantConfig.from_numerics({}).torso_axis == "lateral"
+
+
+def test_the_feet_overlap_only_when_wide_and_side_by_side():
+    # Standing straight the feet are side by side at the same x and height. The URDF's
+    # 0.16-m feet lie at y 0.01..0.17 and -0.17..-0.01 (apart); the 0.36-m feet at
+    # -0.09..0.27 and -0.27..0.09 (overlapping by 0.18 m).
+    for sole_contacts, side_by_side in (("corners", False), ("wide_corners", True)):
+        builder = DiagramBuilder()
+        biped = add_biped(builder, terrain=Terrain(segments=[(10.0, 0.0)]),
+                          config=PlantConfig(sole_contacts=sole_contacts, base="floating"))
+        np.testing.assert_allclose(np.ptp(biped.foot_corners, axis=1),
+                                   (0.10, 0.16 if not side_by_side else 0.36, 0.04))
+        context = biped.plant.CreateDefaultContext()
+        assert biped.feet_overlap(context) is side_by_side
+        # A stride apart: thighs +-0.3 rad put the feet about 2 x 0.91 x sin 0.3 = 0.54 m
+        # apart in x, beyond their 0.10-m length, so the boxes cannot meet.
+        for joint, angle in zip(biped.joints, (0.0, 0.3, -0.3, 0.0, 0.0, 0.0, 0.0)):
+            joint.set_angle(context, angle)
+        assert not biped.feet_overlap(context)
