@@ -48,7 +48,7 @@ INTEGER_GENES = ("signal", "incline_source", "receptor_site_34", "hip_feedback_f
 # as the top level), so that 0, where they act not at all, is a level: a population seeded
 # without them takes them at exactly 0.
 CENTRED_GENES = ("stance_hip", "stance_knee", "stance_ankle", "speed_gain", "roll_hip",
-                 "roll_torso", "yaw_hip", "placement_fast", "placement_slow")
+                 "roll_torso", "placement_fast", "placement_slow")
 
 
 def _gene(default, lo, hi, unit, stage, doc, *, needs=None):
@@ -155,18 +155,13 @@ class Genome:
                              needs=("stance_feedback", 2))
     # Sway feedback (ours, since 2026-12-18; systems/incline_feedback.py, for the robot in
     # 3D): the waist's roll to the hips, antisymmetrically (leaning right swings the left
-    # leg), and to the torso; with 2 (since 2026-12-21) also the waist's heading to the hips,
-    # the same way (an asymmetric drive that steers). A design choice (0 off: the study's
-    # circuit, the gains unread; on the planar base the roll and heading are 0).
-    roll_feedback: int = _gene(0, 0, 2, "1", (),
-                               "sway feedback: 0 off, 1 the roll, 2 the roll and the heading")
+    # leg), and to the torso. A design choice (0 off: the study's circuit, the gains unread;
+    # on the planar base the roll is 0).
+    roll_feedback: int = _gene(0, 0, 1, "1", (), "sway feedback: 0 off, 1 on")
     roll_hip: float = _gene(0.0, -8.0, 8.0, "1/rad", 1, "roll -> +left hip flex, +right ext",
                             needs=("roll_feedback", 1))
     roll_torso: float = _gene(0.0, -8.0, 8.0, "1/rad", 1, "roll -> +torso ext, -torso flex",
                               needs=("roll_feedback", 1))
-    yaw_hip: float = _gene(0.0, -4.0, 4.0, "1/rad", 1,
-                           "heading (left +) -> +left hip flex, +right ext",
-                           needs=("roll_feedback", 2))
     # Foot placement (ours, since 2026-12-21; systems/placement_reflex.py): a torque on the
     # swing leg's hip from the waist's forward speed less a reference, -k (v - ref), beside
     # the CPG (added to the actuators' torques), k one gain above the reference and one
@@ -216,7 +211,7 @@ ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
                "receptor_site_34": 0, "hip_feedback_frame": 0, "stance_feedback": 0,
                "stance_hip": 0.0, "stance_knee": 0.0, "stance_ankle": 0.0,
                "speed_gain": 0.0, "speed_ref": 0.3, "roll_feedback": 0, "roll_hip": 0.0,
-               "roll_torso": 0.0, "yaw_hip": 0.0, "placement_reflex": 0, "placement_fast": 0.0,
+               "roll_torso": 0.0, "placement_reflex": 0, "placement_fast": 0.0,
                "placement_slow": 0.0, "placement_ref": 0.3}
 
 

@@ -32,7 +32,6 @@ from .incline_feedback import _incline_feedback
 from .incline_neuron import _incline_reading
 from .incline_sensor import pitch, state_pitch
 from .roll_sensor import roll as body_roll
-from .roll_sensor import yaw as body_yaw
 from .matsuoka import _rk4_advance
 from ..model.network import NUM_NEURONS, NUM_OSCILLATORS
 from .receptor_synapses import _synapse_weights, synapse_weights
@@ -51,10 +50,10 @@ STATE_SIZE = 2 * NUM_NEURONS + 4
 
 
 @numba.njit(cache=True)
-def _controller_update(state, plant_state, incline, roll, yaw, contact_forces, pitch_map, hip_q,
+def _controller_update(state, plant_state, incline, roll, contact_forces, pitch_map, hip_q,
                        thigh_maps, frame, foot_maps, leg_v, speed_index, still_rate,
                        still_periods, neuromodulated, h, substeps, alpha, offset, source,
-                       hip_gain, signal, w_e, w_f, posture_gain, roll_hip, roll_torso, yaw_hip,
+                       hip_gain, signal, w_e, w_f, posture_gain, roll_hip, roll_torso,
                        stance_threshold, stance_gains, speed_gain, speed_ref, thresholds,
                        concentrations, knockout, default_weights, receptors, weights, b,
                        bias, tau_r, tau_a, gains, effort_limits, cocontraction,
@@ -65,8 +64,8 @@ def _controller_update(state, plant_state, incline, roll, yaw, contact_forces, p
     (``hip_feedback._sensed_angles``: the hip joints at ``hip_q``, or with ``frame`` 1 the
     thighs' pitches), then the incline neuron's reading (of the incline, or with source 1
     of the ground incline held in the state), feedback (the hips' from their angles, the
-    fixed incline feedback from the reading and the sway from the waist's ``roll`` and
-    heading ``yaw`` (0 on the planar base), the legs' stance feedback from the generalized ``contact_forces`` at
+    fixed incline feedback from the reading and the sway from the waist's ``roll`` (0 on
+    the planar base), the legs' stance feedback from the generalized ``contact_forces`` at
     ``leg_v`` and the forward speed at ``plant_state[speed_index]``),
     diffusion, synapses, the CPG's RK4 steps, then the torques of the new CPG state plus
     the placement reflex's (``placement_reflex``: the swing hips', from the same contact
@@ -80,8 +79,8 @@ def _controller_update(state, plant_state, incline, roll, yaw, contact_forces, p
     hip_joint_angles = _sensed_angles(plant_state, hip_q, thigh_maps, frame)
     reading, r = _incline_reading(r, g[0] if source == 1 else incline, alpha, offset)
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
-            + _incline_feedback(incline, reading, roll, yaw, signal, w_e, w_f, posture_gain,
-                                roll_hip, roll_torso, yaw_hip)
+            + _incline_feedback(incline, reading, roll, signal, w_e, w_f, posture_gain,
+                                roll_hip, roll_torso)
             + _stance_feedback(contact_forces, leg_v, plant_state[speed_index],
                                stance_threshold, stance_gains, speed_gain, speed_ref))
     if neuromodulated:
@@ -340,12 +339,12 @@ class CpgController(ParamsMixin, LeafSystem):
         return diffused_concentrations(incline, params.diffuser)
 
     def _update_args(self, params: ControllerParams) -> tuple:
-        """(whether the update reads the contact forces, whether it reads the roll and
-        the heading, the arguments of :func:`_controller_update` after the state, the plant
-        state, the incline, the roll, the heading and the contact forces): this system's
-        maps and numerics and ``params``' values, packed once per parameter object (a
-        trial's) and kept. The forces are read only where the stance feedback acts (a gain
-        not 0), the roll and heading only where the sway feedback does."""
+        """(whether the update reads the contact forces, whether it reads the roll, the
+        arguments of :func:`_controller_update` after the state, the plant state, the
+        incline, the roll and the contact forces): this system's maps and numerics and
+        ``params``' values, packed once per parameter object (a trial's) and kept. The
+        forces are read only where the stance feedback acts (a gain not 0), the roll only
+        where the sway feedback does."""
         cached, reads_forces, reads_roll, args = self._cached_args
         if cached is not params:
             check_frame(params.hip_feedback.frame, self._thigh_maps)
@@ -362,21 +361,20 @@ class CpgController(ParamsMixin, LeafSystem):
     def _discrete_update(self, context, discrete_state):
         # One read of the plant state (the incline and the hip angles come from it in the
         # kernel; with a floating base the incline, and where the sway feedback acts the
-        # roll and heading, from the bodies' poses, here), one of the contact forces where the stance
+        # roll, from the bodies' poses, here), one of the contact forces where the stance
         # feedback acts, one of the state, one write of each state group.
         reads_forces, reads_roll, args = self._update_args(self.get_params(context))
         plant_state = self._state_input.Eval(context)
-        incline = roll = yaw = 0.0
+        incline = roll = 0.0
         if self._poses_input is not None:
             poses = self._poses_input.Eval(context)
             incline = pitch(poses[self._incline_body])
             if reads_roll:
                 roll = body_roll(poses[self._roll_body])
-                yaw = body_yaw(poses[self._roll_body])
         forces = self._forces_input.Eval(context) if reads_forces else self._no_contact
         state, torques = _controller_update(
             context.get_discrete_state(self._state_index).value(), plant_state, incline,
-            roll, yaw, forces, *args)
+            roll, forces, *args)
         discrete_state.set_value(self._state_index, state)
         discrete_state.set_value(self._torques_index, torques)
 

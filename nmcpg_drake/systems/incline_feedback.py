@@ -1,8 +1,7 @@
 """Fixed incline feedback: the monolithic baseline's to the hips (SPEC eqs 9-10), from the
 incline sensory neuron's reading, a posture reflex to the torso oscillator from the
 torso's pitch (ours, in both controllers), and the body's lateral sway fed to the hip and
-torso oscillators and its heading to the hips (ours, since 2026-12-18 and 2026-12-21, for
-the robot in 3D)."""
+torso oscillators (ours, since 2026-12-18, for the robot in 3D)."""
 
 from __future__ import annotations
 
@@ -25,7 +24,6 @@ class InclineFeedbackParams:
     posture_gain: float = 0.0  # 1/rad, torso posture reflex k_p, >= 0; evolved in [0, 5]
     roll_hip_gain: float = 0.0  # 1/rad, the waist's roll to the hips k_rh, signed; in [-8, 8]
     roll_torso_gain: float = 0.0  # 1/rad, the waist's roll to the torso k_rt, signed; [-8, 8]
-    yaw_hip_gain: float = 0.0  # 1/rad, the waist's heading to the hips k_yh, signed; [-4, 4]
 
     def __post_init__(self):
         if self.signal not in (-1, 0, 1):
@@ -34,24 +32,22 @@ class InclineFeedbackParams:
             raise ValueError("incline feedback weights w_e, w_f must be >= 0")
         if not self.posture_gain >= 0:
             raise ValueError(f"posture gain must be >= 0, got {self.posture_gain}")
-        gains = (self.roll_hip_gain, self.roll_torso_gain, self.yaw_hip_gain)
-        if not all(math.isfinite(g) for g in gains):
-            raise ValueError("roll and heading gains must be finite, got "
-                             + ", ".join(str(g) for g in gains))
+        if not (math.isfinite(self.roll_hip_gain) and math.isfinite(self.roll_torso_gain)):
+            raise ValueError(f"roll gains must be finite, got {self.roll_hip_gain} and "
+                             f"{self.roll_torso_gain}")
 
     @property
     def sways(self) -> bool:
-        """Whether the roll or the heading feeds anything (is read) at all."""
-        return (self.roll_hip_gain != 0.0 or self.roll_torso_gain != 0.0
-                or self.yaw_hip_gain != 0.0)
+        """Whether the roll feeds anything (is read) at all."""
+        return self.roll_hip_gain != 0.0 or self.roll_torso_gain != 0.0
 
     @property
     def kernel_args(self) -> tuple:
-        """(signal, w_e, w_f, posture_gain, roll_hip_gain, roll_torso_gain, yaw_hip_gain)
-        as the compiled kernel takes them."""
+        """(signal, w_e, w_f, posture_gain, roll_hip_gain, roll_torso_gain) as the compiled
+        kernel takes them."""
         return (float(self.signal), float(self.w_e), float(self.w_f),
                 float(self.posture_gain), float(self.roll_hip_gain),
-                float(self.roll_torso_gain), float(self.yaw_hip_gain))
+                float(self.roll_torso_gain))
 
 
 class InclineFeedback(ParamsMixin, LeafSystem):
@@ -77,12 +73,6 @@ class InclineFeedback(ParamsMixin, LeafSystem):
     phi to its flexor: how a 3D CPG walker locks its stepping to its lateral rocking
     (Miyakoshi, Taga et al. 1998).
 
-    Heading (ours, for the robot in 3D): the waist's yaw psi from the course's direction
-    (``roll_sensor``; 0 on the planar base) fed to the hips the same way, +k_yh psi to the
-    left hip's flexor and the right hip's extensor, -k_yh psi to the others: an asymmetric
-    drive of the two legs, the one way a robot with pitch-only hips can steer (a longer
-    step on one side turns it to the other).
-
     .. pydrake_system::
 
         name: InclineFeedback
@@ -90,7 +80,6 @@ class InclineFeedback(ParamsMixin, LeafSystem):
         - incline
         - incline_reading
         - roll
-        - yaw
         output_ports:
         - feedback
 
@@ -98,7 +87,6 @@ class InclineFeedback(ParamsMixin, LeafSystem):
       incline (1): [0] the incline sensor's reading, the torso's pitch (rad).
       incline_reading (1): [0] the incline sensory neuron's reading y (rad).
       roll (1): [0] the waist's roll phi (rad, positive leaning right; ``RollSensor``).
-      yaw (1): [0] the waist's heading psi (rad, positive turned left; ``RollSensor``).
 
     Output ports:
       feedback (14): feed per neuron (1); zero except the hip and torso neurons.
@@ -110,7 +98,6 @@ class InclineFeedback(ParamsMixin, LeafSystem):
         self._incline_input = self.DeclareVectorInputPort("incline", 1)
         self._reading_input = self.DeclareVectorInputPort("incline_reading", 1)
         self._roll_input = self.DeclareVectorInputPort("roll", 1)
-        self._yaw_input = self.DeclareVectorInputPort("yaw", 1)
         self._feedback_output = self.DeclareVectorOutputPort(
             "feedback", NUM_NEURONS, self._calc_feedback)
 
@@ -123,9 +110,6 @@ class InclineFeedback(ParamsMixin, LeafSystem):
     def get_roll_input_port(self):
         return self._roll_input
 
-    def get_yaw_input_port(self):
-        return self._yaw_input
-
     def get_feedback_output_port(self):
         return self._feedback_output
 
@@ -133,7 +117,6 @@ class InclineFeedback(ParamsMixin, LeafSystem):
         output.SetFromVector(incline_feedback(self._incline_input.Eval(context)[0],
                                               self._reading_input.Eval(context)[0],
                                               self._roll_input.Eval(context)[0],
-                                              self._yaw_input.Eval(context)[0],
                                               self.get_params(context)))
 
 
@@ -148,13 +131,13 @@ _HIP_SIDE = np.array([1.0, -1.0])  # the sway's sign at each hip (HIPS: left, ri
 
 
 @numba.njit(cache=True)
-def _incline_feedback(incline, reading, roll, yaw, signal, w_e, w_f, posture_gain, roll_hip,
-                      roll_torso, yaw_hip):
+def _incline_feedback(incline, reading, roll, signal, w_e, w_f, posture_gain, roll_hip,
+                      roll_torso):
     """Eqs 9-10 from the incline neuron's reading, the posture reflex from the incline and
-    the sway from the roll and the heading (compiled, all rad): feed (14)."""
+    the sway from the roll (compiled, all rad): feed (14)."""
     feed = np.zeros(NUM_NEURONS)
     for k in range(_HIP_EXT.shape[0]):
-        sway = _HIP_SIDE[k] * (roll_hip * roll + yaw_hip * yaw)
+        sway = _HIP_SIDE[k] * roll_hip * roll
         feed[_HIP_EXT[k]] = signal * w_e * reading - sway
         feed[_HIP_FLEX[k]] = -signal * w_f * reading + sway
     feed[_TORSO_EXT] = posture_gain * incline + roll_torso * roll
@@ -162,10 +145,10 @@ def _incline_feedback(incline, reading, roll, yaw, signal, w_e, w_f, posture_gai
     return feed
 
 
-def incline_feedback(incline: float, reading: float, roll: float, yaw: float,
+def incline_feedback(incline: float, reading: float, roll: float,
                      params: InclineFeedbackParams) -> np.ndarray:
     """feed (14) to the hip neurons from the incline neuron's ``reading`` and the waist's
-    ``roll`` and ``yaw``, and to the torso neurons from the ``incline`` (the torso's pitch)
-    and the roll, all rad."""
-    return _incline_feedback(float(incline), float(reading), float(roll), float(yaw),
+    ``roll``, and to the torso neurons from the ``incline`` (the torso's pitch) and the
+    roll, all rad."""
+    return _incline_feedback(float(incline), float(reading), float(roll),
                              *params.kernel_args)

@@ -51,12 +51,6 @@ def test_the_sway_gains_are_stage_1_genes_of_a_design_with_roll_feedback():
     assert stage_genes(1, {"placement_reflex": 1}) == stage_genes(1) + (
         "placement_fast", "placement_slow", "placement_ref")
     assert gene_range("roll_hip") == (-8.0, 8.0)
-    # 2 adds the heading's gain to them.
-    assert stage_genes(1, {"roll_feedback": 2}) == stage_genes(1) + (
-        "roll_hip", "roll_torso", "yaw_hip")
-    assert gene_range("yaw_hip") == (-4.0, 4.0)
-    with pytest.raises(GenomeError, match="roll_feedback must be one of 0, 1, 2, got 3"):
-        Genome(roll_feedback=3)
 
 
 def test_json_round_trip(tmp_path):
@@ -108,9 +102,9 @@ def test_chromosome_round_trip():
         genome = decode(bits, names, base=Genome())
         again = encode(genome, names)
         # Exact except the redundant codes: a 3-valued gene's 4th (the signal's levels 2
-        # and 3 both mean +1; the stance and sway designs' likewise) and a centred gene's last (it reads as the top level).
+        # and 3 both mean +1) and a centred gene's last (it reads as the top level).
         mask = np.ones(len(bits), bool)
-        for name in ("signal", "stance_feedback", "roll_feedback", *CENTRED_GENES):
+        for name in ("signal", "stance_feedback", *CENTRED_GENES):
             at = chromosome_length(names[:names.index(name)])
             mask[at:at + gene_bits(name)] = False
         np.testing.assert_array_equal(again[mask], bits[mask])
@@ -155,7 +149,7 @@ def test_a_file_written_before_a_gene_was_added_reads_its_neutral_value(tmp_path
                            "stance_feedback": 0, "stance_hip": 0.0, "stance_knee": 0.0,
                            "stance_ankle": 0.0, "speed_gain": 0.0, "speed_ref": 0.3,
                            "roll_feedback": 0, "roll_hip": 0.0, "roll_torso": 0.0,
-                           "yaw_hip": 0.0, "placement_reflex": 0, "placement_fast": 0.0,
+                           "placement_reflex": 0, "placement_fast": 0.0,
                            "placement_slow": 0.0, "placement_ref": 0.3}
 
 

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
+from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.analysis import Simulator
 from scipy.integrate import solve_ivp
 
@@ -40,8 +40,7 @@ def make_dut(genome, *, neuromodulated=True, substeps=2):
                          leg_velocity_indices=LEG_VELOCITIES, forward_speed_index=SPEED_INDEX)
 
 
-def fix_inputs(dut, context, *, hips, lean, contact_forces=None, speed=0.0, roll=0.0,
-               yaw=0.0):
+def fix_inputs(dut, context, *, hips, lean, contact_forces=None, speed=0.0, roll=0.0):
     state = np.zeros(NUM_STATES)
     state[list(HIP_INDICES)] = hips
     state[SPEED_INDEX] = speed
@@ -49,12 +48,12 @@ def fix_inputs(dut, context, *, hips, lean, contact_forces=None, speed=0.0, roll
     if contact_forces is not None:
         dut.get_contact_forces_input_port().FixValue(context, contact_forces)
     poses = [RigidTransform(), RigidTransform(RotationMatrix.MakeYRotation(lean), [0, 0, 1]),
-             RigidTransform(RollPitchYaw(roll, 0.0, yaw), [0, 0, 1])]  # body 2 rolls, turns
+             RigidTransform(RotationMatrix.MakeXRotation(roll), [0, 0, 1])]  # body 2 rolls
     dut.get_body_poses_input_port().FixValue(context, poses)
 
 
 def oracle_step(genome, x0, *, hips, lean, neuromodulated=True, standing=(False, False),
-                speed=0.0, roll=0.0, yaw=0.0):
+                speed=0.0, roll=0.0):
     """x after one control period, by solve_ivp on eqs 1-3 with hand-built inputs (the
     legs ``standing`` fed the stance feedback's gains, the others, with stance feedback 2,
     the speed error ``speed`` - speed_ref at their hips)."""
@@ -80,11 +79,6 @@ def oracle_step(genome, x0, *, hips, lean, neuromodulated=True, standing=(False,
         feed[ext(HIP_R)] += genome.roll_hip * roll
         feed[ext(TORSO)] += genome.roll_torso * roll
         feed[flex(TORSO)] -= genome.roll_torso * roll
-    if genome.roll_feedback == 2:  # turned left (yaw > 0): the same way as leaning right
-        feed[flex(HIP_L)] += genome.yaw_hip * yaw
-        feed[ext(HIP_L)] -= genome.yaw_hip * yaw
-        feed[flex(HIP_R)] -= genome.yaw_hip * yaw
-        feed[ext(HIP_R)] += genome.yaw_hip * yaw
     w_ext = controller_params(genome).synapses.default_weights.copy()
     if neuromodulated:  # lean 0.1 > theta_nm1 = 0.05, < theta_nm2 = 0.2: only NM1 diffuses
         for hip in (HIP_L, HIP_R):
@@ -180,26 +174,6 @@ def test_the_waists_roll_feeds_the_hips_and_torso_against_solve_ivp():
     without = oracle_step(genome.replace(roll_feedback=0), x0, hips=(0.2, -0.1), lean=0.05,
                           neuromodulated=False, roll=0.12)
     assert np.max(np.abs(expected - without)) > 1e-3  # the sway's effect is measurable
-
-
-def test_the_waists_heading_feeds_the_hips_against_solve_ivp():
-    """The sway feedback with the heading (2): body 2 rolls 0.12 rad and has turned 0.3
-    rad to the left; with 1 the heading feeds nothing."""
-    genome = Genome(feedback_gain=1.5, posture_gain=2.0, roll_feedback=2, roll_hip=3.0,
-                    roll_torso=-2.5, yaw_hip=-1.5)
-    inputs = dict(hips=(0.2, -0.1), lean=0.05, roll=0.12, yaw=0.3)
-    dut, simulator, context, x0 = _started(genome, neuromodulated=False)
-    fix_inputs(dut, context, **inputs)
-    simulator.AdvanceTo(PERIOD / 2)
-    expected = oracle_step(genome, x0, neuromodulated=False, **inputs)
-    np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
-    roll_only = oracle_step(genome.replace(roll_feedback=1), x0, neuromodulated=False, **inputs)
-    assert np.max(np.abs(expected - roll_only)) > 1e-3  # the heading's effect is measurable
-    dut, simulator, context, x0 = _started(genome.replace(roll_feedback=1),
-                                           neuromodulated=False)
-    fix_inputs(dut, context, **inputs)
-    simulator.AdvanceTo(PERIOD / 2)
-    np.testing.assert_allclose(dut.get_state(context), roll_only, rtol=0, atol=1e-5)
 
 
 def test_the_placement_reflex_adds_its_torque_to_the_swing_hips():
@@ -349,23 +323,20 @@ def test_fused_equals_parts_bit_for_bit_in_3d_with_the_sway_feedback(example_gen
     sway feedback off (the fused controller then does not read the roll, the parts do)."""
     numerics = Numerics(plant=PlantConfig(base="floating", torso_axis="forward",
                                           sole_contacts="corners"))
-    genome = example_genome.replace(roll_feedback=1, roll_hip=4.0, roll_torso=-3.0,
-                                    yaw_hip=2.5)
+    genome = example_genome.replace(roll_feedback=1, roll_hip=4.0, roll_torso=-3.0)
     trial = TrialConfig(duration=1.5, push=PushConfig(force=15.0, start=0.3, end=0.6))
     runners = [TrialRunner(CpgBipedDiagram(
         numerics=numerics, controller_config=ControllerConfig(log_period=0.01, fused=fused)))
         for fused in (False, True)]
-    states = {}
-    for roll_feedback in (2, 1, 0):
+    for roll_feedback in (1, 0):
         parts, fused = (runner.run(genome.replace(roll_feedback=roll_feedback), trial)
                         for runner in runners)
         assert fused.distance_m == parts.distance_m and fused.fell == parts.fell
         for name in parts.logs:
             np.testing.assert_array_equal(fused.logs[name], parts.logs[name], err_msg=name)
-        states[roll_feedback] = fused.logs["cpg_state"]
-    # The sway acts, and the heading acts beside it.
-    assert not np.array_equal(states[0], states[1])
-    assert not np.array_equal(states[1], states[2])
+        if roll_feedback:
+            on = fused
+    assert not np.array_equal(fused.logs["cpg_state"], on.logs["cpg_state"])  # the sway acts
 
 
 @pytest.mark.parametrize("controller, terrain, genes, trial", CASES)

@@ -12,7 +12,6 @@ def test_eqs_9_10_from_the_reading_and_the_reflex_from_the_incline(signal):
     dut.get_incline_input_port().FixValue(context, [0.1])  # the torso's pitch
     dut.get_incline_reading_input_port().FixValue(context, [-0.04])  # the incline neuron's
     dut.get_roll_input_port().FixValue(context, [0.3])  # no roll gain: the roll feeds nothing
-    dut.get_yaw_input_port().FixValue(context, [0.2])  # nor the heading
     expected = np.zeros(14)
     expected[[2, 4]] = signal * 3.0 * -0.04  # hip extensors (eq 9), from the reading
     expected[[3, 5]] = -signal * 5.0 * -0.04  # hip flexors (eq 10)
@@ -23,16 +22,14 @@ def test_eqs_9_10_from_the_reading_and_the_reflex_from_the_incline(signal):
 def test_the_sway_feeds_the_hips_antisymmetrically_and_the_torso():
     dut = InclineFeedback(params=InclineFeedbackParams(signal=0, w_e=3.0, w_f=5.0,
                                                        posture_gain=2.0, roll_hip_gain=4.0,
-                                                       roll_torso_gain=-1.5, yaw_hip_gain=-2.0))
+                                                       roll_torso_gain=-1.5))
     context = dut.CreateDefaultContext()
     dut.get_incline_input_port().FixValue(context, [0.1])
     dut.get_incline_reading_input_port().FixValue(context, [-0.04])
     dut.get_roll_input_port().FixValue(context, [0.05])  # leaning right, onto the right foot
-    dut.get_yaw_input_port().FixValue(context, [0.3])  # turned left
-    hip = 4.0 * 0.05 - 2.0 * 0.3  # the roll's and the heading's drive to the left hip's flexor
     expected = np.zeros(14)
-    expected[2], expected[3] = -hip, hip  # the left hip: ext -, flex + (swing)
-    expected[4], expected[5] = hip, -hip  # the right hip: ext +, flex -
+    expected[2], expected[3] = -4.0 * 0.05, 4.0 * 0.05  # the left hip: ext -, flex + (swing)
+    expected[4], expected[5] = 4.0 * 0.05, -4.0 * 0.05  # the right hip: ext +, flex -
     expected[0] = 2.0 * 0.1 - 1.5 * 0.05  # the torso: the posture reflex and the sway
     expected[1] = -2.0 * 0.1 + 1.5 * 0.05
     np.testing.assert_allclose(dut.get_feedback_output_port().Eval(context), expected,
@@ -44,7 +41,5 @@ def test_bad_params_raise():
         InclineFeedbackParams(signal=2, w_e=1.0, w_f=1.0)
     with pytest.raises(ValueError, match="must be >= 0"):
         InclineFeedbackParams(signal=1, w_e=-1.0, w_f=1.0)
-    with pytest.raises(ValueError, match="roll and heading gains must be finite"):
+    with pytest.raises(ValueError, match="roll gains must be finite"):
         InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, roll_hip_gain=float("nan"))
-    with pytest.raises(ValueError, match="roll and heading gains must be finite"):
-        InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, yaw_hip_gain=float("inf"))

@@ -31,20 +31,6 @@ def test_pitch_and_heading_do_not_change_the_roll(angle):
         pytest.approx(angle, abs=1e-12))
 
 
-def _yaw(pose):
-    dut = RollSensor(body_index=0)
-    context = dut.CreateDefaultContext()
-    dut.get_body_poses_input_port().FixValue(context, [pose])
-    return dut.get_yaw_output_port().Eval(context)[0]
-
-
-@pytest.mark.parametrize("angle", [-2.5, -0.3, 0.0, 0.4, 3.0])
-def test_hand_set_headings_whatever_the_roll_and_pitch(angle):
-    # Turned about +z (up) to the left by angle, then pitched 0.4 and rolled 0.2 rad.
-    assert _yaw(RigidTransform(RollPitchYaw(0.2, 0.4, angle), [1, 2, 3])) == (
-        pytest.approx(angle, abs=1e-12))
-
-
 def test_leaning_right_in_the_plant():
     """The 3D robot's waist rolled by hand: the sensor wired in the diagram of parts reads
     it, and its up axis tilts towards -y (its right)."""
