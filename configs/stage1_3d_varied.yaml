@@ -3,8 +3,7 @@
 # fallen) evolved under varied conditions as the planar walkers were
 # (configs/stage1_walk_varied_mean.yaml): half the plant step, and three scenarios drawn
 # each generation from slopes, starts, friction, masses and pushes; the champion chosen
-# on held-out cells. This arm: the control arm of configs/stage1_3d_heading.yaml (the same
-# seed population, seed and draws, without the heading feedback).
+# on held-out cells (a heading-feedback arm beside it was stopped after 2 generations).
 #   nmcpg evolve --config configs/stage1_3d_varied.yaml --from runs/stage1_3d_wide --out runs/stage1_3d_varied --workers 1
 stage: "1"
 population: 30
