@@ -174,23 +174,27 @@ def _trial_row(trial) -> dict:
             "wall_time_s": trial.wall_time_s, "real_time_factor": trial.real_time_factor}
 
 
+def _us_per_plant_step(trial, time_step: float) -> float | None:
+    """A trial's wall time per plant step (us); None for a trial that simulated nothing."""
+    return (trial.wall_time_s / (trial.sim_time_s / time_step) * 1e6
+            if trial.sim_time_s > 0 else None)
+
+
 def _cost_row(trial, time_step: float) -> dict:
     """A trial's outcome and its cost: wall time per plant step (us) and real-time factor."""
     return {**_trial_row(trial), "time_step_s": time_step,
-            "us_per_plant_step": trial.wall_time_s / (trial.sim_time_s / time_step) * 1e6
-            if trial.sim_time_s > 0 else None}
+            "us_per_plant_step": _us_per_plant_step(trial, time_step)}
 
 
 def _floating_base_row(planar_trial, planar: PlantConfig, config: BenchConfig) -> dict | None:
     """The shipped 3D walker's trial on its own numerics beside the planar trial (the
     bench genome's on the chosen numerics), and the ratio of their costs per plant step;
     None where no 3D walker is shipped."""
+    from .experiments import shipped
     from .resources import models_dir
-    from .model.genome import load_genome
-    path = models_dir() / "genomes" / "stage1_3d.json"
-    if not path.exists():
+    if not (models_dir() / "genomes" / "stage1_3d.json").exists():
         return None
-    genome_file = load_genome(path)
+    genome_file = shipped("stage1_3d")
     plant = genome_file.numerics.plant
     _, _, trial = _closed_loop(genome_file.genome, genome_file.controller,
                                duration=config.duration, plant=plant, log_period=0.0,
@@ -319,12 +323,11 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
                                         contact_approximation=approximation)
             _, _, r = _closed_loop(genome, controller, duration=config.duration,
                                    plant=plant, log_period=0.0)
-            row = _cost_row(r, step)
             sweep.append({"contact_approximation": approximation, "time_step_s": step,
                           "sole_contacts": plant.sole_contacts,
                           "distance_m": r.distance_m, "fell": r.fell, "failed": r.failed,
                           "real_time_factor": r.real_time_factor,
-                          "us_per_plant_step": row["us_per_plant_step"]})
+                          "us_per_plant_step": _us_per_plant_step(r, step)})
     out["numerics_sweep"] = sweep
     progress("per-system breakdown ...")
     out["breakdown"] = per_system_breakdown(chosen_runner, genome, min(config.duration, 10.0))
