@@ -260,8 +260,7 @@ class CpgControllerHandles:
             pitch_map=self._pitch_map(), foot_maps=self._foot_maps,
             thigh_pitch_maps=self._thigh_maps, initial_state=INITIAL_CPG_STATE,
             num_velocities=plant.num_velocities(self._instance),
-            leg_velocity_indices=self._leg_velocity_indices(),
-            forward_speed_index=biped.forward_speed_index)
+            leg_velocity_indices=self._leg_velocity_indices())
 
     def _add_parts(self, builder, params) -> dict:
         """One system per part of :data:`controller.PARTS` (this controller's), wired as
@@ -316,7 +315,7 @@ class CpgControllerHandles:
             num_plant_states=c.num_plant_states, hip_position_indices=c.hip_position_indices,
             incline_body_index=c.incline_body_index, roll_body_index=c.roll_body_index,
             num_velocities=c.num_velocities, leg_velocity_indices=c.leg_velocity_indices,
-            forward_speed_index=c.forward_speed_index, pitch_map=c.pitch_map,
+            pitch_map=c.pitch_map,
             foot_maps=c.foot_maps, thigh_pitch_maps=c.thigh_pitch_maps))
         builder.Connect(plant.get_state_output_port(), controller.get_plant_state_input_port())
         builder.Connect(self._contact_forces_port(), controller.get_contact_forces_input_port())

@@ -59,7 +59,7 @@ def test_diagram_svg_names_every_leaf_system(tmp_path):
     assert out.returncode == 0, out.stderr
     svg = (tmp_path / "diagram.svg").read_text()
     for name in ("MatsuokaCpg", "HipFeedback", "InclineSensor", "NeuromodulatorDiffuser",
-                 "ReceptorSynapses", "AntagonisticActuator", "PlacementReflex"):
+                 "ReceptorSynapses", "AntagonisticActuator"):
         assert name in svg
 
 

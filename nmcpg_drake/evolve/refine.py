@@ -13,8 +13,8 @@ Scheme (documented choices):
   the range as CMA-ES's bounds. Every candidate is rounded to the nearest chromosome level
   (``bits`` per gene) before it is walked, so a refined genome is still a chromosome of the
   GA's. The other genes, and the discrete ``signal``, keep the start genome's values.
-  ``feedback`` searches only the gains the start's design turns on (stance, speed, sway,
-  placement: the genes that ``need`` a design choice), its evolved gait held: small
+  ``feedback`` searches only the gains the start's design turns on (stance, sway: the
+  genes that ``need`` a design choice), its evolved gait held: small
   signed gains that the GA's bit flips reach and undo in one jump.
 * Start: the mean is the start genome; ``sigma`` is the initial step, as a fraction of
   each gene's range.
@@ -54,8 +54,9 @@ import numpy as np
 from .evaluation import FitnessTask
 from .fitness import FitnessConfig, Scenario
 from ..model.numerics import Numerics
-from ..model.genome import (ADDED_GENES, BITS_PER_GENE, INTEGER_GENES, Genome, GenomeFile,
-                            atomic_write_text, gene_range, quantize, save_genome, stage_genes)
+from ..model.genome import (BITS_PER_GENE, INTEGER_GENES, Genome, GenomeFile,
+                            atomic_write_text, gene_range, quantize, read_parameters,
+                            save_genome, stage_genes)
 from .evolution import (CHAMPION_NAME, CHECKPOINT_NAME, VALIDATION_FIELDS, _git_commit,
                         evaluate_cached, open_checkpoint, progress_bar, run_numerics,
                         write_history)
@@ -71,8 +72,8 @@ class RefineConfig:
 
     genes: str = "all"  # one of GENE_SETS: "all" = the stage-1 genes and the controller's
     #                     own (NM genes, or w_e / w_f); "1", "2" or "monolithic": that set;
-    #                     "feedback": the gains the start's design turns on (stance, speed,
-    #                     sway, placement), its gait held
+    #                     "feedback": the gains the start's design turns on (stance,
+    #                     sway), its gait held
     sigma: float = 0.03  # 1, initial step as a fraction of each gene's range, (0, 0.5]
     popsize: int = 12  # candidates per iteration, >= 4
     iterations: int = 100  # CMA-ES iterations, >= 1
@@ -124,8 +125,7 @@ def refined_genes(genes: str, controller: str, design=None) -> tuple[str, ...]:
                       if Genome.__dataclass_fields__[n].metadata["needs"] is not None)
         if not names:
             raise ValueError("genes 'feedback': the start genome's design turns on no "
-                             "feedback (stance_feedback, roll_feedback and "
-                             "placement_reflex are 0)")
+                             "feedback (stance_feedback and roll_feedback are 0)")
         return names
     key = {"all": None, "1": 1, "2": 2, "monolithic": "monolithic"}[genes]
     names = (stage_genes(1, design) + stage_genes(own, design) if key is None
@@ -227,7 +227,7 @@ class Refinement:
         if state is not None:
             if "strategy" not in state:
                 raise ValueError(f"--resume: {self.out_dir} holds no refinement")
-            if {**ADDED_GENES, **state["start"]} != self.start.genome.to_dict():
+            if read_parameters(state["start"]) != self.start.genome.to_dict():
                 raise ValueError(f"--resume: {self.out_dir} refines another start genome")
             es = pickle.loads(base64.b64decode(state["strategy"]))
             if es.N != len(self.names):

@@ -240,11 +240,6 @@ class Biped:
         forward = 0 if self.base == "planar" else 4
         return np.delete(np.arange(self.plant.num_positions()), forward)
 
-    @property
-    def forward_speed_index(self) -> int:
-        """The waist's forward velocity (m/s, the world's x) in the plant state [q; v]."""
-        return self.plant.num_positions() + (0 if self.base == "planar" else 3)
-
     def base_xz(self, q: np.ndarray) -> tuple[float, float]:
         """Waist position (x forward, z up) from the plant positions q."""
         if self.base == "planar":

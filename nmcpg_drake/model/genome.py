@@ -43,12 +43,11 @@ class GenomeError(ValueError):
 # Genes that take integer values only, every one of their range's (a chromosome codes each
 # value as one level).
 INTEGER_GENES = ("signal", "incline_source", "receptor_site_34", "hip_feedback_frame",
-                 "stance_feedback", "roll_feedback", "placement_reflex")
+                 "stance_feedback", "roll_feedback")
 # Real genes with a range symmetric about 0 that code 2**bits - 1 levels (the last code reads
 # as the top level), so that 0, where they act not at all, is a level: a population seeded
 # without them takes them at exactly 0.
-CENTRED_GENES = ("stance_hip", "stance_knee", "stance_ankle", "speed_gain", "roll_hip",
-                 "roll_torso", "placement_fast", "placement_slow")
+CENTRED_GENES = ("stance_hip", "stance_knee", "stance_ankle", "roll_hip", "roll_torso")
 
 
 def _gene(default, lo, hi, unit, stage, doc, *, needs=None):
@@ -56,8 +55,7 @@ def _gene(default, lo, hi, unit, stage, doc, *, needs=None):
     tuple of them (the incline neuron's genes: both controllers read through it), or ()
     for a design choice that no stage evolves (``receptor_site_34``). ``needs`` (a design
     choice's name, a value): the stage evolves the gene only in a design whose choice is
-    at least that value (the stance gains, with ``stance_feedback`` 1 or 2; the speed
-    feedback's, with 2)."""
+    at least that value (the stance gains, with ``stance_feedback`` 1)."""
     stages = stage if isinstance(stage, tuple) else (stage,)
     return dataclasses.field(default=default, metadata=dict(
         range=(lo, hi), unit=unit, stage=stages, doc=doc, needs=needs))
@@ -138,21 +136,15 @@ class Genome:
     # gains. A design choice (0 off: the study's circuit, the gains unread); a run with it
     # on (EvolutionConfig.design) evolves the three gains with stage 1's genes.
     # The gains are signed: positive, the standing leg's extensors excited and flexors
-    # inhibited; negative, the reverse.
-    # With 2, the swing leg's hip is also fed the waist's forward speed less a reference
-    # (foot placement): +gain (v - ref) to its flexor, the opposite to its extensor.
-    stance_feedback: int = _gene(0, 0, 2, "1", (),
-                                 "stance feedback: 0 off, 1 stance, 2 and swing speed")
+    # inhibited; negative, the reverse. (Its value 2, the swing hip's speed feed, is
+    # retired: RETIRED_GENES.)
+    stance_feedback: int = _gene(0, 0, 1, "1", (), "stance feedback: 0 off, 1 on")
     stance_hip: float = _gene(0.0, -2.0, 2.0, "1", 1, "stance -> +hip ext, -hip flex",
                               needs=("stance_feedback", 1))
     stance_knee: float = _gene(0.0, -2.0, 2.0, "1", 1, "stance -> +knee ext, -knee flex",
                                needs=("stance_feedback", 1))
     stance_ankle: float = _gene(0.0, -2.0, 2.0, "1", 1, "stance -> +ankle ext, -ankle flex",
                                 needs=("stance_feedback", 1))
-    speed_gain: float = _gene(0.0, -0.25, 0.25, "s/m", 1, "swing: +(v - ref) -> hip flex",
-                              needs=("stance_feedback", 2))
-    speed_ref: float = _gene(0.3, 0.0, 0.6, "m/s", 1, "swing hip's reference speed",
-                             needs=("stance_feedback", 2))
     # Sway feedback (ours, since 2026-12-18; systems/incline_feedback.py, for the robot in
     # 3D): the waist's roll to the hips, antisymmetrically (leaning right swings the left
     # leg), and to the torso. A design choice (0 off: the study's circuit, the gains unread;
@@ -162,19 +154,6 @@ class Genome:
                             needs=("roll_feedback", 1))
     roll_torso: float = _gene(0.0, -8.0, 8.0, "1/rad", 1, "roll -> +torso ext, -torso flex",
                               needs=("roll_feedback", 1))
-    # Foot placement (ours, since 2026-12-21; systems/placement_reflex.py): a torque on the
-    # swing leg's hip from the waist's forward speed less a reference, -k (v - ref), beside
-    # the CPG (added to the actuators' torques), k one gain above the reference and one
-    # below. A design choice (0 off: the study's controller, the gains unread).
-    placement_reflex: int = _gene(0, 0, 1, "1", (), "placement reflex: 0 off, 1 on")
-    placement_fast: float = _gene(0.0, -8.0, 8.0, "N m s/m", 1,
-                                  "swing hip torque -k (v - ref), v above ref",
-                                  needs=("placement_reflex", 1))
-    placement_slow: float = _gene(0.0, -8.0, 8.0, "N m s/m", 1,
-                                  "swing hip torque -k (v - ref), v at or below ref",
-                                  needs=("placement_reflex", 1))
-    placement_ref: float = _gene(0.3, 0.0, 0.6, "m/s", 1, "placement reflex's reference speed",
-                                 needs=("placement_reflex", 1))
     # The monolithic baseline (SPEC eqs 9-10).
     signal: int = _gene(0, -1, 1, "1", "monolithic", "incline feedback sign {-1, 0, 1}")
     w_e: float = _gene(0.0, 0.0, 20.0, "1/rad", "monolithic", "incline -> hip extensors")
@@ -210,9 +189,43 @@ GENE_NAMES = tuple(f.name for f in GENES)
 ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
                "receptor_site_34": 0, "hip_feedback_frame": 0, "stance_feedback": 0,
                "stance_hip": 0.0, "stance_knee": 0.0, "stance_ankle": 0.0,
-               "speed_gain": 0.0, "speed_ref": 0.3, "roll_feedback": 0, "roll_hip": 0.0,
-               "roll_torso": 0.0, "placement_reflex": 0, "placement_fast": 0.0,
-               "placement_slow": 0.0, "placement_ref": 0.3}
+               "roll_feedback": 0, "roll_hip": 0.0, "roll_torso": 0.0}
+# Genes retired since files of this version were written: the feedbacks that the
+# side-by-side comparison of 2026-12-21 measured no better than none (docs/research-log.md).
+# A file that carries them still reads where they do nothing (the design choice that
+# turns them on off, or every gain at 0), and they are dropped; a file that uses them is
+# refused, with the commit whose code reads it.
+RETIRED_AT = "342bf8c"  # the last commit that reads them
+RETIRED_GENES = {
+    # the swing hip's speed feed: stance_feedback 2, its gain and reference
+    "speed_gain": "the swing hip's speed feed (stance_feedback 2)",
+    "speed_ref": "the swing hip's speed feed (stance_feedback 2)",
+    # the placement reflex beside the CPG: its design choice, two gains and reference
+    "placement_reflex": "the placement reflex",
+    "placement_fast": "the placement reflex",
+    "placement_slow": "the placement reflex",
+    "placement_ref": "the placement reflex",
+}
+
+
+def read_parameters(parameters: dict) -> dict:
+    """A genome file's parameters as this build's genes: the added ones at their old values
+    (ADDED_GENES), the retired ones dropped where they did nothing and refused where they
+    acted (a GenomeError naming the commit that reads them)."""
+    def used(name, value):
+        raise GenomeError(f"{name} = {value} uses {RETIRED_GENES[name]}, retired on "
+                          f"2026-12-21; read the file at commit {RETIRED_AT}")
+
+    parameters = dict(parameters)
+    if parameters.get("placement_reflex", 0) != 0:
+        used("placement_reflex", parameters["placement_reflex"])
+    if parameters.get("stance_feedback") == 2:
+        if parameters.get("speed_gain", 0.0) != 0.0:
+            used("speed_gain", parameters["speed_gain"])
+        parameters["stance_feedback"] = 1  # the speed feed at gain 0 feeds nothing
+    for name in RETIRED_GENES:
+        parameters.pop(name, None)
+    return {**ADDED_GENES, **parameters}
 
 
 def stage_genes(stage, design=None) -> tuple[str, ...]:
@@ -286,10 +299,10 @@ def parse_genome_document(document) -> GenomeFile:
     parameters = document.get("parameters")
     if not isinstance(parameters, dict):
         raise GenomeError("genome file needs a 'parameters' object")
-    unknown = sorted(set(parameters) - set(GENE_NAMES))
+    unknown = sorted(set(parameters) - set(GENE_NAMES) - set(RETIRED_GENES))
     if unknown:
         raise GenomeError(f"unknown parameter(s) in genome file: {', '.join(unknown)}")
-    parameters = {**ADDED_GENES, **parameters}
+    parameters = read_parameters(parameters)
     missing = [name for name in GENE_NAMES if name not in parameters]
     if missing:
         raise GenomeError(f"genome file lacks parameter(s): {', '.join(missing)}")

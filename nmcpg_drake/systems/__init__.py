@@ -16,8 +16,6 @@
 * :mod:`.stance_feedback`: a standing leg's feedback to its oscillators
   (``StanceFeedback``; ours).
 * :mod:`.actuator`: antagonistic muscle-like actuators (``AntagonisticActuator``).
-* :mod:`.placement_reflex`: the swing hip's torque from the body's speed, beside the CPG
-  (``PlacementReflex``; ours).
 * :mod:`.foot_contact`: foot contact forces for logging (``FootContactSensor``).
 * :mod:`.noop_event`: a periodic event that does nothing, the benchmark's probe of what one
   Python event costs (``NoOpEvent``).
@@ -41,7 +39,6 @@ from .incline_neuron import InclineNeuron, InclineNeuronParams
 from .incline_sensor import InclineSensor
 from .matsuoka import MatsuokaCpg, MatsuokaParams
 from .noop_event import NoOpEvent
-from .placement_reflex import PlacementReflex, PlacementReflexParams
 from .receptor_synapses import ReceptorParams, ReceptorSynapses
 from .roll_sensor import RollSensor
 from .stance_feedback import StanceFeedback, StanceFeedbackParams
@@ -52,7 +49,6 @@ __all__ = [
     "DiffuserParams", "FootContactSensor", "GroundInclineParams", "GroundInclineSensor",
     "HipFeedback", "HipFeedbackParams", "InclineFeedback", "InclineFeedbackParams",
     "InclineNeuron", "InclineNeuronParams", "InclineSensor", "MatsuokaCpg", "MatsuokaParams",
-    "NeuromodulatorDiffuser", "NoOpEvent", "PlacementReflex", "PlacementReflexParams",
-    "ReceptorParams", "ReceptorSynapses", "RollSensor",
+    "NeuromodulatorDiffuser", "NoOpEvent", "ReceptorParams", "ReceptorSynapses", "RollSensor",
     "StanceFeedback", "StanceFeedbackParams", "controller_params",
 ]

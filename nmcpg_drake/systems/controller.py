@@ -23,7 +23,6 @@ from .matsuoka import MatsuokaCpg, MatsuokaParams
 from ..model.network import (CONNECTIVITY, HIP_L, HIP_R, NUM_NEURONS, ext, flex, per_neuron,
                              receptor_matrix,
                              weight_matrix)
-from .placement_reflex import PlacementReflex, PlacementReflexParams
 from .receptor_synapses import ReceptorParams, ReceptorSynapses
 from .roll_sensor import RollSensor
 from .stance_feedback import StanceFeedback, StanceFeedbackParams
@@ -47,7 +46,6 @@ class ControllerParams:
     stiffness: np.ndarray  # N m/rad, (7,) passive joint stiffness, JOINTS order
     incline_neuron: InclineNeuronParams = InclineNeuronParams()
     stance_feedback: StanceFeedbackParams = StanceFeedbackParams()
-    placement_reflex: PlacementReflexParams = PlacementReflexParams()
 
 
 def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
@@ -90,13 +88,7 @@ def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
                                            source=genome.incline_source),
         stance_feedback=StanceFeedbackParams(
             gains=(genome.stance_hip, genome.stance_knee, genome.stance_ankle)
-            if genome.stance_feedback >= 1 else (0.0, 0.0, 0.0),
-            speed_gain=genome.speed_gain if genome.stance_feedback >= 2 else 0.0,
-            speed_ref=genome.speed_ref),
-        placement_reflex=PlacementReflexParams(
-            fast_gain=genome.placement_fast if genome.placement_reflex else 0.0,
-            slow_gain=genome.placement_slow if genome.placement_reflex else 0.0,
-            speed_ref=genome.placement_ref))
+            if genome.stance_feedback >= 1 else (0.0, 0.0, 0.0)))
 
 
 # ------------------------------------------------------------------------ the wiring
@@ -148,7 +140,6 @@ class PartContext:
     initial_state: np.ndarray
     num_velocities: int  # of the robot's generalized contact forces
     leg_velocity_indices: np.ndarray  # (2, 3) the legs' hip, knee, ankle in those forces
-    forward_speed_index: int  # the waist's forward velocity in the plant state
 
 
 def _make_cpg(c):
@@ -184,9 +175,7 @@ def _make_incline_feedback(c):
 
 def _make_stance_feedback(c):
     return StanceFeedback(params=c.params.stance_feedback, num_velocities=c.num_velocities,
-                          leg_velocity_indices=c.leg_velocity_indices,
-                          num_plant_states=c.num_plant_states,
-                          forward_speed_index=c.forward_speed_index)
+                          leg_velocity_indices=c.leg_velocity_indices)
 
 
 def _make_feedback_sum(c):
@@ -216,18 +205,6 @@ def _make_actuator(c):
                                 use_cocontraction=c.use_cocontraction)
 
 
-def _make_placement_reflex(c):
-    return PlacementReflex(params=c.params.placement_reflex, num_velocities=c.num_velocities,
-                           leg_velocity_indices=c.leg_velocity_indices,
-                           num_plant_states=c.num_plant_states,
-                           forward_speed_index=c.forward_speed_index,
-                           period=c.control_period)
-
-
-def _make_torque_sum(c):
-    return Adder(2, c.num_joints)
-
-
 # The controller, part by part, in the order the fused update computes them: the one
 # description the diagram of parts is wired from, genomes are written through and logs
 # are named by (builder.add_cpg_controller). A part whose output depends on its state
@@ -250,8 +227,7 @@ PARTS = (
                  ("roll", "roll_sensor.roll")),
          kernel="_incline_feedback"),
     Part("stance_feedback", _make_stance_feedback, params="stance_feedback",
-         inputs=(("contact_forces", "plant.contact_forces"), ("plant_state", "plant.state")),
-         kernel="_stance_feedback"),
+         inputs=(("contact_forces", "plant.contact_forces"),), kernel="_stance_feedback"),
     Part("feedback_sum", _make_feedback_sum,
          inputs=(("u0", "hip_feedback.feedback"), ("u1", "incline_feedback.feedback"),
                  ("u2", "stance_feedback.feedback"))),
@@ -272,13 +248,7 @@ PARTS = (
          needs="cocontraction"),
     Part("actuator", _make_actuator, params="actuator",
          inputs=(("neuron_outputs", "cpg.y"), ("joint_angles", "joint_angles.y0")),
-         kernel="_antagonistic_torques"),
-    Part("placement_reflex", _make_placement_reflex, params="placement_reflex",
-         inputs=(("contact_forces", "plant.contact_forces"), ("plant_state", "plant.state")),
-         kernel="_placement_torques"),
-    Part("torque_sum", _make_torque_sum,
-         inputs=(("u0", "actuator.torques"), ("u1", "placement_reflex.torques")),
-         logs=(("torques", "sum", "torques"),)),
+         logs=(("torques", "torques", "torques"),), kernel="_antagonistic_torques"),
     Part("ground_incline", _make_ground_incline,
          inputs=(("plant_state", "plant.state"),),
          logs=(("ground_incline", "ground_incline", "ground_incline"),), needs="planar",

@@ -35,8 +35,7 @@ from .roll_sensor import roll as body_roll
 from .matsuoka import _rk4_advance
 from ..model.network import NUM_NEURONS, NUM_OSCILLATORS
 from .receptor_synapses import _synapse_weights, synapse_weights
-from .placement_reflex import _placement_torques
-from .stance_feedback import _stance_feedback, check_leg_indices, check_speed_index
+from .stance_feedback import _stance_feedback, check_leg_indices
 
 _NO_NEUROMODULATORS = np.zeros(NUM_NMS)
 
@@ -51,13 +50,12 @@ STATE_SIZE = 2 * NUM_NEURONS + 4
 
 @numba.njit(cache=True)
 def _controller_update(state, plant_state, incline, roll, contact_forces, pitch_map, hip_q,
-                       thigh_maps, frame, foot_maps, leg_v, speed_index, still_rate,
-                       still_periods, neuromodulated, h, substeps, alpha, offset, source,
-                       hip_gain, signal, w_e, w_f, posture_gain, roll_hip, roll_torso,
-                       stance_threshold, stance_gains, speed_gain, speed_ref, thresholds,
-                       concentrations, knockout, default_weights, receptors, weights, b,
-                       bias, tau_r, tau_a, gains, effort_limits, cocontraction,
-                       placement_threshold, placement_fast, placement_slow, placement_ref):
+                       thigh_maps, frame, foot_maps, leg_v, still_rate, still_periods,
+                       neuromodulated, h, substeps, alpha, offset, source, hip_gain, signal,
+                       w_e, w_f, posture_gain, roll_hip, roll_torso, stance_threshold,
+                       stance_gains, thresholds, concentrations, knockout, default_weights,
+                       receptors, weights, b, bias, tau_r, tau_a, gains, effort_limits,
+                       cocontraction):
     """One control update (compiled), made of the parts' own kernels in the description's
     order (``controller.PARTS``): the incline (from the plant state through ``pitch_map``,
     or, with an empty map, ``incline`` as read from the body's pose), the sensed hip angles
@@ -66,10 +64,8 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, pitch_
     of the ground incline held in the state), feedback (the hips' from their angles, the
     fixed incline feedback from the reading and the sway from the waist's ``roll`` (0 on
     the planar base), the legs' stance feedback from the generalized ``contact_forces`` at
-    ``leg_v`` and the forward speed at ``plant_state[speed_index]``),
-    diffusion, synapses, the CPG's RK4 steps, then the torques of the new CPG state plus
-    the placement reflex's (``placement_reflex``: the swing hips', from the same contact
-    forces and forward speed), and
+    ``leg_v``),
+    diffusion, synapses, the CPG's RK4 steps, then the torques of the new CPG state, and
     the ground incline sensor's next state (kept as is without foot maps: a (2, 0) array).
     ``state`` is [x; r; g] (``STATE_SIZE``); returns (the next state, torques)."""
     n = 2 * NUM_NEURONS
@@ -81,19 +77,15 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, pitch_
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
             + _incline_feedback(incline, reading, roll, signal, w_e, w_f, posture_gain,
                                 roll_hip, roll_torso)
-            + _stance_feedback(contact_forces, leg_v, plant_state[speed_index],
-                               stance_threshold, stance_gains, speed_gain, speed_ref))
+            + _stance_feedback(contact_forces, leg_v, stance_threshold, stance_gains))
     if neuromodulated:
         c = _diffused_concentrations(reading, thresholds, concentrations, knockout)
     else:
         c = np.zeros(NUM_NMS)
     w_ext = _synapse_weights(c, default_weights, receptors)
     x = _rk4_advance(x, feed, w_ext, weights, b, bias, tau_r, tau_a, h, substeps)
-    torques = (_antagonistic_torques(np.maximum(x[:NUM_NEURONS], 0.0), gains, effort_limits,
-                                     cocontraction, _NO_ANGLES, False)
-               + _placement_torques(contact_forces, leg_v, plant_state[speed_index],
-                                    placement_threshold, placement_fast, placement_slow,
-                                    placement_ref))
+    torques = _antagonistic_torques(np.maximum(x[:NUM_NEURONS], 0.0), gains, effort_limits,
+                                    cocontraction, _NO_ANGLES, False)
     if foot_maps.shape[1] > 0:
         g = _ground_incline_update(g, plant_state, foot_maps, still_rate, still_periods)
     out = np.empty(n + 4)
@@ -113,8 +105,7 @@ def _kernel_args(params: ControllerParams) -> tuple:
                 + params.stance_feedback.kernel_args + params.diffuser.kernel_args
                 + (params.synapses.default_weights, params.synapses.receptors, cpg.weights,
                    float(cpg.b), float(cpg.bias), float(cpg.tau_r), float(cpg.tau_a),
-                   actuator.gains, actuator.effort_limits, actuator.cocontraction)
-                + params.placement_reflex.kernel_args)
+                   actuator.gains, actuator.effort_limits, actuator.cocontraction))
         object.__setattr__(params, "_kernel_args", args)
     return args
 
@@ -145,10 +136,9 @@ class CpgController(ParamsMixin, LeafSystem):
         ``thigh_pitch_maps`` where the hip feedback's frame is 1 (``HipFeedback``).
       contact_forces (nv): the plant's generalized contact forces on the robot (N m), for
         the stance feedback (``StanceFeedback``: the legs' joints at
-        ``leg_velocity_indices``, the forward speed at ``plant_state[forward_speed_index]``);
-        and for the placement reflex (``PlacementReflex``, the same legs and speed); read
-        only where the parameters' stance, speed or placement gains are not all zero, so it
-        may stay unconnected in a controller without either.
+        ``leg_velocity_indices``); read only where the parameters' stance gains are not all
+        zero, so it may
+        stay unconnected in a controller without stance feedback.
       body_poses (abstract, list of RigidTransform): the plant's ``body_poses``; the incline
         is the pitch of body ``incline_body_index``, the sway the roll of body
         ``roll_body_index`` (``RollSensor``; read only where the sway gains are not both
@@ -182,18 +172,16 @@ class CpgController(ParamsMixin, LeafSystem):
     [29:32] the ground incline sensor's state (its held reading, rad, and the two feet's
     still counts, ``ground_incline``), kept given ``foot_maps`` (the planar base) and set
     at initialization to [the feet's mean pitch, 0, 0]; group 1, the torques (7, N m) of
-    the actuators for the CPG state, T = antagonistic_torques(max(u, 0)) plus the
-    placement reflex's, written by the same update; :meth:`set_state` and the
-    initialization event write it without the reflex's (as ``PlacementReflex``'s state is
-    0 until its first update), so that a context reset to its defaults and given new
-    parameters holds the right torques once the Simulator is initialized. Parameters: one
-    ``ControllerParams``.
+    the actuators for the CPG state, T = antagonistic_torques(max(u, 0)), written by the
+    same update, by :meth:`set_state`, and by the initialization event (so that a context
+    reset to its defaults and given new parameters holds the right torques once the
+    Simulator is initialized). Parameters: one ``ControllerParams``.
     """
 
     def __init__(self, *, params: ControllerParams, neuromodulated: bool, period: float,
                  substeps: int, initial_state, num_plant_states: int,
                  hip_position_indices, incline_body_index: int, roll_body_index: int,
-                 num_velocities: int, leg_velocity_indices, forward_speed_index: int,
+                 num_velocities: int, leg_velocity_indices,
                  pitch_map=None, foot_maps=None, thigh_pitch_maps=None):
         super().__init__()
         if not period > 0:
@@ -217,7 +205,6 @@ class CpgController(ParamsMixin, LeafSystem):
         self._declare_params(params)
         self._state_input = self.DeclareVectorInputPort("plant_state", num_plant_states)
         self._legs = check_leg_indices(leg_velocity_indices, num_velocities)
-        self._speed_index = check_speed_index(forward_speed_index, num_plant_states)
         self._no_contact = np.zeros(num_velocities)
         self._forces_input = self.DeclareVectorInputPort("contact_forces", num_velocities)
         self._pitch_map = None if pitch_map is None else np.asarray(pitch_map, dtype=float)
@@ -348,11 +335,11 @@ class CpgController(ParamsMixin, LeafSystem):
         cached, reads_forces, reads_roll, args = self._cached_args
         if cached is not params:
             check_frame(params.hip_feedback.frame, self._thigh_maps)
-            reads_forces = params.stance_feedback.active or params.placement_reflex.active
+            reads_forces = params.stance_feedback.active
             reads_roll = params.incline_feedback.sways
             args = ((self._kernel_pitch_map, self._hip_q, self._kernel_thigh_maps,
                      int(params.hip_feedback.frame), self._kernel_foot_maps, self._legs,
-                     self._speed_index, self._ground.still_rate, self._ground.still_periods,
+                     self._ground.still_rate, self._ground.still_periods,
                      self._neuromodulated, self._h, self._substeps)
                     + self._neuron_args(params) + _kernel_args(params))
             self._cached_args = (params, reads_forces, reads_roll, args)

@@ -162,11 +162,8 @@ def test_refined_genes_by_controller():
     assert refined_genes("feedback", "neuromodulated", {"stance_feedback": 1}) == (
         "stance_hip", "stance_knee", "stance_ankle")
     assert refined_genes("feedback", "neuromodulated",
-                         {"stance_feedback": 2, "roll_feedback": 1}) == (
-        "stance_hip", "stance_knee", "stance_ankle", "speed_gain", "speed_ref", "roll_hip",
-        "roll_torso")
-    assert refined_genes("feedback", "neuromodulated", {"placement_reflex": 1}) == (
-        "placement_fast", "placement_slow", "placement_ref")
+                         {"stance_feedback": 1, "roll_feedback": 1}) == (
+        "stance_hip", "stance_knee", "stance_ankle", "roll_hip", "roll_torso")
     with pytest.raises(ValueError, match="turns on no feedback"):
         refined_genes("feedback", "neuromodulated")
 

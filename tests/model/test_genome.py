@@ -16,8 +16,7 @@ def test_every_field_has_range_unit_stage():
         assert lo < hi and field.metadata["unit"] and set(stages) <= {1, 2, "monolithic"}
         # The design choices, held by a genome and evolved by no stage.
         assert stages or field.name in ("receptor_site_34", "hip_feedback_frame",
-                                        "stance_feedback", "roll_feedback",
-                                        "placement_reflex")
+                                        "stance_feedback", "roll_feedback")
     assert gene_range("tau_r") == (0.01, 0.075) and gene_range("tau_a") == (0.04, 0.75)
     assert gene_range("b") == (1.25, 2.0) and gene_range("bias") == (0.0, 5.0)
     assert gene_range("theta_nm3") == (-1.0, 0.0) and gene_range("c_nm2") == (-1.5, 4.0)
@@ -36,20 +35,14 @@ def test_the_stance_gains_are_stage_1_genes_of_a_design_with_stance_feedback_onl
     assert with_stance == stage_genes(1) + stance
     assert stage_genes(1, Genome(stance_feedback=1)) == with_stance  # a genome's own design
     assert stage_genes(2, {"stance_feedback": 1}) == stage_genes(2)
-    # 2 adds the swing hip's speed feedback to them.
-    assert stage_genes(1, {"stance_feedback": 2}) == with_stance + ("speed_gain", "speed_ref")
-    assert gene_range("speed_gain") == (-0.25, 0.25) and gene_range("speed_ref") == (0.0, 0.6)
-    with pytest.raises(GenomeError, match="stance_feedback must be one of 0, 1, 2, got 3"):
-        Genome(stance_feedback=3)
+    with pytest.raises(GenomeError, match="stance_feedback must be one of 0, 1, got 2"):
+        Genome(stance_feedback=2)  # 2, the swing hip's speed feed, is retired
 
 
 def test_the_sway_gains_are_stage_1_genes_of_a_design_with_roll_feedback():
     assert stage_genes(1, {"roll_feedback": 1}) == stage_genes(1) + ("roll_hip", "roll_torso")
     assert stage_genes(1, {"roll_feedback": 1, "stance_feedback": 1}) == (
         stage_genes(1, {"stance_feedback": 1}) + ("roll_hip", "roll_torso"))
-    # The placement reflex's two gains and reference, with its design choice alone.
-    assert stage_genes(1, {"placement_reflex": 1}) == stage_genes(1) + (
-        "placement_fast", "placement_slow", "placement_ref")
     assert gene_range("roll_hip") == (-8.0, 8.0)
 
 
@@ -143,19 +136,50 @@ def test_a_file_written_before_a_gene_was_added_reads_its_neutral_value(tmp_path
     assert genome.theta_nm1 == 0.4
     assert {name: getattr(genome, name) for name in ADDED_GENES} == ADDED_GENES
     # the study's reading (the torso's pitch, instantaneous), receptors (all on the hips),
-    # hip feedback (the hip angle), no stance feedback and no placement reflex
+    # hip feedback (the hip angle) and no stance feedback
     assert ADDED_GENES == {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
                            "receptor_site_34": 0, "hip_feedback_frame": 0,
                            "stance_feedback": 0, "stance_hip": 0.0, "stance_knee": 0.0,
-                           "stance_ankle": 0.0, "speed_gain": 0.0, "speed_ref": 0.3,
-                           "roll_feedback": 0, "roll_hip": 0.0, "roll_torso": 0.0,
-                           "placement_reflex": 0, "placement_fast": 0.0,
-                           "placement_slow": 0.0, "placement_ref": 0.3}
+                           "stance_ankle": 0.0, "roll_feedback": 0, "roll_hip": 0.0,
+                           "roll_torso": 0.0}
+
+
+def _document_with(**retired):
+    document = genome_document(Genome(stance_feedback=1, stance_knee=-0.2, theta_nm1=0.4))
+    document["parameters"].update(retired)
+    return document
+
+
+def test_a_file_with_retired_genes_that_did_nothing_reads_without_them(tmp_path):
+    # The speed feed at gain 0 (its design value 2) and the placement reflex off, with
+    # gains that it did not read: the same controller as the stance feedback alone.
+    path = tmp_path / "retired.json"
+    path.write_text(json.dumps(_document_with(
+        stance_feedback=2, speed_gain=0.0, speed_ref=0.45, placement_reflex=0,
+        placement_fast=3.0, placement_slow=-1.0, placement_ref=0.3)))
+    assert load_genome(path).genome == Genome(stance_feedback=1, stance_knee=-0.2,
+                                              theta_nm1=0.4)
+    # A speed gain with the speed feed off was never read either.
+    path.write_text(json.dumps(_document_with(stance_feedback=0, speed_gain=0.1)))
+    assert load_genome(path).genome.stance_feedback == 0
+
+
+@pytest.mark.parametrize("retired, message", [
+    (dict(stance_feedback=2, speed_gain=0.025),
+     r"speed_gain = 0.025 uses the swing hip's speed feed .* at commit 342bf8c"),
+    (dict(placement_reflex=1, placement_fast=-2.0),
+     r"placement_reflex = 1 uses the placement reflex, retired on 2026-12-21")])
+def test_a_file_that_uses_a_retired_gene_is_refused_with_the_commit_that_reads_it(
+        tmp_path, retired, message):
+    path = tmp_path / "uses.json"
+    path.write_text(json.dumps(_document_with(**retired)))
+    with pytest.raises(GenomeError, match=message):
+        load_genome(path)
 
 
 def test_a_centred_gene_codes_0_exactly_and_both_ends():
-    names = ("speed_gain",)
-    assert decode(encode(Genome(speed_gain=0.0), names), names, base=Genome()).speed_gain == 0.0
+    names = ("roll_hip",)
+    assert decode(encode(Genome(roll_hip=0.0), names), names, base=Genome()).roll_hip == 0.0
     names = ("stance_hip",)
     assert decode(encode(Genome(stance_hip=0.0), names), names, base=Genome()).stance_hip == 0.0
     assert gene_range("stance_hip") == (-2.0, 2.0)

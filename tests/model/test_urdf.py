@@ -81,11 +81,9 @@ def test_base_mobility(base, nq, nv):
     x, z = biped.base_xz(q)
     # Standing straight: the waist centre is 1.01 m above the sole (+0.5 mm clearance).
     assert x == 0.0 and z == pytest.approx(1.01 + 0.0005, abs=1e-9)
-    # The forward speed the stance feedback reads is the waist's, as the plant computes it.
+    # The forward speed set is the waist's, as the plant computes it.
     plant_context = biped.plant.GetMyContextFromRoot(context)
     waist = biped.plant.EvalBodySpatialVelocityInWorld(plant_context, biped.waist)
-    state = biped.plant.GetPositionsAndVelocities(plant_context)
-    assert state[biped.forward_speed_index] == pytest.approx(waist.translational()[0], abs=1e-12)
     assert waist.translational()[0] == pytest.approx(0.2, abs=1e-12)
 
 

@@ -23,7 +23,6 @@ NUM_STATES = 20
 HIP_INDICES = (4, 5)  # where this test puts the hips in its made-up plant state
 NUM_VELOCITIES = 10
 LEG_VELOCITIES = ((2, 4, 6), (3, 5, 7))  # its legs' hip, knee, ankle in the contact forces
-SPEED_INDEX = 10  # its waist's forward velocity in the plant state
 PERIOD = 0.004
 
 # NMs that do diffuse at a forward lean of 0.1 rad (NM1, NM2) and not the others.
@@ -37,13 +36,12 @@ def make_dut(genome, *, neuromodulated=True, substeps=2):
                          num_plant_states=NUM_STATES, hip_position_indices=HIP_INDICES,
                          incline_body_index=1, roll_body_index=2,
                          num_velocities=NUM_VELOCITIES,
-                         leg_velocity_indices=LEG_VELOCITIES, forward_speed_index=SPEED_INDEX)
+                         leg_velocity_indices=LEG_VELOCITIES)
 
 
-def fix_inputs(dut, context, *, hips, lean, contact_forces=None, speed=0.0, roll=0.0):
+def fix_inputs(dut, context, *, hips, lean, contact_forces=None, roll=0.0):
     state = np.zeros(NUM_STATES)
     state[list(HIP_INDICES)] = hips
-    state[SPEED_INDEX] = speed
     dut.get_plant_state_input_port().FixValue(context, state)
     if contact_forces is not None:
         dut.get_contact_forces_input_port().FixValue(context, contact_forces)
@@ -53,10 +51,9 @@ def fix_inputs(dut, context, *, hips, lean, contact_forces=None, speed=0.0, roll
 
 
 def oracle_step(genome, x0, *, hips, lean, neuromodulated=True, standing=(False, False),
-                speed=0.0, roll=0.0):
+                roll=0.0):
     """x after one control period, by solve_ivp on eqs 1-3 with hand-built inputs (the
-    legs ``standing`` fed the stance feedback's gains, the others, with stance feedback 2,
-    the speed error ``speed`` - speed_ref at their hips)."""
+    legs ``standing`` fed the stance feedback's gains)."""
     feed = np.zeros(NUM_NEURONS)
     for hip, angle in zip((HIP_L, HIP_R), hips):
         feed[ext(hip)] = genome.feedback_gain * -angle  # hip flexion = -joint angle
@@ -66,10 +63,6 @@ def oracle_step(genome, x0, *, hips, lean, neuromodulated=True, standing=(False,
         for joint, gain in zip(leg, gains):
             feed[ext(joint)] += gain * stands * (genome.stance_feedback >= 1)
             feed[flex(joint)] -= gain * stands * (genome.stance_feedback >= 1)
-        swing = (not stands) * (genome.stance_feedback == 2) * genome.speed_gain * (
-            speed - genome.speed_ref)
-        feed[ext(leg[0])] -= swing
-        feed[flex(leg[0])] += swing
     feed[ext(TORSO)] = genome.posture_gain * lean
     feed[flex(TORSO)] = -genome.posture_gain * lean
     if genome.roll_feedback:  # leaning right (roll > 0) swings the left leg
@@ -143,24 +136,6 @@ def test_a_standing_leg_feeds_its_oscillators_against_solve_ivp():
     assert np.max(np.abs(expected - without)) > 1e-3  # the feedback's effect is measurable
 
 
-def test_the_swing_hip_is_fed_the_speed_against_solve_ivp():
-    """Stance feedback 2: the left leg stands (its gains), the right swings, its hip fed
-    the speed error 0.9 - 0.3 m/s times 0.25 s/m."""
-    genome = Genome(feedback_gain=1.5, stance_feedback=2, stance_hip=1.2, stance_knee=0.4,
-                    stance_ankle=2.0, speed_gain=0.25, speed_ref=0.3)
-    dut, simulator, context, x0 = _started(genome, neuromodulated=False)
-    forces = np.zeros(NUM_VELOCITIES)
-    forces[[2, 4, 6]] = (0.5, -0.3, 0.5)
-    fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.0, contact_forces=forces, speed=0.9)
-    simulator.AdvanceTo(PERIOD / 2)
-    expected = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.0, neuromodulated=False,
-                           standing=(True, False), speed=0.9)
-    np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
-    stance_only = oracle_step(genome.replace(stance_feedback=1), x0, hips=(0.2, -0.1),
-                              lean=0.0, neuromodulated=False, standing=(True, False))
-    assert np.max(np.abs(expected - stance_only)) > 1e-3  # the speed's effect is measurable
-
-
 def test_the_waists_roll_feeds_the_hips_and_torso_against_solve_ivp():
     """The sway feedback on: body 2 (the waist here) rolls 0.12 rad to the right."""
     genome = Genome(feedback_gain=1.5, posture_gain=2.0, roll_feedback=1, roll_hip=3.0,
@@ -174,27 +149,6 @@ def test_the_waists_roll_feeds_the_hips_and_torso_against_solve_ivp():
     without = oracle_step(genome.replace(roll_feedback=0), x0, hips=(0.2, -0.1), lean=0.05,
                           neuromodulated=False, roll=0.12)
     assert np.max(np.abs(expected - without)) > 1e-3  # the sway's effect is measurable
-
-
-def test_the_placement_reflex_adds_its_torque_to_the_swing_hips():
-    """The left leg stands, the right swings at 0.9 m/s against 0.3: after one update the
-    torques are the actuators' for the new CPG state (solve_ivp) plus -2 x 0.6 N m on the
-    right hip; the CPG itself is not fed."""
-    genome = Genome(feedback_gain=1.5, p_hip=3.0, placement_reflex=1, placement_fast=2.0,
-                    placement_slow=-5.0, placement_ref=0.3)
-    dut, simulator, context, x0 = _started(genome, neuromodulated=False)
-    forces = np.zeros(NUM_VELOCITIES)
-    forces[[2, 4, 6]] = (0.5, -0.3, 0.5)
-    fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.0, contact_forces=forces, speed=0.9)
-    simulator.AdvanceTo(PERIOD / 2)
-    x = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.0, neuromodulated=False)
-    np.testing.assert_allclose(dut.get_state(context), x, rtol=0, atol=1e-5)
-    y = np.maximum(x[:NUM_NEURONS], 0)
-    p = controller_params(genome).actuator
-    expected = np.clip(p.gains * (y[0::2] - y[1::2]), -p.effort_limits, p.effort_limits)
-    expected[HIP_R] += -2.0 * (0.9 - 0.3)
-    np.testing.assert_allclose(dut.get_torques_output_port().Eval(context), expected,
-                               rtol=0, atol=1e-4)
 
 
 def test_torques_and_outputs_by_hand():
@@ -236,8 +190,7 @@ def test_incline_from_a_pitch_map():
                         num_plant_states=NUM_STATES, hip_position_indices=HIP_INDICES,
                         incline_body_index=1, roll_body_index=2,
                         num_velocities=NUM_VELOCITIES,
-                        leg_velocity_indices=LEG_VELOCITIES, forward_speed_index=SPEED_INDEX,
-                        pitch_map=pitch_map)
+                        leg_velocity_indices=LEG_VELOCITIES, pitch_map=pitch_map)
     assert dut.get_body_poses_input_port() is None
     simulator = Simulator(dut)
     context = simulator.get_mutable_context()
@@ -256,14 +209,12 @@ def test_bad_parameters():
         CpgController(params=controller_params(Genome()), neuromodulated=True, period=0.0,
                       substeps=2, initial_state=INITIAL_CPG_STATE, num_plant_states=20,
                       hip_position_indices=HIP_INDICES, incline_body_index=1, roll_body_index=2,
-                      num_velocities=NUM_VELOCITIES, leg_velocity_indices=LEG_VELOCITIES,
-                      forward_speed_index=SPEED_INDEX)
+                      num_velocities=NUM_VELOCITIES, leg_velocity_indices=LEG_VELOCITIES)
     with pytest.raises(ValueError, match="leg_velocity_indices"):
         CpgController(params=controller_params(Genome()), neuromodulated=True, period=PERIOD,
                       substeps=2, initial_state=INITIAL_CPG_STATE, num_plant_states=20,
                       hip_position_indices=HIP_INDICES, incline_body_index=1, roll_body_index=2,
-                      num_velocities=NUM_VELOCITIES, leg_velocity_indices=((2, 4, 10),) * 2,
-                      forward_speed_index=SPEED_INDEX)
+                      num_velocities=NUM_VELOCITIES, leg_velocity_indices=((2, 4, 10),) * 2)
     with pytest.raises(ValueError, match="substeps"):
         make_dut(Genome(), substeps=0)
     with pytest.raises(ValueError, match="fused controller is discrete"):
@@ -302,14 +253,10 @@ CASES = [
     ("neuromodulated", dict(kind="flat"),
      dict(stance_feedback=1, stance_hip=1.5, stance_knee=0.5, stance_ankle=1.0),
      TrialConfig(duration=2.0, push=PushConfig(force=20.0, start=0.5, end=0.9))),
-    # And the swing hip's speed feedback, up a slope with a push back.
+    # And a negative gain, up a slope with a push back.
     ("neuromodulated", dict(kind="slope", slope_deg=2.0),
-     dict(stance_feedback=2, stance_knee=-0.2, speed_gain=0.25, speed_ref=0.35),
+     dict(stance_feedback=1, stance_knee=-0.2),
      TrialConfig(duration=2.0, push=PushConfig(force=-20.0, start=0.5, end=0.9))),
-    # The placement reflex on (its torques beside the CPG's), with a push forward.
-    ("neuromodulated", dict(kind="flat"),
-     dict(placement_reflex=1, placement_fast=4.0, placement_slow=-3.0, placement_ref=0.35),
-     TrialConfig(duration=2.0, push=PushConfig(force=20.0, start=0.5, end=0.9))),
     # The baseline's fixed hip feedback reading the ground through the same neuron.
     ("monolithic", dict(kind="slope", slope_deg=-5.0),
      dict(signal=-1, w_e=8.0, w_f=3.0, incline_source=1, tau_incline=0.2),
@@ -350,10 +297,8 @@ def test_fused_equals_parts_bit_for_bit(controller, terrain, genes, trial, examp
         results.append(TrialRunner(built).run(genome, trial))
     parts, fused = results
     assert fused.distance_m == parts.distance_m and fused.fell == parts.fell
-    if genes.get("stance_feedback") or genes.get("placement_reflex"):  # the feet stand and
-        # the gains act: not the walk without
-        off = TrialRunner(built).run(genome.replace(stance_feedback=0, placement_reflex=0),
-                                     trial)
+    if genes.get("stance_feedback"):  # the feet stand and the gains act: not the walk without
+        off = TrialRunner(built).run(genome.replace(stance_feedback=0), trial)
         assert not np.array_equal(off.logs["cpg_state"], fused.logs["cpg_state"])
     assert set(fused.logs) == set(parts.logs)
     for name in parts.logs:

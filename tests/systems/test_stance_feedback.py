@@ -7,24 +7,16 @@ from nmcpg_drake.model.network import NEURON_NAMES
 from nmcpg_drake.systems.stance_feedback import StanceFeedback, StanceFeedbackParams
 
 LEGS_V = ((3, 5, 7), (4, 6, 8))  # a made-up robot's legs (hip, knee, ankle) in its 9 velocities
-NUM_STATES = 18  # its plant state [q (9); v (9)]
-SPEED_INDEX = 9  # where it keeps the waist's forward velocity
 
 
 def make_dut(params=StanceFeedbackParams()):
-    return StanceFeedback(params=params, num_velocities=9, leg_velocity_indices=LEGS_V,
-                          num_plant_states=NUM_STATES, forward_speed_index=SPEED_INDEX)
+    return StanceFeedback(params=params, num_velocities=9, leg_velocity_indices=LEGS_V)
 
 
-def _feed(forces, gains=(0.0, 0.0, 0.0), *, threshold=1.0, speed=0.0, speed_gain=0.0,
-          speed_ref=0.3):
-    dut = make_dut(StanceFeedbackParams(gains=gains, threshold=threshold,
-                                        speed_gain=speed_gain, speed_ref=speed_ref))
+def _feed(forces, gains=(0.0, 0.0, 0.0), *, threshold=1.0):
+    dut = make_dut(StanceFeedbackParams(gains=gains, threshold=threshold))
     context = dut.CreateDefaultContext()
     dut.get_contact_forces_input_port().FixValue(context, forces)
-    state = np.full(NUM_STATES, -7.0)  # nothing else in the state is read
-    state[SPEED_INDEX] = speed
-    dut.get_plant_state_input_port().FixValue(context, state)
     return dict(zip(NEURON_NAMES, dut.get_feedback_output_port().Eval(context)))
 
 
@@ -65,31 +57,17 @@ def test_a_negative_gain_reverses_the_feed():
     assert feed["left_hip_ext"] == -0.75 and feed["left_hip_flex"] == 0.75
 
 
-def test_the_swing_hip_is_fed_the_speed_error():
-    # The left leg stands (1.5 N m), the right is in the air; 0.5 m/s against 0.3: an error
-    # of 0.2 m/s, times 2.5 s/m, flexes the right (swing) hip by 0.5.
-    feed = _feed(_forces((0.5, -0.5, 0.5), (0.0, 0.0, 0.0)), (0.25, 0.0, 0.0), speed=0.5,
-                 speed_gain=2.5)
-    expected = dict.fromkeys(NEURON_NAMES, 0.0)
-    expected.update(left_hip_ext=0.25, left_hip_flex=-0.25,  # the standing leg's gain
-                    right_hip_flex=0.5, right_hip_ext=-0.5)
-    assert feed == pytest.approx(expected, rel=1e-12, abs=0)
-    # Slower than the reference, both legs in the air: both hips extend.
-    feed = _feed(np.zeros(9), speed=0.1, speed_gain=2.0, speed_ref=0.35)
-    for side in ("left", "right"):
-        assert feed[f"{side}_hip_ext"] == pytest.approx(0.5)
-        assert feed[f"{side}_hip_flex"] == pytest.approx(-0.5)
-    assert {n for n, v in feed.items() if v} == {"left_hip_ext", "left_hip_flex",
-                                                  "right_hip_ext", "right_hip_flex"}
-    # Both standing: no swing leg, no speed feed.
-    assert not any(_feed(_forces(2.0, 2.0), speed=0.9, speed_gain=3.0).values())
+def test_a_leg_in_the_air_is_fed_nothing():
+    # The left leg stands (1.5 N m), the right is in the air: only the left's neurons fed.
+    feed = _feed(_forces((0.5, -0.5, 0.5), (0.0, 0.0, 0.0)), (0.25, 1.0, 2.0))
+    assert {n for n, v in feed.items() if v} == {
+        f"left_{j}_{k}" for j in ("hip", "knee", "ankle") for k in ("ext", "flex")}
 
 
 def test_the_parameters_are_per_context():
     dut = make_dut()
     context = dut.CreateDefaultContext()
     dut.get_contact_forces_input_port().FixValue(context, _forces(0.0, 2.0))
-    dut.get_plant_state_input_port().FixValue(context, np.zeros(NUM_STATES))
     dut.set_params(context, StanceFeedbackParams(gains=(0.0, 0.0, 3.0)))
     feed = dict(zip(NEURON_NAMES, dut.get_feedback_output_port().Eval(context)))
     assert feed["right_ankle_ext"] == 3.0 and feed["right_ankle_flex"] == -3.0
@@ -99,18 +77,15 @@ def test_the_parameters_are_per_context():
 @pytest.mark.parametrize("kwargs, message", [
     (dict(gains=(1.0, 1.0)), "three finite gains"),
     (dict(gains=(1.0, float("nan"), 1.0)), "three finite gains"),
-    (dict(threshold=0.0), "threshold must be > 0 N m"),
-    (dict(speed_gain=float("inf")), "speed gain and reference must be finite")])
+    (dict(threshold=0.0), "threshold must be > 0 N m")])
 def test_bad_parameters_raise(kwargs, message):
     with pytest.raises(ValueError, match=message):
         StanceFeedbackParams(**kwargs)
 
 
 def test_bad_indices_raise():
-    ports = dict(num_velocities=9, num_plant_states=NUM_STATES, forward_speed_index=SPEED_INDEX)
+    ports = dict(num_velocities=9)
     with pytest.raises(ValueError, match="hip, knee and ankle velocity indices"):
         StanceFeedback(leg_velocity_indices=((0, 1, 2),), **ports)
     with pytest.raises(ValueError, match=r"each in \[0, 9\)"):
         StanceFeedback(leg_velocity_indices=((0, 1, 2), (3, 4, 9)), **ports)
-    with pytest.raises(ValueError, match=r"forward_speed_index .* in \[0, 18\), got 18"):
-        StanceFeedback(leg_velocity_indices=LEGS_V, **(ports | dict(forward_speed_index=18)))
