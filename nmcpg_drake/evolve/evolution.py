@@ -88,8 +88,7 @@ class EvolutionConfig:
     #                 no stage evolves, held by every individual (genome.design_choices:
     #                 receptor_site_34, hip_feedback_frame, stance_feedback,
     #                 roll_feedback); {}: their defaults. stance_feedback 1 adds the stance
-    #                 gains to stage 1's genes, 2 those and the swing hip's speed gain and
-    #                 reference; roll_feedback 1 adds the sway gains
+    #                 gains to stage 1's genes; roll_feedback 1 adds the sway gains
 
     def validate(self) -> None:
         if self.stage not in STAGES:
