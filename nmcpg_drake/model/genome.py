@@ -127,10 +127,15 @@ class Genome:
     receptor_site_34: int = _gene(0, 0, 1, "1", (), "R3, R4 on: 0 the hips, 1 the knees")
     # What the hip feedback (eqs 4-5) reads (ours, since 2026-12-17; systems/hip_feedback.py):
     # 0 the hip angle, the thigh's to the waist (the study's), 1 the thigh's angle to the
-    # vertical. A design choice that no stage evolves; a run holds it fixed
-    # (EvolutionConfig.design).
-    hip_feedback_frame: int = _gene(0, 0, 1, "1", (),
-                                    "hip feedback angle: 0 thigh to waist, 1 to vertical")
+    # vertical, 2 (since 2026-12-21) the blend (1 - s) hip + s thigh-to-vertical, the share
+    # s evolved by stage 1 (0: exactly frame 0). A design choice that no stage evolves; a
+    # run holds it fixed (EvolutionConfig.design).
+    hip_feedback_frame: int = _gene(0, 0, 2, "1", (),
+                                    "hip feedback angle: 0 thigh to waist, 1 to vertical, "
+                                    "2 a blend")
+    hip_vertical_share: float = _gene(0.0, 0.0, 1.0, "1", 1,
+                                      "frame 2: the thigh-to-vertical share s",
+                                      needs=("hip_feedback_frame", 2))
     # Stance feedback (ours, since 2026-12-18; systems/stance_feedback.py): a leg whose foot
     # stands excites its hip, knee and ankle extensors and inhibits their flexors by these
     # gains. A design choice (0 off: the study's circuit, the gains unread); a run with it
@@ -187,9 +192,9 @@ GENE_NAMES = tuple(f.name for f in GENES)
 # Genes added after files of this version were first written, with the value that keeps
 # such a file's genome as it was: a file without them reads these.
 ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
-               "receptor_site_34": 0, "hip_feedback_frame": 0, "stance_feedback": 0,
-               "stance_hip": 0.0, "stance_knee": 0.0, "stance_ankle": 0.0,
-               "roll_feedback": 0, "roll_hip": 0.0, "roll_torso": 0.0}
+               "receptor_site_34": 0, "hip_feedback_frame": 0, "hip_vertical_share": 0.0,
+               "stance_feedback": 0, "stance_hip": 0.0, "stance_knee": 0.0,
+               "stance_ankle": 0.0, "roll_feedback": 0, "roll_hip": 0.0, "roll_torso": 0.0}
 # Genes retired since files of this version were written: the feedbacks that the
 # side-by-side comparison of 2026-12-21 measured no better than none (docs/research-log.md).
 # A file that carries them still reads where they do nothing (the design choice that

@@ -69,7 +69,8 @@ def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
     return ControllerParams(
         cpg=cpg,
         hip_feedback=HipFeedbackParams(gain=genome.feedback_gain,
-                                       frame=genome.hip_feedback_frame),
+                                       frame=genome.hip_feedback_frame,
+                                       vertical_share=genome.hip_vertical_share),
         diffuser=DiffuserParams(
             thresholds=(genome.theta_nm1, genome.theta_nm2, genome.theta_nm3, genome.theta_nm4),
             concentrations=(genome.c_nm1, genome.c_nm2, genome.c_nm3, genome.c_nm4),
@@ -136,7 +137,7 @@ class PartContext:
     roll_body_index: int  # the body whose roll the sway feedback reads (the waist)
     pitch_map: object  # the incline's planar pitch map, or None (read the body's pose)
     foot_maps: object  # the ground incline sensor's, or None
-    thigh_pitch_maps: object  # the hip feedback's frame 1, or None
+    thigh_pitch_maps: object  # the hip feedback's frames 1 and 2, or None
     initial_state: np.ndarray
     num_velocities: int  # of the robot's generalized contact forces
     leg_velocity_indices: np.ndarray  # (2, 3) the legs' hip, knee, ankle in those forces

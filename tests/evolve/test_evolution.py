@@ -454,7 +454,7 @@ def test_a_runs_design_choices_are_held_by_every_individual(tmp_path):
     dut.run(progress=False)
     assert load_genome(tmp_path / "run" / "champion.json").genome.hip_feedback_frame == 1
     for design, message in (({"tau_r": 1}, "design takes the genome's design choices"),
-                            ({"hip_feedback_frame": 2}, "must be an integer in")):
+                            ({"hip_feedback_frame": 3}, "must be an integer in")):
         with pytest.raises(ValueError, match=message):
             EvolutionConfig(design=design).validate()
 

@@ -39,6 +39,13 @@ def test_the_stance_gains_are_stage_1_genes_of_a_design_with_stance_feedback_onl
         Genome(stance_feedback=2)  # 2, the swing hip's speed feed, is retired
 
 
+def test_the_vertical_share_is_a_stage_1_gene_of_the_blended_frame_only():
+    assert "hip_vertical_share" not in stage_genes(1) + stage_genes(1, {"hip_feedback_frame": 1})
+    assert stage_genes(1, {"hip_feedback_frame": 2}) == tuple(
+        n for n in GENE_NAMES if n in stage_genes(1) or n == "hip_vertical_share")
+    assert gene_range("hip_vertical_share") == (0.0, 1.0)
+
+
 def test_the_sway_gains_are_stage_1_genes_of_a_design_with_roll_feedback():
     assert stage_genes(1, {"roll_feedback": 1}) == stage_genes(1) + ("roll_hip", "roll_torso")
     assert stage_genes(1, {"roll_feedback": 1, "stance_feedback": 1}) == (
@@ -97,7 +104,7 @@ def test_chromosome_round_trip():
         # Exact except the redundant codes: a 3-valued gene's 4th (the signal's levels 2
         # and 3 both mean +1) and a centred gene's last (it reads as the top level).
         mask = np.ones(len(bits), bool)
-        for name in ("signal", "stance_feedback", *CENTRED_GENES):
+        for name in ("signal", "hip_feedback_frame", *CENTRED_GENES):
             at = chromosome_length(names[:names.index(name)])
             mask[at:at + gene_bits(name)] = False
         np.testing.assert_array_equal(again[mask], bits[mask])
@@ -139,6 +146,7 @@ def test_a_file_written_before_a_gene_was_added_reads_its_neutral_value(tmp_path
     # hip feedback (the hip angle) and no stance feedback
     assert ADDED_GENES == {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
                            "receptor_site_34": 0, "hip_feedback_frame": 0,
+                           "hip_vertical_share": 0.0,
                            "stance_feedback": 0, "stance_hip": 0.0, "stance_knee": 0.0,
                            "stance_ankle": 0.0, "roll_feedback": 0, "roll_hip": 0.0,
                            "roll_torso": 0.0}
