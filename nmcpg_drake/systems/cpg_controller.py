@@ -50,8 +50,7 @@ STATE_SIZE = 2 * NUM_NEURONS + 4
 
 @numba.njit(cache=True)
 def _controller_update(state, plant_state, incline, roll, contact_forces, pitch_map, hip_q,
-                       thigh_maps, frame, share, foot_maps, leg_v, still_rate,
-                       still_periods,
+                       thigh_maps, frame, share, foot_maps, leg_v, still_rate, still_periods,
                        neuromodulated, h, substeps, alpha, offset, source, hip_gain, signal,
                        w_e, w_f, posture_gain, roll_hip, roll_torso, stance_threshold,
                        stance_gains, thresholds, concentrations, knockout, default_weights,
@@ -61,13 +60,13 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, pitch_
     order (``controller.PARTS``): the incline (from the plant state through ``pitch_map``,
     or, with an empty map, ``incline`` as read from the body's pose), the sensed hip angles
     (``hip_feedback._sensed_angles``: the hip joints at ``hip_q``, with ``frame`` 1 the
-    thighs' pitches, with 2 their blend by ``share``), then the incline neuron's reading (of the incline, or with source 1
-    of the ground incline held in the state), feedback (the hips' from their angles, the
-    fixed incline feedback from the reading and the sway from the waist's ``roll`` (0 on
-    the planar base), the legs' stance feedback from the generalized ``contact_forces`` at
-    ``leg_v``),
-    diffusion, synapses, the CPG's RK4 steps, then the torques of the new CPG state, and
-    the ground incline sensor's next state (kept as is without foot maps: a (2, 0) array).
+    thighs' pitches, with 2 their blend by ``share``), then the incline neuron's reading
+    (of the incline, or with source 1 of the ground incline held in the state), feedback
+    (the hips' from their angles, the fixed incline feedback from the reading and the sway
+    from the waist's ``roll`` (0 on the planar base), the legs' stance feedback from the
+    generalized ``contact_forces`` at ``leg_v``), diffusion, synapses, the CPG's RK4
+    steps, then the torques of the new CPG state, and the ground incline sensor's next
+    state (kept as is without foot maps: a (2, 0) array).
     ``state`` is [x; r; g] (``STATE_SIZE``); returns (the next state, torques)."""
     n = 2 * NUM_NEURONS
     x, r, g = state[:n], state[n], state[n + 1:n + 4]
@@ -138,8 +137,7 @@ class CpgController(ParamsMixin, LeafSystem):
       contact_forces (nv): the plant's generalized contact forces on the robot (N m), for
         the stance feedback (``StanceFeedback``: the legs' joints at
         ``leg_velocity_indices``); read only where the parameters' stance gains are not all
-        zero, so it may
-        stay unconnected in a controller without stance feedback.
+        zero, so it may stay unconnected in a controller without stance feedback.
       body_poses (abstract, list of RigidTransform): the plant's ``body_poses``; the incline
         is the pitch of body ``incline_body_index``, the sway the roll of body
         ``roll_body_index`` (``RollSensor``; read only where the sway gains are not both
