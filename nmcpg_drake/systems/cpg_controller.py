@@ -339,8 +339,7 @@ class CpgController(ParamsMixin, LeafSystem):
             args = ((self._kernel_pitch_map, self._hip_q, self._kernel_thigh_maps,
                      int(params.hip_feedback.frame),
                      float(params.hip_feedback.vertical_share), self._kernel_foot_maps,
-                     self._legs,
-                     self._ground.still_rate, self._ground.still_periods,
+                     self._legs, self._ground.still_rate, self._ground.still_periods,
                      self._neuromodulated, self._h, self._substeps)
                     + self._neuron_args(params) + _kernel_args(params))
             self._cached_args = (params, reads_forces, reads_roll, args)
