@@ -323,9 +323,9 @@ def _load_typed(schema, args, *, others=_RUN_ARGUMENTS):
                          f"{schema.__name__}")
     config = schema()
     if args.config:
-        from pydrake.common.yaml import yaml_load_typed
+        from .typed_config import load_typed_config
         try:
-            config = yaml_load_typed(schema=schema, filename=args.config)
+            config = load_typed_config(schema, args.config)
         except FileNotFoundError:
             raise UsageError(f"config file not found: {args.config}") from None
         except Exception as e:  # Drake's YAML reader raises several types

@@ -55,25 +55,31 @@ _X_WF = RigidTransform(RollPitchYaw(-np.pi / 2, 0.0, 0.0), [0.0, 0.0, 0.0])
 # Sole contact geometry, the (x, y) of each sole sphere's centre in the foot's frame (m):
 # "corners", the URDF's four, or "heel_toe", two on the sole's centre line (for the planar
 # base the left and right corners are redundant: they lie on the same pitch axis), both on
-# the URDF's 0.10-m-long foot; "long_heel_toe", heel and toe of a 0.36-m-long foot about the
-# same centre (0.02 m ahead of the ankle): the study's table gives the foot as 0.10 x 0.36
-# (d x w), which may mean a 0.36-m length (two 0.36-m-wide feet would overlap). The long
-# foot keeps the URDF foot's mass and inertia (a light sole plate); its drawing is its length.
-# "wide_corners", the corners of a 0.36-m-wide foot (the table read literally: d x w with 0.36
-# the width; #34), the URDF foot's length, mass and inertia. Two such feet overlap under the
-# midline by 0.18 m, so in single support the centre of mass lies over the stance foot with
-# no sway (on the URDF's feet the inner spheres are 0.02 m off the midline). Only the sole
-# spheres collide, and those of the two feet stay 0.16 m apart sideways, so in the model the
-# feet pass through each other; a real robot with such feet would have to lift the swing
-# foot over the stance foot. Drawn as wide.
+# the URDF's 0.10-m-long foot. "long_quarter" and "long_centre": heel and toe of the study's
+# foot table read as 0.36 m long and 0.10 m wide, the foot modelled whole (FOOT_BOXES: its
+# box, a 1-kg uniform box's inertia, drawn as it collides), with the ankle a quarter of the
+# length from the heel (as in humans) or at the centre. "wide_corners", the corners of a
+# 0.36-m-wide foot (the table read literally: d x w with 0.36 the width), the URDF foot's
+# length, mass and inertia. Two such feet overlap under the midline by 0.18 m, so in single
+# support the centre of mass lies over the stance foot with no sway (on the URDF's feet the
+# inner spheres are 0.02 m off the midline). Only the sole spheres collide, and those of the
+# two feet stay 0.16 m apart sideways, so in the model the feet pass through each other; a
+# real robot with such feet would have to lift the swing foot over the stance foot. Drawn
+# as wide.
 SOLE_LAYOUTS = {
     "corners": ((-0.03, 0.07), (-0.03, -0.07), (0.07, 0.07), (0.07, -0.07)),
     "heel_toe": ((-0.03, 0.0), (0.07, 0.0)),
-    "long_heel_toe": ((-0.16, 0.0), (0.20, 0.0)),
+    "long_quarter": ((-0.09, 0.0), (0.27, 0.0)),
+    "long_centre": ((-0.18, 0.0), (0.18, 0.0)),
     "wide_corners": ((-0.03, 0.17), (-0.03, -0.17), (0.07, 0.17), (0.07, -0.17)),
 }
 SOLE_Z_M = -0.04  # m, the sole spheres' centre height in the foot's frame
 FOOT_THICKNESS_M = 0.04  # m, the foot's box, from the spheres' bottom up
+FOOT_MASS_KG = 1.0  # kg, each foot (the study's table)
+# The layouts whose foot is modelled whole: the foot's box (its centre's x in the foot's
+# frame, its length and width; m) spans the sole spheres' centres, and the foot's inertia
+# is that box's at FOOT_MASS_KG (the other layouts keep the URDF foot's).
+FOOT_BOXES = {"long_quarter": (0.09, 0.36, 0.10), "long_centre": (0.0, 0.36, 0.10)}
 
 # The torso joint's axis in the waist's frame: "lateral" (the URDF's; the torso pitches in
 # the sagittal plane, a top-heavy pendulum the CPG must balance) or "forward" (the torso
@@ -314,6 +320,19 @@ _FOOT_VISUAL_RE = re.compile(
     r"(<visual>\s*<origin xyz=\")[-\d.]+( [^\"]*\"/>\s*<geometry><box size=\")[\d.]+ [\d.]+( )",
     re.S)
 _URDF_FOOT_SIZE_M = (0.10, 0.16)
+_FOOT_INERTIAL_RE = re.compile(r"<inertial>.*?</inertial>", re.S)
+
+
+def _box_inertial(centre_x: float, length: float, width: float) -> str:
+    """The URDF inertial of a uniform FOOT_MASS_KG box of the foot's thickness, its centre
+    at ``centre_x`` and halfway up the foot's box."""
+    m, t = FOOT_MASS_KG, FOOT_THICKNESS_M
+    ixx, iyy, izz = (m * (width**2 + t**2) / 12, m * (length**2 + t**2) / 12,
+                     m * (length**2 + width**2) / 12)
+    z = SOLE_Z_M - SOLE_SPHERE_RADIUS_M + t / 2
+    return (f'<inertial>\n      <origin xyz="{centre_x:g} 0 {z:g}"/>\n      <mass value="{m:g}"/>'
+            f'\n      <inertia ixx="{ixx!r}" ixy="0" ixz="0" iyy="{iyy!r}" iyz="0" '
+            f'izz="{izz!r}"/>\n    </inertial>')
 
 
 _TORSO_AXIS_RE = re.compile(
@@ -334,7 +353,11 @@ def _sole_material(config: PlantConfig, friction: float) -> str:
 def _foot_box(layout) -> tuple[float, float, float]:
     """The foot's box for a sole layout (its centre's x, its length and width; m): as long
     as its sole (heel sphere to toe sphere) and at least as wide as the URDF's, spanning
-    its spheres; the URDF's box for the URDF's own layouts. The foot is drawn so."""
+    its spheres; the URDF's box for the URDF's own layouts; FOOT_BOXES' for a foot modelled
+    whole. The foot is drawn so."""
+    for name, box in FOOT_BOXES.items():
+        if SOLE_LAYOUTS[name] == layout:
+            return box
     xs = [x for x, _ in layout]
     width = max(_URDF_FOOT_SIZE_M[1],
                 2 * (max(abs(y) for _, y in layout) + SOLE_SPHERE_RADIUS_M))
@@ -361,6 +384,9 @@ def _urdf_text(layout, torso_axis: str, material: str = "") -> str:
             if not np.allclose((length, width), _URDF_FOOT_SIZE_M):
                 stripped = _FOOT_VISUAL_RE.sub(
                     rf"\g<1>{centre:g}\g<2>{length:g} {width:g}\g<3>", stripped)
+            if layout in [SOLE_LAYOUTS[name] for name in FOOT_BOXES]:
+                stripped = _FOOT_INERTIAL_RE.sub(_box_inertial(centre, length, width),
+                                                 stripped, count=1)
             part = stripped.replace("</link>", spheres + "\n  </link>")
             count += 1
         out.append(part)
@@ -369,8 +395,13 @@ def _urdf_text(layout, torso_axis: str, material: str = "") -> str:
     return "".join(out)
 
 
-def add_biped(builder, *, terrain: Terrain, config: PlantConfig = PlantConfig()) -> Biped:
-    """Adds the plant (biped + terrain) and its SceneGraph to ``builder``; finalizes it."""
+def add_biped(builder, *, terrain: Terrain, config: PlantConfig = PlantConfig(),
+              finalize: bool = True) -> Biped:
+    """Adds the plant (biped + terrain) and its SceneGraph to the caller's ``builder`` and
+    returns their handles. With ``finalize`` (the default) the plant is finalized; without
+    it the plant is left open, as Drake's ``AddMultibodyPlant`` leaves it, for a caller who
+    adds models, forces or actuator gains of its own and then calls ``plant.Finalize()``
+    (the handles are valid before and after)."""
     config.validate()
     plant, scene_graph = AddMultibodyPlant(
         MultibodyPlantConfig(time_step=config.time_step,
@@ -392,7 +423,8 @@ def add_biped(builder, *, terrain: Terrain, config: PlantConfig = PlantConfig())
     joints = [plant.GetJointByName(name) for name in JOINTS]
     springs = [plant.AddForceElement(RevoluteSpring(joint, 0.0, 0.0)) for joint in joints]
     actuators = [plant.GetJointActuatorByName(f"{name}_motor") for name in JOINTS]
-    plant.Finalize()
+    if finalize:
+        plant.Finalize()
     sole = np.array([[x, y, SOLE_Z_M] for x, y in layout]).T
     centre, length, width = _foot_box(layout)
     bottom = SOLE_Z_M - SOLE_SPHERE_RADIUS_M

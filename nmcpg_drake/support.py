@@ -1,0 +1,202 @@
+"""What a foot allows: the push and the slope the robot stands, held rigid on its feet.
+
+Every joint is held at 0 by Drake's implicit PD (each actuator's ``PdControllerGains``,
+computed inside the discrete plant's contact solve, within the URDF's effort limits), so
+the robot is one rigid body on its feet: the ankle strategy, without stepping. Then:
+
+* **push**: standing on flat ground, a constant horizontal force on the waist through the
+  plant's applied-spatial-force input over the study's window length (0.75 s); the
+  capacity is the largest force on a ``force_step`` grid after which it still stands (the
+  waist above the fall height to the end), forward and backward;
+* **slope**: the robot set down with its soles flat on a uniform slope; the capacity is
+  the steepest angle on a ``slope_step`` grid it stands on, up and down.
+
+Each is reported beside the static bound of a rigid body tipping about its sole's edge,
+F = m g r / h (r: the edge's horizontal reach past the centre of mass, h: the push's
+height above the ground) and tan(theta) = r / h_c (h_c: the centre of mass's height above
+the sole), with r from the contact spheres' centres. A walker can beat these only by
+stepping, so a push or slope result is read against them (``nmcpg robustness``).
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+from pydrake.multibody.math import SpatialForce
+from pydrake.multibody.plant import ExternallyAppliedSpatialForce
+from pydrake.multibody.tree import PdControllerGains
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+
+from .model.biped import (SOLE_SPHERE_RADIUS_M, PlantConfig, add_biped,
+                          waist_height_ratio)
+from .model.intervals import check_intervals
+from .model.terrain import Terrain, slope_terrain
+
+GRAVITY = 9.81  # m/s^2, Drake's default gravity's magnitude
+
+
+@dataclasses.dataclass(kw_only=True)
+class SupportConfig:
+    """The rigid-posture probe (typed config)."""
+
+    push_window: float = 0.75  # s, the push's length (the study's 4.05-4.8 s), (0, 5]
+    settle: float = 1.0  # s, standing before the push, [0, 5]
+    after: float = 3.0  # s, standing after the push (or on the slope), (0, 20]
+    force_step: float = 0.5  # N, the push grid, (0, 10]
+    max_force: float = 60.0  # N, the largest push tried, (0, 500]
+    slope_step: float = 0.5  # deg, the slope grid, (0, 5]
+    max_slope: float = 25.0  # deg, the steepest slope tried, (0, 30]
+    kp: float = 3000.0  # N m/rad, each joint's PD stiffness, (0, 1e6]
+    kd: float = 30.0  # N m s/rad, each joint's PD damping, [0, 1e4]
+    fall_height_ratio: float = 0.7  # 1, a fall: the waist below this x its upright height
+
+    def validate(self) -> None:
+        check_intervals(self, (("push_window", 0.0, 5.0, True),
+                               ("settle", 0.0, 5.0, False), ("after", 0.0, 20.0, True),
+                               ("force_step", 0.0, 10.0, True),
+                               ("max_force", 0.0, 500.0, True),
+                               ("slope_step", 0.0, 5.0, True),
+                               ("max_slope", 0.0, 30.0, True), ("kp", 0.0, 1e6, True),
+                               ("kd", 0.0, 1e4, False),
+                               ("fall_height_ratio", 0.0, 1.0, True)), label="support ")
+
+
+class RigidStance:
+    """The biped held rigid by implicit PD on one terrain, in one reusable Simulator."""
+
+    def __init__(self, plant_config: PlantConfig, terrain: Terrain, config: SupportConfig):
+        builder = DiagramBuilder()
+        self.biped = biped = add_biped(builder, terrain=terrain, config=plant_config,
+                                       finalize=False)
+        plant = biped.plant
+        for actuator in biped.actuators:
+            actuator.set_controller_gains(PdControllerGains(p=config.kp, d=config.kd))
+        plant.Finalize()
+        instance = biped.joints[0].model_instance()
+        self._desired = builder.ExportInput(plant.get_desired_state_input_port(instance),
+                                            "desired_state")
+        self._actuation = builder.ExportInput(plant.get_actuation_input_port(), "actuation")
+        self._push = builder.ExportInput(plant.get_applied_spatial_force_input_port(), "push")
+        self.diagram = builder.Build()
+        self.simulator = Simulator(self.diagram)
+        self.context = self.simulator.get_mutable_context()
+        self.config = config
+        self.terrain = terrain
+
+    def _push_value(self, force: float) -> list:
+        if force == 0.0:
+            return []
+        push = ExternallyAppliedSpatialForce()
+        push.body_index = self.biped.waist.index()
+        push.p_BoBq_B = np.zeros(3)
+        push.F_Bq_W = SpatialForce(np.zeros(3), np.array([force, 0.0, 0.0]))
+        return [push]
+
+    def reset(self) -> None:
+        """The robot at rest, every joint at 0, its soles flat on the ground under x = 0."""
+        diagram, context = self.diagram, self.context
+        diagram.SetDefaultContext(context)
+        n_joints = len(self.biped.joints)
+        diagram.get_input_port(self._desired).FixValue(context, np.zeros(2 * n_joints))
+        diagram.get_input_port(self._actuation).FixValue(
+            context, np.zeros(self.biped.plant.num_actuated_dofs()))
+        diagram.get_input_port(self._push).FixValue(context, [])
+        slope = float(self.terrain.slope_at(0.0))
+        self.biped.set_pose(context, joint_angles=np.zeros(n_joints), pitch=-slope)
+        context.SetTime(0.0)
+        self.simulator.Initialize()
+
+    def stands(self, *, force: float = 0.0) -> bool:
+        """Whether the robot still stands ``config.after`` s after a push of ``force`` N (+
+        forward; 0: no push) held for ``config.push_window`` s."""
+        cfg = self.config
+        self.reset()
+        port = self.diagram.get_input_port(self._push)
+        edges = [(cfg.settle, force), (cfg.settle + cfg.push_window, 0.0),
+                 (cfg.settle + cfg.push_window + cfg.after, None)]
+        plant_context = self.biped.plant.GetMyContextFromRoot(self.context)
+        for end, next_force in edges:
+            t = self.context.get_time()
+            while t < end - 1e-9:
+                t = min(end, t + 0.05)
+                self.simulator.AdvanceTo(t)
+                q = self.biped.plant.GetPositions(plant_context)
+                ratio = waist_height_ratio(*self.biped.base_xz(q), self.terrain)
+                if not math.isfinite(ratio) or ratio < cfg.fall_height_ratio:
+                    return False
+            if next_force is not None:
+                port.FixValue(self.context, self._push_value(next_force))
+        return True
+
+    def static_bounds(self) -> dict:
+        """The static bounds of the rigid robot at rest (after ``settle`` s on its terrain):
+        the push forward and backward (N) at the waist and the slope up and down (deg) at
+        which the weight's line leaves the sole's edge."""
+        self.reset()
+        self.simulator.AdvanceTo(max(self.config.settle, 0.5))
+        plant = self.biped.plant
+        plant_context = plant.GetMyContextFromRoot(self.context)
+        com = plant.CalcCenterOfMassPositionInWorld(plant_context)
+        mass = plant.CalcTotalMass(plant_context)
+        soles = np.hstack([plant.CalcPointsPositions(plant_context, foot.body_frame(),
+                                                     self.biped.sole_points,
+                                                     plant.world_frame())
+                           for foot in self.biped.feet])
+        ground = float(np.min(soles[2])) - SOLE_SPHERE_RADIUS_M
+        toe, heel = float(np.max(soles[0])) - com[0], com[0] - float(np.min(soles[0]))
+        waist = plant.EvalBodyPoseInWorld(plant_context, self.biped.waist).translation()
+        height = waist[2] - ground
+        com_height = com[2] - ground
+        weight = mass * GRAVITY
+        return {"mass_kg": mass, "com_height_m": com_height, "push_height_m": height,
+                "toe_reach_m": toe, "heel_reach_m": heel,
+                "push_forward_n": weight * toe / height,
+                "push_backward_n": weight * heel / height,
+                "slope_up_deg": math.degrees(math.atan2(heel, com_height)),
+                "slope_down_deg": math.degrees(math.atan2(toe, com_height))}
+
+
+def _grid_capacity(stands, step: float, largest: float) -> float:
+    """The largest multiple of ``step`` up to ``largest`` for which ``stands(value)`` holds
+    with every smaller one (the scan stops at the first fall); 0 when the first fails."""
+    held = 0.0
+    for k in range(1, int(round(largest / step)) + 1):
+        value = k * step
+        if not stands(value):
+            break
+        held = value
+    return held
+
+
+def support_capacity(plant_config: PlantConfig, *,
+                     config: SupportConfig = SupportConfig()) -> dict:
+    """The rigid robot's push and slope capacity on ``plant_config``'s feet (planar base),
+    beside the static bounds. Keys: ``push_forward_n``, ``push_backward_n``,
+    ``slope_up_deg``, ``slope_down_deg`` (the measured grid capacities), ``bound`` (the
+    static bounds, :meth:`RigidStance.static_bounds`), ``sole_contacts`` and the probe's
+    settings."""
+    config.validate()
+    plant_config = dataclasses.replace(plant_config, base="planar")
+    plant_config.validate()
+    flat = RigidStance(plant_config, Terrain.from_config(slope_terrain(0.0)), config)
+    if not flat.stands():
+        raise ValueError(f"the rigid robot does not stand on flat ground on "
+                         f"{plant_config.sole_contacts} feet")
+    out = {"sole_contacts": plant_config.sole_contacts,
+           "push_forward_n": _grid_capacity(lambda f: flat.stands(force=f),
+                                            config.force_step, config.max_force),
+           "push_backward_n": _grid_capacity(lambda f: flat.stands(force=-f),
+                                             config.force_step, config.max_force)}
+
+    def on_slope(deg: float) -> bool:
+        return RigidStance(plant_config, Terrain.from_config(slope_terrain(deg)),
+                           config).stands()
+
+    out["slope_up_deg"] = _grid_capacity(on_slope, config.slope_step, config.max_slope)
+    out["slope_down_deg"] = _grid_capacity(lambda d: on_slope(-d), config.slope_step,
+                                           config.max_slope)
+    out["bound"] = flat.static_bounds()
+    out["probe"] = dataclasses.asdict(config)
+    out["numerics"] = plant_config.numerics()
+    return out
