@@ -367,3 +367,45 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
                                         / 3600.0)
     out["study_stage1_projection_workers"] = top
     return out
+
+
+def text(result: dict, *, duration: float) -> str:
+    """The benchmark's result as plain-text lines (``nmcpg bench`` without ``--json``)."""
+    lines = []
+    trial = result["trial"]
+    lines.append(f"chosen numerics     {result['chosen_numerics']} (reference "
+                 f"{result['reference_numerics']})")
+    lines.append(f"plant speed-up      x{result['plant_speedup_vs_reference']:.2f} against the "
+                 f"reference (closed loop x{result['trial_speedup_vs_reference']:.2f})")
+    lines.append(f"bare plant          {result['bare_plant_us_per_step']:8.1f} us/step "
+                 f"({result['bare_plant_real_time_factor']:.1f}x real time)")
+    lines.append(f"closed loop         {result['closed_loop_us_per_step']:8.1f} us/step "
+                 f"(x{result['closed_over_bare']:.2f})")
+    lines.append(f"  one system a part {result['closed_loop_parts_us_per_step']:8.1f} us/step "
+                 f"(x{result['closed_parts_over_bare']:.2f})")
+    lines.append(f"{duration:g}-s trial        {trial['wall_time_s']:8.2f} s wall, "
+                 f"{trial['real_time_factor']:.1f}x real time, {trial['distance_m']:.2f} m")
+    half = result["half_step"]
+    lines.append(f"half time step      {half['distance_m']:8.2f} m "
+                 f"({100 * half['relative_difference']:.1f}% difference)")
+    floating = result.get("floating_base")
+    if floating is not None:
+        lines.append(f"3D trial (stage1_3d) "
+                     f"{floating['floating']['us_per_plant_step']:7.1f} us/step, "
+                     f"{floating['floating']['real_time_factor']:.1f}x real time, x"
+                     f"{floating['floating_over_planar_us_per_step']:.2f} the planar trial's "
+                     f"{floating['planar']['us_per_plant_step']:.1f} us/step")
+    for workers, row in result["generation"].items():
+        lines.append(f"generation, {workers} worker(s) {row['evaluations_per_s']:6.2f} "
+                     "evaluations/s")
+    if "parallel_efficiency" in result:
+        lines.append(f"parallel efficiency {100 * result['parallel_efficiency']:8.1f} %")
+    lines.append(f"study's stage 1     {result['study_stage1_projection_h']:8.2f} h projected "
+                 f"({result['study_stage1_projection_workers']} workers, early-generation rate)")
+    for name, fraction in result["breakdown"]["fraction"].items():
+        lines.append(f"  {name:<48} {100 * fraction:5.1f} %")
+    for row in result["numerics_sweep"]:
+        lines.append(f"  {row['contact_approximation']:>8} {1000 * row['time_step_s']:.0f} ms: "
+                     f"{row['distance_m']:7.2f} m{' (fell)' if row['fell'] else ''}, "
+                     f"{row['real_time_factor']:5.1f}x real time")
+    return "\n".join(lines)

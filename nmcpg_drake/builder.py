@@ -147,13 +147,15 @@ class CpgBipedDiagram:
     @classmethod
     def from_genome_file(cls, genome_file, *, terrain: Terrain | TerrainConfig = TerrainConfig(),
                          controller_config: ControllerConfig = ControllerConfig(),
-                         meshcat=None) -> "CpgBipedDiagram":
+                         meshcat=None, numerics: Numerics | None = None
+                         ) -> "CpgBipedDiagram":
         """The diagram of a loaded genome file (``model.genome.GenomeFile``): its controller
         kind, its genome and the numerics it records (``GenomeFile.numerics``), so that
         none of them is copied out of the file by hand (or silently left at today's
-        defaults)."""
+        defaults). ``numerics``: other numerics, named by the caller (e.g. another base)."""
         return cls(controller=genome_file.controller, terrain=terrain,
-                   numerics=genome_file.numerics, controller_config=controller_config,
+                   numerics=genome_file.numerics if numerics is None else numerics,
+                   controller_config=controller_config,
                    genome=genome_file.genome, meshcat=meshcat)
 
     @property

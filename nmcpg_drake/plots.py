@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -181,3 +183,38 @@ def plot_limit_cycle(analysis: dict, logs: dict, built, out_dir) -> list:
     paths.append(out_dir / "floquet_multipliers.png")
     save_figure(fig, paths[-1])
     return paths
+
+
+def read_history_groups(specs) -> dict:
+    """``[LABEL=]RUN`` specs (a ``history.csv`` or a run folder) -> {label: [history, ...]}:
+    runs that share a label are one group (drawn as their mean and a +-1 sd band); a run
+    without a label is its folder's name. A missing, malformed or empty history raises
+    ValueError in one line."""
+    from .evolve.evolution import HISTORY_NAME, read_history
+    groups = {}
+    for spec in specs:
+        label, _, location = spec.rpartition("=")
+        path = Path(location)
+        if path.is_dir():
+            path = path / HISTORY_NAME
+        try:
+            history = read_history(path)
+        except FileNotFoundError:
+            raise ValueError(f"history not found: {path}") from None
+        except (ValueError, KeyError) as e:
+            raise ValueError(f"malformed history {path}: {e}") from None
+        if not history:
+            raise ValueError(f"empty history: {path}")
+        groups.setdefault(label or path.parent.name, []).append(history)
+    return groups
+
+
+def limit_cycle_figures(result: dict, genome_file, *, settle_time: float, out_dir) -> list:
+    """The limit-cycle analysis's figures (:func:`plot_limit_cycle`) of ``genome_file``,
+    its walk logged over the analysis's ``settle_time``; returns the paths written."""
+    from .builder import ControllerConfig, CpgBipedDiagram
+    from .trial import TrialConfig, TrialRunner
+    built = CpgBipedDiagram(controller=genome_file.controller, numerics=genome_file.numerics,
+                            controller_config=ControllerConfig(log_period=0.005, fused=True))
+    logs = TrialRunner(built).run(genome_file.genome, TrialConfig(duration=settle_time)).logs
+    return [str(p) for p in plot_limit_cycle(result, logs, built, out_dir)]

@@ -158,15 +158,20 @@ class RigidStance:
 
 
 def _grid_capacity(stands, step: float, largest: float) -> float:
-    """The largest multiple of ``step`` up to ``largest`` for which ``stands(value)`` holds
-    with every smaller one (the scan stops at the first fall); 0 when the first fails."""
-    held = 0.0
-    for k in range(1, int(round(largest / step)) + 1):
-        value = k * step
-        if not stands(value):
-            break
-        held = value
-    return held
+    """The largest multiple of ``step`` up to ``largest`` for which ``stands(value)`` holds,
+    found by bisection on the grid: standing is taken to be monotone in the value (a
+    rigid body that tips at one push tips at every larger one), which the tests check
+    against a full scan. 0 when the first grid value fails."""
+    lo, hi = 0, int(round(largest / step))  # lo stands (0: nothing applied), hi unknown
+    if stands(hi * step):
+        return hi * step
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if stands(mid * step):
+            lo = mid
+        else:
+            hi = mid
+    return lo * step
 
 
 def support_capacity(plant_config: PlantConfig, *,

@@ -278,3 +278,25 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", numerics=None
     }
 
 
+
+
+def text(result: dict) -> str:
+    """The analysis's result as plain-text lines (``nmcpg analyze limit-cycle``)."""
+    lines = [f"period {result['period_s']:.3f} s ({result['returns']} stride(s)), step "
+             f"{result['step_length_m']:.3f} m, speed {result['speed_mps']:.3f} m/s",
+             f"fixed-point residual {result['fixed_point_residual']:.2e} (relative to the "
+             f"state's scale); max |multiplier| {result['max_abs_multiplier']:.3g}"]
+    if not result["orbit_is_the_walk"]:
+        lines.append("the orbit found is not the walk (the robot fell or stopped while the "
+                     "map was iterated): not stable")
+    elif not result["periodic_orbit_found"]:
+        lines.append("no periodic orbit: the residual is above 1e-3, so the multipliers are "
+                     "those of the return map's Jacobian near the walk, not Floquet "
+                     "multipliers")
+    else:
+        lines.append("orbitally stable" if result["orbitally_stable"] else
+                     "not stable: a multiplier lies outside the unit circle")
+        for row in result["perturbation_growth"]:
+            lines.append(f"a perturbation of {row['amplitude']:.0e} of the state's range: x "
+                         f"{row['growth']:.3g} over {row['returns']} strides")
+    return "\n".join(lines)
