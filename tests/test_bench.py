@@ -1,4 +1,4 @@
-"""The benchmark's side-by-side timing (the benchmark itself runs in tests/test_cli package)."""
+"""The benchmark's side-by-side timing (the benchmark itself runs in tests/test_cli.py)."""
 
 import pytest
 from pydrake.systems.analysis import Simulator
