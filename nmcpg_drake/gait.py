@@ -21,7 +21,7 @@ MIN_STANCE_S = 0.1  # s, a contact shorter than this is a scuff, not a step
 # A walk, as the fitness's gait credit and the robustness suite see it (step_census):
 WALK_MAX_FLIGHT_SHARE = 0.15  # 1, both feet off the ground at most this share of the time
 WALK_MIN_STEP_M = 0.15  # m, steps at least this long on average (the shipped walks:
-#                         about 0.4 m; the hop-shuffles of 2026-12-17: 0.07 m)
+#                         about 0.4 m; the GA's hop-shuffles: 0.07 m)
 
 
 def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,

@@ -205,3 +205,19 @@ def support_capacity(plant_config: PlantConfig, *,
     out["probe"] = dataclasses.asdict(config)
     out["numerics"] = plant_config.numerics()
     return out
+
+
+def text(result: dict) -> str:
+    """``support_capacity``'s result as a table: each capacity beside its static bound."""
+    bound = result["bound"]
+    rows = [("push forward", result["push_forward_n"], bound["push_forward_n"], "N"),
+            ("push backward", result["push_backward_n"], bound["push_backward_n"], "N"),
+            ("slope up", result["slope_up_deg"], bound["slope_up_deg"], "deg"),
+            ("slope down", result["slope_down_deg"], bound["slope_down_deg"], "deg")]
+    probe = result["probe"]
+    lines = [f"the rigid robot on {result['sole_contacts']} feet (every joint held at 0; "
+             f"grid {probe['force_step']:g} N, {probe['slope_step']:g} deg)",
+             f"{'':14s} {'stands':>8s} {'static bound':>13s}"]
+    lines += [f"{name:14s} {value:8.2f} {limit:9.2f} {unit}" for name, value, limit, unit
+              in rows]
+    return "\n".join(lines)

@@ -70,6 +70,39 @@ def _add_analyze(sub):
                             "--figures DIR (writes DIR/convergence.png)")
     cv.add_argument("--json", action="store_true")
     _command(cv, _plan_convergence, _analyze_convergence)
+    from ..model.biped import SOLE_LAYOUTS
+    sp = kinds.add_parser("support", help="the push and slope the rigid robot stands",
+                          description="What a foot allows: the push (N, at the waist, "
+                                      "0.75 s) and the slope (deg) the robot stands held "
+                                      "rigid on its feet (every joint at 0, no stepping), "
+                                      "beside the static bounds of a rigid body tipping "
+                                      "about its sole's edge.")
+    sp.add_argument("genome", nargs="?",
+                    help="genome file or shipped name: probe its feet (its numerics' "
+                         "plant); default the chosen plant")
+    sp.add_argument("--sole-contacts", choices=sorted(SOLE_LAYOUTS),
+                    help="probe this foot instead")
+    sp.add_argument("--json", action="store_true")
+    _command(sp, _plan_support, _analyze_support)
+
+
+def _plan_support(args) -> dict:
+    import dataclasses
+    from ..model.biped import PlantConfig
+    plant = (resolve_genome(args.genome).numerics.plant if args.genome is not None
+             else PlantConfig())
+    if args.sole_contacts is not None:
+        plant = dataclasses.replace(plant, sole_contacts=args.sole_contacts)
+    return {"plant": plant, "json": args.json}
+
+
+def _analyze_support(plan):
+    from .. import support
+    try:
+        result = support.support_capacity(plan["plant"])
+    except ValueError as e:
+        raise UsageError(str(e)) from None
+    print(json.dumps(result) if plan["json"] else support.text(result))
 
 
 def _plan_convergence(args) -> dict:

@@ -414,15 +414,15 @@ def run_numerics(numerics, out_dir, start) -> tuple[Numerics, str]:
 # Options that no kept run used, retired, with the value that meant "off": a checkpoint
 # that holds one at that value resumes; one that used it does not.
 RETIRED_FIELDS = {"survival_exponent": 0.0, "include_flat": False, "slope_deg": 5.0,
-                  # 2026-12-17: replaced by the fitness over scenarios (fitness.py)
+                  # replaced by the fitness over scenarios (fitness.py)
                   "recurrence_scale": 0.0, "graded_step_deg": 0.0, "pass_distance": 3.0,
                   "graded_time_share": 0.0, "levels": [], "level_combine": "product",
                   "start_step_angles": [], "start_speeds": [],
                   # nmcpg refine's, replaced by its fitness alike
                   "time_share": 0.0, "combine": "sum",
-                  # 2026-12-17 (later): no kept run used it (every one at 0, off)
+                  # no kept run used it (every one at 0, off)
                   "fall_pitch_deg": 0.0,
-                  # 2026-12-17 (night): the torso axis is a field of the numerics now
+                  # the torso axis is a field of the numerics now
                   "torso_axis": "lateral"}
 
 

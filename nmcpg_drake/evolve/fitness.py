@@ -15,8 +15,8 @@ scenarios, a score per trial and an aggregate of the scores (:class:`FitnessConf
   score times the trial's ``gait.walk_credit`` (1 for a walk; less for a hop or a
   shuffle, which a distance alone cannot tell from a walk; out of the sagittal plane
   also times the heading credit, :func:`heading_credit`: 1 for a walk that keeps its
-  heading within ``HEADING_KEPT_DEG``, down linearly to 0 at ``HEADING_LOST_DEG``; since
-  2026-12-21). Any is divided by
+  heading within ``HEADING_KEPT_DEG``, down linearly to 0 at ``HEADING_LOST_DEG``). Any is
+  divided by
   1 + P / ``recurrence_scale`` when that is > 0, P the trial's recurrence error (0: a
   periodic walk, 1: a fall). A simulation that failed scores 0.
 * aggregate: ``"product"`` (the study's D_up x D_down), ``"mean"``, ``"sum"`` or ``"min"``.

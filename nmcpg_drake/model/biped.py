@@ -90,10 +90,10 @@ TORSO_AXES = {"lateral": "0 -1 0", "forward": "1 0 0"}
 
 @dataclasses.dataclass(kw_only=True)
 class PlantConfig:
-    """The plant's numerics (typed config). The defaults are the chosen numerics (since
-    2026-12-17, chosen by ``nmcpg analyze convergence``: docs/design.md, "Plant numerics");
-    :data:`REFERENCE_PLANT` and :data:`LEGACY_CONTACT` are what genomes made before then
-    were walked on. A genome file records the numerics it was evolved on (:meth:`numerics`,
+    """The plant's numerics (typed config). The defaults are the chosen numerics (chosen
+    by ``nmcpg analyze convergence``: docs/design.md, "Plant numerics");
+    :data:`REFERENCE_PLANT` and :data:`LEGACY_CONTACT` are what older genomes were walked
+    on. A genome file records the numerics it was evolved on (:meth:`numerics`,
     in its ``numerics.Numerics`` record) and is walked on them (``GenomeFile.numerics``).
 
     The contact of a sole sphere with the ground is a compliant point contact with
@@ -115,8 +115,8 @@ class PlantConfig:
     base: str = "planar"  # one of BASE_MOBILITIES
 
     def numerics(self) -> dict:
-        """The numerics a genome file records, the robot's base mobility among them (since
-        2026-12-18; a file without it was made on the planar base)."""
+        """The numerics a genome file records, the robot's base mobility among them (a
+        file without it was made on the planar base)."""
         return {key: getattr(self, field) for key, (field, _) in _NUMERICS_FIELDS.items()}
 
     @classmethod
@@ -170,7 +170,7 @@ _NUMERICS_FIELDS = {"plant_time_step_s": ("time_step", float),
                     "torso_axis": ("torso_axis", str),
                     "base": ("base", str)}
 
-# The contact every genome made before 2026-12-17 walked on (reproduced bit for bit, see
+# The contact older genomes walked on (reproduced bit for bit, see
 # tests/model/test_contact.py): Drake's default proximity properties (a geometry stiffness
 # of 1e6 N/m on each side, so 5e5 N/m for the pair, and a dissipation of 50 s/m: they take
 # precedence over the penetration allowance those genomes recorded), the URDF parser's
@@ -179,14 +179,14 @@ _NUMERICS_FIELDS = {"plant_time_step_s": ("time_step", float),
 LEGACY_CONTACT = {"contact_stiffness_n_per_m": 5e5, "contact_dissipation_s_per_m": 50.0,
                   "stiction_tolerance_m_per_s": 1e-4, "sole_friction": 1.0}
 
-# The numerics every genome until 2026-12-15 was evolved on (the bench times both).
+# The numerics the first genomes were evolved on (the bench times both).
 REFERENCE_PLANT = PlantConfig(time_step=0.002, contact_approximation="lagged",
                               sole_contacts="corners",
                               contact_stiffness=LEGACY_CONTACT["contact_stiffness_n_per_m"],
                               contact_dissipation=LEGACY_CONTACT["contact_dissipation_s_per_m"],
                               sole_friction=LEGACY_CONTACT["sole_friction"])
 
-# The numerics chosen on 2026-12-15 and used until 2026-12-17 (4 ms, "lagged", heel and toe,
+# The numerics chosen next, before the contact was named (4 ms, "lagged", heel and toe,
 # the legacy contact): what the bench sets the chosen numerics against.
 PREVIOUS_PLANT = dataclasses.replace(REFERENCE_PLANT, time_step=0.004,
                                      sole_contacts="heel_toe")

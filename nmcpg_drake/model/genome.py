@@ -111,23 +111,23 @@ class Genome:
     c_nm2: float = _gene(0.0, -1.5, 4.0, "1", 2, "NM2 concentration")
     c_nm3: float = _gene(0.0, -1.5, 4.0, "1", 2, "NM3 concentration")
     c_nm4: float = _gene(0.0, -1.5, 4.0, "1", 2, "NM4 concentration")
-    # The incline sensory neuron's own dynamics (ours, since 2026-12-15; 0 and 0 are the
+    # The incline sensory neuron's own dynamics (ours; 0 and 0 are the
     # study's instantaneous reading): a leak of this time constant, then this offset.
-    # Evolved by stage 2 (the NMs read it) and, since 2026-12-15, by the monolithic
+    # Evolved by stage 2 (the NMs read it) and by the monolithic
     # baseline too (its fixed hip feedback reads it), so both sense alike.
     tau_incline: float = _gene(0.0, 0.0, 2.0, "s", _SENSING, "incline neuron time constant")
     incline_offset: float = _gene(0.0, -0.6, 0.6, "rad", _SENSING, "incline neuron offset")
-    # What the incline neuron reads (ours, since 2026-12-15): 0 the torso's pitch (the
+    # What the incline neuron reads (ours): 0 the torso's pitch (the
     # study's), 1 the ground's incline under a still foot (systems/ground_incline.py).
     incline_source: int = _gene(0, 0, 1, "1", _SENSING,
                                 "incline neuron input: 0 torso, 1 ground")
-    # Where receptors R3 and R4 sit (ours, since 2026-12-17; network.receptor_matrix): 0 the
+    # Where receptors R3 and R4 sit (ours; network.receptor_matrix): 0 the
     # hips' synapses, as R1 and R2 (the study's), 1 the knees'. A design choice that no stage
     # evolves (adding it to stage 2 would change every stage-2 checkpoint's chromosome).
     receptor_site_34: int = _gene(0, 0, 1, "1", (), "R3, R4 on: 0 the hips, 1 the knees")
-    # What the hip feedback (eqs 4-5) reads (ours, since 2026-12-17; systems/hip_feedback.py):
+    # What the hip feedback (eqs 4-5) reads (ours; systems/hip_feedback.py):
     # 0 the hip angle, the thigh's to the waist (the study's), 1 the thigh's angle to the
-    # vertical, 2 (since 2026-12-21) the blend (1 - s) hip + s thigh-to-vertical, the share
+    # vertical, 2 the blend (1 - s) hip + s thigh-to-vertical, the share
     # s evolved by stage 1 (0: exactly frame 0). A design choice that no stage evolves; a
     # run holds it fixed (EvolutionConfig.design).
     hip_feedback_frame: int = _gene(0, 0, 2, "1", (),
@@ -136,7 +136,7 @@ class Genome:
     hip_vertical_share: float = _gene(0.0, 0.0, 1.0, "1", 1,
                                       "frame 2: the thigh-to-vertical share s",
                                       needs=("hip_feedback_frame", 2))
-    # Stance feedback (ours, since 2026-12-18; systems/stance_feedback.py): a leg whose foot
+    # Stance feedback (ours; systems/stance_feedback.py): a leg whose foot
     # stands excites its hip, knee and ankle extensors and inhibits their flexors by these
     # gains. A design choice (0 off: the study's circuit, the gains unread); a run with it
     # on (EvolutionConfig.design) evolves the three gains with stage 1's genes.
@@ -150,7 +150,7 @@ class Genome:
                                needs=("stance_feedback", 1))
     stance_ankle: float = _gene(0.0, -2.0, 2.0, "1", 1, "stance -> +ankle ext, -ankle flex",
                                 needs=("stance_feedback", 1))
-    # Sway feedback (ours, since 2026-12-18; systems/incline_feedback.py, for the robot in
+    # Sway feedback (ours; systems/incline_feedback.py, for the robot in
     # 3D): the waist's roll to the hips, antisymmetrically (leaning right swings the left
     # leg), and to the torso. A design choice (0 off: the study's circuit, the gains unread;
     # on the planar base the roll is 0).
@@ -196,7 +196,7 @@ ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
                "stance_feedback": 0, "stance_hip": 0.0, "stance_knee": 0.0,
                "stance_ankle": 0.0, "roll_feedback": 0, "roll_hip": 0.0, "roll_torso": 0.0}
 # Genes retired since files of this version were written: the feedbacks that the
-# side-by-side comparison of 2026-12-21 measured no better than none (docs/research-log.md).
+# side-by-side comparison measured no better than none (docs/research-log.md).
 # A file that carries them still reads where they do nothing (the design choice that
 # turns them on off, or every gain at 0), and they are dropped; a file that uses them is
 # refused, with the commit whose code reads it.
@@ -218,8 +218,8 @@ def read_parameters(parameters: dict) -> dict:
     (ADDED_GENES), the retired ones dropped where they did nothing and refused where they
     acted (a GenomeError naming the commit that reads them)."""
     def used(name, value):
-        raise GenomeError(f"{name} = {value} uses {RETIRED_GENES[name]}, retired on "
-                          f"2026-12-21; read the file at commit {RETIRED_AT}")
+        raise GenomeError(f"{name} = {value} uses {RETIRED_GENES[name]}, retired; "
+                          f"read the file at commit {RETIRED_AT}")
 
     parameters = dict(parameters)
     if parameters.get("placement_reflex", 0) != 0:

@@ -53,7 +53,7 @@ def _connectivity():
 CONNECTIVITY = _connectivity()
 
 # Where receptors R3 and R4 sit (the genome's ``receptor_site_34``): 0 the hips, as R1 and
-# R2 always do (the study's, SPEC section 4), or 1 the knees (ours, since 2026-12-17).
+# R2 always do (the study's, SPEC section 4), or 1 the knees (ours).
 RECEPTOR_SITES_34 = (HIPS, KNEES)
 
 

@@ -151,7 +151,7 @@ def floquet_multipliers(J: np.ndarray) -> np.ndarray:
     of J restricted to T (the Floquet multipliers) and one more, exactly 0: the one dropped
     is the eigenvalue of least modulus. (Were another multiplier ~0 as well, the two are
     the same to within the differences' error.) Dropping instead the eigenvalue whose
-    eigenvector lies closest to f, as this did until 2026-12-14, fails where f is nearly
+    eigenvector lies closest to f (docs/design.md) fails where f is nearly
     tangent to the section: measured on a biped gait, it dropped a multiplier of 1.56."""
     values = np.linalg.eigvals(J)
     values = values[np.argsort(-np.abs(values))]

@@ -1,11 +1,11 @@
 """Hip-angle sensory feedback to the hip oscillators (SPEC eqs 4-5) as a LeafSystem.
 
 The angle fed back is the hip's (the thigh's angle to the waist: the study's) or, with
-``HipFeedbackParams.frame`` 1 (ours, since 2026-12-17), the thigh's angle to the vertical,
+``HipFeedbackParams.frame`` 1 (ours), the thigh's angle to the vertical,
 which carries the body's attitude: a waist pitched forward by a push or a slope reads as
 thighs swung back, so the oscillators entrain to the legs' orientation in the world, not
 only to the waist (Taga's global entrainment feeds the CPG the limbs' absolute angles).
-With ``frame`` 2 (ours, since 2026-12-21) it is a blend, (1 - s) times the hip's angle plus
+With ``frame`` 2 (ours) it is a blend, (1 - s) times the hip's angle plus
 s times the thigh's to the vertical, the share s evolved: a path from a gait entrained to
 the waist (s = 0, exactly frame 0) to one entrained to gravity (s = 1, exactly frame 1)
 that evolution can take a step at a time.

@@ -1,5 +1,5 @@
-"""The roll sensor: a body's lateral tilt relative to gravity, as a LeafSystem (ours, since
-2026-12-18; what a robot in 3D senses of its sway)."""
+"""The roll sensor: a body's lateral tilt relative to gravity, as a LeafSystem (ours: what a
+robot in 3D senses of its sway)."""
 
 from __future__ import annotations
 

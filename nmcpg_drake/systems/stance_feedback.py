@@ -1,4 +1,4 @@
-"""Stance feedback to the leg oscillators (ours, since 2026-12-18) as a LeafSystem.
+"""Stance feedback to the leg oscillators (ours) as a LeafSystem.
 
 Load and stance afferents are what make the walking CPGs of the field robust to pushes and
 uneven ground: a leg that bears the body keeps its extensors on and its swing from starting
@@ -19,7 +19,7 @@ with one signed gain per joint group (left/right symmetric), nothing to the tors
 
 The genome's ``stance_feedback`` design choice turns these on: 0 none (the study's circuit,
 every gain 0), 1 the standing legs' gains. (Its value 2, a swing hip fed the waist's forward
-speed, was retired on 2026-12-21: measured no better than none, docs/research-log.md.)
+speed, was retired: measured no better than none, docs/research-log.md.)
 """
 
 from __future__ import annotations

@@ -176,7 +176,7 @@ def test_a_file_with_retired_genes_that_did_nothing_reads_without_them(tmp_path)
     (dict(stance_feedback=2, speed_gain=0.025),
      r"speed_gain = 0.025 uses the swing hip's speed feed .* at commit 342bf8c"),
     (dict(placement_reflex=1, placement_fast=-2.0),
-     r"placement_reflex = 1 uses the placement reflex, retired on 2026-12-21")])
+     r"placement_reflex = 1 uses the placement reflex, retired; read the file at commit")])
 def test_a_file_that_uses_a_retired_gene_is_refused_with_the_commit_that_reads_it(
         tmp_path, retired, message):
     path = tmp_path / "uses.json"

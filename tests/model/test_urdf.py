@@ -11,7 +11,7 @@ from pydrake.systems.framework import DiagramBuilder
 
 from nmcpg_drake.model.biped import BODIES, JOINTS, PlantConfig, add_biped
 from nmcpg_drake.resources import urdf_path
-from nmcpg_drake.model.terrain import Terrain
+from nmcpg_drake.model.terrain import Terrain, slope_terrain
 
 MASSES = dict(torso=2.0, waist=1.0, left_thigh=1.0, right_thigh=1.0, left_shank=1.0,
               right_shank=1.0, left_foot=1.0, right_foot=1.0)
@@ -133,15 +133,30 @@ def test_sole_contacts_corners_are_the_urdfs_and_heel_toe_their_centre_line():
     expected = [(-0.03, 0.0, -0.04), (0.07, 0.0, -0.04)]
     assert heel_toe == {"left_foot": expected, "right_foot": expected}
     np.testing.assert_allclose(sorted(map(tuple, biped.sole_points.T)), expected)
-    # The long foot: heel and toe of a 0.36-m sole about the same centre, drawn as long.
-    long_foot, biped = _sole_spheres(PlantConfig(sole_contacts="long_heel_toe"))
-    expected = [(-0.16, 0.0, -0.04), (0.2, 0.0, -0.04)]
-    assert long_foot == {"left_foot": expected, "right_foot": expected}
-    for box, pose in _foot_drawings(biped):
-        assert (box.width(), box.depth()) == (0.36, 0.16)
-        assert pose.translation()[0] == pytest.approx(0.02)
-    assert PlantConfig.from_numerics(PlantConfig(sole_contacts="long_heel_toe").numerics()
-                                     ).sole_contacts == "long_heel_toe"
+    # The long feet, modelled whole: heel and toe of a 0.36 x 0.10 m sole, the ankle a
+    # quarter of the length from the heel or at its centre; drawn as they collide, with a
+    # 1-kg uniform box's inertia (oracle: m (a^2 + b^2) / 12 about the box's centre).
+    for name, heel, toe in (("long_quarter", -0.09, 0.27), ("long_centre", -0.18, 0.18)):
+        long_foot, biped = _sole_spheres(PlantConfig(sole_contacts=name))
+        expected = [(heel, 0.0, -0.04), (toe, 0.0, -0.04)]
+        assert long_foot == {"left_foot": expected, "right_foot": expected}
+        for box, pose in _foot_drawings(biped):
+            assert (box.width(), box.depth()) == pytest.approx((0.36, 0.10))
+            assert pose.translation()[0] == pytest.approx((heel + toe) / 2)
+        context = biped.plant.CreateDefaultContext()
+        for foot in biped.feet:
+            assert foot.get_mass(context) == pytest.approx(1.0)
+            inertia = foot.CalcSpatialInertiaInBodyFrame(context)
+            np.testing.assert_allclose(inertia.get_com(), [(heel + toe) / 2, 0.0,
+                                                           inertia.get_com()[2]])
+            thickness = SIZES["left_foot"][2]
+            about_com = inertia.Shift(inertia.get_com()).CalcRotationalInertia()
+            np.testing.assert_allclose(
+                np.diag(about_com.CopyToFullMatrix3()),
+                [(0.10**2 + thickness**2) / 12, (0.36**2 + thickness**2) / 12,
+                 (0.36**2 + 0.10**2) / 12], rtol=1e-12)
+        assert PlantConfig.from_numerics(PlantConfig(sole_contacts=name).numerics()
+                                         ).sole_contacts == name
     # The wide foot: the corners of a 0.36-m-wide sole of the URDF's length, drawn as wide;
     # the two feet's spheres 2 x 0.09 - 2 x 0.17 = -0.16 m apart (they cross the midline).
     wide, biped = _sole_spheres(PlantConfig(sole_contacts="wide_corners", base="floating"))
@@ -211,3 +226,27 @@ def test_the_feet_overlap_only_when_wide_and_side_by_side():
         for joint, angle in zip(biped.joints, (0.0, 0.3, -0.3, 0.0, 0.0, 0.0, 0.0)):
             joint.set_angle(context, angle)
         assert not biped.feet_overlap(context)
+
+
+def test_add_biped_can_leave_the_plant_open_for_the_callers_models():
+    """Drake's AddMultibodyPlant leaves Finalize to the caller: so does add_biped with
+    finalize=False, and a second model joins the same plant before it is finalized."""
+    from pydrake.math import RigidTransform
+    from pydrake.multibody.tree import SpatialInertia, UnitInertia
+    builder = DiagramBuilder()
+    biped = add_biped(builder, terrain=Terrain.from_config(slope_terrain(0.0)), config=PlantConfig(), finalize=False)
+    plant = biped.plant
+    assert not plant.is_finalized()
+    instance = plant.AddModelInstance("payload")
+    payload = plant.AddRigidBody("payload", instance, SpatialInertia(
+        mass=0.5, p_PScm_E=np.zeros(3), G_SP_E=UnitInertia.SolidSphere(0.05)))
+    plant.WeldFrames(biped.waist.body_frame(), payload.body_frame(),
+                     RigidTransform([0.0, 0.0, 0.1]))
+    plant.Finalize()
+    diagram = builder.Build()
+    context = plant.GetMyContextFromRoot(diagram.CreateDefaultContext())
+    assert plant.num_model_instances() == 4  # world, default, the biped, the payload
+    assert plant.CalcTotalMass(context) == pytest.approx(sum(MASSES.values()) + 0.5)
+    # Finalized by default, as before.
+    assert add_biped(DiagramBuilder(), terrain=Terrain.from_config(slope_terrain(0.0)), config=PlantConfig()
+                     ).plant.is_finalized()

@@ -1,0 +1,75 @@
+"""The rigid-posture probe (nmcpg_drake/support.py) against the statics of a rigid body.
+
+Oracles: the static tipping bound (tan(theta) = r / h_c: a body on a slope it cannot stand
+past, whatever its contact), a full scan of the grid (the bisection assumes standing is
+monotone in the push), and the lever arm (a longer heel carries a larger backward push).
+"""
+
+import dataclasses
+
+import pytest
+
+from nmcpg_drake.model.biped import PlantConfig
+from nmcpg_drake.model.terrain import Terrain, slope_terrain
+from nmcpg_drake.support import (RigidStance, SupportConfig, _grid_capacity,
+                                 support_capacity, text)
+
+
+@pytest.fixture(scope="module")
+def capacities():
+    return {sole: support_capacity(PlantConfig(sole_contacts=sole))
+            for sole in ("heel_toe", "long_quarter")}
+
+
+def test_slope_capacity_never_passes_the_static_tipping_bound(capacities):
+    for sole, dut in capacities.items():
+        step = dut["probe"]["slope_step"]
+        for key in ("slope_up_deg", "slope_down_deg"):
+            assert 0.0 < dut[key] <= dut["bound"][key] + step, (sole, key, dut)
+
+
+def test_static_bound_is_the_lever_arm_over_the_height(capacities):
+    for dut in capacities.values():
+        bound = dut["bound"]
+        weight = bound["mass_kg"] * 9.81
+        assert bound["push_backward_n"] == pytest.approx(
+            weight * bound["heel_reach_m"] / bound["push_height_m"])
+        # The robot's 1-kg feet are part of its mass: 7 links of the URDF plus two feet.
+        assert 5.0 < bound["mass_kg"] < 30.0
+
+
+def test_the_long_quarter_foot_carries_three_times_the_backward_push(capacities):
+    short, long_ = capacities["heel_toe"], capacities["long_quarter"]
+    assert long_["bound"]["heel_reach_m"] > 2.5 * short["bound"]["heel_reach_m"]
+    assert long_["push_backward_n"] >= 3.0 * short["push_backward_n"] > 0.0
+    # Its toe is longer still (the ankle a quarter of the foot from the heel).
+    assert long_["push_forward_n"] > long_["push_backward_n"]
+    assert long_["slope_down_deg"] > long_["slope_up_deg"]
+    assert "long_quarter" in text(long_) and "static bound" in text(long_)
+
+
+def test_bisection_finds_what_a_full_scan_finds():
+    config = SupportConfig(force_step=0.5, max_force=6.0)
+    dut = RigidStance(PlantConfig(), Terrain.from_config(slope_terrain(0.0)), config)
+    grid = [0.5 * k for k in range(1, 13)]
+    scan = [dut.stands(force=-f) for f in grid]
+    # Monotone on this grid: stands up to some push, then falls at every larger one.
+    first_fall = scan.index(False)
+    assert all(scan[:first_fall]) and not any(scan[first_fall:])
+    scanned = grid[first_fall - 1] if first_fall else 0.0
+    assert _grid_capacity(lambda f: dut.stands(force=-f), 0.5, 6.0) == scanned
+    assert scanned > 0.0
+
+
+def test_grid_capacity_edges():
+    assert _grid_capacity(lambda v: True, 0.5, 3.0) == 3.0
+    assert _grid_capacity(lambda v: False, 0.5, 3.0) == 0.0
+    assert _grid_capacity(lambda v: v <= 1.26, 0.25, 3.0) == 1.25
+
+
+@pytest.mark.parametrize("field, value", [("force_step", 0.0), ("max_slope", 40.0),
+                                          ("kp", -1.0), ("fall_height_ratio", 1.5)])
+def test_bad_probe_settings_raise_naming_the_field(field, value):
+    config = dataclasses.replace(SupportConfig(), **{field: value})
+    with pytest.raises(ValueError, match=field):
+        support_capacity(PlantConfig(), config=config)
