@@ -11,13 +11,7 @@
 stage: "2"
 population: 20
 generations: 25
-crossover_rate: 0.2
-mutation_rate: 0.1
-elite: 2
-tournament: 3
 seed: 11
-bits: 10
-duration: 30.0
 evolve_base: true
 base_mutation_rate: 0.02
 fitness:
@@ -29,3 +23,4 @@ fitness:
   aggregate: product
   pass_distance: 3.0
   time_share: 0.05
+numerics: start  # the start's own

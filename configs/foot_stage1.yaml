@@ -3,17 +3,10 @@
 # configs/foot_stage1_long.yaml changes only the foot). The walk score (a hop or a shuffle
 # earns little) at the plant step and at half of it, their product, full credit at 6 m in
 # 30 s, each divided by 1 + P / 0.05. Three seeds a foot (1, 2, 3):
-#   nmcpg evolve --config configs/foot_stage1.yaml --seed 1 --out runs/foot_short_s1 --workers 1
+#   nmcpg evolve --config configs/foot_stage1.yaml --seed 1 --out runs/foot/short_s1 --workers 1
 stage: "1"
 population: 20
-generations: 200
-crossover_rate: 0.2
-mutation_rate: 0.1
-elite: 2
-tournament: 3
 seed: 1
-bits: 10
-duration: 30.0
 numerics: {plant: {sole_contacts: heel_toe}}  # the chosen numerics, the 0.10-m foot
 fitness:
   scenarios:

@@ -7,13 +7,9 @@
 # Every real gene is searched, with a step of 0.5 % of its range (at 2 %, a scratch run,
 # iteration 0's best fell down 5 deg and no candidate of iterations 1 and 2 scored above 0):
 #   nmcpg refine runs/refine_chosen/champion.json --config configs/refine_stage2_chosen_climb.yaml --out runs/refine_chosen_climb --workers 1
-genes: "all"
 sigma: 0.005
-popsize: 12
 iterations: 300
 seed: 43
-bits: 10
-duration: 30.0
 fitness:
   scenarios:
     - {slope_deg: 5.0, step_scale: 0.25}
@@ -23,3 +19,4 @@ fitness:
   score: distance
   aggregate: min
   time_share: 0.0
+numerics: start  # the start's own

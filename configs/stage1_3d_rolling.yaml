@@ -6,14 +6,7 @@
 #   nmcpg evolve --config configs/stage1_3d_rolling.yaml --from runs/stage1_3d_wide --out runs/stage1_3d_rolling --workers 1
 stage: "1"
 population: 30
-generations: 200
-crossover_rate: 0.2
-mutation_rate: 0.1
-elite: 2
-tournament: 3
 seed: 52
-bits: 10
-duration: 30.0
 numerics: {plant: {base: floating, sole_contacts: wide_corners, torso_axis: forward}}
 design: {roll_feedback: 1}
 fitness:

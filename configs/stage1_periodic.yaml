@@ -5,12 +5,7 @@
 stage: "1"
 population: 60
 generations: 100
-crossover_rate: 0.2
-mutation_rate: 0.1
-elite: 2
-tournament: 3
 seed: 5
-bits: 10
-duration: 30.0
 fitness:
   recurrence_scale: 0.01
+numerics: start  # the start's own

@@ -6,13 +6,7 @@
 stage: "1"
 population: 60
 generations: 60
-crossover_rate: 0.2
-mutation_rate: 0.1
-elite: 2
-tournament: 3
 seed: 21
-bits: 10
-duration: 30.0
 fitness:
   scenarios:
     - {speed: 0.25}

@@ -4,15 +4,8 @@
 #   nmcpg evolve --config configs/stage1_walk_varied_mean.yaml --from runs/stage1_walk_flat --out runs/stage1_walk_varied_mean --workers 1
 stage: "1"
 population: 30
-generations: 200
-crossover_rate: 0.2
-mutation_rate: 0.1
-elite: 2
-tournament: 3
 seed: 35
-bits: 10
-duration: 30.0
-numerics: {}  # the chosen numerics (the start's own too)
+numerics: chosen  # the chosen numerics (the start's own too)
 fitness:
   scenarios:
     - {speed: 0.30, step_scale: 0.5}

@@ -6,12 +6,5 @@
 #   nmcpg evolve --config configs/stage2_3d.yaml --from runs/stage1_3d_wide --out runs/stage2_3d --workers 1
 stage: "2"
 population: 30
-generations: 200
-crossover_rate: 0.2
-mutation_rate: 0.1
-elite: 2
-tournament: 3
 seed: 49
-bits: 10
-duration: 30.0
 numerics: {plant: {base: floating, sole_contacts: wide_corners, torso_axis: lateral}}

@@ -9,14 +9,7 @@
 #   nmcpg evolve --config configs/stage2_draw.yaml --from runs/stage1_slopes_starts --out runs/stage2_draw
 stage: "2"
 population: 30
-generations: 200
-crossover_rate: 0.2
-mutation_rate: 0.1
-elite: 2
-tournament: 3
 seed: 81
-bits: 10
-duration: 30.0
 evolve_base: true
 base_mutation_rate: 0.02
 fitness:
@@ -44,3 +37,4 @@ fitness:
   aggregate: product
   pass_distance: 3.0
   time_share: 0.05
+numerics: start  # the start's own

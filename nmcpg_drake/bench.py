@@ -228,8 +228,30 @@ def per_system_breakdown(runner, genome, duration) -> dict:
 
 def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulated",
         progress=print) -> dict:
+    """The benchmark: the bare plant and the closed loop timed side by side on every
+    numerics, the accuracy checks, the per-system breakdown and a generation's throughput."""
+    out, sims = _build_side_by_side(config=config, genome=genome, controller=controller,
+                                    progress=progress)
+    _time_side_by_side(out, sims, config=config, progress=progress)
+    _accuracy(out, sims, genome=genome, controller=controller, config=config,
+              progress=progress)
+    progress("per-system breakdown ...")
+    out["breakdown"] = per_system_breakdown(sims["chosen_runner"], genome,
+                                            min(config.duration, 10.0))
+    out.update(_generation_throughput(config, progress=progress))
+    return out
+
+
+_LABELLED = (("reference", REFERENCE_PLANT), ("previous", PREVIOUS_PLANT),
+             ("chosen", PlantConfig()))
+
+
+def _build_side_by_side(*, config: BenchConfig, genome: Genome, controller: str,
+                        progress) -> tuple[dict, dict]:
+    """The record's head and every simulation to time: the closed loop (fused and parts)
+    and the bare plant replaying its torques, on each numerics."""
     chosen, reference = PlantConfig(), REFERENCE_PLANT
-    labelled = (("reference", reference), ("previous", PREVIOUS_PLANT), ("chosen", chosen))
+    labelled = _LABELLED
     out = {"genome_controller": controller, "duration_s": config.duration,
            "repeats": config.repeats, "chosen_numerics": chosen.numerics(),
            "reference_numerics": reference.numerics(),
@@ -256,6 +278,16 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
     _, parts_runner, parts = _closed_loop(genome, controller, duration=config.duration,
                                           plant=chosen, log_period=0.0, fused=False)
     simulations["parts_chosen"] = _closed(parts_runner, genome, config.duration)
+    return out, {"simulations": simulations, "built_by": built_by, "logged_by": logged_by,
+                 "trial_by": trial_by, "bare_x_by": bare_x_by,
+                 "chosen_runner": chosen_runner, "parts": parts, "log_period": log_period}
+
+
+def _time_side_by_side(out: dict, sims: dict, *, config: BenchConfig, progress) -> dict:
+    """Times the simulations side by side and records the ratios (us per simulated s)."""
+    simulations, logged_by, labelled = sims["simulations"], sims["logged_by"], _LABELLED
+    built_by, trial_by, bare_x_by = sims["built_by"], sims["trial_by"], sims["bare_x_by"]
+    log_period, parts, chosen = sims["log_period"], sims["parts"], PlantConfig()
     progress("bare plants and closed loops, every numerics, side by side ...")
     # The log's last sample holds the last torque known for the whole of its period.
     replay_duration = min(float(logged_by[k].logs["time"][-1]) for k, _ in labelled)
@@ -304,6 +336,13 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
     out["closed_loop_parts_us_per_step"] = per_second["parts_chosen"] * chosen.time_step
     out["closed_parts_over_bare"] = per_second["parts_chosen"] / per_second["bare_chosen"]
     out["parts_trial_distance_m"] = parts.distance_m  # bit-identical to the fused trial
+    return per_second
+
+
+def _accuracy(out: dict, sims: dict, *, genome: Genome, controller: str,
+              config: BenchConfig, progress) -> None:
+    """The chosen trial at half the step, the 3D walker's, and the numerics sweep."""
+    trial_by, chosen = sims["trial_by"], PlantConfig()
     trial = trial_by["chosen"]
     progress("half time step ...")
     _, _, half = _closed_loop(genome, controller, duration=config.duration,
@@ -329,15 +368,19 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
                           "real_time_factor": r.real_time_factor,
                           "us_per_plant_step": _us_per_plant_step(r, step)})
     out["numerics_sweep"] = sweep
-    progress("per-system breakdown ...")
-    out["breakdown"] = per_system_breakdown(chosen_runner, genome, min(config.duration, 10.0))
+
+
+def _generation_throughput(config: BenchConfig, *, progress) -> dict:
+    """One early stage-1 generation's evaluations per second on each worker count, the
+    parallel efficiency and the study's stage 1 projected at that rate."""
+    out = {}
     throughput = {}
     for workers in config.workers:
         progress(f"one early stage-1 generation, {workers} worker(s) ...")
         evaluator = LocalEvaluator(workers)
         scratch = tempfile.TemporaryDirectory(prefix=f"nmcpg_bench_{workers}_")
         try:
-            warm = FitnessTask(genome=Genome().to_dict(), controller="neuromodulated",
+            warm = FitnessTask(numerics=Numerics(), genome=Genome().to_dict(), controller="neuromodulated",
                                duration=0.1, fitness=FitnessConfig(), scenarios=(Scenario(),))
             evaluator.map([warm] * workers)  # each worker builds its diagram first
             evolution = Evolution(EvolutionConfig(population=config.generation_size,

@@ -44,16 +44,7 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
     biped = built.biped
     plant = biped.plant
     context = plant.CreateDefaultContext()
-    nq = plant.num_positions()
-    sole_x = np.zeros((2, biped.sole_points.shape[1], len(t)))
-    waist = np.zeros((2, len(t)))
-    for k in range(len(t)):
-        plant.SetPositions(context, state[:nq, k])
-        waist[:, k] = biped.base_xz(state[:nq, k])
-        for i, foot in enumerate(biped.feet):
-            p = plant.CalcPointsPositions(context, foot.body_frame(), biped.sole_points,
-                                          plant.world_frame())
-            sole_x[i, :, k] = p[0]
+    sole_x, waist = _sole_and_waist(biped, context, state)
     touchdowns, scuffs = _touchdowns(stance, t, min_swing_s, min_stance_s)
     bouts = np.array([_close_gaps(stance[i], t, min_swing_s) for i in range(2)])
     touchdowns.sort()
@@ -83,17 +74,7 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
     distance = terrain.distance_along(waist[0][-1]) - terrain.distance_along(waist[0][0])
     if "torques" in logs and distance > 0:
         cost_of_transport = work / (mass * 9.81 * distance)
-    # On the floating base, the lateral sway: the torso joint's angle (the torso's turn on
-    # the waist about the joint's axis: a roll with the study's axis, a pitch with ours) and
-    # the waist's roll, each as half its range and as the phase of its peak in the left
-    # foot's stride (peak_phase).
-    sway = {}
-    if biped.base != "planar":
-        left = np.array([time for time, side in touchdowns if side == 0])
-        torso = state[biped.joint_position_indices[TORSO]]
-        for name, angle in (("torso_joint", torso), ("waist_roll", waist_roll(state[:4]))):
-            sway[f"{name}_amplitude_deg"] = float(np.degrees(0.5 * np.ptp(angle)))
-            sway[f"{name}_peak_phase_deg"] = peak_phase(t, angle, left)
+    sway = _sway(biped, state, t, touchdowns) if biped.base != "planar" else {}
     return {**sway,
         "steps": len(touchdowns),
         "steps_left": sides.count(0),
@@ -110,6 +91,38 @@ def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
         "speed_mps": float(distance / duration) if duration > 0 else 0.0,
         "cadence_steps_per_s": len(touchdowns) / duration if duration > 0 else 0.0,
     }
+
+
+def _sole_and_waist(biped, context, state) -> tuple[np.ndarray, np.ndarray]:
+    """The sole points' x (foot, point, sample) and the waist's (x, z) (2, sample) of each
+    logged state."""
+    plant = biped.plant
+    nq = plant.num_positions()
+    n = state.shape[1]
+    sole_x = np.zeros((2, biped.sole_points.shape[1], n))
+    waist = np.zeros((2, n))
+    for k in range(n):
+        plant.SetPositions(context, state[:nq, k])
+        waist[:, k] = biped.base_xz(state[:nq, k])
+        for i, foot in enumerate(biped.feet):
+            p = plant.CalcPointsPositions(context, foot.body_frame(), biped.sole_points,
+                                          plant.world_frame())
+            sole_x[i, :, k] = p[0]
+    return sole_x, waist
+
+
+def _sway(biped, state, t, touchdowns) -> dict:
+    """On the floating base, the lateral sway: the torso joint's angle (the torso's turn on
+    the waist about the joint's axis: a roll with the study's axis, a pitch with ours) and
+    the waist's roll, each as half its range and as the phase of its peak in the left
+    foot's stride (peak_phase)."""
+    sway = {}
+    left = np.array([time for time, side in touchdowns if side == 0])
+    torso = state[biped.joint_position_indices[TORSO]]
+    for name, angle in (("torso_joint", torso), ("waist_roll", waist_roll(state[:4]))):
+        sway[f"{name}_amplitude_deg"] = float(np.degrees(0.5 * np.ptp(angle)))
+        sway[f"{name}_peak_phase_deg"] = peak_phase(t, angle, left)
+    return sway
 
 
 def waist_roll(quaternions: np.ndarray) -> np.ndarray:

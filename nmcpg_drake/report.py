@@ -1,14 +1,14 @@
 """``nmcpg report``: the study's experiments in one self-contained HTML page.
 
-Runs what is cheap (the ``analysis/`` scripts on the shipped genomes), reuses stored results
-of what is not (the neuromodulated-vs-monolithic comparison runs under
-``runs/comparison_ground/``), and writes OUT/index.html with every figure inlined, the tables,
-links to the Meshcat replays and the genomes' metadata.
+Runs what is cheap (the study's experiments, ``studies/``, on the shipped genomes), reads
+stored results of what is not (the neuromodulated-vs-monolithic comparison runs, from the
+folder the caller names), and writes OUT/index.html with every figure inlined, the tables,
+links to the Meshcat replays and the genomes' provenance. :func:`run_experiments` computes,
+:func:`sections` and :func:`page` render.
 """
 
 import base64
 import html
-import importlib.util
 import json
 import time
 from pathlib import Path
@@ -16,23 +16,23 @@ from pathlib import Path
 from .evolve.evolution import read_history
 from .plots import plot_histories
 from .resources import models_dir
+from .studies import STUDIES, compound_course, flat_gait, knockout, push_recovery, slope_gait
 
-SCRIPTS = ("flat_gait", "slope_gait", "compound_course", "knockout", "push_recovery")
-
-
-def _analysis_module(name):
-    path = models_dir().parent / "analysis" / f"{name}.py"
-    spec = importlib.util.spec_from_file_location(f"nmcpg_analysis_{name}", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+_STUDY_MODULES = {"flat_gait": flat_gait, "slope_gait": slope_gait,
+                  "compound_course": compound_course, "push_recovery": push_recovery,
+                  "knockout": knockout}
+# The quick report's settings (the report's test: the same code, short runs).
+_QUICK = (("duration", 8.0), ("push_duration", 8.0), ("bisections", 1),
+          ("settle_time", 2.0), ("window", 4.0))
 
 
-def comparison_groups(root=None) -> dict:
-    """Stored comparison histories:
-    runs/comparison_ground/{neuromodulated,monolithic}_*/history.csv (configs/
-    comparison_ground.yaml: one fitness and budget for both, on the chosen numerics)."""
-    root = Path(root) if root else models_dir().parent / "runs" / "comparison_ground"
+def comparison_groups(root) -> dict:
+    """Stored comparison histories: ROOT/{neuromodulated,monolithic}_*/history.csv (the
+    project's: ``runs/comparison_ground``, configs/comparison_ground.yaml: one fitness
+    and budget for both, on the chosen numerics). {} where ``root`` is None."""
+    if root is None:
+        return {}
+    root = Path(root)
     groups = {}
     for label in ("neuromodulated", "monolithic"):
         runs = [read_history(p / "history.csv") for p in sorted(root.glob(f"{label}_*"))
@@ -98,8 +98,8 @@ CAPTIONS = {
     "course and after a push, against the intact controller. A knock-out that changes "
     "nothing means that neuromodulator plays no part.",
     "comparison.png": "Best fitness over generations, mean and +-1 sd over the stored runs "
-    "of each controller (runs/comparison_ground: the same fitness, budget and sensor for "
-    "both): neuromodulated against the monolithic baseline.",
+    "of each controller (the same fitness, budget and sensor for both): neuromodulated "
+    "against the monolithic baseline.",
 }
 
 
@@ -191,16 +191,19 @@ def _img(path: Path) -> str:
            f"</figcaption></figure>"
 
 
-def _contents(sections: list) -> str:
-    """A contents list of the page's h2 headings, each given an anchor."""
-    items = []
-    for i, section in enumerate(sections):
+def _numbered(sections: list) -> list:
+    """The sections with their h2 headings numbered one way (1., 2., ...) and anchored,
+    and a contents list of them first."""
+    items, out = [], []
+    for section in sections:
         if section.startswith("<h2>"):
             title = section[4:section.index("</h2>")]
-            anchor = f"s{i}"
-            sections[i] = f'<h2 id="{anchor}">{title}</h2>' + section[section.index("</h2>") + 5:]
+            anchor = f"s{len(items) + 1}"
+            title = f"{len(items) + 1}. {title}"
+            section = f'<h2 id="{anchor}">{title}</h2>' + section[section.index("</h2>") + 5:]
             items.append(f'<li><a href="#{anchor}">{title}</a></li>')
-    return f'<nav><h2>Contents</h2><ol>{"".join(items)}</ol></nav>'
+        out.append(section)
+    return [f'<nav><h2>Contents</h2><ul>{"".join(items)}</ul></nav>', *out]
 
 
 def _table(rows, columns) -> str:
@@ -218,133 +221,160 @@ def _fmt(value) -> str:
     return "" if value is None else str(value)
 
 
-def build(out_dir, *, quick: bool = False, progress=print) -> Path:
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+def _timed(timings: dict, name: str, progress, compute):
+    progress(f"report: {name} ...")
+    start = time.perf_counter()
+    value = compute()
+    timings[name] = time.perf_counter() - start
+    return value
+
+
+def run_experiments(out: Path, *, quick: bool, progress=print) -> dict:
+    """Runs every experiment of the report (figures into ``out``): {"results", "distances",
+    "starts", "timings"}, as report.json stores them."""
     results, timings = {}, {}
-    for name in SCRIPTS:
-        module = _analysis_module(name)
+    for name in STUDIES:
+        module = _STUDY_MODULES[name]
         config = module.Config(out=str(out))
-        if quick:  # the report's test: same code, short runs
-            for field, value in (("duration", 8.0), ("push_duration", 8.0), ("bisections", 1),
-                                 ("settle_time", 2.0), ("window", 4.0)):
+        if quick:
+            for field, value in _QUICK:
                 if hasattr(config, field):
                     setattr(config, field, value)
-        progress(f"report: {name} ...")
-        start = time.perf_counter()
-        results[name] = module.run(config=config)
-        timings[name] = time.perf_counter() - start
-    progress("report: distance table ...")
-    start = time.perf_counter()
-    distances = distance_table(duration=4.0 if quick else 30.0)
-    timings["distance_table"] = time.perf_counter() - start
-    progress("report: start speeds ...")
-    start = time.perf_counter()
-    starts = start_table(duration=4.0 if quick else 30.0)
-    timings["start_table"] = time.perf_counter() - start
-    progress("report: robustness suite ...")
-    start = time.perf_counter()
-    results["robustness"] = robustness_table(quick=quick)
-    timings["robustness"] = time.perf_counter() - start
-    progress("report: the 3D walk ...")
-    start = time.perf_counter()
-    results["walk_3d"] = walk_3d(out, duration=4.0 if quick else 30.0)
-    timings["walk_3d"] = time.perf_counter() - start
-    groups = comparison_groups()
-    if groups:
-        plot_histories(groups, out / "comparison.png", title="neuromodulated vs monolithic")
-    sections = [f"<h1>nmcpg_drake report</h1><p>Generated {time.strftime('%Y-%m-%d %H:%M')}"
-                f" by <code>nmcpg report</code>.</p>"]
-    distance_rows = []
+        results[name] = _timed(timings, name, progress, lambda: module.run(config=config))
+    duration = 4.0 if quick else 30.0
+    distances = _timed(timings, "distance_table", progress,
+                       lambda: distance_table(duration=duration))
+    starts = _timed(timings, "start_table", progress, lambda: start_table(duration=duration))
+    results["robustness"] = _timed(timings, "robustness", progress,
+                                   lambda: robustness_table(quick=quick))
+    results["walk_3d"] = _timed(timings, "walk_3d", progress,
+                                lambda: walk_3d(out, duration=duration))
+    return {"results": results, "distances": distances, "starts": starts, "timings": timings}
+
+
+def _provenance(name: str, metadata: dict) -> dict:
+    """A shipped genome's provenance row: how it was made (the command, or the method and
+    commands of a named design choice), from what, and the run's budget and best."""
+    made = metadata.get("command") or "; ".join(
+        [metadata.get("method", "")] + list(metadata.get("commands", [])))
+    done, planned = metadata.get("generations_done"), metadata.get("generations")
+    return {"genome": name, "stage": metadata.get("stage", "by hand"),
+            "made_by": made or "(not recorded)",
+            "from": metadata.get("from") or metadata.get("start") or "",
+            "population": metadata.get("population"),
+            "generations": f"{done} of {planned}" if planned is not None else "",
+            "seed": metadata.get("seed"), "fitness": metadata.get("fitness"),
+            "commit": str(metadata.get("commit") or metadata.get("date") or "")[:12]}
+
+
+def _section_genomes(report: dict, out: Path, quick: bool) -> list:
+    rows = []
     for name in ("stage1", "stage2", "monolithic"):
         path = models_dir() / "genomes" / f"{name}.json"
         if path.exists():
-            metadata = json.loads(path.read_text())["metadata"]
-            distance_rows.append({"genome": name, **metadata,
-                                  "commit": str(metadata.get("commit", ""))[:12]})
-    sections.append("<h2>Shipped genomes</h2>" + _table(
-        distance_rows, ["genome", "stage", "population", "generations", "generations_done",
-                        "seed", "fitness", "commit", "command"]))
-    sections.append("<h2>Distance walked in 30 s</h2>" + _table(
-        distances, ["genome", "terrain", "distance_m", "fell", "fall_time_s"]))
-    sections.append("<h2>Walks from other starts</h2><p>Each genome from five initial "
-                    "speeds, steps of each leg, and the share of the time after the first "
-                    "5 s during which a hip weight differs from its w_d (its NMs "
-                    "acting).</p>" + _table(
-                        starts, ["genome", "terrain", "initial_speed_mps", "distance_m", "fell",
-                                 "fall_time_s", "steps_left", "steps_right", "alternation",
-                                 "hip_weight_modulated_share", "mean_hip_weights",
-                                 "knee_weight_modulated_share", "mean_knee_weights"]))
-    robust_rows = [{"genome": name, "family": family, "share_walked": share}
-                   for name, r in results["robustness"].items()
-                   for family, share in list(r["family_shares"].items())
-                   + [("overall", r["overall_share"])]]
-    sections.append("<h2>Robustness suite</h2><p><code>nmcpg robustness GENOME</code>: "
-                    "the share of each family's cells walked (30 s without a fall and at "
-                    "least 3 m; the compound course 90 s), on the genome's own numerics"
-                    + (" (the quick suite: each family's first and last cell)" if quick
-                       else "") + ".</p>"
-                    + _table(robust_rows, ["genome", "family", "share_walked"]))
-    flat = results["flat_gait"]
-    sections.append("<h2>1. Stage-1 gait on flat ground</h2>"
-                    f"<p>{flat['distance_m']:.2f} m, fell: {flat['fell']}</p>"
-                    + "".join(_img(out / f) for f in flat["figures"]))
-    slope = results["slope_gait"]
-    sections.append("<h2>2. Stage-2 gait on slopes</h2>" + _table(
-        [{"slope": k, **v} for k, v in slope["slopes"].items()],
-        ["slope", "distance_m", "fell", "mean_extensor_weight", "mean_flexor_weight",
-         "mean_knee_extensor_weight", "mean_knee_flexor_weight"])
-        + "".join(_img(out / f) for f in slope["figures"]))
-    course = results["compound_course"]
+            rows.append(_provenance(name, json.loads(path.read_text())["metadata"]))
+    columns = ["genome", "stage", "made_by", "from", "population", "generations", "seed",
+               "fitness", "commit"]
+    return ["<h2>Shipped genomes</h2>" + _table(rows, columns),
+            "<h2>Distance walked in 30 s</h2>" + _table(
+                report["distances"], ["genome", "terrain", "distance_m", "fell",
+                                      "fall_time_s"]),
+            "<h2>Walks from other starts</h2><p>Each genome from five initial speeds, steps "
+            "of each leg, and the share of the time after the first 5 s during which a hip "
+            "weight differs from its w_d (its NMs acting).</p>" + _table(
+                report["starts"], ["genome", "terrain", "initial_speed_mps", "distance_m",
+                                   "fell", "fall_time_s", "steps_left", "steps_right",
+                                   "alternation", "hip_weight_modulated_share",
+                                   "mean_hip_weights", "knee_weight_modulated_share",
+                                   "mean_knee_weights"])]
+
+
+def _section_robustness(report: dict, out: Path, quick: bool) -> list:
+    """The suite as one grid: a family a row, a genome a column, shares to two digits."""
+    suites = report["results"]["robustness"]
+    families = list(dict.fromkeys(f for r in suites.values() for f in r["family_shares"]))
+    grid = [{"family": family, **{name: f"{r['family_shares'].get(family, float('nan')):.2f}"
+                                  for name, r in suites.items()}} for family in families]
+    grid.append({"family": "overall", **{name: f"{r['overall_share']:.2f}"
+                                         for name, r in suites.items()}})
+    return ["<h2>Robustness suite</h2><p><code>nmcpg robustness GENOME</code>: the share of "
+            "each family's cells walked (30 s without a fall and at least 3 m; the "
+            "compound course 90 s), on the genome's own numerics"
+            + (" (the quick suite: each family's first and last cell)" if quick else "")
+            + ".</p>" + _table(grid, ["family", *suites])]
+
+
+def _figures(out: Path, names) -> str:
+    return "".join(_img(out / f) for f in names)
+
+
+def _section_gaits(report: dict, out: Path, quick: bool) -> list:
+    results = report["results"]
+    flat, slope, course = (results[k] for k in ("flat_gait", "slope_gait", "compound_course"))
     replay = (f'<p><a href="{course["replay"]}">Meshcat replay of the compound course</a></p>'
               if course.get("replay") else "")
-    sections.append("<h2>3. Compound course</h2>"
-                    f"<p>{course['distance_m']:.2f} m of {course['course_length_m']:.0f} m; "
-                    f"fell: {course['fell']}"
-                    + (f" at {course.get('fall_x_m', 0):.2f} m, on "
-                       f"{course.get('fall_slope_deg', 0):+.0f} deg" if course["fell"] else "")
-                    + "</p>" + replay + "".join(_img(out / f) for f in course["figures"]))
-    push = results["push_recovery"]
+    fell_at = (f" at {course.get('fall_x_m', 0):.2f} m, on "
+               f"{course.get('fall_slope_deg', 0):+.0f} deg" if course["fell"] else "")
+    return ["<h2>Stage-1 gait on flat ground</h2>"
+            f"<p>{flat['distance_m']:.2f} m, fell: {flat['fell']}</p>"
+            + _figures(out, flat["figures"]),
+            "<h2>Stage-2 gait on slopes</h2>" + _table(
+                [{"slope": k, **v} for k, v in slope["slopes"].items()],
+                ["slope", "distance_m", "fell", "mean_extensor_weight", "mean_flexor_weight",
+                 "mean_knee_extensor_weight", "mean_knee_flexor_weight"])
+            + _figures(out, slope["figures"]),
+            "<h2>Compound course</h2>"
+            f"<p>{course['distance_m']:.2f} m of {course['course_length_m']:.0f} m; "
+            f"fell: {course['fell']}{fell_at}</p>" + replay
+            + _figures(out, course["figures"])]
+
+
+def _section_push_knockout(report: dict, out: Path, quick: bool) -> list:
+    push, knock = report["results"]["push_recovery"], report["results"]["knockout"]
     push_replay = (f'<p><a href="{push["replay"]}">Meshcat replay of the forward push</a></p>'
                    if push.get("replay") else "")
-    sections.append("<h2>4. Push</h2>" + push_replay + _table(
-        [{"genome": k, **v} for k, v in push["genomes"].items()],
-        ["genome", "forward_push_fell", "forward_recovery_time_s", "backward_push_fell",
-         "backward_recovery_time_s", "largest_forward_push_N", "largest_backward_push_N",
-         "note"]) + "".join(_img(out / f) for f in push["figures"]))
-    knock = results["knockout"]
-    sections.append("<h2>5. Knock-out</h2>" + _table(
-        [{"controller": r["controller"], "compound_m": r["compound"]["distance_m"],
-          "compound_fell": r["compound"]["fell"], "push_m": r["push"]["distance_m"],
-          "push_fell": r["push"]["fell"]} for r in knock["rows"]],
-        ["controller", "compound_m", "compound_fell", "push_m", "push_fell"])
-        + "".join(_img(out / f) for f in knock["figures"]))
-    if groups:
-        final = []
-        for label, runs in groups.items():
-            values = [r[-1]["best"] for r in runs]
-            mean = sum(values) / len(values)
-            sd = (sum((v - mean) ** 2 for v in values) / len(values)) ** 0.5
-            final.append({"controller": label, "runs": len(runs), "generations": len(runs[0]),
-                          "final_best_mean": mean, "final_best_sd": sd})
-        results["comparison"] = final
-        test = comparison_test(groups)
-        results["comparison_test"] = test
-        note = ("" if test is None else
-                f"<p>Final best of each run, two-sided Mann-Whitney U test: U = "
-                f"{test['u']:g}, p = {test['p_value']:.3g} ({test['n'][0]} against "
-                f"{test['n'][1]} runs).</p>")
-        sections.append("<h2>6. Neuromodulated vs monolithic</h2>"
-                        + _table(final, ["controller", "runs", "generations", "final_best_mean",
-                                         "final_best_sd"])
-                        + note + _img(out / "comparison.png"))
-    else:
-        sections.append("<h2>6. Neuromodulated vs monolithic</h2><p>No stored comparison runs "
-                        "under runs/comparison_ground/ yet.</p>")
-    three_d = results["walk_3d"]
-    if three_d is not None:
-        sections.append(
-            "<h2>7. The biped in 3D</h2><p>The shipped <code>stage1_3d</code> on the floating "
+    return ["<h2>Push</h2>" + push_replay + _table(
+                [{"genome": k, **v} for k, v in push["genomes"].items()],
+                ["genome", "forward_push_fell", "forward_recovery_time_s",
+                 "backward_push_fell", "backward_recovery_time_s", "largest_forward_push_N",
+                 "largest_backward_push_N", "note"]) + _figures(out, push["figures"]),
+            "<h2>Knock-out</h2>" + _table(
+                [{"controller": r["controller"], "compound_m": r["compound"]["distance_m"],
+                  "compound_fell": r["compound"]["fell"], "push_m": r["push"]["distance_m"],
+                  "push_fell": r["push"]["fell"]} for r in knock["rows"]],
+                ["controller", "compound_m", "compound_fell", "push_m", "push_fell"])
+            + _figures(out, knock["figures"])]
+
+
+def _comparison(report: dict, groups: dict, out: Path) -> list:
+    """The comparison's section (and its results into ``report``)."""
+    title = "<h2>Neuromodulated vs monolithic</h2>"
+    if not groups:
+        return [title + "<p>No comparison runs given (<code>nmcpg report --comparison "
+                "DIR</code>, as the README's command names them).</p>"]
+    plot_histories(groups, out / "comparison.png", title="neuromodulated vs monolithic")
+    final = []
+    for label, runs in groups.items():
+        values = [r[-1]["best"] for r in runs]
+        mean = sum(values) / len(values)
+        sd = (sum((v - mean) ** 2 for v in values) / len(values)) ** 0.5
+        final.append({"controller": label, "runs": len(runs), "generations": len(runs[0]),
+                      "final_best_mean": mean, "final_best_sd": sd})
+    test = comparison_test(groups)
+    report["results"]["comparison"], report["results"]["comparison_test"] = final, test
+    note = ("" if test is None else
+            f"<p>Final best of each run, two-sided Mann-Whitney U test: U = "
+            f"{test['u']:g}, p = {test['p_value']:.3g} ({test['n'][0]} against "
+            f"{test['n'][1]} runs).</p>")
+    return [title + _table(final, ["controller", "runs", "generations", "final_best_mean",
+                                   "final_best_sd"]) + note + _img(out / "comparison.png")]
+
+
+def _section_3d(report: dict, out: Path, quick: bool) -> list:
+    three_d = report["results"]["walk_3d"]
+    if three_d is None:
+        return []
+    return ["<h2>The biped in 3D</h2><p>The shipped <code>stage1_3d</code> on the floating "
             "base, on the study's foot table read literally (0.36-m-wide feet, which overlap "
             "under the midline; <code>feet_overlap_share</code> is the share of checks in "
             "which the two feet's boxes may intersect), from 0.30 m/s on flat ground. Its "
@@ -354,43 +384,64 @@ def build(out_dir, *, quick: bool = False, progress=print) -> Path:
                                  "waist_roll_amplitude_deg", "waist_roll_peak_phase_deg",
                                  "torso_joint_amplitude_deg", "steps",
                                  "double_support_fraction", "feet_overlap_share"])
-            + "".join(_img(out / f) for f in three_d["figures"]))
-    sections.append("<h2>Timings</h2>" + _table(
-        [{"experiment": k, "wall_s": v} for k, v in timings.items()], ["experiment", "wall_s"]))
-    contents = _contents(sections)
-    sections.insert(1, contents)
-    # Readable at 1280 px with no horizontal scroll: a bounded column, figures scaled to it,
-    # tables that wrap long cells (commands, commits) instead of widening the page.
-    style = ("*{box-sizing:border-box}"
-             "body{font-family:system-ui,sans-serif;line-height:1.45;color:#222;"
-             "max-width:1100px;margin:0 auto;padding:0 16px}"
-             "h1{margin-top:24px}h2{border-bottom:1px solid #ddd;padding-bottom:4px}"
-             "nav ol{columns:2}"
-             "img{max-width:100%;height:auto}"
-             "figure{margin:16px 0}figcaption{color:#555;font-size:0.9em}"
-             "table{border-collapse:collapse;width:100%;table-layout:auto;font-size:0.9em}"
-             "td,th{border:1px solid #ccc;padding:3px 6px;vertical-align:top;"
-             "overflow-wrap:break-word}"
-             "th{background:#f3f3f3;text-align:left}"
-             "code{overflow-wrap:anywhere}")
-    # A self-check a browser runs: every image decoded, no script errors. Tests read it.
-    check = ("<div id='nmcpg-status' hidden></div><script>"
-             "var errs=[];window.addEventListener('error',function(e){errs.push(String(e.message||e));},true);"
-             "window.addEventListener('load',function(){var imgs=document.images,ok=0;"
-             "for(var i=0;i<imgs.length;i++){if(imgs[i].complete&&imgs[i].naturalWidth>0)ok++;}"
-             "var de=document.documentElement;"
-             "document.getElementById('nmcpg-status').textContent=JSON.stringify("
-             "{images:imgs.length,loaded:ok,errors:errs,scroll_width:de.scrollWidth,"
-             "inner_width:window.innerWidth});});</script>")
-    page = (f"<!DOCTYPE html><html><head><meta charset='utf-8'>"
+            + _figures(out, three_d["figures"])]
+
+
+def sections(report: dict, out: Path, *, quick: bool, groups: dict) -> list:
+    """The page's sections (HTML strings, numbered and with a contents list first) from
+    :func:`run_experiments`'s record; the comparison's figure is drawn into ``out``."""
+    body = [*_section_genomes(report, out, quick), *_section_robustness(report, out, quick),
+            *_section_gaits(report, out, quick), *_section_push_knockout(report, out, quick),
+            *_comparison(report, groups, out), *_section_3d(report, out, quick),
+            "<h2>Timings</h2>" + _table([{"experiment": k, "wall_s": v}
+                                         for k, v in report["timings"].items()],
+                                        ["experiment", "wall_s"])]
+    title = (f"<h1>nmcpg_drake report</h1><p>Generated {time.strftime('%Y-%m-%d %H:%M')}"
+             f" by <code>nmcpg report</code>.</p>")
+    return [title, *_numbered(body)]
+
+
+# Readable at 1280 px with no horizontal scroll: a bounded column, figures scaled to it,
+# tables that wrap long cells (commands, commits) instead of widening the page.
+_STYLE = ("*{box-sizing:border-box}"
+          "body{font-family:system-ui,sans-serif;line-height:1.45;color:#222;"
+          "max-width:1100px;margin:0 auto;padding:0 16px}"
+          "h1{margin-top:24px}h2{border-bottom:1px solid #ddd;padding-bottom:4px}"
+          "nav ul{columns:2;list-style:none;padding-left:0}"
+          "img{max-width:100%;height:auto}"
+          "figure{margin:16px 0}figcaption{color:#555;font-size:0.9em}"
+          "table{border-collapse:collapse;width:100%;table-layout:auto;font-size:0.9em}"
+          "td,th{border:1px solid #ccc;padding:3px 6px;vertical-align:top;"
+          "overflow-wrap:anywhere}"
+          "th{background:#f3f3f3;text-align:left}"
+          "code{overflow-wrap:anywhere}")
+# A self-check a browser runs: every image decoded, no script errors. Tests read it.
+_CHECK = ("<div id='nmcpg-status' hidden></div><script>"
+          "var errs=[];window.addEventListener('error',function(e){errs.push(String(e.message||e));},true);"
+          "window.addEventListener('load',function(){var imgs=document.images,ok=0;"
+          "for(var i=0;i<imgs.length;i++){if(imgs[i].complete&&imgs[i].naturalWidth>0)ok++;}"
+          "var de=document.documentElement;"
+          "document.getElementById('nmcpg-status').textContent=JSON.stringify("
+          "{images:imgs.length,loaded:ok,errors:errs,scroll_width:de.scrollWidth,"
+          "inner_width:window.innerWidth});});</script>")
+
+
+def page(parts: list) -> str:
+    """The HTML page of the sections, styled, with the browser self-check."""
+    return (f"<!DOCTYPE html><html><head><meta charset='utf-8'>"
             f"<meta name='viewport' content='width=device-width, initial-scale=1'>"
-            f"<title>nmcpg_drake report"
-            f"</title><style>{style}</style></head><body>{''.join(sections)}{check}"
-            f"</body></html>")
+            f"<title>nmcpg_drake report</title><style>{_STYLE}</style></head><body>"
+            f"{''.join(parts)}{_CHECK}</body></html>")
+
+
+def build(out_dir, *, comparison=None, quick: bool = False, progress=print) -> Path:
+    """Runs the experiments and writes OUT/index.html and OUT/report.json; ``comparison``:
+    the folder of the neuromodulated-vs-monolithic runs (:func:`comparison_groups`)."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    report = run_experiments(out, quick=quick, progress=progress)
     index = out / "index.html"
-    index.write_text(page)
-    (out / "report.json").write_text(json.dumps(
-        {"results": results, "distances": distances, "starts": starts, "timings": timings},
-        indent=2,
-        default=float))
+    index.write_text(page(sections(report, out, quick=quick,
+                                   groups=comparison_groups(comparison))))
+    (out / "report.json").write_text(json.dumps(report, indent=2, default=float))
     return index

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import dataclasses
 
+from .support import support_capacity
 from .evolve.evaluation import FitnessTask, LocalEvaluator, SerialEvaluator, evaluate_task
 from .evolve.fitness import FitnessConfig, Scenario, level_passed
 from .gait import walk_credit
@@ -135,6 +136,8 @@ def run(genome_file, *, config: RobustnessConfig = RobustnessConfig(), progress=
                          "failed", False), "duration_s": task.duration,
                      "flight_share": trial.get("flight_share"),
                      "step_length_m": trial.get("step_length_m")})
+    support = support_capacity(numerics.plant)
+    _beside_support(rows, support)
     shares = {}
     for family in dict.fromkeys(row["family"] for row in rows):
         mine = [row["walked"] for row in rows if row["family"] == family]
@@ -143,7 +146,24 @@ def run(genome_file, *, config: RobustnessConfig = RobustnessConfig(), progress=
             "family_shares": shares, "cells": len(rows),
             "fell": [row for row in rows if not row["walked"]], "rows": rows,
             "quick": config.quick, "numerics_walked": config.numerics,
-            "numerics": numerics.record(), "walked_m": WALKED_M}
+            "numerics": numerics.record(), "walked_m": WALKED_M,
+            "support": {key: support[key] for key in (
+                "sole_contacts", "push_forward_n", "push_backward_n", "slope_up_deg",
+                "slope_down_deg", "bound")}}
+
+
+def _beside_support(rows: list, support: dict) -> None:
+    """Each push and slope cell's demand as a share of what the rigid robot stands on the
+    same feet (``support.support_capacity``): ``share_of_support`` > 1 is a push or slope
+    the robot carries only by stepping."""
+    for row in rows:
+        force, slope = row.get("push_force", 0.0), row.get("slope_deg", 0.0)
+        if force:
+            held = support["push_forward_n" if force > 0 else "push_backward_n"]
+            row["share_of_support"] = abs(force) / held if held > 0 else float("inf")
+        elif slope and "segments" not in row:
+            held = support["slope_up_deg" if slope > 0 else "slope_down_deg"]
+            row["share_of_support"] = abs(slope) / held if held > 0 else float("inf")
 
 
 def table(result: dict) -> str:
@@ -153,6 +173,13 @@ def table(result: dict) -> str:
         n = sum(1 for row in result["rows"] if row["family"] == family)
         lines.append(f"{family:<12} {round(share * n):>3} of {n:<2} ({share:.2f})")
     lines.append(f"{'overall':<12} {result['overall_share']:.2f} of {result['cells']} cells")
+    support = result.get("support")
+    if support:
+        lines.append(f"the rigid robot on these feet ({support['sole_contacts']}) stands a "
+                     f"push of {support['push_forward_n']:g} N forward and "
+                     f"{support['push_backward_n']:g} N backward, {support['slope_up_deg']:g}"
+                     f" deg up and {support['slope_down_deg']:g} deg down (each push and "
+                     f"slope cell's share_of_support is its demand over these)")
     return "\n".join(lines)
 
 

@@ -5,8 +5,15 @@ A run config is a dataclass read by Drake's ``yaml_load_typed``. A file whose ro
 config: what it sets replaces the base's, nested records merged key by key (Drake's
 ``defaults`` with ``retain_map_defaults``), lists replaced whole. Bases may chain; a cycle
 is refused.
+
+A run config's ``numerics`` (a schema with that field: ``EvolutionConfig``,
+``RefineConfig``) is said, never implied: a record of them (``{plant: {...}}``), or one
+word, ``start`` (the start genome's own, or on resume the run's own) or ``chosen`` (today's
+defaults, ``Numerics()``). A file, with its bases, that says neither, or says ``{}`` (which
+read as the defaults while leaving the key out read as the start's), is refused.
 """
 
+import dataclasses
 from pathlib import Path
 
 import yaml
@@ -15,19 +22,64 @@ from pydrake.common.yaml import yaml_load_typed
 BASE_KEY = "base"
 
 
-def load_typed_config(schema, filename, *, _seen=()):
+NUMERICS_KEY = "numerics"
+NUMERICS_WORDS = ("start", "chosen")
+
+
+def load_typed_config(schema, filename):
     """``schema``'s config from ``filename``, over its ``base`` (if it names one)."""
-    path = Path(filename)
+    config, said = _load(schema, Path(filename), ())
+    if _has_numerics(schema) and said is None:
+        raise ValueError(f"{filename}: say the run's numerics: numerics: start (the start's "
+                         f"own), numerics: chosen (today's defaults), or a record of them")
+    if said == "start":
+        config = dataclasses.replace(config, numerics=None)
+    elif said == "chosen":
+        from .model.numerics import Numerics
+        config = dataclasses.replace(config, numerics=Numerics())
+    return config
+
+
+def _has_numerics(schema) -> bool:
+    return NUMERICS_KEY in {field.name for field in dataclasses.fields(schema)}
+
+
+def _numerics_word(root: dict, path: Path):
+    """What ``root`` says of the numerics: None (nothing), a word, or "record"; a word is
+    taken out of ``root`` (the typed reader sees a record only)."""
+    if NUMERICS_KEY not in root:
+        return None
+    value = root[NUMERICS_KEY]
+    if isinstance(value, str):
+        if value not in NUMERICS_WORDS:
+            raise ValueError(f"{path}: numerics: {value} is not one of "
+                             f"{', '.join(NUMERICS_WORDS)} nor a record")
+        del root[NUMERICS_KEY]
+        return value
+    if value == {} or value is None:
+        raise ValueError(f"{path}: numerics: {{}} is refused (it read as today's defaults "
+                         f"while no key read as the start's): say numerics: chosen or "
+                         f"numerics: start")
+    return "record"
+
+
+def _load(schema, path: Path, seen):
+    """(config, what the file and its bases said of the numerics: None, a word, "record")."""
     text = path.read_text()
     root = yaml.safe_load(text) or {}
     if not isinstance(root, dict):
         raise ValueError(f"{path}: a config is a mapping, got {type(root).__name__}")
+    said = _numerics_word(root, path) if _has_numerics(schema) else None
     if BASE_KEY not in root:
-        return yaml_load_typed(schema=schema, data=text)
+        data = text if said in (None, "record") else yaml.safe_dump(root)
+        return yaml_load_typed(schema=schema, data=data), said
     base_path = (path.parent / str(root.pop(BASE_KEY))).resolve()
-    if base_path in _seen or base_path == path.resolve():
+    if base_path in seen or base_path == path.resolve():
         raise ValueError(f"{path}: its bases form a cycle through {base_path.name}")
     if not base_path.is_file():
         raise ValueError(f"{path}: base config not found: {base_path}")
-    base = load_typed_config(schema, base_path, _seen=_seen + (path.resolve(),))
-    return yaml_load_typed(schema=schema, data=yaml.safe_dump(root), defaults=base)
+    base, base_said = _load(schema, base_path, seen + (path.resolve(),))
+    if said in NUMERICS_WORDS:  # the word replaces the base's record whole
+        base = dataclasses.replace(base, numerics=None)
+    config = yaml_load_typed(schema=schema, data=yaml.safe_dump(root), defaults=base)
+    return config, said or base_said

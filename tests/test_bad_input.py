@@ -34,9 +34,9 @@ def _scratch(tmp_path):
     files["unknown_field_yaml"] = tmp_path / "unknown.yaml"
     files["unknown_field_yaml"].write_text("stage: '1'\nno_such_field: 3\n")
     files["bad_fitness_yaml"] = tmp_path / "bad_fitness.yaml"  # a typed file, a bad value
-    files["bad_fitness_yaml"].write_text("fitness: {aggregate: median}\n")
+    files["bad_fitness_yaml"].write_text("numerics: start\nfitness: {aggregate: median}\n")
     files["drawn_fitness_yaml"] = tmp_path / "drawn.yaml"  # a draw with no validation
-    files["drawn_fitness_yaml"].write_text("fitness: {draw: {count: 3}}\n")
+    files["drawn_fitness_yaml"].write_text("numerics: start\nfitness: {draw: {count: 3}}\n")
     files["text"] = tmp_path / "notes.txt"
     files["text"].write_text("not a history\n")
     files["a_file"] = tmp_path / "a_file"

@@ -133,7 +133,7 @@ def test_evolve_resume_and_plot_history(tmp_path):
 def test_refine_end_to_end_and_resume(tmp_path):
     run = tmp_path / "run"
     config = tmp_path / "levels.yaml"
-    config.write_text("fitness:\n"
+    config.write_text("numerics: start\nfitness:\n"
                       "  scenarios: [{slope_deg: -5.0}, {slope_deg: 0.0}]\n"
                       "  score: level\n"
                       "  aggregate: product\n"
@@ -190,7 +190,8 @@ def test_analyze_limit_cycle_json(tmp_path):
 
 def test_evolve_from_yaml_config_with_override(tmp_path):
     config = tmp_path / "evo.yaml"
-    config.write_text('stage: "1"\npopulation: 4\ngenerations: 1\nduration: 1.0\nseed: 5\n')
+    config.write_text('stage: "1"\npopulation: 4\ngenerations: 1\nduration: 1.0\nseed: 5\n'
+                      "numerics: chosen\n")
     out = nmcpg("evolve", "--config", config, "--seed", "6", "--workers", "1", "--no-progress",
                 "--out", tmp_path / "run")
     assert out.returncode == 0, out.stderr
@@ -203,12 +204,14 @@ def test_evolve_from_yaml_config_with_override(tmp_path):
 
 
 def test_shipped_study_config_loads():
-    from pydrake.common.yaml import yaml_load_typed
     from nmcpg_drake.evolve.evolution import EvolutionConfig
+    from nmcpg_drake.model.numerics import Numerics
+    from nmcpg_drake.typed_config import load_typed_config
     path = REPO / "configs" / "stage1_study.yaml"
-    config = yaml_load_typed(schema=EvolutionConfig, filename=str(path))
+    config = load_typed_config(EvolutionConfig, path)
     config.validate()
     assert (config.population, config.generations) == (100, 200)
+    assert config.numerics == Numerics()  # "numerics: chosen"
 
 
 def test_evolve_a_drawn_fitness_end_to_end(tmp_path):
@@ -218,7 +221,7 @@ def test_evolve_a_drawn_fitness_end_to_end(tmp_path):
     out = nmcpg("evolve", "--stage", "1", *common, "--out", tmp_path / "s1")
     assert out.returncode == 0, out.stderr
     config = tmp_path / "drawn.yaml"
-    config.write_text('stage: "2"\n'
+    config.write_text('stage: "2"\nnumerics: start\n'
                       "fitness:\n"
                       "  draw: {count: 2, slope_deg: [-5.0, 5.0], speed: [0.25, 0.35]}\n"
                       "  validation: [{slope_deg: 5.0}, {slope_deg: -5.0, speed: 0.25}]\n"
@@ -246,7 +249,7 @@ def test_evolve_a_drawn_fitness_end_to_end(tmp_path):
                           ("fitness: {aggregate: median}\n", "unknown fitness aggregate"),
                           ("fitness: {scenarios: [{slope_deg: 45}]}\n",
                            "scenario slope_deg must be in [-30, 30] deg")):
-        config.write_text('stage: "1"\n' + text)
+        config.write_text('stage: "1"\nnumerics: start\n' + text)
         out = nmcpg("evolve", "--config", config, *common, "--out", tmp_path / "bad")
         assert out.returncode == 2 and message in out.stderr, out.stderr
         assert len(out.stderr.strip().splitlines()) == 1

@@ -14,26 +14,29 @@ import pytest
 from nmcpg_drake import cli
 from tests import REPO
 
+DATA = REPO / "tests" / "data"  # copies of the few run files the walk needs
+
 BASE = {  # each command's least argv (its required arguments)
     ("demo",): [],
     ("simulate",): ["stage1"],
     ("diagram",): [],
     ("evolve",): ["--stage", "2", "--out", "{tmp}/run"],
     ("refine",): ["stage2", "--out", "{tmp}/run"],
-    ("plot-history",): [str(REPO / "runs" / "stage1")],
+    ("plot-history",): [str(DATA / "runs" / "stage1")],
     ("bench",): [],
     ("analyze", "limit-cycle"): ["stage1"],
     ("analyze", "convergence"): ["stage1"],
+    ("analyze", "support"): [],
     ("robustness",): ["stage1"],
     ("report",): [],
 }
 # A flag's sample (a value other than its default), and the flags it needs given too.
 SAMPLES = {
-    "genome": ["monolithic"], "runs": [str(REPO / "runs" / "stage1_robust")],
+    "genome": ["monolithic"], "runs": [str(DATA / "runs" / "stage1_robust")],
     "--duration": ["2"], "--out": ["{tmp}/other"], "--population": ["7"],
     "--generations": ["3"], "--crossover-rate": ["0.5"], "--mutation-rate": ["0.3"],
     "--elite": ["1"], "--tournament": ["4"], "--seed": ["9"], "--workers": ["3"],
-    "--dask-scheduler": ["tcp://127.0.0.1:1"], "--from": [str(REPO / "runs" / "stage1")],
+    "--dask-scheduler": ["tcp://127.0.0.1:1"], "--from": [str(DATA / "runs" / "stage1")],
     "--sigma": ["0.1"], "--popsize": ["7"], "--iterations": ["3"],
     "--slope-deg": ["3"], "--segments": ["1:0,20:5"], "--initial-speed": ["0.25"],
     "--fall-pitch-deg": ["30"], "--push-force": ["5"], "--push-start": ["3"],
@@ -44,6 +47,7 @@ SAMPLES = {
     "--returns": ["2"], "--perturbation-returns": ["2"], "--eps": ["0.001"],
     "--figures": ["{tmp}/figures"], "--slopes": ["0"], "--approximations": ["sap"],
     "--base-mutation-rate": ["0.3"], "--terrain": ["slope"],
+    "--sole-contacts": ["long_centre"], "--comparison": [str(DATA / "comparison_ground")],
 }
 NEEDS = {"--slope-deg": ["--terrain", "slope"], "--segments": ["--terrain", "compound"],
          "--push-start": ["--push-force", "5"], "--push-end": ["--push-force", "5"],
@@ -55,7 +59,8 @@ SPECIAL = {  # (command, flag) -> sample, where the shared one does not serve
     (("refine",), "--config"): ["{tmp}/refine.yaml"],
     (("analyze", "limit-cycle"), "--config"): ["{tmp}/limit.yaml"],
 }
-CONFIGS = {"evolve.yaml": "population: 7\n", "refine.yaml": "popsize: 7\n",
+CONFIGS = {"evolve.yaml": "population: 7\nnumerics: start\n",
+           "refine.yaml": "popsize: 7\nnumerics: start\n",
            "limit.yaml": "eps: 0.001\n"}
 
 

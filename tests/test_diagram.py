@@ -283,7 +283,7 @@ def test_the_controller_composes_in_the_callers_own_builder():
     from pydrake.systems.framework import DiagramBuilder
     from pydrake.systems.primitives import LogVectorOutput
     from nmcpg_drake.builder import add_cpg_controller
-    from nmcpg_drake.model.biped import PlantConfig, add_biped
+    from nmcpg_drake.model.biped import add_biped
     from nmcpg_drake.model.genome import load_genome_named
     from nmcpg_drake.model.terrain import Terrain
     from nmcpg_drake.trial import initial_joint_angles

@@ -130,3 +130,63 @@ def test_the_systems_surface_exports_every_leaf_system_and_its_params():
               if dataclasses.is_dataclass(obj) and obj.__module__ == m.__name__
               and obj.__name__.endswith("Params")}
     assert leaves and params and leaves | params <= set(systems.__all__)
+
+
+def _package_sources():
+    return sorted(PACKAGE.rglob("*.py"))
+
+
+def _docstrings(tree):
+    """The ids of the string constants that are docstrings (module, class, function)."""
+    ids = set()
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
+            body = node.body
+            if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant):
+                ids.add(id(body[0].value))
+    return ids
+
+
+def test_modules_and_functions_stay_small():
+    """A module a newcomer can read: at most 500 lines, each function at most 80."""
+    too_long = []
+    for path in _package_sources():
+        text = path.read_text()
+        if text.count("\n") > 500:
+            too_long.append(f"{path.relative_to(REPO)}: {text.count(chr(10))} lines")
+        for node in ast.walk(ast.parse(text)):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                length = node.end_lineno - node.lineno + 1
+                if length > 80:
+                    too_long.append(f"{path.relative_to(REPO)}:{node.lineno} {node.name}: "
+                                    f"{length} lines")
+    assert not too_long, "\n".join(too_long)
+
+
+def test_the_package_is_self_contained():
+    """No file executed by path, no run folder read: the package's code names neither
+    (``runs/`` may appear in a docstring, as where a result came from)."""
+    offenders = []
+    for path in _package_sources():
+        tree = ast.parse(path.read_text())
+        docstrings = _docstrings(tree)
+        for node in ast.walk(tree):
+            name = (node.attr if isinstance(node, ast.Attribute)
+                    else node.id if isinstance(node, ast.Name) else None)
+            if name in ("exec", "runpy", "spec_from_file_location", "exec_module",
+                        "run_path"):
+                offenders.append(f"{path.relative_to(REPO)}:{node.lineno} {name}")
+            if (isinstance(node, ast.Constant) and isinstance(node.value, str)
+                    and id(node) not in docstrings
+                    and "runs/" in node.value):
+                offenders.append(f"{path.relative_to(REPO)}:{node.lineno} {node.value!r}")
+    assert not offenders, "\n".join(offenders)
+
+
+def test_history_lives_in_the_docs():
+    """Dated notes go in docs/ (design.md's history, the research log), not the code."""
+    import re
+    dated = [f"{path.relative_to(REPO)}:{k}" for path in _package_sources()
+             for k, line in enumerate(path.read_text().splitlines(), 1)
+             if re.search(r"20\d\d-\d\d-\d\d", line)]
+    assert len(dated) <= 5, "\n".join(dated)

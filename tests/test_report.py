@@ -10,6 +10,9 @@ import sys
 import pytest
 
 from nmcpg_drake.resources import models_dir
+from tests import REPO
+
+COMPARISON = REPO / "tests" / "data" / "comparison_ground"  # copies of runs/' histories
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 SHIPPED = all((models_dir() / "genomes" / f"{n}.json").exists()
@@ -23,13 +26,33 @@ def test_report_loads_in_a_browser(tmp_path):
             pytest.fail("CI must install chromium (.ci/run does)")
         pytest.skip("chromium is not installed")
     out = subprocess.run([sys.executable, "-m", "nmcpg_drake.cli", "report", "--out", str(tmp_path),
-                          "--quick"], capture_output=True, text=True, timeout=1200)
+                          "--comparison", str(COMPARISON), "--quick"],
+                         capture_output=True, text=True, timeout=1200)
     assert out.returncode == 0, out.stderr
     index = tmp_path / "index.html"
     page = index.read_text()
-    for heading in ("1. Stage-1 gait", "2. Stage-2 gait", "3. Compound course", "4. Push",
-                    "5. Knock-out", "6. Neuromodulated vs monolithic", "7. The biped in 3D"):
-        assert heading in page
+    # Numbered one way: the contents list and the headings say the same "k. title", k = 1,
+    # 2, ... in order.
+    headings = re.findall(r'<h2 id="s(\d+)">(\d+)\. ([^<]+)</h2>', page)
+    assert [int(a) for a, _, _ in headings] == list(range(1, len(headings) + 1))
+    assert all(a == b for a, b, _ in headings)
+    titles = [t for _, _, t in headings]
+    for title in ("Shipped genomes", "Robustness suite", "Stage-1 gait on flat ground",
+                  "Stage-2 gait on slopes", "Compound course", "Push", "Knock-out",
+                  "Neuromodulated vs monolithic", "The biped in 3D"):
+        assert title in titles
+    for k, title in enumerate(titles, 1):
+        assert f'<a href="#s{k}">{k}. {title}</a>' in page
+    # The robustness suite is one grid: a family a row, a genome a column, two digits.
+    grid = page[page.index("Robustness suite</h2>"):]
+    grid = grid[:grid.index("</table>")]
+    assert "<th>stage1</th><th>stage2</th>" in grid
+    assert re.findall(r"<td>(\d\.\d+)</td>", grid) and all(
+        len(v) == 4 for v in re.findall(r"<td>(\d\.\d+)</td>", grid))
+    # Every shipped genome's provenance row is filled: how it was made, and from what.
+    genomes = page[page.index("Shipped genomes</h2>"):]
+    genomes = genomes[:genomes.index("</table>")]
+    assert "(not recorded)" not in genomes and genomes.count("<tr>") == 4
     assert (tmp_path / "compound_replay.html").exists()
     assert (tmp_path / "push_replay.html").exists()
     dom = subprocess.run(

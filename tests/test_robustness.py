@@ -152,6 +152,22 @@ def test_the_suites_shares_count_its_cells(walker, short):
     assert result["overall_share"] == sum(r["walked"] for r in rows) / len(rows)
     # 2-s trials cannot walk WALKED_M: every cell is reported as not walked.
     assert result["overall_share"] == 0.0 and len(result["fell"]) == len(rows)
+    # Each push and slope cell beside what the rigid robot stands on the same feet.
+    from nmcpg_drake.support import support_capacity
+    support = support_capacity(walker.numerics.plant)
+    assert result["support"]["push_backward_n"] == support["push_backward_n"] > 0
+    for row in rows:
+        if row.get("push_force"):
+            key = "push_forward_n" if row["push_force"] > 0 else "push_backward_n"
+            assert row["share_of_support"] == pytest.approx(abs(row["push_force"])
+                                                            / support[key])
+        elif row["family"] == "slopes" and row["slope_deg"]:
+            key = "slope_up_deg" if row["slope_deg"] > 0 else "slope_down_deg"
+            assert row["share_of_support"] == pytest.approx(abs(row["slope_deg"])
+                                                            / support[key])
+        else:
+            assert "share_of_support" not in row
+    assert sum("share_of_support" in row for row in rows) >= 4
 
 
 def test_convergence_cells_equal_hand_run_trials(walker):

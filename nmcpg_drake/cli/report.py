@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import (UsageError, _out_dir, _to_stderr, _command)
+from ._common import UsageError, _command, _input_dir, _out_dir, _to_stderr
 
 
 def _add_report(sub):
@@ -16,6 +16,10 @@ def _add_report(sub):
                    help="output folder (default out/report)")
     p.add_argument("retired_out_dir", nargs="?", default=argparse.SUPPRESS,
                    help=argparse.SUPPRESS)
+    p.add_argument("--comparison", metavar="DIR", type=_input_dir,
+                   help="the neuromodulated-vs-monolithic runs to compare "
+                        "(DIR/{neuromodulated,monolithic}_*/history.csv, as the README's "
+                        "command names them); without it the section says so")
     p.add_argument("--quick", action="store_true", help="short runs (for tests)")
     _command(p, _plan_report, _report)
 
@@ -24,14 +28,14 @@ def _plan_report(args) -> dict:
     if "retired_out_dir" in vars(args):
         raise UsageError(f"the output folder is --out now, as in every command: nmcpg report "
                          f"--out {args.retired_out_dir}")
-    return {"out": args.out, "quick": args.quick}
+    return {"out": args.out, "quick": args.quick, "comparison": args.comparison}
 
 
 def _report(plan):
     from ..model.genome import GenomeError
     from ..report import build
     try:
-        index = build(plan["out"], quick=plan["quick"],
+        index = build(plan["out"], comparison=plan["comparison"], quick=plan["quick"],
                       progress=_to_stderr)
     except (GenomeError, FileNotFoundError) as e:
         raise UsageError(str(e)) from None

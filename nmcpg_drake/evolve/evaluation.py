@@ -32,17 +32,16 @@ class FitnessTask:
     duration: float  # s, trial length, > 0
     fitness: FitnessConfig  # the score and aggregate (its scenarios are resolved below)
     scenarios: tuple  # the Scenarios walked, in order (FitnessConfig.generation_scenarios)
-    numerics: Numerics = dataclasses.field(default_factory=Numerics)  # what the trials
-    #                 run on, plant and controller (a run's, or a start genome's own)
+    numerics: Numerics  # what the trials run on, plant and controller (a run's, or a start
+    #                 genome's own): named by the caller, never defaulted
 
 
 _RUNNERS: dict = {}  # per process: (controller, terrain, numerics key) -> TrialRunner
 
 
-def trial_runner(controller: str, terrain: TerrainConfig,
-                 numerics: Numerics = Numerics()) -> TrialRunner:
+def trial_runner(controller: str, terrain: TerrainConfig, numerics: Numerics) -> TrialRunner:
     """This process's runner of unlogged trials (fused controller) on ``terrain`` with
-    ``numerics`` (default: the chosen ones), built on first use and reused: fitness
+    ``numerics`` (the caller's: a genome file's own, a run's), built on first use and reused: fitness
     evaluation and the analysis sweeps run through it."""
     from ..builder import ControllerConfig, CpgBipedDiagram
     key = (controller, terrain.kind, terrain.slope_deg,

@@ -187,12 +187,12 @@ class LimitCycleConfig:
 FEET = ("left", "right")
 
 
-def analyze(genome: Genome, *, controller: str = "neuromodulated", numerics=None,
+def analyze(genome: Genome, *, numerics: Numerics, controller: str = "neuromodulated",
             config: LimitCycleConfig = LimitCycleConfig(), progress=None,
             near: dict | None = None) -> dict:
     """Limit-cycle analysis of a genome's flat-ground gait on ``numerics`` (a
-    ``numerics.Numerics``; default: the chosen ones); a dict of the results. The map spans
-    ``config.returns`` strides (its multipliers are those of that many strides); 0: the
+    ``numerics.Numerics``, required: a genome file's own, or named); a dict of the
+    results. The map spans ``config.returns`` strides (its multipliers are those of that many strides); 0: the
     walk's own period, from :func:`walk_returns` (with ``near``: the earlier analysis's).
 
     Where a periodic orbit is found, perturbations of 1e-6 ... 1e-3 of the state's range
@@ -204,27 +204,12 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", numerics=None
     the search at its fixed point, with its scale and return time, instead of walking
     ``settle_time`` first: a warm start."""
     config.validate()
-    foot, clearance, eps, returns = config.foot, config.clearance, config.eps, config.returns
+    foot, clearance, eps = config.foot, config.clearance, config.eps
     built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
-                            numerics=numerics or Numerics(),
+                            numerics=numerics,
                             controller_config=ControllerConfig(log_period=0.0, fused=True))
     flow = BipedFlow(built, genome, foot=foot, clearance=clearance)
-    if near is None:
-        x0, scale = flow.settle(config.settle_time)
-        # Land on the section first.
-        x0, _ = return_map(flow, x0, max_time=5.0)
-    else:
-        x0, scale = np.array(near["fixed_point"]), np.array(near["scale"])
-        flow.min_return_time = near["min_return_time_s"]
-    recurrence = None
-    if returns == 0:
-        if near is not None:
-            returns = near["returns"]
-        else:
-            returns, recurrence = walk_returns(flow, x0, scale)
-            if progress:
-                progress(f"the walk repeats every {returns} stride(s) (recurrence error "
-                         f"per candidate: {', '.join(f'{e:.2g}' for e in recurrence)})")
+    x0, scale, returns, recurrence = _start(flow, config, near=near, progress=progress)
     cycle = find_limit_cycle(flow, x0, scale=scale, max_time=5.0,
                              iterations=config.iterations, newton_steps=config.newton_steps,
                              secant_steps=config.secant_steps, eps=eps, valid=flow.upright,
@@ -238,16 +223,8 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", numerics=None
     # while the map was iterated can sit on a "stable orbit" of its own).
     walking = bool(flow.upright(cycle.fixed_point) and travel / cycle.period > MIN_WALK_SPEED)
     found = bool(cycle.residual < FIXED_POINT_TOLERANCE)
-    growth = []
-    if found and config.perturbation_returns > 0:
-        growth = perturbation_growth(flow, cycle.fixed_point, scale=scale,
-                                     returns_count=config.perturbation_returns, max_time=5.0,
-                                     valid=flow.upright, returns=returns)
-    shrinking = 0.0  # the largest amplitude up to which every perturbation tried shrank
-    for row in growth:
-        if not row["growth"] < 1.0:
-            break
-        shrinking = row["amplitude"]
+    growth, shrinking = _perturbations(flow, cycle, scale=scale, returns=returns,
+                                       count=config.perturbation_returns if found else 0)
     return {
         "period_s": cycle.period,
         "returns": returns,
@@ -279,6 +256,44 @@ def analyze(genome: Genome, *, controller: str = "neuromodulated", numerics=None
 
 
 
+
+
+def _start(flow, config: LimitCycleConfig, *, near, progress):
+    """(x0 on the section, scale, returns, recurrence errors or None): after settling, or
+    warm from ``near``; the returns the walk's own where ``config.returns`` is 0."""
+    if near is None:
+        x0, scale = flow.settle(config.settle_time)
+        # Land on the section first.
+        x0, _ = return_map(flow, x0, max_time=5.0)
+    else:
+        x0, scale = np.array(near["fixed_point"]), np.array(near["scale"])
+        flow.min_return_time = near["min_return_time_s"]
+    returns, recurrence = config.returns, None
+    if returns == 0:
+        if near is not None:
+            returns = near["returns"]
+        else:
+            returns, recurrence = walk_returns(flow, x0, scale)
+            if progress:
+                progress(f"the walk repeats every {returns} stride(s) (recurrence error "
+                         f"per candidate: {', '.join(f'{e:.2g}' for e in recurrence)})")
+    return x0, scale, returns, recurrence
+
+
+def _perturbations(flow, cycle, *, scale, returns, count: int):
+    """(growth rows, the largest amplitude up to which every perturbation tried shrank)
+    over ``count`` strides from the orbit (0: none followed)."""
+    growth = []
+    if count > 0:
+        growth = perturbation_growth(flow, cycle.fixed_point, scale=scale,
+                                     returns_count=count, max_time=5.0,
+                                     valid=flow.upright, returns=returns)
+    shrinking = 0.0
+    for row in growth:
+        if not row["growth"] < 1.0:
+            break
+        shrinking = row["amplitude"]
+    return growth, shrinking
 
 def text(result: dict) -> str:
     """The analysis's result as plain-text lines (``nmcpg analyze limit-cycle``)."""

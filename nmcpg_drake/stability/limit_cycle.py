@@ -196,114 +196,138 @@ def find_limit_cycle(flow: Flow, x0, *, scale=None, max_time: float = 10.0,
         coarse_eps = 10 * eps
     x = np.asarray(x0, dtype=float)
     scale = np.ones_like(x) if scale is None else np.asarray(scale, dtype=float)
-
-    def residual_of(point, image):
-        return float(np.max(np.abs(image - point) / scale))
-
-    def P_of(point):
-        return return_map(flow, point, max_time=max_time, returns=returns)
-
-    def J_of(point):
-        return jacobian(flow, point, scale, eps=eps, max_time=max_time, returns=returns)
-
-    convergence = []
-    best_x, best_residual = x, np.inf
-    def ok(point):
-        return valid is None or valid(point)
-
-    for _ in range(iterations):
-        x_next, _ = P_of(x)
-        residual = residual_of(x, x_next)
-        convergence.append(residual)
-        if not ok(x_next):
-            if progress:
-                progress("iterate: the motion left the analysed set; stopping")
-            break
-        if residual < best_residual:
-            best_x, best_residual = x, residual
-        x = x_next
-        if progress:
-            progress(f"iterate: residual {residual:.2e}")
-        if residual < tolerance:
-            break
-    x = best_x
-    P, _ = P_of(x)
-    residual = residual_of(x, P)
-
-    def candidates(x, step):
-        """(candidate, its image, its residual) along ``step`` (unscaled), for each step
-        length tried, where the candidate and its image are valid."""
-        for length in STEP_LENGTHS:
-            candidate = x + length * step
-            if not ok(candidate):
-                continue
-            try:
-                P_candidate, _ = P_of(candidate)
-            except SectionNotReached:
-                continue
-            if ok(P_candidate):
-                yield candidate, P_candidate, residual_of(candidate, P_candidate), length
-
-    # Coarse: secant (Broyden) steps from a Jacobian at the coarse difference step.
-    A = None  # the Jacobian of F(x) = P(x) - x
-    fresh = False  # whether A was computed at this x (not updated)
-    steps = 0
-    while steps < secant_steps and residual >= tolerance:
-        if A is None:
-            A = jacobian(flow, x, scale, eps=coarse_eps, max_time=max_time,
-                         returns=returns) - np.eye(len(x))
-            fresh = True
-        F = P - x
-        step = np.linalg.lstsq(A, -F, rcond=None)[0]
-        accepted = next((c for c in candidates(x, step) if c[2] < residual), None)
-        if accepted is None:
-            if fresh:
-                break  # the secant model does not help further: on to the fine steps
-            A = None  # the updated Jacobian misled: take it afresh at this point
-            continue
-        candidate, P_candidate, new_residual, length = accepted
-        s_ = candidate - x
-        y_ = (P_candidate - candidate) - F
-        A = A + np.outer(y_ - A @ s_, s_) / (s_ @ s_)  # Broyden's update
-        fresh = False
-        x, P, residual = candidate, P_candidate, new_residual
-        steps += 1
-        convergence.append(residual)
-        if progress:
-            progress(f"secant (length {length:g}): residual {residual:.2e}")
-    # Fine: Newton / Levenberg-Marquardt, a fresh Jacobian at the difference step each step.
-    steps = 0
-    while steps < newton_steps and residual >= tolerance:
-        # In scaled coordinates z = x / scale: A = dF/dz / scale, F = (P(x) - x) / scale.
-        A = (J_of(x) - np.eye(len(x))) * scale[None, :] / scale[:, None]
-        F = (P - x) / scale
-        accepted = None
-        for lam in LM_DAMPINGS:
-            if lam == 0.0:
-                step = np.linalg.lstsq(A, -F, rcond=None)[0]
-            else:
-                step = np.linalg.solve(A.T @ A + lam * np.eye(len(x)), -A.T @ F)
-            accepted = next((c + (lam,) for c in candidates(x, step * scale)
-                             if c[2] < residual), None)
-            if accepted:
-                break
-        if accepted is None:
-            if progress:
-                progress("newton: no step lowers the residual; stopping")
-            break
-        x, P, residual, length, lam = accepted
-        steps += 1
-        convergence.append(residual)
-        if progress:
-            progress(f"newton (lambda {lam:g}, length {length:g}): residual {residual:.2e}")
-    P, period = P_of(x)
-    residual = residual_of(x, P)
-    J = J_of(x)
+    search = _Search(flow, scale=scale, max_time=max_time, returns=returns, eps=eps,
+                     valid=valid, progress=progress)
+    x = search.iterate(x, iterations=iterations, tolerance=tolerance)
+    P, _ = search.P_of(x)
+    residual = search.residual_of(x, P)
+    x, P, residual = search.secant(x, P, residual, steps=secant_steps, tolerance=tolerance,
+                                   coarse_eps=coarse_eps)
+    x, P, residual = search.newton(x, P, residual, steps=newton_steps, tolerance=tolerance)
+    P, period = search.P_of(x)
+    residual = search.residual_of(x, P)
+    J = search.J_of(x)
     J_check = jacobian(flow, x, scale, eps=eps / 10, max_time=max_time, returns=returns)
     return LimitCycle(fixed_point=x, period=period, residual=residual,
                       multipliers=floquet_multipliers(J),
                       multipliers_check=floquet_multipliers(J_check),
-                      jacobian=J, convergence=convergence)
+                      jacobian=J, convergence=search.convergence)
+
+
+class _Search:
+    """``find_limit_cycle``'s phases over one flow, section map and scale; ``convergence``
+    collects the residual after every iterate and step."""
+
+    def __init__(self, flow: Flow, *, scale, max_time, returns, eps, valid, progress):
+        self.flow, self.scale, self.max_time, self.returns = flow, scale, max_time, returns
+        self.eps, self.valid, self.progress = eps, valid, progress
+        self.convergence = []
+
+    def residual_of(self, point, image):
+        return float(np.max(np.abs(image - point) / self.scale))
+
+    def P_of(self, point):
+        return return_map(self.flow, point, max_time=self.max_time, returns=self.returns)
+
+    def J_of(self, point, eps=None):
+        return jacobian(self.flow, point, self.scale, eps=self.eps if eps is None else eps,
+                        max_time=self.max_time, returns=self.returns)
+
+    def ok(self, point):
+        return self.valid is None or self.valid(point)
+
+    def _say(self, text):
+        if self.progress:
+            self.progress(text)
+
+    def iterate(self, x, *, iterations, tolerance):
+        """Iterates P; returns the iterate that came back closest to itself."""
+        best_x, best_residual = x, np.inf
+        for _ in range(iterations):
+            x_next, _ = self.P_of(x)
+            residual = self.residual_of(x, x_next)
+            self.convergence.append(residual)
+            if not self.ok(x_next):
+                self._say("iterate: the motion left the analysed set; stopping")
+                break
+            if residual < best_residual:
+                best_x, best_residual = x, residual
+            x = x_next
+            self._say(f"iterate: residual {residual:.2e}")
+            if residual < tolerance:
+                break
+        return best_x
+
+    def candidates(self, x, step):
+        """(candidate, its image, its residual, length) along ``step`` (unscaled), for each
+        step length tried, where the candidate and its image are valid."""
+        for length in STEP_LENGTHS:
+            candidate = x + length * step
+            if not self.ok(candidate):
+                continue
+            try:
+                P_candidate, _ = self.P_of(candidate)
+            except SectionNotReached:
+                continue
+            if self.ok(P_candidate):
+                yield (candidate, P_candidate, self.residual_of(candidate, P_candidate),
+                       length)
+
+    def secant(self, x, P, residual, *, steps, tolerance, coarse_eps):
+        """Coarse: secant (Broyden) steps from a Jacobian at the coarse difference step."""
+        A = None  # the Jacobian of F(x) = P(x) - x
+        fresh = False  # whether A was computed at this x (not updated)
+        taken = 0
+        while taken < steps and residual >= tolerance:
+            if A is None:
+                A = self.J_of(x, eps=coarse_eps) - np.eye(len(x))
+                fresh = True
+            F = P - x
+            step = np.linalg.lstsq(A, -F, rcond=None)[0]
+            accepted = next((c for c in self.candidates(x, step) if c[2] < residual), None)
+            if accepted is None:
+                if fresh:
+                    break  # the secant model does not help further: on to the fine steps
+                A = None  # the updated Jacobian misled: take it afresh at this point
+                continue
+            candidate, P_candidate, new_residual, length = accepted
+            s_ = candidate - x
+            y_ = (P_candidate - candidate) - F
+            A = A + np.outer(y_ - A @ s_, s_) / (s_ @ s_)  # Broyden's update
+            fresh = False
+            x, P, residual = candidate, P_candidate, new_residual
+            taken += 1
+            self.convergence.append(residual)
+            self._say(f"secant (length {length:g}): residual {residual:.2e}")
+        return x, P, residual
+
+    def newton(self, x, P, residual, *, steps, tolerance):
+        """Fine: Newton / Levenberg-Marquardt, a fresh Jacobian at the difference step each
+        step."""
+        scale = self.scale
+        taken = 0
+        while taken < steps and residual >= tolerance:
+            # In scaled coordinates z = x / scale: A = dF/dz / scale, F = (P(x) - x) / scale.
+            A = (self.J_of(x) - np.eye(len(x))) * scale[None, :] / scale[:, None]
+            F = (P - x) / scale
+            accepted = None
+            for lam in LM_DAMPINGS:
+                if lam == 0.0:
+                    step = np.linalg.lstsq(A, -F, rcond=None)[0]
+                else:
+                    step = np.linalg.solve(A.T @ A + lam * np.eye(len(x)), -A.T @ F)
+                accepted = next((c + (lam,) for c in self.candidates(x, step * scale)
+                                 if c[2] < residual), None)
+                if accepted:
+                    break
+            if accepted is None:
+                self._say("newton: no step lowers the residual; stopping")
+                break
+            x, P, residual, length, lam = accepted
+            taken += 1
+            self.convergence.append(residual)
+            self._say(f"newton (lambda {lam:g}, length {length:g}): residual {residual:.2e}")
+        return x, P, residual
 
 
 def perturbation_growth(flow: Flow, x, *, scale=None, amplitudes=(1e-6, 1e-5, 1e-4, 1e-3),

@@ -5,14 +5,14 @@ import json
 
 import numpy as np
 import pytest
-from pydrake.common.yaml import yaml_load_typed
 
+from nmcpg_drake.model.numerics import Numerics
 from nmcpg_drake.evolve.evaluation import (DaskEvaluator, FitnessTask, LocalEvaluator,
                                            SerialEvaluator, evaluate_task)
 from nmcpg_drake.evolve.evolution import Evolution, EvolutionConfig, read_checkpoint, read_history
 from nmcpg_drake.evolve.fitness import FitnessConfig, Scenario, stage_scenarios
 from nmcpg_drake.model.genome import Genome, load_genome
-from tests import DATA, REPO
+from tests import REPO
 
 SMALL = dict(population=8, generations=3, duration=3.0, seed=7)
 
@@ -20,7 +20,7 @@ SMALL = dict(population=8, generations=3, duration=3.0, seed=7)
 def study_task(genome: dict, *, stage=1, duration: float, **fitness) -> FitnessTask:
     """The evaluation of ``genome`` on the stage's own scenarios (the study's fitness, with
     the ``fitness`` fields changed)."""
-    return FitnessTask(genome=genome, controller="neuromodulated", duration=duration,
+    return FitnessTask(numerics=Numerics(), genome=genome, controller="neuromodulated", duration=duration,
                        fitness=FitnessConfig(**fitness), scenarios=tuple(stage_scenarios(stage)))
 
 
@@ -122,7 +122,7 @@ def test_scenarios_fitness_is_its_aggregate_of_each_scenarios_trial():
     # A push early enough to act before any fall on the default numerics.
     scenarios = (Scenario(speed=0.2, step_angle=0.15), Scenario(speed=0.45),
                  Scenario(speed=0.3, push_force=-40.0, push_window=[0.5, 1.0]))
-    task = FitnessTask(genome=walker.to_dict(), controller="neuromodulated", duration=6.0,
+    task = FitnessTask(numerics=Numerics(), genome=walker.to_dict(), controller="neuromodulated", duration=6.0,
                        fitness=FitnessConfig(aggregate="mean"), scenarios=scenarios)
     fitness, details = evaluate_task(task)
     # The oracle: each scenario walked by a trial runner of its own.
@@ -462,12 +462,14 @@ def test_a_runs_design_choices_are_held_by_every_individual(tmp_path):
 @pytest.mark.parametrize("path", sorted((REPO / "configs").glob("*.yaml")), ids=lambda p: p.name)
 def test_every_kept_config_loads_as_a_typed_config(path):
     """Each config in configs/ is an EvolutionConfig or a RefineConfig of this build (a
-    retired field in one fails here, not when someone reruns it)."""
+    retired field in one fails here, not when someone reruns it), read as the CLI reads
+    it (over its base, its numerics said)."""
     from nmcpg_drake.evolve.refine import RefineConfig
+    from nmcpg_drake.typed_config import load_typed_config
     errors = []
     for schema in (EvolutionConfig, RefineConfig):
         try:
-            config = yaml_load_typed(schema=schema, filename=str(path))
+            config = load_typed_config(schema, path)
             config.validate()
             return
         except Exception as e:  # Drake's YAML reader raises several types

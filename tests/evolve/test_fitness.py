@@ -7,6 +7,7 @@ import json
 import numpy as np
 import pytest
 
+from nmcpg_drake.model.numerics import Numerics
 from nmcpg_drake.evolve.evaluation import FitnessTask, SerialEvaluator, evaluate_task
 from nmcpg_drake.evolve.evolution import Evolution, EvolutionConfig, read_history
 from nmcpg_drake.evolve.fitness import FitnessConfig, Scenario, ScenarioDraw, trial_score
@@ -120,10 +121,10 @@ def test_a_course_scenario_walks_its_stretches():
     assert "segments" not in Scenario().label()
     # Oracle: the same genome and start walked on that compound terrain directly.
     genome = Genome().to_dict()
-    fitness, details = evaluate_task(FitnessTask(
+    fitness, details = evaluate_task(FitnessTask(numerics=Numerics(), 
         genome=genome, controller="neuromodulated", duration=2.0,
         fitness=FitnessConfig(), scenarios=(dut,)))
-    direct = trial_runner("neuromodulated", dut.terrain()).run(
+    direct = trial_runner("neuromodulated", dut.terrain(), Numerics()).run(
         Genome(**genome), TrialConfig(duration=2.0, forward_velocity=0.25)).summary()
     assert details["trials"][0]["terrain"] == "compound"
     assert details["trials"][0]["distance_m"] == direct["distance_m"]
@@ -136,8 +137,8 @@ def test_a_course_scenario_walks_its_stretches():
 
 
 def test_the_stage2_draw_config_validates_on_the_issues_fifteen_pairs():
-    from pydrake.common.yaml import yaml_load_typed
-    dut = yaml_load_typed(schema=EvolutionConfig, filename=REPO / "configs" / "stage2_draw.yaml")
+    from nmcpg_drake.typed_config import load_typed_config
+    dut = load_typed_config(EvolutionConfig, REPO / "configs" / "stage2_draw.yaml")
     dut.validate()
     pairs = {(s.slope_deg, s.speed) for s in dut.fitness.validation}
     assert pairs == {(d, v) for d in (0.0, 5.0, -5.0) for v in (0.25, 0.275, 0.3, 0.325, 0.35)}
@@ -165,7 +166,7 @@ def test_a_drawn_evolution_walks_each_generations_draw_and_chooses_on_validation
         ind = np.array([c == "1" for c in bits], dtype=np.uint8)
         assert evaluate_task(dut._task(ind))[0] == value
     # The champion is the best on the validation scenarios, and its metadata says so.
-    validation = FitnessTask(genome=champion.genome.to_dict(), controller="neuromodulated",
+    validation = FitnessTask(numerics=Numerics(), genome=champion.genome.to_dict(), controller="neuromodulated",
                              duration=1.0, fitness=fitness, scenarios=tuple(fitness.validation))
     value, details = evaluate_task(validation)
     assert champion.metadata["fitness"] == result["best"]["fitness"] == value

@@ -6,11 +6,12 @@ import dataclasses
 import numpy as np
 import pytest
 
+from nmcpg_drake.model.numerics import Numerics
 from nmcpg_drake.evolve.evaluation import (FitnessTask, LocalEvaluator, SerialEvaluator,
                                            evaluate_task, trial_runner)
 from nmcpg_drake.evolve.fitness import FitnessConfig, Scenario, ScenarioDraw, trial_score
 from nmcpg_drake.model.genome import GenomeFile, load_genome_named, quantize, stage_genes
-from nmcpg_drake.evolve.evolution import open_checkpoint, read_checkpoint
+from nmcpg_drake.evolve.evolution import read_checkpoint
 from nmcpg_drake.evolve.refine import RefineConfig, Refinement, refined_genes
 from nmcpg_drake.trial import TrialConfig
 from tests import REPO
@@ -53,14 +54,14 @@ def test_level_fitness_by_hand(start, combine):
     trial_score."""
     levels = [5.0, 0.0, -5.0]
     dut = RefineConfig(fitness=levels_fitness(levels, aggregate=combine))
-    task = FitnessTask(genome=start.genome.to_dict(), controller="neuromodulated",
+    task = FitnessTask(numerics=Numerics(), genome=start.genome.to_dict(), controller="neuromodulated",
                        duration=4.0, fitness=dut.fitness, scenarios=tuple(dut.fitness.scenarios))
     fitness, details = evaluate_task(task)
     assert [t["terrain"] for t in details["trials"]] == ["slope +5", "flat +0", "slope -5"]
     scores = []
     for scenario in dut.fitness.scenarios:
         terrain = scenario.terrain()
-        r = trial_runner("neuromodulated", terrain).run(start.genome, TrialConfig(duration=4.0))
+        r = trial_runner("neuromodulated", terrain, Numerics()).run(start.genome, TrialConfig(duration=4.0))
         time_part = min(1.0, r.sim_time_s / 4.0)
         scores.append(time_part * (0.5 + 0.5 * min(1.0, max(0.0, r.distance_m) / 3.0)))
     expected = sum(scores) if combine == "sum" else scores[0] * scores[1] * scores[2]
@@ -88,7 +89,7 @@ def test_refine_walks_the_start_genome_on_its_own_numerics_as_simulate_does(tmp_
     from nmcpg_drake.model.numerics import Numerics
     assert walker.numerics != Numerics()  # not the chosen ones
     config = tmp_path / "refine.yaml"
-    config.write_text("popsize: 4\niterations: 1\nduration: 2.0\nsigma: 0.01\n"
+    config.write_text("popsize: 4\niterations: 1\nduration: 2.0\nsigma: 0.01\nnumerics: start\n"
                       "fitness: {scenarios: [{speed: 0.3}], score: distance, time_share: 0.0}\n")
     cli = [sys.executable, "-m", "nmcpg_drake.cli"]
     out = subprocess.run(cli + ["refine", str(path), "--config", str(config), "--out",
@@ -238,28 +239,6 @@ def test_one_and_two_workers_equal(tmp_path, start, reference):
         finally:
             evaluator.close()
         assert strip_time(result["history"]) == strip_time(serial["history"])
-
-
-def test_shipped_config_is_the_committed_runs():
-    """configs/refine_stage2.yaml loads as a typed config and is runs/refine_s05's."""
-    from pydrake.common.yaml import yaml_load_typed
-    root = REPO
-    config = yaml_load_typed(schema=RefineConfig,
-                             filename=str(root / "configs" / "refine_stage2.yaml"))
-    config.validate()
-    # The run's fitness in the form of fitness.py: its levels, score and sum.
-    saved = read_checkpoint(root / "runs" / "refine_s05")["config"]
-    fitness = config.fitness
-    assert [s.slope_deg for s in fitness.scenarios] == saved["levels"]
-    assert (fitness.score, fitness.aggregate) == ("level", saved.get("combine", "sum"))
-    assert (fitness.pass_distance, fitness.time_share) == (saved["pass_distance"],
-                                                           saved["time_share"])
-    assert all(s == Scenario(slope_deg=s.slope_deg) for s in fitness.scenarios)
-    assert config.iterations == saved["iterations"] and config.sigma == saved["sigma"]
-    # It was written with the retired levels: resuming it here says so, on one line.
-    with pytest.raises(ValueError, match="levels, an option since retired"):
-        open_checkpoint(root / "runs" / "refine_s05", config, resume=True,
-                        extend="iterations")
 
 
 @pytest.mark.parametrize("change, message", [

@@ -1,6 +1,5 @@
 """RollSensor against rotations set by hand, and in the plant."""
 
-import numpy as np
 import pytest
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 

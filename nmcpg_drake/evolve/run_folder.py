@@ -1,0 +1,146 @@
+"""A run's folder: its checkpoint (written atomically, read to resume), its history CSV
+and the helpers both the GA (``evolution``) and CMA-ES (``refine``) write them with.
+Options retired from a run's config are refused on resume with the value that meant off
+(``RETIRED_FIELDS``)."""
+
+import csv
+import dataclasses
+import io
+import json
+import subprocess
+from pathlib import Path
+
+import numpy as np
+from pydrake.common.yaml import yaml_load_typed
+
+from ..model.genome import atomic_write_text
+
+CHECKPOINT_NAME = "checkpoint.json"
+HISTORY_NAME = "history.csv"
+CHAMPION_NAME = "champion.json"
+
+
+# Options that no kept run used, retired, with the value that meant "off": a checkpoint
+# that holds one at that value resumes; one that used it does not.
+RETIRED_FIELDS = {"survival_exponent": 0.0, "include_flat": False, "slope_deg": 5.0,
+                  # replaced by the fitness over scenarios (fitness.py)
+                  "recurrence_scale": 0.0, "graded_step_deg": 0.0, "pass_distance": 3.0,
+                  "graded_time_share": 0.0, "levels": [], "level_combine": "product",
+                  "start_step_angles": [], "start_speeds": [],
+                  # nmcpg refine's, replaced by its fitness alike
+                  "time_share": 0.0, "combine": "sum",
+                  # no kept run used it (every one at 0, off)
+                  "fall_pitch_deg": 0.0,
+                  # the torso axis is a field of the numerics now
+                  "torso_axis": "lateral"}
+
+
+def open_checkpoint(out_dir, config, *, resume: bool, extend: str) -> dict | None:
+    """The checkpoint in ``out_dir`` to resume from, or None to start afresh (creating the
+    folder). Raises ValueError when the folder holds a run and ``resume`` is off, or when
+    the checkpoint's configuration differs from ``config`` (a dataclass) in anything but
+    the field ``extend`` (the run's length, which a resume may raise). A field added since
+    the checkpoint was written reads as its default; a retired one (RETIRED_FIELDS) must
+    hold its "off" value."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    path = out_dir / CHECKPOINT_NAME
+    if not path.exists():
+        return None
+    if not resume:
+        raise ValueError(f"{out_dir} already holds a run; pass --resume to continue it or "
+                         "choose another --out")
+    state = read_checkpoint(out_dir)
+    fields = {f.name for f in dataclasses.fields(config)}
+    stored = dict(state["config"])
+    for field, off in RETIRED_FIELDS.items():
+        if field in stored and field not in fields and stored.pop(field) != off:
+            raise ValueError(f"--resume: {path} was written with {field}, an option since "
+                             f"retired; resume it with the commit in its history")
+    stored[extend] = getattr(config, extend)
+    try:  # the stored config read as this build's: fields added since (nested ones too)
+        #   read as their defaults
+        saved = _as_json(yaml_load_typed(schema=type(config), data=json.dumps(stored)))
+    except (RuntimeError, ValueError, TypeError) as e:
+        raise ValueError(f"--resume: {path} holds a configuration this build cannot read "
+                         f"({e})") from None
+    if saved != _as_json(config):
+        raise ValueError(f"--resume: {path} was written with another configuration "
+                         f"({saved})")
+    return state
+
+
+def _as_json(config) -> dict:
+    """A config dataclass as its checkpoint stores it (tuples as lists)."""
+    return json.loads(json.dumps(dataclasses.asdict(config)))
+
+
+def write_history(out_dir, history, fields) -> None:
+    """Writes ``out_dir``/history.csv (atomically): one row per generation, ``fields``
+    and any other a row holds (a resumed run's older columns, such as the trial counts of
+    a run raced before racing was retired) after them."""
+    fields = list(dict.fromkeys([*fields, *(key for row in history for key in row)]))
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=fields, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(history)
+    atomic_write_text(Path(out_dir) / HISTORY_NAME, buffer.getvalue())
+
+
+def progress_bar(enabled: bool, *, total: int, initial: int, unit: str, desc: str):
+    """A tqdm bar, or None when ``enabled`` is off."""
+    if not enabled:
+        return None
+    from tqdm import tqdm
+    return tqdm(total=total, initial=initial, unit=unit, desc=desc, dynamic_ncols=True)
+
+
+def read_checkpoint(run_dir) -> dict:
+    path = Path(run_dir) / CHECKPOINT_NAME
+    try:
+        return json.loads(path.read_text())
+    except FileNotFoundError:
+        raise ValueError(f"no checkpoint in {run_dir}") from None
+    except json.JSONDecodeError as e:
+        raise ValueError(f"corrupt checkpoint {path}: {e.msg}") from None
+
+
+HISTORY_COLUMNS = ("generation", "best", "mean", "std")  # what every history.csv holds
+
+
+def read_history(path) -> list[dict]:
+    """The rows of a run's history.csv, numbers as floats; ValueError if it is not one."""
+    with open(path, newline="", encoding="utf-8") as f:
+        reader = csv.DictReader(f)
+        missing = [c for c in HISTORY_COLUMNS if c not in (reader.fieldnames or ())]
+        if missing:
+            raise ValueError(f"not a history file: no {', '.join(missing)} column")
+        return [{k: float(v) for k, v in row.items()} for row in reader]
+
+
+def _bits_to_str(bits) -> str:
+    return "".join("1" if b else "0" for b in bits)
+
+
+def _str_to_bits(text: str) -> np.ndarray:
+    return np.array([c == "1" for c in text], dtype=np.uint8)
+
+
+def _git_commit() -> str:
+    """HEAD of the package's repository, with "-dirty" when its tracked files under
+    ``nmcpg_drake/`` differ from it (the run's code is then not that commit's)."""
+    here = Path(__file__).resolve().parents[1]  # the package folder, every wing
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
+                             cwd=here, timeout=5)
+        commit = out.stdout.strip()
+        if not commit:
+            return "unknown"
+        changed = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no",
+                                  "--", "."], capture_output=True, text=True, cwd=here,
+                                 timeout=5)
+        return commit + ("-dirty" if changed.stdout.strip() else "")
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+
