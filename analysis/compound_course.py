@@ -1,17 +1,12 @@
-"""Experiment 3 (the study's Figures 7-9): the compound course, downhill, flat and uphill.
-
-Trajectory snapshots; modulated weights and hip oscillator outputs over time with the slope
-of the ground under the robot; distance covered, whether and where it falls; a Meshcat
-replay. Writes OUT/compound_snapshots.png, OUT/compound_signals.png,
-OUT/compound_replay.html and OUT/compound_course.json.
-"""
+"""Experiment 3 (the study's Figures 7-9): the compound course, downhill, flat and uphill:
+``nmcpg_drake.studies.compound_course`` from the command line (``--help``: its config)."""
 
 from nmcpg_drake.experiments import script_main
-from nmcpg_drake.studies.compound_course import Config, run
+from nmcpg_drake.studies import compound_course as study
 
 
 def main():
-    script_main(__doc__, Config, run)
+    script_main(study.__doc__, study.Config, study.run)
 
 
 if __name__ == "__main__":

@@ -1,15 +1,12 @@
-"""Experiment 1 (the study's Figure 5): the stage-1 gait on flat ground.
-
-Stick-figure snapshots over 0-8 s, and the right hip, knee and ankle angles over time.
-Writes OUT/flat_gait_snapshots.png, OUT/flat_gait_angles.png and OUT/flat_gait.json.
-"""
+"""Experiment 1 (the study's Figure 5): the stage-1 gait on flat ground:
+``nmcpg_drake.studies.flat_gait`` from the command line (``--help``: its config)."""
 
 from nmcpg_drake.experiments import script_main
-from nmcpg_drake.studies.flat_gait import Config, run
+from nmcpg_drake.studies import flat_gait as study
 
 
 def main():
-    script_main(__doc__, Config, run)
+    script_main(study.__doc__, study.Config, study.run)
 
 
 if __name__ == "__main__":

@@ -1,16 +1,12 @@
-"""Experiment 5 (the study's Figure 11): knocking out each neuromodulator in turn.
-
-The stage-2 champion, intact and with each NM removed, on the compound course and under the
-push (on flat ground): distance and whether it falls. Writes OUT/knockout.png and
-OUT/knockout.json.
-"""
+"""Experiment 5 (the study's Figure 11): knocking out each neuromodulator in turn:
+``nmcpg_drake.studies.knockout`` from the command line (``--help``: its config)."""
 
 from nmcpg_drake.experiments import script_main
-from nmcpg_drake.studies.knockout import Config, run
+from nmcpg_drake.studies import knockout as study
 
 
 def main():
-    script_main(__doc__, Config, run)
+    script_main(study.__doc__, study.Config, study.run)
 
 
 if __name__ == "__main__":

@@ -1,16 +1,12 @@
-"""Experiment 2 (the study's Figure 6): the stage-2 gait walking up and down 5-deg slopes.
-
-Hip flexor and extensor outputs and the modulated weights over time on +5 and -5 deg (the
-hips', and the knees' where the genome puts receptors R3 and R4 on them).
-Writes OUT/slope_gait.png and OUT/slope_gait.json.
-"""
+"""Experiment 2 (the study's Figure 6): the stage-2 gait walking up and down 5-deg slopes:
+``nmcpg_drake.studies.slope_gait`` from the command line (``--help``: its config)."""
 
 from nmcpg_drake.experiments import script_main
-from nmcpg_drake.studies.slope_gait import Config, run
+from nmcpg_drake.studies import slope_gait as study
 
 
 def main():
-    script_main(__doc__, Config, run)
+    script_main(study.__doc__, study.Config, study.run)
 
 
 if __name__ == "__main__":

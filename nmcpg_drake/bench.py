@@ -380,8 +380,9 @@ def _generation_throughput(config: BenchConfig, *, progress) -> dict:
         evaluator = LocalEvaluator(workers)
         scratch = tempfile.TemporaryDirectory(prefix=f"nmcpg_bench_{workers}_")
         try:
-            warm = FitnessTask(numerics=Numerics(), genome=Genome().to_dict(), controller="neuromodulated",
-                               duration=0.1, fitness=FitnessConfig(), scenarios=(Scenario(),))
+            warm = FitnessTask(numerics=Numerics(), genome=Genome().to_dict(),
+                               controller="neuromodulated", duration=0.1,
+                               fitness=FitnessConfig(), scenarios=(Scenario(),))
             evaluator.map([warm] * workers)  # each worker builds its diagram first
             evolution = Evolution(EvolutionConfig(population=config.generation_size,
                                                   generations=1, seed=config.seed,

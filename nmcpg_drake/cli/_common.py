@@ -12,7 +12,6 @@ import sys
 import tempfile
 from pathlib import Path
 
-
 # TrialConfig's initial speed (m/s), repeated here so that `--help` needs no pydrake import;
 # a test keeps the two equal.
 DEFAULT_INITIAL_SPEED = 0.3

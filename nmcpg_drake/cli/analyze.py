@@ -5,8 +5,21 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from ._common import (UsageError, _real, _duration, _count, _output_dir, _out_dir, _Retired, _progress, _command,
-                      _config_file, _Parser, _load_typed, resolve_genome)
+from ._common import (
+    UsageError,
+    _command,
+    _config_file,
+    _count,
+    _duration,
+    _load_typed,
+    _out_dir,
+    _output_dir,
+    _Parser,
+    _progress,
+    _real,
+    _Retired,
+    resolve_genome,
+)
 
 
 def _add_analyze(sub):
@@ -88,6 +101,7 @@ def _add_analyze(sub):
 
 def _plan_support(args) -> dict:
     import dataclasses
+
     from ..model.biped import PlantConfig
     plant = (resolve_genome(args.genome).numerics.plant if args.genome is not None
              else PlantConfig())

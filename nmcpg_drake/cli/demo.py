@@ -2,8 +2,7 @@
 
 from __future__ import annotations
 
-from ._common import (_duration, _out_dir, _optional_genome, _command, resolve_genome)
-
+from ._common import _command, _duration, _optional_genome, _out_dir, resolve_genome
 
 DEMO_TERRAINS = (("flat", 0.0), ("slope", 5.0), ("slope", -5.0), ("compound", 0.0))
 

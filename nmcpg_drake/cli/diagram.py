@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ._common import (_out_dir, _command)
+from ._common import _command, _out_dir
 
 
 def _add_diagram(sub):

@@ -2,8 +2,22 @@
 
 from __future__ import annotations
 
-from ._common import (UsageError, MAX_DURATION_S, _duration, _rate, _seed, _count, _command, _config_file,
-                      _input_dir, _command_line, _run_plan, _run, _add_run_options, _load_typed)
+from ._common import (
+    MAX_DURATION_S,
+    UsageError,
+    _add_run_options,
+    _command,
+    _command_line,
+    _config_file,
+    _count,
+    _duration,
+    _input_dir,
+    _load_typed,
+    _rate,
+    _run,
+    _run_plan,
+    _seed,
+)
 
 
 def _add_evolve(sub):

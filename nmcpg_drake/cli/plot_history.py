@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ._common import (UsageError, _out_dir, _command)
+from ._common import UsageError, _command, _out_dir
 
 
 def _add_plot_history(sub):

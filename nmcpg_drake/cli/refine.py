@@ -2,8 +2,21 @@
 
 from __future__ import annotations
 
-from ._common import (_real, MAX_DURATION_S, _duration, _seed, _count, _command, _config_file, _command_line,
-                      _run_plan, _run, _add_run_options, _load_typed, resolve_genome)
+from ._common import (
+    MAX_DURATION_S,
+    _add_run_options,
+    _command,
+    _command_line,
+    _config_file,
+    _count,
+    _duration,
+    _load_typed,
+    _real,
+    _run,
+    _run_plan,
+    _seed,
+    resolve_genome,
+)
 
 
 def _add_refine(sub):

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from ._common import (_workers, _progress, _command, resolve_genome)
+from ._common import _command, _progress, _workers, resolve_genome
 
 
 def _add_robustness(sub):

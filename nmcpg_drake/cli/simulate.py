@@ -5,16 +5,30 @@ from __future__ import annotations
 import json
 import math
 
-from ._common import (DEFAULT_INITIAL_SPEED, UsageError, _real, MAX_DURATION_S, MAX_SPEED_MPS, _duration, _time,
-                      _speed, _slope, _pitch_deg, _output_file, _command, resolve_genome,
-                      parse_segments)
+from ._common import (
+    DEFAULT_INITIAL_SPEED,
+    MAX_DURATION_S,
+    MAX_SPEED_MPS,
+    UsageError,
+    _command,
+    _duration,
+    _output_file,
+    _pitch_deg,
+    _real,
+    _slope,
+    _speed,
+    _time,
+    parse_segments,
+    resolve_genome,
+)
 
 
 def _add_simulate(sub):
     p = sub.add_parser("simulate", help="walk one genome on one terrain",
                        description="Simulate one genome walking one terrain.")
     p.add_argument("genome", help="genome JSON file, or the name of a shipped genome "
-                                  "(stage1, stage2, stage2_graded, monolithic, example, stage1_3d)")
+                                  "(stage1, stage2, stage2_graded, monolithic, example, "
+                                  "stage1_3d)")
     p.add_argument("--terrain", default="flat", help="flat, slope or compound")
     p.add_argument("--slope-deg", type=_slope,
                    help="--terrain slope: its angle, deg, uphill +, (-45, 45), default 5")
