@@ -37,6 +37,10 @@ def _scratch(tmp_path):
     files["bad_fitness_yaml"].write_text("numerics: start\nfitness: {aggregate: median}\n")
     files["drawn_fitness_yaml"] = tmp_path / "drawn.yaml"  # a draw with no validation
     files["drawn_fitness_yaml"].write_text("numerics: start\nfitness: {draw: {count: 3}}\n")
+    files["empty_numerics_yaml"] = tmp_path / "empty_numerics.yaml"
+    files["empty_numerics_yaml"].write_text("stage: '1'\nnumerics: {}\n")
+    files["unsaid_numerics_yaml"] = tmp_path / "unsaid_numerics.yaml"
+    files["unsaid_numerics_yaml"].write_text("stage: '1'\npopulation: 8\n")
     files["text"] = tmp_path / "notes.txt"
     files["text"].write_text("not a history\n")
     files["a_file"] = tmp_path / "a_file"
@@ -120,6 +124,16 @@ CASES = [
                                      "{tmp}/e"], "bad config file"),
     ("evolve-out-is-a-file", ["evolve", "--stage", "1", "--out", "{a_file}"],
      "is not a folder"),
+    ("evolve-out-unwritable", ["evolve", "--stage", "1", "--out", "/proc/nmcpg/run"],
+     "cannot write in /proc"),
+    ("demo-out-unwritable", ["demo", "stage1", "--out", "/proc/nmcpg"], "cannot write in"),
+    ("evolve-numerics-empty", ["evolve", "--config", "{empty_numerics_yaml}", "--out",
+                               "{tmp}/e"], "numerics: {} is refused"),
+    ("evolve-numerics-unsaid", ["evolve", "--config", "{unsaid_numerics_yaml}", "--out",
+                                "{tmp}/e"], "say the run's numerics"),
+    ("support-genome-missing", ["analyze", "support", "{tmp}/nope.json"], "not found"),
+    ("support-sole-unknown", ["analyze", "support", "--sole-contacts", "spikes"],
+     "invalid choice"),
     ("evolve-stage2-without-from", ["evolve", "--stage", "2", "--population", "4",
                                     "--generations", "1", "--out", "{tmp}/e"],
      "starts from a stage-1 run"),
