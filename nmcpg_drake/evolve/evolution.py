@@ -42,7 +42,7 @@ import numpy as np
 from .evaluation import FitnessTask
 from .fitness import FitnessConfig
 from .run_folder import (CHAMPION_NAME, CHECKPOINT_NAME, HISTORY_COLUMNS,  # noqa: F401
-                         HISTORY_NAME, RETIRED_FIELDS, _as_json, _bits_to_str, _git_commit,
+                         HISTORY_NAME, _as_json, _bits_to_str, _git_commit,
                          _str_to_bits, open_checkpoint, progress_bar, read_checkpoint,
                          read_history, write_history)
 from ..model.numerics import Numerics

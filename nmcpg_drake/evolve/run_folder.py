@@ -1,7 +1,7 @@
 """A run's folder: its checkpoint (written atomically, read to resume), its history CSV
 and the helpers both the GA (``evolution``) and CMA-ES (``refine``) write them with.
-Options retired from a run's config are refused on resume with the value that meant off
-(``RETIRED_FIELDS``)."""
+A run whose config holds an option since retired resumes only at the commit that wrote
+it, which the refusal names."""
 
 import csv
 import dataclasses
@@ -20,28 +20,13 @@ HISTORY_NAME = "history.csv"
 CHAMPION_NAME = "champion.json"
 
 
-# Options that no kept run used, retired, with the value that meant "off": a checkpoint
-# that holds one at that value resumes; one that used it does not.
-RETIRED_FIELDS = {"survival_exponent": 0.0, "include_flat": False, "slope_deg": 5.0,
-                  # replaced by the fitness over scenarios (fitness.py)
-                  "recurrence_scale": 0.0, "graded_step_deg": 0.0, "pass_distance": 3.0,
-                  "graded_time_share": 0.0, "levels": [], "level_combine": "product",
-                  "start_step_angles": [], "start_speeds": [],
-                  # nmcpg refine's, replaced by its fitness alike
-                  "time_share": 0.0, "combine": "sum",
-                  # no kept run used it (every one at 0, off)
-                  "fall_pitch_deg": 0.0,
-                  # the torso axis is a field of the numerics now
-                  "torso_axis": "lateral"}
-
-
 def open_checkpoint(out_dir, config, *, resume: bool, extend: str) -> dict | None:
     """The checkpoint in ``out_dir`` to resume from, or None to start afresh (creating the
     folder). Raises ValueError when the folder holds a run and ``resume`` is off, or when
     the checkpoint's configuration differs from ``config`` (a dataclass) in anything but
     the field ``extend`` (the run's length, which a resume may raise). A field added since
-    the checkpoint was written reads as its default; a retired one (RETIRED_FIELDS) must
-    hold its "off" value."""
+    the checkpoint was written reads as its default; one retired since stops the resume
+    with the commit that wrote the checkpoint (runs/README.md names each kept run's)."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     path = out_dir / CHECKPOINT_NAME
@@ -53,10 +38,12 @@ def open_checkpoint(out_dir, config, *, resume: bool, extend: str) -> dict | Non
     state = read_checkpoint(out_dir)
     fields = {f.name for f in dataclasses.fields(config)}
     stored = dict(state["config"])
-    for field, off in RETIRED_FIELDS.items():
-        if field in stored and field not in fields and stored.pop(field) != off:
-            raise ValueError(f"--resume: {path} was written with {field}, an option since "
-                             f"retired; resume it with the commit in its history")
+    retired = sorted(set(stored) - fields)
+    if retired:
+        written = (state.get("commits") or ["an earlier commit"])[-1][:7]
+        raise ValueError(f"--resume: {path} was written with {', '.join(retired)}, "
+                         f"options since retired; resume it at commit {written}, which "
+                         f"wrote it")
     stored[extend] = getattr(config, extend)
     try:  # the stored config read as this build's: fields added since (nested ones too)
         #   read as their defaults

@@ -266,24 +266,24 @@ def test_stage1_seeded_from_another_run_with_recurrence_fitness(tmp_path, refere
                                             ("start_speeds", [], [0.25, 0.35]),
                                             ("recurrence_scale", 0.0, 0.01),
                                             ("fall_pitch_deg", 0.0, 30.0)])
-def test_a_checkpoint_with_a_retired_option_resumes_only_if_it_was_off(tmp_path, reference,
-                                                                      field, off, on):
+def test_a_checkpoint_with_a_retired_option_names_the_commit_to_resume_it_at(
+        tmp_path, reference, field, off, on):
+    """No compatibility path for options since retired: off or on, the resume stops in
+    one line naming the commit that wrote the checkpoint (where the option still reads)."""
     tmp, _ = reference
     import shutil
-    for value, resumes in ((off, True), (on, False)):
+    for value in (off, on):
         run = tmp_path / f"retired_{value}"
         shutil.copytree(tmp / "ref", run)
         state = json.loads((run / "checkpoint.json").read_text())
         state["config"][field] = value
+        state["commits"] = ["0123456789abcdef"]
         (run / "checkpoint.json").write_text(json.dumps(state))
         evolution = Evolution(EvolutionConfig(**dict(SMALL, generations=4)), out_dir=run,
                               evaluator=SerialEvaluator())
-        if resumes:
+        with pytest.raises(ValueError, match=f"written with {field}, options since retired; "
+                                             f"resume it at commit 0123456"):
             evolution.run(resume=True, progress=False)
-            assert len(read_history(run / "history.csv")) == 4
-        else:
-            with pytest.raises(ValueError, match=f"{field}, an option since retired"):
-                evolution.run(resume=True, progress=False)
 
 
 def test_stage_scenarios_are_the_studys():
@@ -301,7 +301,6 @@ def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference)
     state = json.loads((tmp_path / "old" / "checkpoint.json").read_text())
     for field in ("evolve_base", "base_mutation_rate", "fitness", "numerics"):
         state["config"].pop(field)
-    state["config"]["torso_axis"] = "lateral"  # retired since: its "off" value resumes
     (tmp_path / "old" / "checkpoint.json").write_text(json.dumps(state))
     config = EvolutionConfig(**dict(SMALL, generations=4))
     Evolution(config, out_dir=tmp_path / "old", evaluator=SerialEvaluator()).run(
