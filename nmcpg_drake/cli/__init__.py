@@ -10,29 +10,10 @@ from __future__ import annotations
 
 import sys
 
-from . import (
-    analyze,
-    bench,
-    demo,
-    diagram,
-    evolve,
-    plot_history,
-    refine,
-    report,
-    robustness,
-    simulate,
-)
-from ._common import (  # noqa: F401
-    DEFAULT_INITIAL_SPEED,
-    MAX_DURATION_S,
-    MAX_SPEED_MPS,
-    UsageError,
-    _command,
-    _load_typed,
-    _Parser,
-    _Retired,
-    resolve_genome,
-)
+from . import (analyze, bench, demo, diagram, evolve, plot_history, refine, report,
+               robustness, simulate)
+from ._common import (DEFAULT_INITIAL_SPEED, MAX_DURATION_S, MAX_SPEED_MPS,  # noqa: F401
+                      UsageError, _command, _load_typed, _Parser, _Retired, resolve_genome)
 
 # The sub-commands, in --help's order: each module's _add_<name> registers it.
 _COMMANDS = ((demo, "_add_demo"), (simulate, "_add_simulate"), (diagram, "_add_diagram"),

@@ -5,21 +5,9 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from ._common import (
-    UsageError,
-    _command,
-    _config_file,
-    _count,
-    _duration,
-    _load_typed,
-    _out_dir,
-    _output_dir,
-    _Parser,
-    _progress,
-    _real,
-    _Retired,
-    resolve_genome,
-)
+from ._common import (UsageError, _command, _config_file, _count, _duration, _load_typed,
+                      _out_dir, _output_dir, _Parser, _progress, _real, _Retired,
+                      resolve_genome)
 
 
 def _add_analyze(sub):

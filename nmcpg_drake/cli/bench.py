@@ -5,16 +5,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from ._common import (
-    _command,
-    _count,
-    _duration,
-    _optional_genome,
-    _out_dir,
-    _to_stderr,
-    _workers,
-    resolve_genome,
-)
+from ._common import (_command, _count, _duration, _optional_genome, _out_dir, _to_stderr,
+                      _workers, resolve_genome)
 
 
 def _add_bench(sub):

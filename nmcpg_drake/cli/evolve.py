@@ -2,22 +2,9 @@
 
 from __future__ import annotations
 
-from ._common import (
-    MAX_DURATION_S,
-    UsageError,
-    _add_run_options,
-    _command,
-    _command_line,
-    _config_file,
-    _count,
-    _duration,
-    _input_dir,
-    _load_typed,
-    _rate,
-    _run,
-    _run_plan,
-    _seed,
-)
+from ._common import (MAX_DURATION_S, UsageError, _add_run_options, _command, _command_line,
+                      _config_file, _count, _duration, _input_dir, _load_typed, _rate, _run,
+                      _run_plan, _seed)
 
 
 def _add_evolve(sub):

@@ -2,21 +2,9 @@
 
 from __future__ import annotations
 
-from ._common import (
-    MAX_DURATION_S,
-    _add_run_options,
-    _command,
-    _command_line,
-    _config_file,
-    _count,
-    _duration,
-    _load_typed,
-    _real,
-    _run,
-    _run_plan,
-    _seed,
-    resolve_genome,
-)
+from ._common import (MAX_DURATION_S, _add_run_options, _command, _command_line,
+                      _config_file, _count, _duration, _load_typed, _real, _run, _run_plan,
+                      _seed, resolve_genome)
 
 
 def _add_refine(sub):

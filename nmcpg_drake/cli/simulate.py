@@ -5,22 +5,9 @@ from __future__ import annotations
 import json
 import math
 
-from ._common import (
-    DEFAULT_INITIAL_SPEED,
-    MAX_DURATION_S,
-    MAX_SPEED_MPS,
-    UsageError,
-    _command,
-    _duration,
-    _output_file,
-    _pitch_deg,
-    _real,
-    _slope,
-    _speed,
-    _time,
-    parse_segments,
-    resolve_genome,
-)
+from ._common import (DEFAULT_INITIAL_SPEED, MAX_DURATION_S, MAX_SPEED_MPS, UsageError,
+                      _command, _duration, _output_file, _pitch_deg, _real, _slope, _speed,
+                      _time, parse_segments, resolve_genome)
 
 
 def _add_simulate(sub):
