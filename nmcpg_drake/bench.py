@@ -242,23 +242,22 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
     return out
 
 
-_LABELLED = (("reference", REFERENCE_PLANT), ("previous", PREVIOUS_PLANT),
-             ("chosen", PlantConfig()))
+_CHOSEN = PlantConfig()  # the chosen numerics (today's defaults)
+_LABELLED = (("reference", REFERENCE_PLANT), ("previous", PREVIOUS_PLANT), ("chosen", _CHOSEN))
 
 
 def _build_side_by_side(*, config: BenchConfig, genome: Genome, controller: str,
                         progress) -> tuple[dict, dict]:
     """The record's head and every simulation to time: the closed loop (fused and parts)
     and the bare plant replaying its torques, on each numerics."""
-    chosen, reference = PlantConfig(), REFERENCE_PLANT
-    labelled = _LABELLED
+    chosen = _CHOSEN
     out = {"genome_controller": controller, "duration_s": config.duration,
            "repeats": config.repeats, "chosen_numerics": chosen.numerics(),
-           "reference_numerics": reference.numerics(),
+           "reference_numerics": REFERENCE_PLANT.numerics(),
            "previous_numerics": PREVIOUS_PLANT.numerics()}
     log_period = Numerics().control_period
     simulations, built_by, logged_by, trial_by, bare_x_by = {}, {}, {}, {}, {}
-    for label, plant in labelled:
+    for label, plant in _LABELLED:
         progress(f"closed loop on the {label} numerics, logging torques ...")
         built, _, logged = _closed_loop(genome, controller, duration=config.duration,
                                         plant=plant, log_period=log_period)
@@ -283,11 +282,11 @@ def _build_side_by_side(*, config: BenchConfig, genome: Genome, controller: str,
                  "chosen_runner": chosen_runner, "parts": parts, "log_period": log_period}
 
 
-def _time_side_by_side(out: dict, sims: dict, *, config: BenchConfig, progress) -> dict:
+def _time_side_by_side(out: dict, sims: dict, *, config: BenchConfig, progress) -> None:
     """Times the simulations side by side and records the ratios (us per simulated s)."""
     simulations, logged_by, labelled = sims["simulations"], sims["logged_by"], _LABELLED
     built_by, trial_by, bare_x_by = sims["built_by"], sims["trial_by"], sims["bare_x_by"]
-    log_period, parts, chosen = sims["log_period"], sims["parts"], PlantConfig()
+    log_period, parts, chosen = sims["log_period"], sims["parts"], _CHOSEN
     progress("bare plants and closed loops, every numerics, side by side ...")
     # The log's last sample holds the last torque known for the whole of its period.
     replay_duration = min(float(logged_by[k].logs["time"][-1]) for k, _ in labelled)
@@ -336,13 +335,12 @@ def _time_side_by_side(out: dict, sims: dict, *, config: BenchConfig, progress) 
     out["closed_loop_parts_us_per_step"] = per_second["parts_chosen"] * chosen.time_step
     out["closed_parts_over_bare"] = per_second["parts_chosen"] / per_second["bare_chosen"]
     out["parts_trial_distance_m"] = parts.distance_m  # bit-identical to the fused trial
-    return per_second
 
 
 def _accuracy(out: dict, sims: dict, *, genome: Genome, controller: str,
               config: BenchConfig, progress) -> None:
     """The chosen trial at half the step, the 3D walker's, and the numerics sweep."""
-    trial_by, chosen = sims["trial_by"], PlantConfig()
+    trial_by, chosen = sims["trial_by"], _CHOSEN
     trial = trial_by["chosen"]
     progress("half time step ...")
     _, _, half = _closed_loop(genome, controller, duration=config.duration,
@@ -373,8 +371,7 @@ def _accuracy(out: dict, sims: dict, *, genome: Genome, controller: str,
 def _generation_throughput(config: BenchConfig, *, progress) -> dict:
     """One early stage-1 generation's evaluations per second on each worker count, the
     parallel efficiency and the study's stage 1 projected at that rate."""
-    out = {}
-    throughput = {}
+    out, throughput = {}, {}
     for workers in config.workers:
         progress(f"one early stage-1 generation, {workers} worker(s) ...")
         evaluator = LocalEvaluator(workers)

@@ -214,7 +214,7 @@ def limit_cycle_figures(result: dict, genome_file, *, settle_time: float, out_di
     its walk logged over the analysis's ``settle_time``; returns the paths written."""
     from .builder import ControllerConfig, CpgBipedDiagram
     from .trial import TrialConfig, TrialRunner
-    built = CpgBipedDiagram(controller=genome_file.controller, numerics=genome_file.numerics,
-                            controller_config=ControllerConfig(log_period=0.005, fused=True))
+    built = CpgBipedDiagram.from_genome_file(
+        genome_file, controller_config=ControllerConfig(log_period=0.005, fused=True))
     logs = TrialRunner(built).run(genome_file.genome, TrialConfig(duration=settle_time)).logs
     return [str(p) for p in plot_limit_cycle(result, logs, built, out_dir)]

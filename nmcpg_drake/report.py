@@ -16,11 +16,10 @@ from pathlib import Path
 from .evolve.evolution import read_history
 from .plots import plot_histories
 from .resources import models_dir
-from .studies import STUDIES, compound_course, flat_gait, knockout, push_recovery, slope_gait
+from .studies import compound_course, flat_gait, knockout, push_recovery, slope_gait
 
-_STUDY_MODULES = {"flat_gait": flat_gait, "slope_gait": slope_gait,
-                  "compound_course": compound_course, "push_recovery": push_recovery,
-                  "knockout": knockout}
+# The study's experiments, in the report's order; each result is keyed by its module's name.
+STUDIES = (flat_gait, slope_gait, compound_course, push_recovery, knockout)
 # The quick report's settings (the report's test: the same code, short runs).
 _QUICK = (("duration", 8.0), ("push_duration", 8.0), ("bisections", 1),
           ("settle_time", 2.0), ("window", 4.0))
@@ -233,8 +232,8 @@ def run_experiments(out: Path, *, quick: bool, progress=print) -> dict:
     """Runs every experiment of the report (figures into ``out``): {"results", "distances",
     "starts", "timings"}, as report.json stores them."""
     results, timings = {}, {}
-    for name in STUDIES:
-        module = _STUDY_MODULES[name]
+    for module in STUDIES:
+        name = module.__name__.rsplit(".", 1)[-1]
         config = module.Config(out=str(out))
         if quick:
             for field, value in _QUICK:

@@ -22,13 +22,11 @@ import dataclasses
 import math
 
 import numpy as np
-from pydrake.multibody.math import SpatialForce
-from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.multibody.tree import PdControllerGains
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
-from .model.biped import (SOLE_SPHERE_RADIUS_M, PlantConfig, add_biped,
+from .model.biped import (SOLE_SPHERE_RADIUS_M, PlantConfig, add_biped, horizontal_push,
                           waist_height_ratio)
 from .model.intervals import check_intervals
 from .model.terrain import Terrain, slope_terrain
@@ -85,13 +83,7 @@ class RigidStance:
         self.terrain = terrain
 
     def _push_value(self, force: float) -> list:
-        if force == 0.0:
-            return []
-        push = ExternallyAppliedSpatialForce()
-        push.body_index = self.biped.waist.index()
-        push.p_BoBq_B = np.zeros(3)
-        push.F_Bq_W = SpatialForce(np.zeros(3), np.array([force, 0.0, 0.0]))
-        return [push]
+        return horizontal_push(self.biped.waist.index(), force)
 
     def reset(self) -> None:
         """The robot at rest, every joint at 0, its soles flat on the ground under x = 0."""

@@ -7,11 +7,9 @@ import time
 
 import numpy as np
 from pydrake.math import RollPitchYaw
-from pydrake.multibody.math import SpatialForce
-from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.systems.analysis import Simulator
 
-from .model.biped import waist_height_ratio
+from .model.biped import horizontal_push, waist_height_ratio
 from .gait import recurrence, step_census
 from .builder import CpgBipedDiagram
 from .model.genome import Genome
@@ -151,13 +149,7 @@ class TrialRunner:
         self._torso = built.biped.plant.GetBodyByName("torso")
 
     def _push_value(self, force: float):
-        if force == 0.0:
-            return []
-        push = ExternallyAppliedSpatialForce()
-        push.body_index = self._waist_index
-        push.p_BoBq_B = np.zeros(3)
-        push.F_Bq_W = SpatialForce(np.zeros(3), np.array([force, 0.0, 0.0]))
-        return [push]
+        return horizontal_push(self._waist_index, force)
 
     def _out_of_plane(self, plant_context) -> tuple:
         """(the torso's roll, the waist's yaw (rad), the waist's y (m) in the world, and 1.0

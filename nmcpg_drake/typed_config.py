@@ -20,8 +20,6 @@ import yaml
 from pydrake.common.yaml import yaml_load_typed
 
 BASE_KEY = "base"
-
-
 NUMERICS_KEY = "numerics"
 NUMERICS_WORDS = ("start", "chosen")
 

@@ -25,7 +25,9 @@ import numpy as np
 from pydrake.geometry import AddContactMaterial, ProximityProperties
 from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.multibody.parsing import Parser
-from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlantConfig
+from pydrake.multibody.math import SpatialForce
+from pydrake.multibody.plant import (AddMultibodyPlant, CoulombFriction,
+                                     ExternallyAppliedSpatialForce, MultibodyPlantConfig)
 from pydrake.multibody.tree import FixedOffsetFrame, PlanarJoint, RevoluteSpring
 
 from ..resources import urdf_path
@@ -47,6 +49,19 @@ def waist_height_ratio(x, z, terrain):
     """The waist's height above the ground under it, as a fraction of its upright height,
     from the waist's forward position x and height z (m; scalars or arrays alike)."""
     return (z - terrain.height(x)) / UPRIGHT_WAIST_HEIGHT_M
+
+
+def horizontal_push(body_index, force: float) -> list:
+    """The value of the plant's applied-spatial-force input for a horizontal push of
+    ``force`` N (+ forward, along the world's x) at the origin of body ``body_index``; no
+    force at all (an empty list) for 0."""
+    if force == 0.0:
+        return []
+    push = ExternallyAppliedSpatialForce()
+    push.body_index = body_index
+    push.p_BoBq_B = np.zeros(3)
+    push.F_Bq_W = SpatialForce(np.zeros(3), np.array([force, 0.0, 0.0]))
+    return [push]
 
 # PlanarJoint frame on the world: x forward, y down, z along the world's +y (pitch axis).
 _X_WF = RigidTransform(RollPitchYaw(-np.pi / 2, 0.0, 0.0), [0.0, 0.0, 0.0])

@@ -192,8 +192,8 @@ def analyze(genome: Genome, *, numerics: Numerics, controller: str = "neuromodul
             near: dict | None = None) -> dict:
     """Limit-cycle analysis of a genome's flat-ground gait on ``numerics`` (a
     ``numerics.Numerics``, required: a genome file's own, or named); a dict of the
-    results. The map spans ``config.returns`` strides (its multipliers are those of that many strides); 0: the
-    walk's own period, from :func:`walk_returns` (with ``near``: the earlier analysis's).
+    results. The map spans ``config.returns`` strides (its multipliers are those of that
+    many strides); 0: the walk's own period, from :func:`walk_returns` (with ``near``: the earlier analysis's).
 
     Where a periodic orbit is found, perturbations of 1e-6 ... 1e-3 of the state's range
     are followed for ``config.perturbation_returns`` strides
@@ -288,12 +288,13 @@ def _perturbations(flow, cycle, *, scale, returns, count: int):
         growth = perturbation_growth(flow, cycle.fixed_point, scale=scale,
                                      returns_count=count, max_time=5.0,
                                      valid=flow.upright, returns=returns)
-    shrinking = 0.0
+    shrinking = 0.0  # the largest amplitude up to which every perturbation tried shrank
     for row in growth:
         if not row["growth"] < 1.0:
             break
         shrinking = row["amplitude"]
     return growth, shrinking
+
 
 def text(result: dict) -> str:
     """The analysis's result as plain-text lines (``nmcpg analyze limit-cycle``)."""

@@ -2,10 +2,8 @@
 
 Each module has a ``Config`` (a dataclass: the genome(s), durations and the output folder)
 and ``run(*, config) -> dict`` (writes its figures and JSON under ``config.out`` and returns
-its summary). ``nmcpg report`` runs them all; ``analysis/<name>.py`` runs one from the
-command line (``python analysis/flat_gait.py --help``). They sit above the wings (model,
-systems, evolve, stability) and import from them, never the reverse.
+its summary). ``nmcpg report`` runs them all (``report.STUDIES``, in its order);
+``analysis/<name>.py`` runs one from the command line (``python analysis/flat_gait.py
+--help``). They sit above the wings (model, systems, evolve, stability) and import from
+them, never the reverse.
 """
-
-# The experiments, in the report's order.
-STUDIES = ("flat_gait", "slope_gait", "compound_course", "push_recovery", "knockout")
