@@ -30,8 +30,9 @@ reads it where the genome's ``incline_source`` is 1.
 The parts, their order, parameters, connections and logged outputs are one ordered
 description, ``systems.controller.PARTS``: the diagram of parts is wired from it, a genome
 is written into its parts through it, and both diagrams name their logs by it. Adding a
-part is its module, its entry there (and its kernel in the fused update, which a test
-holds to the description's order).
+part is its module and its entry there: a part the fused controller does not compute
+runs as its own system in both diagrams (and moving its computation into the fused
+update is its kernel there too, which a test holds to the description's order).
 
 With ``ControllerConfig(fused=True)`` the controller is one system instead
 (``cpg_controller.CpgController``: the same compiled functions on the same samples,
@@ -46,13 +47,13 @@ import dataclasses
 
 import numpy as np
 from pydrake.systems.framework import DiagramBuilder
-from pydrake.systems.primitives import LogVectorOutput
+from pydrake.systems.primitives import LogVectorOutput, Multiplexer
 
 from .model.biped import add_biped
 from .model.numerics import Numerics
 from .systems.controller import (ControllerParams, PartContext, controller_params,
-                                 parts_of)
-from .systems.cpg_controller import CpgController
+                                 inputs_of, parts_of)
+from .systems.cpg_controller import COMPUTED, CpgController
 from .systems.foot_contact import FootContactSensor
 from .model.genome import CONTROLLERS, Genome
 from .systems.ground_incline import foot_pitch_maps
@@ -247,7 +248,7 @@ class CpgControllerHandles:
             self.log_sources = self._add_parts(builder, params)
         self.torques_port = self.log_sources["torques"]
 
-    def _part_context(self, params) -> PartContext:
+    def _part_context(self, params, parts) -> PartContext:
         cc, biped, numerics = self.controller_config, self.biped, self.numerics
         plant = biped.plant
         return PartContext(
@@ -262,35 +263,41 @@ class CpgControllerHandles:
             pitch_map=self._pitch_map(), foot_maps=self._foot_maps,
             thigh_pitch_maps=self._thigh_maps, initial_state=INITIAL_CPG_STATE,
             num_velocities=plant.num_velocities(self._instance),
-            leg_velocity_indices=self._leg_velocity_indices())
+            leg_velocity_indices=self._leg_velocity_indices(),
+            num_feedback=sum(part.feedback for part in parts))
 
-    def _add_parts(self, builder, params) -> dict:
-        """One system per part of :data:`controller.PARTS` (this controller's), wired as
-        it says; returns the ports to log by name. Every input port a part declares is
-        connected, or named there with no source in this diagram (e.g. the ground
-        incline of a floating base)."""
+    def _add_part_systems(self, builder, parts, context, computed=None) -> None:
+        """Adds one system per part of ``parts`` to ``self.systems`` and connects every
+        input port each declares as :data:`controller.PARTS` says: from the plant, another
+        of these parts, or (``computed``: "<part>.<port>" -> output port) the fused
+        controller's ports for the parts it computes. An input whose source is not in the
+        diagram (e.g. the ground incline of a floating base) stays unconnected; a source
+        the diagram has but cannot give (a port the fused controller does not output) is
+        refused."""
         plant = self.biped.plant
-        context = self._part_context(params)
-        self.parts = parts_of(self.controller, planar=self._foot_maps is not None,
-                              cocontraction=self.controller_config.use_cocontraction)
-        self.systems = {part.name: builder.AddNamedSystem(part.name, part.make(context))
-                        for part in self.parts}
-        plant_ports = {"plant.state": plant.get_state_output_port(),
-                       "plant.body_poses": plant.get_body_poses_output_port(),
-                       "plant.contact_forces": self._contact_forces_port()}
+        added = {part.name: builder.AddNamedSystem(part.name, part.make(context))
+                 for part in parts}
+        self.systems.update(added)
+        ports = {"plant.state": plant.get_state_output_port(),
+                 "plant.body_poses": plant.get_body_poses_output_port(),
+                 "plant.contact_forces": self._contact_forces_port(), **(computed or {})}
+        present = {part.name for part in self.parts}
 
         def source(names):
             for name in (names,) if isinstance(names, str) else names:
-                if name in plant_ports:
-                    return plant_ports[name]
+                if name in ports:
+                    return ports[name]
                 part, port = name.split(".")
-                if part in self.systems:
-                    return self.systems[part].GetOutputPort(port)
+                if part in added:
+                    return added[part].GetOutputPort(port)
+                if part in present:
+                    raise ValueError(f"the fused controller does not output {name}: name "
+                                     f"it in {part}'s logs in controller.PARTS")
             return None
 
-        for part in self.parts:
-            system = self.systems[part.name]
-            named = dict(part.inputs)
+        for part in parts:
+            system = added[part.name]
+            named = dict(inputs_of(part, self.parts))
             for i in range(system.num_input_ports()):
                 port = system.get_input_port(i)
                 if port.get_name() not in named:
@@ -299,26 +306,45 @@ class CpgControllerHandles:
                 origin = source(named[port.get_name()])
                 if origin is not None:
                     builder.Connect(origin, port)
+
+    def _add_parts(self, builder, params) -> dict:
+        """One system per part of :data:`controller.PARTS` (this controller's), wired as
+        it says; returns the ports to log by name. Every input port a part declares is
+        connected, or named there with no source in this diagram (e.g. the ground
+        incline of a floating base)."""
+        self.parts = parts_of(self.controller, planar=self._foot_maps is not None,
+                              cocontraction=self.controller_config.use_cocontraction)
+        self.systems = {}
+        self._add_part_systems(builder, self.parts, self._part_context(params, self.parts))
         logs = {name: self.systems[part.name].GetOutputPort(port)
                 for part in self.parts for name, port, _ in part.logs}
         # The joint torques the description logs are the plant's actuation.
-        builder.Connect(logs["torques"], plant.get_actuation_input_port())
+        builder.Connect(logs["torques"], self.biped.plant.get_actuation_input_port())
         self.cpg = self.systems["cpg"]
         return logs
 
     def _add_fused(self, builder, params) -> dict:
-        """The controller as one CpgController, made from the same PartContext as the parts;
-        returns the ports to log by name."""
+        """The controller as one CpgController, made from the same PartContext as the
+        parts, and beside it, as their own systems, the parts it does not compute (their
+        feedback into its ``extra_feedback``); returns the ports to log by name."""
         plant = self.biped.plant
-        c = self._part_context(params)
+        self.parts = parts_of(self.controller, planar=self._foot_maps is not None,
+                              cocontraction=False)
+        beside = tuple(part for part in self.parts if part.name not in COMPUTED)
+        feedback = [part.name in COMPUTED for part in self.parts if part.feedback]
+        if feedback != sorted(feedback, reverse=True):
+            raise ValueError("a feedback part the fused controller does not compute comes "
+                             "after the ones it does in controller.PARTS (its sum's order)")
+        extra = [part for part in beside if part.feedback]
+        c = self._part_context(params, self.parts)
         controller = builder.AddNamedSystem("controller", CpgController(
             params=params, neuromodulated=self.controller == "neuromodulated",
             period=c.control_period, substeps=c.cpg_substeps, initial_state=c.initial_state,
             num_plant_states=c.num_plant_states, hip_position_indices=c.hip_position_indices,
             incline_body_index=c.incline_body_index, roll_body_index=c.roll_body_index,
             num_velocities=c.num_velocities, leg_velocity_indices=c.leg_velocity_indices,
-            pitch_map=c.pitch_map,
-            foot_maps=c.foot_maps, thigh_pitch_maps=c.thigh_pitch_maps))
+            pitch_map=c.pitch_map, foot_maps=c.foot_maps,
+            thigh_pitch_maps=c.thigh_pitch_maps, num_extra_feedback=len(extra)))
         builder.Connect(plant.get_state_output_port(), controller.get_plant_state_input_port())
         builder.Connect(self._contact_forces_port(), controller.get_contact_forces_input_port())
         if controller.get_body_poses_input_port() is not None:
@@ -328,10 +354,22 @@ class CpgControllerHandles:
         self.systems = dict(controller=controller)
         self.cpg = controller
         # The same signals as the parts' logs, by the same names, from its own ports.
-        self.parts = parts_of(self.controller, planar=self._foot_maps is not None,
-                              cocontraction=False)
-        return {name: controller.GetOutputPort(fused_port)
-                for part in self.parts for name, _, fused_port in part.logs}
+        computed = {f"{part.name}.{port}": controller.GetOutputPort(fused_port)
+                    for part in self.parts if part.name in COMPUTED
+                    for _, port, fused_port in part.logs}
+        self._add_part_systems(builder, beside, c, computed)
+        if extra:
+            terms = [self.systems[part.name].GetOutputPort("feedback") for part in extra]
+            if len(terms) > 1:
+                mux = builder.AddNamedSystem("extra_feedback",
+                                             Multiplexer([NUM_NEURONS] * len(terms)))
+                for i, term in enumerate(terms):
+                    builder.Connect(term, mux.get_input_port(i))
+                terms = [mux.get_output_port(0)]
+            builder.Connect(terms[0], controller.get_extra_feedback_input_port())
+        return {name: (computed[f"{part.name}.{port}"] if part.name in COMPUTED
+                       else self.systems[part.name].GetOutputPort(port))
+                for part in self.parts for name, port, _ in part.logs}
 
     @property
     def _instance(self):
@@ -376,12 +414,11 @@ class CpgControllerHandles:
         if self.controller_config.fused:
             controller = self.systems["controller"]
             controller.set_params(controller.GetMyMutableContextFromRoot(context), params)
-        else:
-            for part in self.parts:  # each part's own, as controller.PARTS names them
-                if part.params is not None:
-                    system = self.systems[part.name]
-                    system.set_params(system.GetMyMutableContextFromRoot(context),
-                                      getattr(params, part.params))
+        for part in self.parts:  # each part's own, as controller.PARTS names them
+            system = self.systems.get(part.name)
+            if part.params is not None and system is not None:
+                system.set_params(system.GetMyMutableContextFromRoot(context),
+                                  getattr(params, part.params))
         self.biped.set_joint_impedance(context, stiffness=params.stiffness,
                                        damping=[j.default_damping() for j in self.biped.joints])
 

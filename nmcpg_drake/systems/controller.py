@@ -103,12 +103,20 @@ class Part:
     generalized contact forces) or "<part>.<output port>", or a tuple
     of such, the first whose part is in the diagram (an input with no source present, or
     a port the system does not declare, stays unconnected: e.g. the ground incline of a
-    floating base); ``logs``: (log name, its output port, the fused controller's port of
-    the same signal); ``controllers``: the controller kinds it is in; ``needs``: "planar"
-    (the ground incline sensor: the feet's pitch from the planar state) or
-    "cocontraction"; ``kernel``: the compiled function that computes it in the fused
-    update (``cpg_controller._controller_update``, which calls them in this order: a
-    test holds the two to it); ``make``: (a :class:`PartContext`) -> its system."""
+    floating base), or :data:`FEEDBACK_TERMS` (u0, u1, ... the feedback parts' outputs:
+    :func:`inputs_of`); ``logs``: (log name, its output port, the fused controller's port
+    of the same signal); ``controllers``: the controller kinds it is in; ``needs``:
+    "planar" (the ground incline sensor: the feet's pitch from the planar state) or
+    "cocontraction"; ``feedback``: its ``feedback`` output (14, one value a neuron) is a
+    term of the CPG's feedback, the terms summed in this order; ``kernel``: the compiled
+    function that computes it in the fused update (``cpg_controller._controller_update``,
+    which calls them in this order: a test holds the two to it); ``make``: (a
+    :class:`PartContext`) -> its system.
+
+    A part the fused controller does not compute (not in ``cpg_controller.COMPUTED``)
+    runs as its own system in both diagrams, beside the fused controller in its diagram,
+    with its feedback summed after the fused terms: so adding a part is its module and its
+    entry here, and both controllers run it."""
 
     name: str
     make: object
@@ -117,7 +125,11 @@ class Part:
     logs: tuple = ()
     controllers: tuple = ("neuromodulated", "monolithic")
     needs: str = ""
+    feedback: bool = False
     kernel: str = ""
+
+
+FEEDBACK_TERMS = "the feedback parts"  # the inputs of a part that sums the feedback terms
 
 
 @dataclasses.dataclass(frozen=True)
@@ -141,6 +153,7 @@ class PartContext:
     initial_state: np.ndarray
     num_velocities: int  # of the robot's generalized contact forces
     leg_velocity_indices: np.ndarray  # (2, 3) the legs' hip, knee, ankle in those forces
+    num_feedback: int  # the feedback terms the controller sums (its parts with feedback)
 
 
 def _make_cpg(c):
@@ -180,7 +193,7 @@ def _make_stance_feedback(c):
 
 
 def _make_feedback_sum(c):
-    return Adder(3, NUM_NEURONS)
+    return Adder(c.num_feedback, NUM_NEURONS)
 
 
 def _make_diffuser(c):
@@ -221,17 +234,16 @@ PARTS = (
          logs=(("incline_reading", "incline_reading", "incline_reading"),),
          kernel="_incline_reading"),
     Part("hip_feedback", _make_hip_feedback, params="hip_feedback",
-         inputs=(("plant_state", "plant.state"),), kernel="_hip_feedback"),
+         inputs=(("plant_state", "plant.state"),), feedback=True, kernel="_hip_feedback"),
     Part("incline_feedback", _make_incline_feedback, params="incline_feedback",
          inputs=(("incline", "incline_sensor.incline"),
                  ("incline_reading", "incline_neuron.incline_reading"),
                  ("roll", "roll_sensor.roll")),
-         kernel="_incline_feedback"),
+         feedback=True, kernel="_incline_feedback"),
     Part("stance_feedback", _make_stance_feedback, params="stance_feedback",
-         inputs=(("contact_forces", "plant.contact_forces"),), kernel="_stance_feedback"),
-    Part("feedback_sum", _make_feedback_sum,
-         inputs=(("u0", "hip_feedback.feedback"), ("u1", "incline_feedback.feedback"),
-                 ("u2", "stance_feedback.feedback"))),
+         inputs=(("contact_forces", "plant.contact_forces"),), feedback=True,
+         kernel="_stance_feedback"),
+    Part("feedback_sum", _make_feedback_sum, inputs=FEEDBACK_TERMS),
     Part("diffuser", _make_diffuser, params="diffuser",
          inputs=(("incline_reading", "incline_neuron.incline_reading"),),
          logs=(("concentrations", "concentrations", "concentrations"),),
@@ -261,3 +273,13 @@ def parts_of(controller: str, *, planar: bool, cocontraction: bool) -> tuple:
     """The parts of one controller kind, in :data:`PARTS` order."""
     have = {"": True, "planar": planar, "cocontraction": cocontraction}
     return tuple(p for p in PARTS if controller in p.controllers and have[p.needs])
+
+
+def inputs_of(part: Part, parts: tuple) -> tuple:
+    """``part``'s (input port, source) pairs among ``parts`` (a controller's): its own, or
+    where it sums the feedback terms (:data:`FEEDBACK_TERMS`) u0, u1, ... from the
+    feedback parts, in their order."""
+    if part.inputs == FEEDBACK_TERMS:
+        return tuple((f"u{i}", f"{p.name}.feedback")
+                     for i, p in enumerate(p for p in parts if p.feedback))
+    return part.inputs

@@ -38,6 +38,15 @@ from .receptor_synapses import _synapse_weights, synapse_weights
 from .stance_feedback import _stance_feedback, check_leg_indices
 
 _NO_NEUROMODULATORS = np.zeros(NUM_NMS)
+_NO_EXTRA_FEEDBACK = np.zeros(0)
+
+# The parts of ``controller.PARTS`` this system computes (in ``_controller_update``); a
+# controller's other parts run beside it as their own systems, their feedback summed in
+# after these' (the ``extra_feedback`` input).
+COMPUTED = frozenset((
+    "incline_sensor", "roll_sensor", "incline_neuron", "hip_feedback", "incline_feedback",
+    "stance_feedback", "feedback_sum", "diffuser", "no_neuromodulators",
+    "receptor_synapses", "cpg", "joint_angles", "actuator", "ground_incline"))
 
 
 # The controller's state vector (group 0): the CPG's [u; f], then the incline neuron's r,
@@ -49,7 +58,8 @@ STATE_SIZE = 2 * NUM_NEURONS + 4
 
 
 @numba.njit(cache=True)
-def _controller_update(state, plant_state, incline, roll, contact_forces, pitch_map, hip_q,
+def _controller_update(state, plant_state, incline, roll, contact_forces, extra_feedback,
+                       pitch_map, hip_q,
                        thigh_maps, frame, share, foot_maps, leg_v, still_rate, still_periods,
                        neuromodulated, h, substeps, alpha, offset, source, hip_gain, signal,
                        w_e, w_f, posture_gain, roll_hip, roll_torso, stance_threshold,
@@ -64,7 +74,8 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, pitch_
     (of the incline, or with source 1 of the ground incline held in the state), feedback
     (the hips' from their angles, the fixed incline feedback from the reading and the sway
     from the waist's ``roll`` (0 on the planar base), the legs' stance feedback from the
-    generalized ``contact_forces`` at ``leg_v``), diffusion, synapses, the CPG's RK4
+    generalized ``contact_forces`` at ``leg_v``, then the terms of the parts run beside
+    this system, ``extra_feedback``: 14 values a part), diffusion, synapses, the CPG's RK4
     steps, then the torques of the new CPG state, and the ground incline sensor's next
     state (kept as is without foot maps: a (2, 0) array).
     ``state`` is [x; r; g] (``STATE_SIZE``); returns (the next state, torques)."""
@@ -78,6 +89,8 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, pitch_
             + _incline_feedback(incline, reading, roll, signal, w_e, w_f, posture_gain,
                                 roll_hip, roll_torso)
             + _stance_feedback(contact_forces, leg_v, stance_threshold, stance_gains))
+    for k in range(extra_feedback.shape[0] // NUM_NEURONS):
+        feed = feed + extra_feedback[k * NUM_NEURONS:(k + 1) * NUM_NEURONS]
     if neuromodulated:
         c = _diffused_concentrations(reading, thresholds, concentrations, knockout)
     else:
@@ -120,6 +133,7 @@ class CpgController(ParamsMixin, LeafSystem):
         - plant_state
         - contact_forces
         - body_poses (without a pitch_map)
+        - extra_feedback (with num_extra_feedback > 0)
         output_ports:
         - torques
         - y
@@ -145,6 +159,10 @@ class CpgController(ParamsMixin, LeafSystem):
         only without a ``pitch_map``;
         with one (``incline_sensor.planar_pitch_map``) the incline is read from
         plant_state, as ``InclineSensor`` does with the same map.
+      extra_feedback (14 ``num_extra_feedback``): the feedback terms (1) of the parts
+        that run beside this system (``controller.PARTS`` entries not in
+        :data:`COMPUTED`), 14 a part in their order, added to the CPG's feedback after
+        this system's own. Declared only with ``num_extra_feedback`` > 0.
 
     Output ports:
       torques (7): joint torques T_j (N m), ``biped.JOINTS`` order, held between control
@@ -181,7 +199,8 @@ class CpgController(ParamsMixin, LeafSystem):
                  substeps: int, initial_state, num_plant_states: int,
                  hip_position_indices, incline_body_index: int, roll_body_index: int,
                  num_velocities: int, leg_velocity_indices,
-                 pitch_map=None, foot_maps=None, thigh_pitch_maps=None):
+                 pitch_map=None, foot_maps=None, thigh_pitch_maps=None,
+                 num_extra_feedback: int = 0):
         super().__init__()
         if not period > 0:
             raise ValueError(f"period must be > 0 s, got {period}")
@@ -215,6 +234,13 @@ class CpgController(ParamsMixin, LeafSystem):
         if pitch_map is None:
             self._poses_input = self.DeclareAbstractInputPort(
                 "body_poses", AbstractValue.Make([RigidTransform()]))
+        if not (isinstance(num_extra_feedback, int) and num_extra_feedback >= 0):
+            raise ValueError(f"num_extra_feedback must be an integer >= 0, got "
+                             f"{num_extra_feedback!r}")
+        self._extra_input = None
+        if num_extra_feedback > 0:
+            self._extra_input = self.DeclareVectorInputPort(
+                "extra_feedback", NUM_NEURONS * num_extra_feedback)
         state0 = np.zeros(STATE_SIZE)
         state0[_X] = x0
         self._state_index = self.DeclareDiscreteState(BasicVector(state0))
@@ -250,6 +276,9 @@ class CpgController(ParamsMixin, LeafSystem):
 
     def get_contact_forces_input_port(self):
         return self._forces_input
+
+    def get_extra_feedback_input_port(self):
+        return self._extra_input
 
     def get_torques_output_port(self):
         return self._torques_output
@@ -349,7 +378,8 @@ class CpgController(ParamsMixin, LeafSystem):
         # One read of the plant state (the incline and the hip angles come from it in the
         # kernel; with a floating base the incline, and where the sway feedback acts the
         # roll, from the bodies' poses, here), one of the contact forces where the stance
-        # feedback acts, one of the state, one write of each state group.
+        # feedback acts, one of the parts beside it where there are any, one of the
+        # state, one write of each state group.
         reads_forces, reads_roll, args = self._update_args(self.get_params(context))
         plant_state = self._state_input.Eval(context)
         incline = roll = 0.0
@@ -359,9 +389,11 @@ class CpgController(ParamsMixin, LeafSystem):
             if reads_roll:
                 roll = body_roll(poses[self._roll_body])
         forces = self._forces_input.Eval(context) if reads_forces else self._no_contact
+        extra = (_NO_EXTRA_FEEDBACK if self._extra_input is None
+                 else self._extra_input.Eval(context))
         state, torques = _controller_update(
             context.get_discrete_state(self._state_index).value(), plant_state, incline,
-            roll, forces, *args)
+            roll, forces, extra, *args)
         discrete_state.set_value(self._state_index, state)
         discrete_state.set_value(self._torques_index, torques)
 

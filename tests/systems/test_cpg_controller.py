@@ -7,11 +7,14 @@ import numpy as np
 import pytest
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import LeafSystem
 from scipy.integrate import solve_ivp
 
 from nmcpg_drake.builder import INITIAL_CPG_STATE, ControllerConfig, CpgBipedDiagram
 from nmcpg_drake.systems.controller import controller_params
 from nmcpg_drake.systems.cpg_controller import CpgController
+from nmcpg_drake.systems._params import ParamsMixin
+from nmcpg_drake.systems.hip_feedback import hip_feedback
 from nmcpg_drake.model.biped import PlantConfig
 from nmcpg_drake.model.genome import Genome
 from nmcpg_drake.model.numerics import Numerics
@@ -336,11 +339,80 @@ def test_the_fused_update_computes_the_parts_in_the_descriptions_order():
     from nmcpg_drake.systems import cpg_controller
     from nmcpg_drake.systems.controller import PARTS
     source = textwrap.dedent(inspect.getsource(cpg_controller._controller_update.py_func))
-    kernels = {part.kernel for part in PARTS if part.kernel}
+    computed = [part for part in PARTS if part.name in cpg_controller.COMPUTED]
+    kernels = {part.kernel for part in computed if part.kernel}
     calls = sorted((node.lineno, node.func.id) for node in ast.walk(ast.parse(source))
                    if isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
                    and node.func.id in kernels)  # by line: ast.walk is breadth-first
-    assert [name for _, name in calls] == [part.kernel for part in PARTS if part.kernel]
+    assert [name for _, name in calls] == [part.kernel for part in computed if part.kernel]
+    assert cpg_controller.COMPUTED <= {part.name for part in PARTS}
+
+
+class HipEcho(ParamsMixin, LeafSystem):
+    """A trivial part of a test's own: the hip feedback of eqs 4-5 again, from the hip
+    joints' angles in the plant state (so that with it the CPG feels its hips twice: the
+    same as the genome's feedback gain doubled, in the hip angle's frame 0).
+
+    Input ports: plant_state (nq + nv). Output ports: feedback (14, 1). Parameters: the
+    genome's ``HipFeedbackParams`` (written by ``set_genome``, as the entry names them)."""
+
+    def __init__(self, *, params, num_plant_states: int, hip_position_indices):
+        super().__init__()
+        self._declare_params(params)
+        self._hip_q = np.asarray(hip_position_indices)
+        self._state_input = self.DeclareVectorInputPort("plant_state", num_plant_states)
+        self.DeclareVectorOutputPort("feedback", NUM_NEURONS, self._calc_feedback)
+
+    def _calc_feedback(self, context, output):
+        angles = self._state_input.Eval(context)[self._hip_q]
+        output.SetFromVector(hip_feedback(angles, self.get_params(context)))
+
+
+def _make_hip_echo(c):
+    return HipEcho(params=c.params.hip_feedback, num_plant_states=c.num_plant_states,
+                   hip_position_indices=c.hip_position_indices)
+
+
+@pytest.mark.parametrize("controller", ["neuromodulated", "monolithic"])
+def test_a_part_added_by_one_entry_runs_in_both_controllers(controller, example_genome,
+                                                            monkeypatch):
+    """Adding a part is its module (here HipEcho) and one entry in controller.PARTS: the
+    diagram of parts sums its feedback with the others', the fused controller runs it
+    beside itself; the two stay bit-identical, and the part acts as its equations say (an
+    echo of the hip feedback is the gain doubled, to rounding)."""
+    from nmcpg_drake.systems import controller as description
+    trial = TrialConfig(duration=1.0, push=PushConfig(force=15.0, start=0.3, end=0.6))
+    genome = example_genome.replace(feedback_gain=1.2, hip_feedback_frame=0)
+
+    def run(fused, genome=genome):
+        built = CpgBipedDiagram(controller=controller, controller_config=ControllerConfig(
+            log_period=0.01, fused=fused))
+        return built, TrialRunner(built).run(genome, trial)
+
+    without = run(True)[1]
+    doubled = run(False, genome.replace(feedback_gain=2.4))[1]
+    echo = description.Part("hip_echo", _make_hip_echo, params="hip_feedback",
+                            inputs=(("plant_state", "plant.state"),), feedback=True)
+    monkeypatch.setattr(description, "PARTS", description.PARTS + (echo,))
+    (parts_diagram, parts), (fused_diagram, fused) = run(False), run(True)
+    assert "hip_echo" in parts_diagram.systems and "hip_echo" in fused_diagram.systems
+    assert parts_diagram.systems["feedback_sum"].num_input_ports() == 4
+    for name in parts.logs:
+        np.testing.assert_array_equal(fused.logs[name], parts.logs[name], err_msg=name)
+    assert not np.allclose(fused.logs["cpg_state"], without.logs["cpg_state"])  # it acts
+    np.testing.assert_allclose(parts.logs["cpg_state"], doubled.logs["cpg_state"],
+                               rtol=1e-6, atol=1e-9)
+
+
+def test_a_feedback_part_beside_the_fused_controller_comes_after_its_own(monkeypatch):
+    """The fused controller sums its own terms first: a part beside it listed before them
+    would be summed in another order (not bit-identical), so it is refused by name."""
+    from nmcpg_drake.systems import controller as description
+    echo = description.Part("hip_echo", _make_hip_echo,
+                            inputs=(("plant_state", "plant.state"),), feedback=True)
+    monkeypatch.setattr(description, "PARTS", (echo,) + description.PARTS)
+    with pytest.raises(ValueError, match="sum's order"):
+        CpgBipedDiagram(controller_config=ControllerConfig(log_period=0.0, fused=True))
 
 
 @pytest.mark.parametrize("controller", ["neuromodulated", "monolithic"])
