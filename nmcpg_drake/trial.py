@@ -19,6 +19,9 @@ from .model.network import HIP_L, HIP_R, KNEE_L, KNEE_R, ANKLE_L, ANKLE_R
 DIVERGED_M = 1e4  # a position (m or rad) beyond this means the simulation blew up
 MAX_DURATION_S = 600.0  # s, the longest trial (its fall-check times are held in memory)
 MAX_INITIAL_SPEED_MPS = 2.0  # m/s, the largest initial speed along the ground
+INITIAL_KNEE_BEND_RAD = 0.1  # rad, the start's knee flexion of both legs
+CHECK_INTERVAL_S = 0.02  # s, the fall (and stall) checks' period: the simulator's advances
+STALL_DISTANCE_M = 0.1  # m, a stall: less than this along the ground in a stall window
 
 
 @dataclasses.dataclass(kw_only=True)
@@ -36,10 +39,10 @@ class TrialConfig:
     fall_height_ratio: float = 0.7  # 1, a fall: waist below this x its upright height
     fall_pitch: float = 0.0  # rad, also a fall: the torso pitched beyond this from the
     #                          vertical, either way, (0, pi/2]; 0: off (the study's fall)
-    check_interval: float = 0.02  # s, fall checks between simulator advances
     step_angle: float = 0.2  # rad, initial hip split: leading (left) thigh forward by this
-    knee_bend: float = 0.1  # rad, initial knee flexion of both legs
     forward_velocity: float = 0.3  # m/s, initial speed of the whole robot along the ground
+    stall_window: float = 0.0  # s, >= 0; > 0: the trial also ends, a stall (not a fall),
+    #   when the waist went less than STALL_DISTANCE_M along the ground in this long
     push: PushConfig | None = None
     knockout: list[int] = dataclasses.field(default_factory=list)  # NMs (1-4) removed
     mass_scale: float = 1.0  # 1, [0.5, 2]: every link's mass times this (robustness)
@@ -54,8 +57,9 @@ class TrialConfig:
         if not 0 <= self.forward_velocity <= MAX_INITIAL_SPEED_MPS:
             raise ValueError(f"forward_velocity must be in [0, {MAX_INITIAL_SPEED_MPS:g}] m/s, "
                              f"got {self.forward_velocity}")
-        if not 0 < self.check_interval <= 1:
-            raise ValueError(f"check_interval must be in (0, 1] s, got {self.check_interval}")
+        if not (math.isfinite(self.stall_window) and 0 <= self.stall_window <= self.duration):
+            raise ValueError(f"stall_window must be in [0, duration] s, got "
+                             f"{self.stall_window}")
         if not 0 < self.fall_height_ratio < 1:
             raise ValueError("fall_height_ratio must be in (0, 1)")
         if not 0 <= self.fall_pitch <= math.pi / 2:
@@ -84,6 +88,7 @@ class TrialResult:
     wall_time_s: float
     real_time_factor: float
     failed: bool = False  # the simulation itself failed (solver, NaN); distance then 0
+    stalled: bool = False  # ended by a stall (TrialConfig.stall_window), standing or rocking
     failure_reason: str | None = None
     recurrence: float = 1.0  # 1, gait.recurrence over the last 10 s (0: periodic); 1 after
     #                          a fall or a failure, or for a trial shorter than 13 s
@@ -125,12 +130,22 @@ def _out_of_plane_metrics(t, samples, start) -> dict:
             "feet_overlap_share": float(np.mean(overlap))}
 
 
+def _stalled(samples_t, samples_x, back: int, window: float, terrain) -> tuple:
+    """(whether the waist went less than STALL_DISTANCE_M along the ground since the last
+    sample at least ``window`` s before the latest, that sample's index, where the next
+    check starts looking)."""
+    while back + 1 < len(samples_t) and samples_t[back + 1] <= samples_t[-1] - window + 1e-9:
+        back += 1
+    moved = terrain.distance_along(samples_x[-1]) - terrain.distance_along(samples_x[back])
+    return bool(abs(moved) < STALL_DISTANCE_M), back
+
+
 def initial_joint_angles(config: TrialConfig, slope: float = 0.0) -> np.ndarray:
     """JOINTS-order angles: left thigh forward, right back, knees bent, the body upright and
     the soles parallel to ground of angle ``slope`` (rad, uphill +)."""
     q = np.zeros(7)
     q[HIP_L], q[HIP_R] = -config.step_angle, config.step_angle
-    q[KNEE_L] = q[KNEE_R] = -config.knee_bend
+    q[KNEE_L] = q[KNEE_R] = -INITIAL_KNEE_BEND_RAD
     # Foot pitch (toes down +) = hip - knee + ankle (axes +y, -y, +y); parallel to the ground
     # is a pitch of -slope.
     q[ANKLE_L] = q[KNEE_L] - q[HIP_L] - slope
@@ -188,12 +203,13 @@ class TrialRunner:
         terrain = built.terrain
         biped = built.biped
         # Times at which the simulator stops: fall checks and push edges.
-        stops = list(np.arange(config.check_interval, config.duration, config.check_interval))
+        stops = list(np.arange(CHECK_INTERVAL_S, config.duration, CHECK_INTERVAL_S))
         stops.append(config.duration)
         if config.push is not None:
             stops += [t for t in (config.push.start, config.push.end) if t < config.duration]
         stops = sorted(set(round(t, 9) for t in stops))
-        fell, fall_time, failed, reason = False, None, False, None
+        fell, fall_time, failed, reason, stalled = False, None, False, None, False
+        back = 0  # the stall window's first sample
         min_ratio = math.inf
         shape_index = biped.shape_position_indices
         samples_t, samples_q, samples_x, clearances = [], [], [], []
@@ -226,6 +242,11 @@ class TrialRunner:
                             plant_context, self._torso))) > config.fall_pitch):
                     fell, fall_time = True, float(t)
                     break
+                if config.stall_window > 0 and t >= config.stall_window:
+                    stalled, back = _stalled(samples_t, samples_x, back, config.stall_window,
+                                             terrain)
+                    if stalled:
+                        break
         except RuntimeError as e:
             failed, reason = True, str(e).splitlines()[0]
         wall = time.perf_counter() - start
@@ -246,15 +267,19 @@ class TrialRunner:
         if lateral and len(samples_3d) > 1:
             census.update(_out_of_plane_metrics(np.array(samples_t),
                                                 np.array(samples_3d[1:]), samples_3d[0]))
-        logs = {}
-        for name, logger in built.loggers.items():
-            log = logger.FindLog(context)
-            logs[name] = log.data().copy()
-            logs.setdefault("time", log.sample_times().copy())
         return TrialResult(
             distance_m=distance, fell=fell, fall_time_s=fall_time,
             min_waist_height_ratio=float(min_ratio) if math.isfinite(min_ratio) else 0.0,
             sim_time_s=sim_time, wall_time_s=wall,
             real_time_factor=sim_time / wall if wall > 0 else math.inf,
-            failed=failed, failure_reason=reason, recurrence=periodicity,
-            recurrence_period_s=period, logs=logs, **census)
+            failed=failed, failure_reason=reason, stalled=stalled, recurrence=periodicity,
+            recurrence_period_s=period, logs=self._logs(), **census)
+
+    def _logs(self) -> dict:
+        """The loggers' data by name, and their sample times ("time")."""
+        logs = {}
+        for name, logger in self.built.loggers.items():
+            log = logger.FindLog(self.context)
+            logs[name] = log.data().copy()
+            logs.setdefault("time", log.sample_times().copy())
+        return logs

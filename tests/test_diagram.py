@@ -383,3 +383,32 @@ def test_the_walk_figure_adds_the_sway_on_the_floating_base(example_genome, tmp_
             assert metrics["waist_roll_amplitude_deg"] == pytest.approx(
                 np.degrees(0.5 * np.ptp(roll)), rel=1e-12)
     assert heights == {"planar": 990, "floating": 1210}
+
+
+def test_a_stall_ends_a_trial_where_the_robot_stopped_going():
+    """A long-foot champion that takes a few steps and stands (runs/foot/long_s2, kept in
+    tests/data): with a 3-s stall window its trial ends at the first check where the waist
+    went less than STALL_DISTANCE_M in the 3 s before, read off the same trial run whole;
+    up to there the two are one trajectory. A walk does not stall."""
+    from nmcpg_drake.model.genome import load_genome
+    from nmcpg_drake.trial import CHECK_INTERVAL_S, STALL_DISTANCE_M
+    stander = load_genome(REPO / "tests/data/long_foot_stander.json")
+    runner = TrialRunner(CpgBipedDiagram.from_genome_file(
+        stander, controller_config=ControllerConfig(log_period=CHECK_INTERVAL_S, fused=True)))
+    whole = runner.run(stander.genome, TrialConfig(duration=15.0))
+    stalled = runner.run(stander.genome, TrialConfig(duration=15.0, stall_window=3.0))
+    assert not whole.stalled and not whole.fell and whole.sim_time_s == 15.0
+    assert stalled.stalled and not stalled.fell and stalled.sim_time_s < 15.0
+    t, x = whole.logs["time"], whole.logs["plant_state"][0]  # the planar base's x
+    checks = np.arange(1, len(t)) * CHECK_INTERVAL_S  # the trial's check times
+    first = next(k for k in range(len(checks)) if checks[k] >= 3.0 and abs(
+        x[k + 1] - x[np.searchsorted(t, checks[k] - 3.0 + 1e-9) - 1]) < STALL_DISTANCE_M)
+    assert stalled.sim_time_s == pytest.approx(checks[first])
+    n = len(stalled.logs["time"])
+    np.testing.assert_array_equal(stalled.logs["plant_state"], whole.logs["plant_state"][:, :n])
+    walker = load_genome(REPO / "tests/data/walker.json")
+    walk = TrialRunner(CpgBipedDiagram.from_genome_file(walker)).run(
+        walker.genome, TrialConfig(duration=8.0, stall_window=3.0))
+    assert not walk.stalled and walk.distance_m > 1.0
+    with pytest.raises(ValueError, match="stall_window must be in"):
+        runner.run(stander.genome, TrialConfig(duration=5.0, stall_window=6.0))

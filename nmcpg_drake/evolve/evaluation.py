@@ -77,7 +77,8 @@ def _walk(task: FitnessTask, scenario: Scenario) -> dict:
         terrain.kind if scenario.segments else f"{terrain.kind} {terrain.slope_deg:+g}"))
     try:
         runner = trial_runner(task.controller, terrain, scenario.numerics(task.numerics))
-        result = runner.run(Genome(**task.genome), scenario.trial(task.duration))
+        result = runner.run(Genome(**task.genome),
+                            scenario.trial(task.duration, task.fitness.stall_window))
     except Exception as e:
         return dict(label, failed=True, failure_reason=f"{type(e).__name__}: {e}")
     return dict(result.summary(), **label)

@@ -119,8 +119,9 @@ class Scenario:
             changes["contact_approximation"] = self.contact_approximation
         return base.with_plant(**changes) if changes else base
 
-    def trial(self, duration: float):
-        """This scenario's ``TrialConfig`` (its start, push and masses) for ``duration``."""
+    def trial(self, duration: float, stall_window: float = 0.0):
+        """This scenario's ``TrialConfig`` (its start, push and masses) for ``duration``,
+        ended by a stall in ``stall_window`` s (0: never)."""
         from ..trial import PushConfig, TrialConfig
         push = None
         if self.push_force:
@@ -128,7 +129,8 @@ class Scenario:
                                end=self.push_window[1]) if self.push_window
                     else PushConfig(force=self.push_force))
         return TrialConfig(duration=duration, forward_velocity=self.speed,
-                           step_angle=self.step_angle, push=push, mass_scale=self.mass_scale)
+                           step_angle=self.step_angle, push=push, mass_scale=self.mass_scale,
+                           stall_window=stall_window)
 
     def label(self) -> dict:
         """The scenario's fields, as a trial's summary carries them (``segments`` only for
@@ -206,6 +208,9 @@ class FitnessConfig:
     pass_distance: float = 3.0  # m, > 0: the level (and walk) score's full distance credit
     time_share: float = 0.0  # 1, [0, 1): the level score's part that lasting alone earns
     recurrence_scale: float = 0.0  # 1, >= 0; > 0: each score divided by 1 + P / this
+    stall_window: float = 0.0  # s, >= 0; > 0: a trial also ends when the robot went less
+    #                 than trial.STALL_DISTANCE_M in this long (it stands or rocks), its
+    #                 time walked then short of the duration; 0: only a fall ends it
 
     def validate(self) -> None:
         if self.score not in SCORES:
@@ -228,6 +233,8 @@ class FitnessConfig:
             raise ValueError("time_share applies to the level score only")
         if not (math.isfinite(self.recurrence_scale) and self.recurrence_scale >= 0):
             raise ValueError(f"recurrence_scale must be >= 0, got {self.recurrence_scale}")
+        if not (math.isfinite(self.stall_window) and self.stall_window >= 0):
+            raise ValueError(f"stall_window must be >= 0 s, got {self.stall_window}")
 
     @property
     def bounded(self) -> bool:

@@ -102,7 +102,8 @@ def test_bad_fitness_raises_a_clear_error():
               r"scenario push_force must be in \[-500, 500\] N"),
              (FitnessConfig(time_share=0.5), "time_share applies to the level score only"),
              (FitnessConfig(score="level", time_share=1.0), r"time_share must be in \[0, 1\)"),
-             (FitnessConfig(score="level", pass_distance=0.0), "pass_distance must be > 0")]
+             (FitnessConfig(score="level", pass_distance=0.0), "pass_distance must be > 0"),
+             (FitnessConfig(stall_window=-1.0), "stall_window must be >= 0 s")]
     for dut, message in cases:
         with pytest.raises(ValueError, match=message):
             dut.validate()
@@ -174,3 +175,25 @@ def test_a_drawn_evolution_walks_each_generations_draw_and_chooses_on_validation
     assert [(t["slope_deg"], t["start_speed"]) for t in champion.metadata["trials"]] == [
         (1.0, 0.3), (0.0, 0.25)]
     assert max(row["validation"] for row in history) == value
+
+
+def test_a_stall_window_ends_the_fitness_trials_of_a_robot_that_stands():
+    """The fitness's stall window reaches each scenario's trial: the long-foot stander's
+    walk score falls with its time walked (its trials end at the stall, the oracle a trial
+    runner told the same), while without the window it stands the whole duration."""
+    from nmcpg_drake.evolve.evaluation import trial_runner
+    stander = load_genome(REPO / "tests/data/long_foot_stander.json")
+    scenario = Scenario(speed=0.3)
+    fitness = dict(score="walk", pass_distance=6.0, time_share=0.05)
+    scores = {}
+    for window in (0.0, 3.0):
+        task = FitnessTask(numerics=stander.numerics, genome=stander.genome.to_dict(),
+                           controller=stander.controller, duration=12.0,
+                           fitness=FitnessConfig(stall_window=window, **fitness),
+                           scenarios=(scenario,))
+        scores[window], details = evaluate_task(task)
+        direct = trial_runner(stander.controller, scenario.terrain(), stander.numerics).run(
+            stander.genome, scenario.trial(12.0, window))
+        assert details["trials"][0]["sim_time_s"] == direct.sim_time_s
+        assert details["trials"][0]["stalled"] == direct.stalled == (window > 0)
+    assert 0 < scores[3.0] < scores[0.0]
