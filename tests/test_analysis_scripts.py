@@ -62,7 +62,7 @@ def test_incline_reading_short(tmp_path):
 @pytest.mark.parametrize("name", ["flat_gait", "slope_gait", "compound_course", "knockout",
                                   "push_recovery", "robustness_maps", "incline_reading",
                                   "floquet_sensitivity", "modulation_reach", "gene_sweep",
-                                  "start_posture", "knee_receptors"])
+                                  "start_posture", "knee_receptors", "swing_clearance"])
 def test_bad_genome_exits_2(tmp_path, name):
     flag = "--genomes" if name in ("push_recovery", "robustness_maps") else "--genome"
     out = script(name, flag, tmp_path / "missing.json", "--out", tmp_path)
@@ -287,3 +287,34 @@ def test_modulation_reach_from_several_starts_is_the_genomes_nm_walk(tmp_path):
         assert r["starts_walked"] == sum(not s["fell"] and s["distance_m"] >= 3.0
                                          for s in r["starts"])
     assert data["slopes"][0]["pairs_that_walk"] == sum(r["starts_walked"] == 2 for r in rows)
+
+
+def test_swing_clearance_reads_each_layouts_spheres_by_hand_and_end_to_end(tmp_path):
+    """The swings of a force log by hand; the sole spheres' heights of a rigid, pitched
+    robot against geometry (the heel-to-toe span times the sine of the pitch, whatever the
+    layout); then the script on a walker: its swinging feet clear the ground on its own
+    soles."""
+    clearance = _load_script("swing_clearance")
+    forces = np.array([[50, 0, 0, 0, 0, 0, 50, 0, 50, 0, 0],
+                       [50, 50, 50, 50, 0.5, 0.5, 0.5, 50, 50, 50, 50]], dtype=float)
+    assert clearance.swings(forces, 0.05) == [(0, 1, 6), (1, 4, 7)]  # one sample is no swing
+    from nmcpg_drake.model.biped import PlantConfig, SOLE_LAYOUTS
+    state = np.zeros((20, 2))
+    state[1] = -1.2  # the planar base's y (down) and pitch: upright, then pitched 0.1 rad
+    state[2, 1] = 0.1
+    for layout in ("heel_toe", "long_quarter"):
+        heights = clearance.sphere_heights(state, layout, PlantConfig())
+        np.testing.assert_allclose(heights[0], heights[0, 0, 0], atol=1e-12)  # flat soles
+        (heel, _), (toe, _) = SOLE_LAYOUTS[layout]
+        np.testing.assert_allclose(np.abs(heights[1, :, -1] - heights[1, :, 0]),
+                                   (toe - heel) * np.sin(0.1), rtol=1e-9)
+    out = script("swing_clearance", "--genome", REPO / "tests/data/walker.json", "--layouts",
+                 "corners,long_quarter", "--duration", "4", "--out", tmp_path)
+    assert out.returncode == 0, out.stderr
+    data = json.loads((tmp_path / "swing_clearance.json").read_text())
+    assert data["own_layout"] == "corners" and not data["fell"] and data["swings"] >= 4
+    own = data["layouts"]["corners"]
+    assert own["median_least_height_m"] > 0.002 and len(own["least_heights_m"]) == data["swings"]
+    assert sum(data["layouts"]["long_quarter"]["lowest_sphere_counts"]) == data["swings"]
+    out = script("swing_clearance", "--layouts", "flat,long", "--out", tmp_path)
+    assert out.returncode == 2 and "--layouts takes" in out.stderr
