@@ -76,15 +76,25 @@ def check_numerics(name: str) -> None:
         raise ValueError(f"unknown numerics {name!r}; choose own or chosen")
 
 
+# The sole layouts of the URDF's own foot: on the planar base one foot either way (the
+# left and right corners lie on one pitch axis), so there the layout is a numerics choice.
+URDF_FOOT_LAYOUTS = ("corners", "heel_toe")
+
+
 def numerics_of(genome_file, numerics: str):
     """The ``numerics.Numerics`` that ``numerics`` names for a genome: its own (its file's
-    record), or the chosen ones (``Numerics()``, with the genome's torso axis)."""
+    record), or the chosen ones (``Numerics()``) on the genome's robot: its base, its
+    torso axis and its feet (a foot of its own, or the URDF's foot in 3D, kept; the URDF
+    foot on the planar base takes the chosen numerics' heel and toe)."""
     from .model.numerics import Numerics
     check_numerics(numerics)
     own = genome_file.numerics
     if numerics == "own":
         return own
-    return Numerics().with_plant(torso_axis=own.plant.torso_axis)
+    plant = own.plant
+    feet = ({} if plant.base == "planar" and plant.sole_contacts in URDF_FOOT_LAYOUTS
+            else {"sole_contacts": plant.sole_contacts})
+    return Numerics().with_plant(torso_axis=plant.torso_axis, base=plant.base, **feet)
 
 
 @dataclasses.dataclass(kw_only=True)

@@ -227,3 +227,28 @@ def test_the_commands_end_to_end(tmp_path):
     assert set(result["family_shares"]) == set(robustness.FAMILIES)
     assert result["cells"] == len(robustness.cells("similar", quick=True))
     assert [r for r in result["rows"] if not r["walked"]] == result["fell"]
+
+
+def test_the_chosen_numerics_keep_the_genomes_robot():
+    """"chosen" changes the numerics, never the robot: a long-foot genome stays on its long
+    feet, a 3D one on its base, feet and torso axis; the URDF's foot on the planar base
+    takes the chosen heel and toe (there the same foot)."""
+    from nmcpg_drake.model.genome import GenomeFile, Genome
+    from nmcpg_drake.model.numerics import Numerics
+    from nmcpg_drake.robustness import numerics_of
+
+    def genome_on(**plant):
+        record = Numerics().with_plant(time_step=0.002, contact_approximation="lagged",
+                                       **plant).record()
+        return GenomeFile(genome=Genome(), metadata={"numerics": record})
+
+    cases = [(dict(sole_contacts="long_quarter"), ("long_quarter", "lateral", "planar")),
+             (dict(sole_contacts="corners"), ("heel_toe", "lateral", "planar")),
+             (dict(sole_contacts="wide_corners", base="floating", torso_axis="forward"),
+              ("wide_corners", "forward", "floating")),
+             (dict(sole_contacts="corners", base="floating"), ("corners", "lateral", "floating"))]
+    for plant, robot in cases:
+        chosen = numerics_of(genome_on(**plant), "chosen")
+        assert (chosen.plant.sole_contacts, chosen.plant.torso_axis, chosen.plant.base) == robot
+        assert chosen.plant.time_step == Numerics().plant.time_step
+        assert chosen.plant.contact_approximation == Numerics().plant.contact_approximation
