@@ -18,7 +18,7 @@ import numpy as np
 from pydrake.systems.framework import DiagramBuilder
 
 from nmcpg_drake.experiments import load, script_main, walk, write_json
-from nmcpg_drake.model.biped import SOLE_LAYOUTS, SOLE_SPHERE_RADIUS_M, add_biped
+from nmcpg_drake.model.biped import SOLE_LAYOUTS, add_biped
 from nmcpg_drake.model.terrain import Terrain, TerrainConfig
 
 SWING_FORCE_N = 1.0  # N, a foot carrying less than this swings
@@ -60,10 +60,7 @@ def sphere_heights(states: np.ndarray, layout: str, plant_config) -> np.ndarray:
     out = np.empty((states.shape[1], 2, biped.sole_points.shape[1]))
     for k in range(states.shape[1]):
         plant.SetPositionsAndVelocities(context, states[:, k])
-        for i, foot in enumerate(biped.feet):
-            p = plant.CalcPointsPositions(context, foot.body_frame(), biped.sole_points,
-                                          plant.world_frame())
-            out[k, i] = p[2] - SOLE_SPHERE_RADIUS_M
+        out[k] = biped.sole_heights(context)
     return out
 
 

@@ -288,16 +288,22 @@ class Biped:
                 return False
         return True
 
-    def sole_clearances(self, plant_context) -> list:
-        """Each foot's (``feet`` order) lowest sole sphere above the ground under it (m;
-        negative: in the ground), in the plant context's configuration."""
+    def sole_heights(self, plant_context) -> list:
+        """Each foot's (``feet`` order) sole spheres' bottoms above the ground under them
+        (m, an array in ``sole_points`` order; negative: in the ground), in the plant
+        context's configuration."""
         plant = self.plant
         out = []
         for foot in self.feet:
             p = plant.CalcPointsPositions(plant_context, foot.body_frame(), self.sole_points,
                                           plant.world_frame())
-            out.append(float(np.min(p[2] - SOLE_SPHERE_RADIUS_M - self.terrain.height(p[0]))))
+            out.append(p[2] - SOLE_SPHERE_RADIUS_M - self.terrain.height(p[0]))
         return out
+
+    def sole_clearances(self, plant_context) -> list:
+        """Each foot's (``feet`` order) lowest sole sphere above the ground under it (m;
+        negative: in the ground), in the plant context's configuration."""
+        return [float(np.min(heights)) for heights in self.sole_heights(plant_context)]
 
     def set_pose(self, context, *, joint_angles, pitch=0.0, forward_velocity=0.0,
                  clearance=0.0005) -> None:
