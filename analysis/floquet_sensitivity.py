@@ -75,7 +75,8 @@ def run(*, config: Config) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     genome_file = load(config.genome)
     base = analyze(genome_file.genome, controller=genome_file.controller,
-                   numerics=genome_file.numerics, config=LimitCycleConfig(eps=config.eps))
+                   robot=genome_file.robot, numerics=genome_file.numerics,
+                   config=LimitCycleConfig(eps=config.eps))
     if not base["periodic_orbit_found"]:
         raise ValueError(f"{config.genome}: no periodic orbit (residual "
                          f"{base['fixed_point_residual']:.1e}): nothing to start from")
@@ -87,7 +88,8 @@ def run(*, config: Config) -> dict:
     best = None
     for name, steps, neighbour in neighbours(genome_file.genome, genes, config.grid_steps):
         result = analyze(neighbour, controller=genome_file.controller, near=base,
-                         numerics=genome_file.numerics, config=LimitCycleConfig(
+                         robot=genome_file.robot, numerics=genome_file.numerics,
+                         config=LimitCycleConfig(
                              iterations=0, secant_steps=config.secant_steps,
                              newton_steps=config.newton_steps, eps=config.eps))
         moduli = _moduli(result["floquet_multipliers"])

@@ -92,7 +92,7 @@ def run(*, config: Config) -> dict:
     passes = np.zeros_like(time_walked, dtype=bool)
     for i, slope in enumerate(slopes):
         runner = trial_runner(genome_file.controller, slope_terrain(slope),
-                              genome_file.numerics)
+                              genome_file.robot, genome_file.numerics)
         rows = []
         for j, v in enumerate(values):
             result = runner.run(genome.replace(**{config.gene: float(v)}),

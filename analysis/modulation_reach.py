@@ -100,7 +100,7 @@ def run(*, config: Config) -> dict:
     fig, axes = plt.subplots(1, len(slopes), figsize=(4.2 * len(slopes), 3.8), squeeze=False)
     for ax, slope in zip(axes[0], slopes):
         runner = trial_runner(genome_file.controller, slope_terrain(slope),
-                              genome_file.numerics)
+                              genome_file.robot, genome_file.numerics)
         time_walked = np.zeros((len(ext_levels), len(flex_levels)))
         rows = []
         for i, w_ext in enumerate(ext_levels):

@@ -50,11 +50,11 @@ def swings(forces: np.ndarray, period: float) -> list:
     return sorted(out, key=lambda s: s[1])
 
 
-def sphere_heights(states: np.ndarray, layout: str, plant_config) -> np.ndarray:
+def sphere_heights(states: np.ndarray, layout: str, robot) -> np.ndarray:
     """(n, 2, k): each logged state's sole spheres' bottoms above flat ground (m), per foot,
-    on the plant of ``layout`` (``plant_config`` otherwise)."""
+    on the plant of ``robot`` (a ``RobotConfig``) with the feet of ``layout``."""
     biped = add_biped(DiagramBuilder(), terrain=Terrain.from_config(TerrainConfig()),
-                      config=dataclasses.replace(plant_config, sole_contacts=layout))
+                      robot=dataclasses.replace(robot, sole_contacts=layout))
     plant = biped.plant
     context = plant.CreateDefaultContext()
     out = np.empty((states.shape[1], 2, biped.sole_points.shape[1]))
@@ -77,11 +77,11 @@ def run(*, config: Config) -> dict:
     _, result = walk(genome_file, terrain=TerrainConfig(kind="flat"), duration=config.duration,
                      log_period=period)
     found = swings(result.logs["foot_forces"], period)
-    summary = {"genome": config.genome, "own_layout": genome_file.numerics.plant.sole_contacts,
+    summary = {"genome": config.genome, "own_layout": genome_file.robot.sole_contacts,
                "distance_m": result.distance_m, "fell": result.fell, "swings": len(found),
                "layouts": {}}
     for layout in layouts:
-        heights = sphere_heights(result.logs["plant_state"], layout, genome_file.numerics.plant)
+        heights = sphere_heights(result.logs["plant_state"], layout, genome_file.robot)
         least, lowest = [], []
         for foot, start, end in found:
             trim = int(round((end - start) * (1 - MIDDLE) / 2))

@@ -7,7 +7,8 @@
 stage: "1"
 population: 20
 seed: 1
-numerics: {plant: {sole_contacts: heel_toe}}  # the chosen numerics, the 0.10-m foot
+numerics: chosen
+robot: {sole_contacts: heel_toe}  # the 0.10-m foot
 fitness:
   scenarios:
     - {speed: 0.30}

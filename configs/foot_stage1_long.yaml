@@ -2,4 +2,4 @@
 # modelled whole, the ankle a quarter of its length from the heel (long_quarter):
 #   nmcpg evolve --config configs/foot_stage1_long.yaml --seed 1 --out runs/foot/long_s1 --workers 1
 base: foot_stage1.yaml
-numerics: {plant: {sole_contacts: long_quarter}}
+robot: {sole_contacts: long_quarter}

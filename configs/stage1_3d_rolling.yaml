@@ -7,7 +7,8 @@
 stage: "1"
 population: 30
 seed: 52
-numerics: {plant: {base: floating, sole_contacts: wide_corners, torso_axis: forward}}
+numerics: chosen
+robot: {base: floating, sole_contacts: wide_corners, torso_axis: forward}
 design: {roll_feedback: 1}
 fitness:
   scenarios:

@@ -7,7 +7,8 @@
 #   nmcpg evolve --config configs/stage1_3d_varied.yaml --from runs/stage1_3d_wide --out runs/stage1_3d_varied --workers 1
 base: stage1_walk_varied_mean.yaml
 seed: 51
-numerics: {plant: {base: floating, sole_contacts: wide_corners, torso_axis: lateral}}
+numerics: chosen
+robot: {base: floating, sole_contacts: wide_corners, torso_axis: lateral}
 fitness:
   draw: {count: 3, slope_deg: [-1.5, 1.5], push_force: [-6.0, 6.0]}
   validation:  # the planar run's cells, milder: friction 0.75 only, one mass

@@ -11,7 +11,8 @@
 stage: "1"
 population: 30
 seed: 47
-numerics: {plant: {base: floating, sole_contacts: wide_corners, torso_axis: lateral}}
+numerics: chosen
+robot: {base: floating, sole_contacts: wide_corners, torso_axis: lateral}
 fitness:
   scenarios:
     - {speed: 0.25}

@@ -16,5 +16,6 @@ fitness:
   recurrence_scale: 0.01
 numerics:  # the numerics this run was evaluated on (recorded in its champion): the
   #           defaults of 2026-12-15, biped.PREVIOUS_PLANT
-  plant: {time_step: 0.004, contact_approximation: lagged, contact_stiffness: 500000.0,
-          contact_dissipation: 50.0, sole_friction: 1.0, sole_contacts: heel_toe}
+  plant: {multibody: {time_step: 0.004, discrete_contact_approximation: lagged},
+          contact_stiffness: 500000.0, contact_dissipation: 50.0, sole_friction: 1.0}
+robot: {sole_contacts: heel_toe}

@@ -7,4 +7,5 @@
 stage: "2"
 population: 30
 seed: 49
-numerics: {plant: {base: floating, sole_contacts: wide_corners, torso_axis: lateral}}
+numerics: chosen
+robot: {base: floating, sole_contacts: wide_corners, torso_axis: lateral}

@@ -40,7 +40,8 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import TrajectorySource
 from pydrake.trajectories import PiecewisePolynomial
 
-from .model.biped import PREVIOUS_PLANT, REFERENCE_PLANT, PlantConfig, add_biped
+from .model.biped import REFERENCE_ROBOT, RobotConfig, add_biped
+from .model.numerics import PREVIOUS_PLANT, REFERENCE_PLANT, PlantConfig
 from .model.numerics import Numerics
 from .builder import ControllerConfig, CpgBipedDiagram
 from .evolve.evaluation import FitnessTask, LocalEvaluator
@@ -70,13 +71,13 @@ class BenchConfig:
     repeats: int = 3  # timings of the per-step costs repeated, the fastest kept, >= 1
 
 
-def _closed_loop(genome, controller, *, duration, plant: PlantConfig, log_period,
-                 fused=True, repeats=1):
-    """(built, runner, result) of one trial on ``plant``'s numerics; with ``repeats`` > 1
+def _closed_loop(genome, controller, *, duration, robot: RobotConfig, plant: PlantConfig,
+                 log_period, fused=True, repeats=1):
+    """(built, runner, result) of one trial of ``robot`` on ``plant``'s numerics; with ``repeats`` > 1
     the trial is run that many times and the result with the least wall time is kept (the
     others are identical)."""
     built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
-                            numerics=Numerics(plant=plant),
+                            robot=robot, numerics=Numerics(plant=plant),
                             controller_config=ControllerConfig(log_period=log_period,
                                                                fused=fused))
     runner = TrialRunner(built)
@@ -93,9 +94,9 @@ def _bare_plant(result_logs, built, genome, *, plant: PlantConfig, noop_event=Fa
     times = result_logs["time"]
     torques = result_logs["torques"]
     builder = DiagramBuilder()
-    time_step = plant.time_step
+    time_step = plant.multibody.time_step
     biped = add_biped(builder, terrain=Terrain.from_config(TerrainConfig(kind="flat")),
-                      config=plant)
+                      robot=built.robot, plant_config=plant)
     # Torques change only at control updates: a zero-order hold reproduces them exactly.
     # The logger samples at t_k = k P before that instant's update, so sample k holds the
     # torque the plant used at its steps in (t_{k-1}, t_k]. Each break sits half a plant
@@ -197,11 +198,11 @@ def _floating_base_row(planar_trial, planar: PlantConfig, config: BenchConfig) -
     genome_file = shipped("stage1_3d")
     plant = genome_file.numerics.plant
     _, _, trial = _closed_loop(genome_file.genome, genome_file.controller,
-                               duration=config.duration, plant=plant, log_period=0.0,
-                               repeats=config.repeats)
-    rows = {"planar": _cost_row(planar_trial, planar.time_step),
-            "floating": {**_cost_row(trial, plant.time_step), "genome": "stage1_3d",
-                         "numerics": plant.numerics()}}
+                               duration=config.duration, robot=genome_file.robot,
+                               plant=plant, log_period=0.0, repeats=config.repeats)
+    rows = {"planar": _cost_row(planar_trial, planar.multibody.time_step),
+            "floating": {**_cost_row(trial, plant.multibody.time_step), "genome": "stage1_3d",
+                         "robot": genome_file.robot.record(), "numerics": plant.record()}}
     rows["floating_over_planar_us_per_step"] = (rows["floating"]["us_per_plant_step"]
                                                 / rows["planar"]["us_per_plant_step"])
     return rows
@@ -243,7 +244,8 @@ def run(*, config: BenchConfig, genome: Genome, controller: str = "neuromodulate
 
 
 _CHOSEN = PlantConfig()  # the chosen numerics (today's defaults)
-_LABELLED = (("reference", REFERENCE_PLANT), ("previous", PREVIOUS_PLANT), ("chosen", _CHOSEN))
+_LABELLED = (("reference", REFERENCE_ROBOT, REFERENCE_PLANT),  # (label, robot, numerics)
+             ("previous", RobotConfig(), PREVIOUS_PLANT), ("chosen", RobotConfig(), _CHOSEN))
 
 
 def _build_side_by_side(*, config: BenchConfig, genome: Genome, controller: str,
@@ -252,17 +254,18 @@ def _build_side_by_side(*, config: BenchConfig, genome: Genome, controller: str,
     and the bare plant replaying its torques, on each numerics."""
     chosen = _CHOSEN
     out = {"genome_controller": controller, "duration_s": config.duration,
-           "repeats": config.repeats, "chosen_numerics": chosen.numerics(),
-           "reference_numerics": REFERENCE_PLANT.numerics(),
-           "previous_numerics": PREVIOUS_PLANT.numerics()}
+           "repeats": config.repeats,
+           **{f"{label}_{kind}": part.record() for label, robot, plant in _LABELLED
+              for kind, part in (("robot", robot), ("numerics", plant))}}
     log_period = Numerics().control_period
     simulations, built_by, logged_by, trial_by, bare_x_by = {}, {}, {}, {}, {}
-    for label, plant in _LABELLED:
+    for label, robot, plant in _LABELLED:
         progress(f"closed loop on the {label} numerics, logging torques ...")
         built, _, logged = _closed_loop(genome, controller, duration=config.duration,
-                                        plant=plant, log_period=log_period)
+                                        robot=robot, plant=plant, log_period=log_period)
         _, runner, trial = _closed_loop(genome, controller, duration=config.duration,
-                                        plant=plant, log_period=0.0, repeats=config.repeats)
+                                        robot=robot, plant=plant, log_period=0.0,
+                                        repeats=config.repeats)
         built_by[label], logged_by[label], trial_by[label] = built, logged, trial
         if label == "chosen":
             chosen_runner = runner
@@ -275,7 +278,8 @@ def _build_side_by_side(*, config: BenchConfig, genome: Genome, controller: str,
         simulations[f"fused_{label}"] = _closed(runner, genome, config.duration)
         bare_x_by[label] = bare_x
     _, parts_runner, parts = _closed_loop(genome, controller, duration=config.duration,
-                                          plant=chosen, log_period=0.0, fused=False)
+                                          robot=RobotConfig(), plant=chosen, log_period=0.0,
+                                          fused=False)
     simulations["parts_chosen"] = _closed(parts_runner, genome, config.duration)
     return out, {"simulations": simulations, "built_by": built_by, "logged_by": logged_by,
                  "trial_by": trial_by, "bare_x_by": bare_x_by,
@@ -289,7 +293,7 @@ def _time_side_by_side(out: dict, sims: dict, *, config: BenchConfig, progress) 
     log_period, parts, chosen = sims["log_period"], sims["parts"], _CHOSEN
     progress("bare plants and closed loops, every numerics, side by side ...")
     # The log's last sample holds the last torque known for the whole of its period.
-    replay_duration = min(float(logged_by[k].logs["time"][-1]) for k, _ in labelled)
+    replay_duration = min(float(logged_by[k].logs["time"][-1]) for k, _, _ in labelled)
     per_second = paired_step_costs(simulations, duration=replay_duration,
                                    repeats=config.repeats)  # us per simulated second
     out["plant_speedup_vs_reference"] = (per_second["bare_reference"]
@@ -311,11 +315,11 @@ def _time_side_by_side(out: dict, sims: dict, *, config: BenchConfig, progress) 
                                            / per_second["bare_chosen"])
     out["closed_loop_update_us"] = (per_second["fused_chosen"]
                                     - per_second["noop_event_chosen"]) / events_per_s
-    for label, plant in labelled:
-        steps = 1.0 / plant.time_step  # plant steps per simulated second
+    for label, _, plant in labelled:
+        steps = 1.0 / plant.multibody.time_step  # plant steps per simulated second
         logged = logged_by[label]
         out[label] = {
-            "plant_time_step_s": plant.time_step,
+            "plant_time_step_s": plant.multibody.time_step,
             "bare_plant_us_per_step": per_second[f"bare_{label}"] / steps,
             "bare_plant_real_time_factor": 1e6 / per_second[f"bare_{label}"],
             "closed_loop_us_per_step": per_second[f"fused_{label}"] / steps,
@@ -331,8 +335,9 @@ def _time_side_by_side(out: dict, sims: dict, *, config: BenchConfig, progress) 
                 "closed_loop_us_per_step", "closed_over_bare", "bare_plant_replay_x_m",
                 "closed_loop_x_m", "trial"):
         out[key] = top[key]
-    out["plant_time_step_s"] = chosen.time_step
-    out["closed_loop_parts_us_per_step"] = per_second["parts_chosen"] * chosen.time_step
+    out["plant_time_step_s"] = chosen.multibody.time_step
+    out["closed_loop_parts_us_per_step"] = (per_second["parts_chosen"]
+                                            * chosen.multibody.time_step)
     out["closed_parts_over_bare"] = per_second["parts_chosen"] / per_second["bare_chosen"]
     out["parts_trial_distance_m"] = parts.distance_m  # bit-identical to the fused trial
 
@@ -343,10 +348,11 @@ def _accuracy(out: dict, sims: dict, *, genome: Genome, controller: str,
     trial_by, chosen = sims["trial_by"], _CHOSEN
     trial = trial_by["chosen"]
     progress("half time step ...")
+    h = chosen.multibody.time_step
     _, _, half = _closed_loop(genome, controller, duration=config.duration,
-                              plant=dataclasses.replace(chosen, time_step=chosen.time_step / 2),
+                              robot=RobotConfig(), plant=chosen.replace(time_step=h / 2),
                               log_period=0.0)
-    out["half_step"] = {"time_step_s": chosen.time_step / 2, "distance_m": half.distance_m,
+    out["half_step"] = {"time_step_s": h / 2, "distance_m": half.distance_m,
                         "fell": half.fell,
                         "relative_difference": abs(half.distance_m - trial.distance_m)
                         / max(abs(trial.distance_m), 1e-9)}
@@ -356,12 +362,11 @@ def _accuracy(out: dict, sims: dict, *, genome: Genome, controller: str,
     sweep = []
     for approximation in ("lagged", "sap", "similar"):  # TAMSI is deprecated in Drake 1.51
         for step in (0.001, 0.002, 0.004):
-            plant = dataclasses.replace(chosen, time_step=step,
-                                        contact_approximation=approximation)
+            plant = chosen.replace(time_step=step, discrete_contact_approximation=approximation)
             _, _, r = _closed_loop(genome, controller, duration=config.duration,
-                                   plant=plant, log_period=0.0)
+                                   robot=RobotConfig(), plant=plant, log_period=0.0)
             sweep.append({"contact_approximation": approximation, "time_step_s": step,
-                          "sole_contacts": plant.sole_contacts,
+                          "sole_contacts": RobotConfig().sole_contacts,
                           "distance_m": r.distance_m, "fell": r.fell, "failed": r.failed,
                           "real_time_factor": r.real_time_factor,
                           "us_per_plant_step": _us_per_plant_step(r, step)})
@@ -377,7 +382,8 @@ def _generation_throughput(config: BenchConfig, *, progress) -> dict:
         evaluator = LocalEvaluator(workers)
         scratch = tempfile.TemporaryDirectory(prefix=f"nmcpg_bench_{workers}_")
         try:
-            warm = FitnessTask(numerics=Numerics(), genome=Genome().to_dict(),
+            warm = FitnessTask(robot=RobotConfig(), numerics=Numerics(),
+                               genome=Genome().to_dict(),
                                controller="neuromodulated", duration=0.1,
                                fitness=FitnessConfig(), scenarios=(Scenario(),))
             evaluator.map([warm] * workers)  # each worker builds its diagram first

@@ -49,7 +49,7 @@ import numpy as np
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput, Multiplexer
 
-from .model.biped import add_biped
+from .model.biped import RobotConfig, add_biped
 from .model.numerics import Numerics
 from .systems.controller import (ControllerParams, PartContext, controller_params,
                                  inputs_of, parts_of)
@@ -85,11 +85,13 @@ class CpgBipedDiagram:
     """A built diagram: the plant, every controller system by name, loggers. A convenience
     on the two functions that add to anyone's builder, ``model.biped.add_biped`` and
     :func:`add_cpg_controller`, with a push input, loggers and an optional Meshcat replay.
-    ``numerics`` (plant and controller, one ``numerics.Numerics``) default to the chosen
-    ones; :meth:`from_genome_file` takes a genome file's own.
+    ``robot`` (``biped.RobotConfig``) and ``numerics`` (plant and controller, one
+    ``numerics.Numerics``) default to the chosen ones; :meth:`from_genome_file` takes a
+    genome file's own.
 
     Attributes:
       diagram: the Drake Diagram.
+      robot: the ``RobotConfig`` it was built with.
       numerics: the ``Numerics`` it was built with.
       controller_handles: what :func:`add_cpg_controller` returned.
       biped: handles into the plant (``biped.Biped``).
@@ -102,7 +104,7 @@ class CpgBipedDiagram:
 
     def __init__(self, *, controller: str = "neuromodulated",
                  terrain: Terrain | TerrainConfig = TerrainConfig(),
-                 numerics: Numerics = Numerics(),
+                 robot: RobotConfig = RobotConfig(), numerics: Numerics = Numerics(),
                  controller_config: ControllerConfig = ControllerConfig(),
                  genome: Genome = Genome(), meshcat=None):
         if isinstance(terrain, TerrainConfig):
@@ -110,10 +112,12 @@ class CpgBipedDiagram:
         cc = controller_config
         self.controller = controller
         self.terrain = terrain
+        self.robot = robot
         self.numerics = numerics
         self.controller_config = cc
         builder = DiagramBuilder()
-        self.biped = biped = add_biped(builder, terrain=terrain, config=numerics.plant)
+        self.biped = biped = add_biped(builder, terrain=terrain, robot=robot,
+                                       plant_config=numerics.plant)
         plant = biped.plant
         self.controller_handles = handles = add_cpg_controller(
             builder, biped, controller=controller, genome=genome, controller_config=cc,
@@ -148,13 +152,15 @@ class CpgBipedDiagram:
     @classmethod
     def from_genome_file(cls, genome_file, *, terrain: Terrain | TerrainConfig = TerrainConfig(),
                          controller_config: ControllerConfig = ControllerConfig(),
-                         meshcat=None, numerics: Numerics | None = None
-                         ) -> "CpgBipedDiagram":
+                         meshcat=None, robot: RobotConfig | None = None,
+                         numerics: Numerics | None = None) -> "CpgBipedDiagram":
         """The diagram of a loaded genome file (``model.genome.GenomeFile``): its controller
-        kind, its genome and the numerics it records (``GenomeFile.numerics``), so that
-        none of them is copied out of the file by hand (or silently left at today's
-        defaults). ``numerics``: other numerics, named by the caller (e.g. another base)."""
+        kind, its genome, the robot and the numerics it records (``GenomeFile.robot``,
+        ``GenomeFile.numerics``), so that none of them is copied out of the file by hand
+        (or silently left at today's defaults). ``robot``, ``numerics``: others, named by
+        the caller (e.g. another base)."""
         return cls(controller=genome_file.controller, terrain=terrain,
+                   robot=genome_file.robot if robot is None else robot,
                    numerics=genome_file.numerics if numerics is None else numerics,
                    controller_config=controller_config,
                    genome=genome_file.genome, meshcat=meshcat)
@@ -221,8 +227,9 @@ class CpgControllerHandles:
             raise ValueError(f"unknown controller {controller!r}; choose one of "
                              f"{', '.join(CONTROLLERS)}")
         numerics.validate()
-        if biped.plant.time_step() != numerics.plant.time_step:
-            raise ValueError(f"the numerics' plant step ({numerics.plant.time_step} s) is not "
+        if biped.plant.time_step() != numerics.plant.multibody.time_step:
+            raise ValueError(f"the numerics' plant step ({numerics.plant.multibody.time_step} "
+                             f"s) is not "
                              f"the plant's ({biped.plant.time_step()} s): build both from "
                              "one Numerics")
         cc = controller_config

@@ -4,8 +4,8 @@ A walk that exists only at one plant step is a property of the discretization, n
 robot. This analysis walks a genome at a plant step h and at h/2, h/4 and h/8, with each
 contact approximation that converges as the step shrinks, on each terrain asked for, and
 reports distance and fall for every cell. h is the step of the numerics walked on: the
-genome's own (its file's record) and the chosen ones (``PlantConfig()``'s defaults, with
-the genome's torso axis).
+genome's own (its file's record) and the chosen ones (``Numerics()``), the genome's robot
+on both (``robustness.setup_of``).
 
 A walk *converges* (``CONVERGED_RTOL``) when it has the same outcome (walked or fell) at h,
 h/2 and h/4, and its distances at h and h/2 lie within 10 % of the h/4 one. h/8 is
@@ -21,9 +21,8 @@ import numpy as np
 
 from .evolve.evaluation import trial_runner
 from .evolve.fitness import Scenario
-from .model.biped import CONTACT_APPROXIMATIONS
-from .model.numerics import Numerics
-from .robustness import NUMERICS, TRIAL_S, check_numerics, numerics_of
+from .model.numerics import CONTACT_APPROXIMATIONS, Numerics
+from .robustness import NUMERICS, TRIAL_S, check_numerics, setup_of
 
 DIVISORS = (1, 2, 4, 8)  # the plant step h / each
 CONVERGED_RTOL = 0.10  # distances within this of the h/4 one
@@ -54,13 +53,13 @@ class ConvergenceConfig:
             raise ValueError(f"duration must be > 0 s, got {self.duration}")
 
 
-def cell(genome_file, numerics: Numerics, slope_deg: float, *, duration: float = TRIAL_S,
-         speed: float = 0.3) -> dict:
-    """One trial of the genome on ``numerics`` (exact) on a uniform slope."""
+def cell(genome_file, robot, numerics: Numerics, slope_deg: float, *,
+         duration: float = TRIAL_S, speed: float = 0.3) -> dict:
+    """One trial of the genome as ``robot`` on ``numerics`` (exact) on a uniform slope."""
     scenario = Scenario(slope_deg=slope_deg, speed=speed)
-    runner = trial_runner(genome_file.controller, scenario.terrain(), numerics)
+    runner = trial_runner(genome_file.controller, scenario.terrain(), robot, numerics)
     result = runner.run(genome_file.genome, scenario.trial(duration))
-    return {"time_step_s": numerics.plant.time_step, "distance_m": result.distance_m,
+    return {"time_step_s": numerics.plant.multibody.time_step, "distance_m": result.distance_m,
             "fell": result.fell, "fall_time_s": result.fall_time_s, "failed": result.failed}
 
 
@@ -83,24 +82,25 @@ def run(genome_file, *, config: ConvergenceConfig = ConvergenceConfig(), progres
     config.validate()
     rows = []
     for numerics in config.numerics:
-        base = numerics_of(genome_file, numerics)
-        h = base.plant.time_step
+        robot, base = setup_of(genome_file, numerics)
+        h = base.plant.multibody.time_step
+        own = base.plant.multibody.discrete_contact_approximation
         approximations = list(config.approximations)
-        if numerics == "own" and base.plant.contact_approximation not in approximations:
-            approximations.insert(0, base.plant.contact_approximation)  # its own
+        if numerics == "own" and own not in approximations:
+            approximations.insert(0, own)  # its own
         for approximation in approximations:
             for slope in config.slopes:
                 if progress:
                     progress(f"convergence: {numerics} numerics, {approximation}, "
                              f"{slope:+g} deg ...")
-                cells = [cell(genome_file, base.with_plant(
-                    contact_approximation=approximation, time_step=h / k), slope,
+                cells = [cell(genome_file, robot, base.with_plant(
+                    discrete_contact_approximation=approximation, time_step=h / k), slope,
                     duration=config.duration, speed=config.speed) for k in DIVISORS]
                 rows.append({"numerics": numerics, "contact_approximation": approximation,
                              "slope_deg": slope, "time_step_s": h,
                              "cells": cells, "converged": converged(cells)})
     return {"rows": rows, "divisors": list(DIVISORS), "rtol": CONVERGED_RTOL,
-            "own_numerics": genome_file.numerics.record(),
+            "robot": genome_file.robot.record(), "own_numerics": genome_file.numerics.record(),
             "chosen_numerics": Numerics().record(), "duration_s": config.duration,
             "start_speed": config.speed}
 

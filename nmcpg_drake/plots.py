@@ -39,7 +39,7 @@ def plot_walk(logs: dict, built, path, *, title: str = "") -> None:
     axes[0].plot(t, -q[HIP_R], label="right hip flexion")
     axes[0].set_ylabel("rad")
     if sways:
-        turn = "roll" if built.numerics.plant.torso_axis == "forward" else "pitch"
+        turn = "roll" if built.robot.torso_axis == "forward" else "pitch"
         axes[-1].plot(t, np.degrees(q[TORSO]), label=f"torso {turn} on the waist (torso joint)")
         axes[-1].plot(t, np.degrees(waist_roll(state[:4])), label="waist roll")
         axes[-1].set_ylabel("deg")

@@ -122,6 +122,7 @@ def start_table(*, duration: float) -> list:
         for label in labels:
             built = CpgBipedDiagram(controller=genome_file.controller,
                                     terrain=terrains[label],
+                                    robot=genome_file.robot,
                                     numerics=genome_file.numerics,
                                     controller_config=ControllerConfig(log_period=0.01,
                                                                        fused=True))

@@ -81,20 +81,20 @@ def check_numerics(name: str) -> None:
 URDF_FOOT_LAYOUTS = ("corners", "heel_toe")
 
 
-def numerics_of(genome_file, numerics: str):
-    """The ``numerics.Numerics`` that ``numerics`` names for a genome: its own (its file's
-    record), or the chosen ones (``Numerics()``) on the genome's robot: its base, its
-    torso axis and its feet (a foot of its own, or the URDF's foot in 3D, kept; the URDF
-    foot on the planar base takes the chosen numerics' heel and toe)."""
+def setup_of(genome_file, numerics: str):
+    """(``biped.RobotConfig``, ``numerics.Numerics``) that ``numerics`` names for a genome:
+    its own robot on its own numerics (its file's records), or on the chosen numerics
+    (``Numerics()``); with the chosen numerics the URDF foot on the planar base takes the
+    chosen robot's heel and toe (the one foot either way), any other foot is kept."""
+    from .model.biped import RobotConfig
     from .model.numerics import Numerics
     check_numerics(numerics)
-    own = genome_file.numerics
+    robot = genome_file.robot
     if numerics == "own":
-        return own
-    plant = own.plant
-    feet = ({} if plant.base == "planar" and plant.sole_contacts in URDF_FOOT_LAYOUTS
-            else {"sole_contacts": plant.sole_contacts})
-    return Numerics().with_plant(torso_axis=plant.torso_axis, base=plant.base, **feet)
+        return robot, genome_file.numerics
+    if robot.base == "planar" and robot.sole_contacts in URDF_FOOT_LAYOUTS:
+        robot = dataclasses.replace(robot, sole_contacts=RobotConfig().sole_contacts)
+    return robot, Numerics()
 
 
 @dataclasses.dataclass(kw_only=True)
@@ -103,7 +103,7 @@ class RobustnessConfig:
 
     quick: bool = False  # the first and last cell of each family only
     workers: int = 2  # processes; 1: in this process
-    numerics: str = "own"  # one of NUMERICS (numerics_of)
+    numerics: str = "own"  # one of NUMERICS (setup_of)
 
     def validate(self) -> None:
         check_numerics(self.numerics)
@@ -126,9 +126,9 @@ def run(genome_file, *, config: RobustnessConfig = RobustnessConfig(), progress=
     """The suite on ``genome_file`` (a loaded ``GenomeFile``), on its own numerics or the
     chosen ones: each family's share of cells walked, the overall share and every cell."""
     config.validate()
-    numerics = numerics_of(genome_file, config.numerics)
-    suite = cells(numerics.plant.contact_approximation, quick=config.quick)
-    tasks = [cell_task(genome_file, scenario, numerics) for _, scenario in suite]
+    robot, numerics = setup_of(genome_file, config.numerics)
+    suite = cells(numerics.plant.multibody.discrete_contact_approximation, quick=config.quick)
+    tasks = [cell_task(genome_file, scenario, robot, numerics) for _, scenario in suite]
     evaluator = LocalEvaluator(config.workers) if config.workers > 1 else SerialEvaluator()
     if progress:
         progress(f"robustness: {len(tasks)} cells on {config.workers} worker(s) ...")
@@ -146,7 +146,7 @@ def run(genome_file, *, config: RobustnessConfig = RobustnessConfig(), progress=
                          "failed", False), "duration_s": task.duration,
                      "flight_share": trial.get("flight_share"),
                      "step_length_m": trial.get("step_length_m")})
-    support = support_capacity(numerics.plant)
+    support = support_capacity(robot, numerics.plant)
     _beside_support(rows, support)
     shares = {}
     for family in dict.fromkeys(row["family"] for row in rows):
@@ -156,7 +156,7 @@ def run(genome_file, *, config: RobustnessConfig = RobustnessConfig(), progress=
             "family_shares": shares, "cells": len(rows),
             "fell": [row for row in rows if not row["walked"]], "rows": rows,
             "quick": config.quick, "numerics_walked": config.numerics,
-            "numerics": numerics.record(), "walked_m": WALKED_M,
+            "robot": robot.record(), "numerics": numerics.record(), "walked_m": WALKED_M,
             "support": {key: support[key] for key in (
                 "sole_contacts", "push_forward_n", "push_backward_n", "slope_up_deg",
                 "slope_down_deg", "bound")}}
@@ -205,15 +205,15 @@ def describe(row: dict) -> str:
     return ", ".join(parts) or "nominal"
 
 
-def cell_task(genome_file, scenario: Scenario, numerics=None) -> FitnessTask:
-    """The evaluation task of one cell: ``scenario`` walked by the genome on ``numerics``
-    (a ``numerics.Numerics``; default: the genome's own)."""
+def cell_task(genome_file, scenario: Scenario, robot, numerics) -> FitnessTask:
+    """The evaluation task of one cell: ``scenario`` walked by the genome as ``robot`` on
+    ``numerics`` (``setup_of``: the genome's own, or the chosen numerics)."""
     return FitnessTask(genome=genome_file.genome.to_dict(), controller=genome_file.controller,
                        duration=COURSE_S if scenario.segments else TRIAL_S,
-                       fitness=FitnessConfig(), scenarios=(scenario,),
-                       numerics=numerics or genome_file.numerics)
+                       fitness=FitnessConfig(), scenarios=(scenario,), robot=robot,
+                       numerics=numerics)
 
 
-def cell_trial(genome_file, scenario: Scenario, numerics=None) -> dict:
+def cell_trial(genome_file, scenario: Scenario, robot, numerics) -> dict:
     """One cell's trial in this process (what the suite's worker walks)."""
-    return evaluate_task(cell_task(genome_file, scenario, numerics))[1]["trials"][0]
+    return evaluate_task(cell_task(genome_file, scenario, robot, numerics))[1]["trials"][0]

@@ -6,6 +6,7 @@ the trial's fields, the hip weights' modulation, the gait metrics if asked, and 
 walked on. It writes the logged signals (``.npz``) and a Meshcat replay where asked.
 """
 
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -29,10 +30,10 @@ def simulate(genome_file, *, name: str, terrain: TerrainConfig = TerrainConfig()
     if meshcat_html:
         from pydrake.geometry import Meshcat
         meshcat = Meshcat()
-    numerics = genome_file.numerics if base is None else genome_file.numerics.with_plant(
-        base=base)
+    robot = genome_file.robot if base is None else dataclasses.replace(genome_file.robot,
+                                                                       base=base)
     built = CpgBipedDiagram.from_genome_file(
-        genome_file, terrain=terrain, numerics=numerics,
+        genome_file, terrain=terrain, robot=robot,
         controller_config=ControllerConfig(log_period=0.01 if log or gait or logged else 0.0,
                                            fused=True),
         meshcat=meshcat)
@@ -56,7 +57,8 @@ def simulate(genome_file, *, name: str, terrain: TerrainConfig = TerrainConfig()
                    slope_deg=terrain.slope_deg if terrain.kind == "slope" else None,
                    knockout=list(trial.knockout), outputs=outputs,
                    initial_speed=trial.forward_velocity,
-                   numerics=built.numerics.record())  # what it walked on
+                   robot=built.robot.record(),  # what it walked, and on what
+                   numerics=built.numerics.record())
     if terrain.kind == "compound":
         summary["segments"] = [list(segment) for segment in terrain.segments]
     return result, summary

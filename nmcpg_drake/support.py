@@ -26,8 +26,9 @@ from pydrake.multibody.tree import PdControllerGains
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
-from .model.biped import (SOLE_SPHERE_RADIUS_M, PlantConfig, add_biped, horizontal_push,
+from .model.biped import (SOLE_SPHERE_RADIUS_M, RobotConfig, add_biped, horizontal_push,
                           waist_height_ratio)
+from .model.numerics import PlantConfig
 from .model.intervals import check_intervals
 from .model.terrain import Terrain, slope_terrain
 
@@ -63,10 +64,11 @@ class SupportConfig:
 class RigidStance:
     """The biped held rigid by implicit PD on one terrain, in one reusable Simulator."""
 
-    def __init__(self, plant_config: PlantConfig, terrain: Terrain, config: SupportConfig):
+    def __init__(self, robot: RobotConfig, plant_config: PlantConfig, terrain: Terrain,
+                 config: SupportConfig):
         builder = DiagramBuilder()
-        self.biped = biped = add_biped(builder, terrain=terrain, config=plant_config,
-                                       finalize=False)
+        self.biped = biped = add_biped(builder, terrain=terrain, robot=robot,
+                                       plant_config=plant_config, finalize=False)
         plant = biped.plant
         for actuator in biped.actuators:
             actuator.set_controller_gains(PdControllerGains(p=config.kp, d=config.kd))
@@ -166,28 +168,29 @@ def _grid_capacity(stands, step: float, largest: float) -> float:
     return lo * step
 
 
-def support_capacity(plant_config: PlantConfig, *,
+def support_capacity(robot: RobotConfig, plant_config: PlantConfig, *,
                      config: SupportConfig = SupportConfig()) -> dict:
-    """The rigid robot's push and slope capacity on ``plant_config``'s feet (planar base),
-    beside the static bounds. Keys: ``push_forward_n``, ``push_backward_n``,
+    """The rigid robot's push and slope capacity on ``robot``'s feet (on the planar base)
+    and ``plant_config``'s numerics, beside the static bounds. Keys: ``push_forward_n``, ``push_backward_n``,
     ``slope_up_deg``, ``slope_down_deg`` (the measured grid capacities), ``bound`` (the
     static bounds, :meth:`RigidStance.static_bounds`), ``sole_contacts`` and the probe's
     settings."""
     config.validate()
-    plant_config = dataclasses.replace(plant_config, base="planar")
+    robot = dataclasses.replace(robot, base="planar")
+    robot.validate()
     plant_config.validate()
-    flat = RigidStance(plant_config, Terrain.from_config(slope_terrain(0.0)), config)
+    flat = RigidStance(robot, plant_config, Terrain.from_config(slope_terrain(0.0)), config)
     if not flat.stands():
         raise ValueError(f"the rigid robot does not stand on flat ground on "
-                         f"{plant_config.sole_contacts} feet")
-    out = {"sole_contacts": plant_config.sole_contacts,
+                         f"{robot.sole_contacts} feet")
+    out = {"sole_contacts": robot.sole_contacts,
            "push_forward_n": _grid_capacity(lambda f: flat.stands(force=f),
                                             config.force_step, config.max_force),
            "push_backward_n": _grid_capacity(lambda f: flat.stands(force=-f),
                                              config.force_step, config.max_force)}
 
     def on_slope(deg: float) -> bool:
-        return RigidStance(plant_config, Terrain.from_config(slope_terrain(deg)),
+        return RigidStance(robot, plant_config, Terrain.from_config(slope_terrain(deg)),
                            config).stands()
 
     out["slope_up_deg"] = _grid_capacity(on_slope, config.slope_step, config.max_slope)
@@ -195,7 +198,8 @@ def support_capacity(plant_config: PlantConfig, *,
                                            config.max_slope)
     out["bound"] = flat.static_bounds()
     out["probe"] = dataclasses.asdict(config)
-    out["numerics"] = plant_config.numerics()
+    out["robot"] = robot.record()
+    out["numerics"] = plant_config.record()
     return out
 
 

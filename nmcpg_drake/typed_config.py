@@ -11,6 +11,10 @@ A run config's ``numerics`` (a schema with that field: ``EvolutionConfig``,
 word, ``start`` (the start genome's own, or on resume the run's own) or ``chosen`` (today's
 defaults, ``Numerics()``). A file, with its bases, that says neither, or says ``{}`` (which
 read as the defaults while leaving the key out read as the start's), is refused.
+
+Its ``robot`` (``biped.RobotConfig``: the feet, the torso axis, the base) goes with the
+numerics unless the file names one: the start's with ``numerics: start``, else the chosen
+robot. ``robot: {}`` is refused likewise.
 """
 
 import dataclasses
@@ -21,6 +25,7 @@ from pydrake.common.yaml import yaml_load_typed
 
 BASE_KEY = "base"
 NUMERICS_KEY = "numerics"
+ROBOT_KEY = "robot"
 NUMERICS_WORDS = ("start", "chosen")
 
 
@@ -35,6 +40,9 @@ def load_typed_config(schema, filename):
     elif said == "chosen":
         from .model.numerics import Numerics
         config = dataclasses.replace(config, numerics=Numerics())
+    if said not in (None, "start") and getattr(config, ROBOT_KEY, "") is None:
+        from .model.biped import RobotConfig
+        config = dataclasses.replace(config, robot=RobotConfig())
     return config
 
 
@@ -68,6 +76,10 @@ def _load(schema, path: Path, seen):
     if not isinstance(root, dict):
         raise ValueError(f"{path}: a config is a mapping, got {type(root).__name__}")
     said = _numerics_word(root, path) if _has_numerics(schema) else None
+    if ROBOT_KEY in root and not root[ROBOT_KEY]:
+        raise ValueError(f"{path}: robot: {{}} is refused (it read as the chosen robot "
+                         f"while no key reads as the numerics' own): name the robot's "
+                         f"fields or leave the key out")
     if BASE_KEY not in root:
         data = text if said in (None, "record") else yaml.safe_dump(root)
         return yaml_load_typed(schema=schema, data=data), said

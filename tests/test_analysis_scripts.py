@@ -86,7 +86,7 @@ def test_knee_receptors_walks_each_pair_as_the_genome_with_those_concentrations(
     rows = {(r["c_nm3"], r["c_nm4"]): r for r in data["slopes"][0]["rows"]}
     assert set(rows) == {(0.0, -0.1), (0.1, -0.1)} and data["course_length_m"] == 24.0
     genome_file = load("stage2")
-    runner = trial_runner("neuromodulated", slope_terrain(5.0), genome_file.numerics)
+    runner = trial_runner("neuromodulated", slope_terrain(5.0), genome_file.robot, genome_file.numerics)
     for (c3, c4), row in rows.items():
         genome = genome_file.genome.replace(receptor_site_34=1, c_nm3=c3, c_nm4=c4)
         result = runner.run(genome, TrialConfig(duration=3.0))
@@ -184,7 +184,7 @@ def test_modulation_reach_holds_the_weights_of_a_stage2_genome(tmp_path):
                and r["w_flex"] == pytest.approx(w_d["flex"]))
     genome_file = shipped("stage2_graded")
     terrain = slope_terrain(2.0)
-    runner = trial_runner(genome_file.controller, terrain, genome_file.numerics)
+    runner = trial_runner(genome_file.controller, terrain, genome_file.robot, genome_file.numerics)
     knocked = runner.run(genome_file.genome, TrialConfig(duration=4.0, knockout=[1, 2, 3, 4]))
     intact = runner.run(genome_file.genome, TrialConfig(duration=4.0))
     assert own["distance_m"] == pytest.approx(knocked.distance_m, abs=1e-9)
@@ -278,7 +278,7 @@ def test_modulation_reach_from_several_starts_is_the_genomes_nm_walk(tmp_path):
     own = next(r for r in rows if r["w_ext"] == pytest.approx(centre[0])
                and r["w_flex"] == pytest.approx(centre[1]))
     runner = trial_runner(genome_file.controller, slope_terrain(-5.0),
-                          genome_file.numerics)
+                          genome_file.robot, genome_file.numerics)
     for start in own["starts"]:
         walked = runner.run(g, TrialConfig(duration=4.0, forward_velocity=start["speed"]))
         assert start["distance_m"] == walked.distance_m  # bit for bit
@@ -298,12 +298,12 @@ def test_swing_clearance_reads_each_layouts_spheres_by_hand_and_end_to_end(tmp_p
     forces = np.array([[50, 0, 0, 0, 0, 0, 50, 0, 50, 0, 0],
                        [50, 50, 50, 50, 0.5, 0.5, 0.5, 50, 50, 50, 50]], dtype=float)
     assert clearance.swings(forces, 0.05) == [(0, 1, 6), (1, 4, 7)]  # one sample is no swing
-    from nmcpg_drake.model.biped import PlantConfig, SOLE_LAYOUTS
+    from nmcpg_drake.model.biped import RobotConfig, SOLE_LAYOUTS
     state = np.zeros((20, 2))
     state[1] = -1.2  # the planar base's y (down) and pitch: upright, then pitched 0.1 rad
     state[2, 1] = 0.1
     for layout in ("heel_toe", "long_quarter"):
-        heights = clearance.sphere_heights(state, layout, PlantConfig())
+        heights = clearance.sphere_heights(state, layout, RobotConfig())
         np.testing.assert_allclose(heights[0], heights[0, 0, 0], atol=1e-12)  # flat soles
         (heel, _), (toe, _) = SOLE_LAYOUTS[layout]
         np.testing.assert_allclose(np.abs(heights[1, :, -1] - heights[1, :, 0]),

@@ -74,22 +74,24 @@ def test_diagram_without_graphviz_writes_dot(tmp_path):
 def test_a_genome_recorded_on_the_floating_base_walks_on_it_unless_told(tmp_path):
     """The base is in a genome file's numerics record: simulate walks the file's own (3D
     here, with its roll, heading and sideways drift), and --base overrides it."""
+    from nmcpg_drake.model.biped import RobotConfig
     from nmcpg_drake.model.genome import load_genome, save_genome
     from nmcpg_drake.model.numerics import Numerics
     example = load_genome(genome_path("example"))
-    floating = Numerics().with_plant(base="floating", sole_contacts="corners",
-                                     torso_axis="forward")
+    floating = RobotConfig(base="floating", sole_contacts="corners", torso_axis="forward")
     path = tmp_path / "g3d.json"
-    save_genome(path, example.genome, metadata={"numerics": floating.record()})
+    save_genome(path, example.genome, metadata={"robot": floating.record(),
+                                                "numerics": Numerics().record()})
     out = nmcpg("simulate", path, "--duration", "0.5", "--json")
     assert out.returncode == 0, out.stderr
     summary = json.loads(out.stdout)
-    assert summary["numerics"]["base"] == "floating"
+    assert summary["robot"]["base"] == "floating"
+    assert summary["numerics"] == Numerics().record()
     assert summary["roll_amplitude_deg"] is not None
     assert summary["heading_drift_deg"] is not None and summary["lateral_drift_m"] is not None
     out = nmcpg("simulate", path, "--duration", "0.5", "--json", "--base", "planar")
     summary = json.loads(out.stdout)
-    assert summary["numerics"]["base"] == "planar" and summary["roll_amplitude_deg"] is None
+    assert summary["robot"]["base"] == "planar" and summary["roll_amplitude_deg"] is None
 
 
 def test_simulate_compound_segments(tmp_path):
@@ -283,14 +285,17 @@ def test_bench_json(tmp_path):
     assert set(result["generation"]) == {"1", "2"} and 0 < result["parallel_efficiency"]
     rate = result["generation"]["2"]["evaluations_per_s"]
     assert result["study_stage1_projection_h"] == pytest.approx(20000 / rate / 3600)
-    from nmcpg_drake.model.biped import REFERENCE_PLANT, PlantConfig
+    from nmcpg_drake.model.biped import REFERENCE_ROBOT, RobotConfig
+    from nmcpg_drake.model.numerics import PREVIOUS_PLANT, REFERENCE_PLANT, PlantConfig
     chosen = PlantConfig()
-    assert result["chosen_numerics"] == chosen.numerics()
-    assert result["reference_numerics"] == REFERENCE_PLANT.numerics()
+    h = chosen.multibody.time_step
+    assert result["chosen_numerics"] == chosen.record()
+    assert result["reference_numerics"] == REFERENCE_PLANT.record()
+    assert result["reference_robot"] == REFERENCE_ROBOT.record()
+    assert result["chosen_robot"] == result["previous_robot"] == RobotConfig().record()
     assert result["bare_plant_real_time_factor"] == pytest.approx(
-        chosen.time_step / (result["bare_plant_us_per_step"] * 1e-6))
-    from nmcpg_drake.model.biped import PREVIOUS_PLANT
-    assert result["previous_numerics"] == PREVIOUS_PLANT.numerics()
+        h / (result["bare_plant_us_per_step"] * 1e-6))
+    assert result["previous_numerics"] == PREVIOUS_PLANT.record()
     # The chosen numerics' cost per simulated second against the previous ones', side by
     # side in the same run.
     costs = result["us_per_simulated_s"]
@@ -309,12 +314,12 @@ def test_bench_json(tmp_path):
         row = result[label]
         assert row["bare_plant_replay_x_m"] == pytest.approx(row["closed_loop_x_m"], abs=1e-6)
     assert result["plant_speedup_vs_reference"] == pytest.approx(
-        result["reference"]["bare_plant_us_per_step"] / REFERENCE_PLANT.time_step
-        / (result["chosen"]["bare_plant_us_per_step"] / chosen.time_step))
-    assert result["half_step"]["time_step_s"] == chosen.time_step / 2
+        result["reference"]["bare_plant_us_per_step"] / REFERENCE_PLANT.multibody.time_step
+        / (result["chosen"]["bare_plant_us_per_step"] / h))
+    assert result["half_step"]["time_step_s"] == h / 2
     # The 3D walker's trial beside the planar one, each cost its wall time per plant step.
     floating = result["floating_base"]
-    assert floating["floating"]["numerics"]["base"] == "floating"
+    assert floating["floating"]["robot"]["base"] == "floating"
     for row in (floating["planar"], floating["floating"]):
         assert row["us_per_plant_step"] == pytest.approx(
             row["wall_time_s"] / (row["sim_time_s"] / row["time_step_s"]) * 1e6)

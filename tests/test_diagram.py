@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from nmcpg_drake.model.biped import REFERENCE_PLANT, PlantConfig
+from nmcpg_drake.model.biped import REFERENCE_ROBOT, RobotConfig
+from nmcpg_drake.model.numerics import REFERENCE_PLANT, PlantConfig
 from nmcpg_drake.model.numerics import Numerics
 from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
 from nmcpg_drake.model.genome import Genome
@@ -108,7 +109,7 @@ def test_monolithic_and_floating_base_run(example_genome):
     result = mono.run(example_genome.replace(signal=1, w_e=5.0, w_f=5.0),
                       TrialConfig(duration=1.0))
     assert not result.failed and "concentrations" not in result.logs
-    floating = TrialRunner(CpgBipedDiagram(numerics=Numerics(plant=PlantConfig(base="floating")),
+    floating = TrialRunner(CpgBipedDiagram(robot=RobotConfig(base="floating"),
                                            controller_config=ControllerConfig(log_period=0.0)))
     result = floating.run(example_genome, TrialConfig(duration=1.0))
     assert not result.failed and result.sim_time_s == pytest.approx(1.0)
@@ -129,8 +130,7 @@ def test_the_out_of_plane_readings_against_poses_set_by_hand(example_genome):
     """The torso's roll, the waist's yaw and y, read back from a pose set by hand (the
     torso joint about the forward axis, the study's, rolls the torso alone)."""
     from pydrake.math import RigidTransform, RollPitchYaw
-    built = CpgBipedDiagram(numerics=Numerics(plant=PlantConfig(base="floating",
-                                                                torso_axis="forward")),
+    built = CpgBipedDiagram(robot=RobotConfig(base="floating", torso_axis="forward"),
                             controller_config=ControllerConfig(log_period=0.0))
     runner = TrialRunner(built)
     plant = built.biped.plant
@@ -228,9 +228,9 @@ def test_failed_simulation_is_a_failure_not_a_distance(genome_file, reason):
     path = root / genome_file
     genome = load_genome_named(str(path) if path.exists() else genome_file).genome
     # On the legacy contact (a record without named contact), where TAMSI fails so.
-    built = CpgBipedDiagram(numerics=Numerics.from_record(
-                                {"plant_time_step_s": 0.004, "contact_approximation": "tamsi",
-                                 "sole_contacts": "corners"}),
+    built = CpgBipedDiagram(robot=RobotConfig(sole_contacts="corners"),
+                            numerics=Numerics.from_record(
+                                {"plant_time_step_s": 0.004, "contact_approximation": "tamsi"}),
                             controller_config=ControllerConfig(log_period=0.0))
     result = TrialRunner(built).run(genome, TrialConfig(duration=5.0))
     assert result.failed and reason in result.failure_reason
@@ -267,8 +267,10 @@ def test_a_diagram_from_a_genome_file_takes_its_controller_genome_and_numerics()
     dut = CpgBipedDiagram.from_genome_file(
         genome_file, controller_config=ControllerConfig(log_period=0.0, fused=True))
     assert dut.controller == "monolithic" and dut.numerics == genome_file.numerics
-    assert dut.biped.plant.time_step() == genome_file.numerics.plant.time_step
-    oracle = CpgBipedDiagram(controller="monolithic", numerics=genome_file.numerics,
+    assert dut.robot == genome_file.robot
+    assert dut.biped.plant.time_step() == genome_file.numerics.plant.multibody.time_step
+    oracle = CpgBipedDiagram(controller="monolithic", robot=genome_file.robot,
+                             numerics=genome_file.numerics,
                              controller_config=ControllerConfig(log_period=0.0, fused=True))
     trial = TrialConfig(duration=1.0)
     assert (TrialRunner(dut).run(genome_file.genome, trial).distance_m
@@ -291,7 +293,7 @@ def test_the_controller_composes_in_the_callers_own_builder():
     config = ControllerConfig(log_period=0.0, fused=True)
     builder = DiagramBuilder()
     biped = add_biped(builder, terrain=Terrain.from_config(TerrainConfig()),
-                      config=genome_file.numerics.plant)
+                      robot=genome_file.robot, plant_config=genome_file.numerics.plant)
     dut = add_cpg_controller(builder, biped, controller=genome_file.controller,
                              genome=genome_file.genome, controller_config=config,
                              numerics=genome_file.numerics)
@@ -323,8 +325,7 @@ def test_a_genome_files_numerics_travel_with_it_whole():
     record a file stores reads back equal; a bad one is refused in one line."""
     import pytest
     from nmcpg_drake.model.genome import GenomeError, GenomeFile, Genome
-    from nmcpg_drake.model.biped import PlantConfig
-    numerics = Numerics(plant=PlantConfig(time_step=0.003), control_period=0.01,
+    numerics = Numerics(plant=PlantConfig().replace(time_step=0.003), control_period=0.01,
                         cpg_substeps=5)
     file = GenomeFile(genome=Genome(), metadata={"numerics": numerics.record()})
     assert file.numerics == numerics
@@ -336,6 +337,7 @@ def test_a_genome_files_numerics_travel_with_it_whole():
     assert dut.biped.plant.time_step() == 0.003
     # A file without a record: the reference plant, today's control numerics.
     assert GenomeFile(genome=Genome()).numerics == Numerics(plant=REFERENCE_PLANT)
+    assert GenomeFile(genome=Genome()).robot == REFERENCE_ROBOT
     for bad in ({"control_period_s": 0.5}, {"cpg_substeps": 0}, {"plant_time_step_s": -1}):
         with pytest.raises(GenomeError, match="bad numerics"):
             GenomeFile(genome=Genome(), metadata={"numerics": bad}).numerics
@@ -346,7 +348,7 @@ def test_a_genome_files_numerics_travel_with_it_whole():
     from nmcpg_drake.model.terrain import Terrain
     builder = DiagramBuilder()
     biped = add_biped(builder, terrain=Terrain.from_config(TerrainConfig()),
-                      config=PlantConfig(time_step=0.002))
+                      plant_config=PlantConfig().replace(time_step=0.002))
     with pytest.raises(ValueError, match="build both from one Numerics"):
         add_cpg_controller(builder, biped, numerics=numerics)
 
@@ -367,9 +369,9 @@ def test_the_walk_figure_adds_the_sway_on_the_floating_base(example_genome, tmp_
     from nmcpg_drake.plots import plot_walk
     heights = {}
     for base in ("planar", "floating"):
-        built = CpgBipedDiagram(numerics=Numerics(plant=PlantConfig(
-            base=base, torso_axis="forward")), controller_config=ControllerConfig(
-                log_period=0.01, fused=True))
+        built = CpgBipedDiagram(robot=RobotConfig(base=base, torso_axis="forward"),
+                                controller_config=ControllerConfig(log_period=0.01,
+                                                                   fused=True))
         result = TrialRunner(built).run(example_genome, TrialConfig(duration=1.5))
         plot_walk(result.logs, built, tmp_path / f"{base}.png")
         heights[base] = imread(tmp_path / f"{base}.png").shape[0]

@@ -13,7 +13,7 @@ import pytest
 from nmcpg_drake import convergence, robustness
 from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
 from nmcpg_drake.evolve.evaluation import trial_runner
-from nmcpg_drake.model.biped import PlantConfig
+from nmcpg_drake.model.biped import RobotConfig
 from nmcpg_drake.model.genome import load_genome
 from nmcpg_drake.model.numerics import Numerics
 from nmcpg_drake.model.terrain import TerrainConfig
@@ -34,10 +34,12 @@ def short(monkeypatch):
     monkeypatch.setattr(robustness, "COURSE_S", SHORT_S)
 
 
-def _hand_run(genome_file, *, plant, terrain=TerrainConfig(), duration=SHORT_S, **trial):
-    """The oracle: a diagram and trial built by hand from the plain configs."""
+def _hand_run(genome_file, *, plant, robot=None, terrain=TerrainConfig(), duration=SHORT_S,
+              **trial):
+    """The oracle: a diagram and trial built by hand from the plain configs (the genome's
+    own robot unless ``robot``)."""
     built = CpgBipedDiagram(controller=genome_file.controller, terrain=terrain,
-                            numerics=Numerics(plant=plant),
+                            robot=robot or genome_file.robot, numerics=Numerics(plant=plant),
                             controller_config=ControllerConfig(log_period=0.0, fused=True),
                             genome=genome_file.genome)
     return TrialRunner(built).run(genome_file.genome, TrialConfig(duration=duration, **trial))
@@ -83,21 +85,24 @@ def test_each_familys_trial_runs_on_what_it_names(walker):
     """The trial a cell runs: its plant step, contact approximation, terrain friction,
     link masses and push, read off the diagram the evaluation built for it."""
     base = walker.numerics
-    suite = robustness.families(base.plant.contact_approximation)
+    robot = walker.robot
+    suite = robustness.families(base.plant.multibody.discrete_contact_approximation)
     half = suite["plant_step"][0]
-    runner = trial_runner(walker.controller, half.terrain(), half.numerics(base))
-    assert runner.built.biped.plant.time_step() == pytest.approx(base.plant.time_step / 2)
+    runner = trial_runner(walker.controller, half.terrain(), robot, half.numerics(base))
+    assert runner.built.biped.plant.time_step() == pytest.approx(
+        base.plant.multibody.time_step / 2)
     other = suite["contact"][0]  # the walker's own is "lagged": the other is "similar"
-    assert base.plant.contact_approximation == "lagged"
-    runner = trial_runner(walker.controller, other.terrain(), other.numerics(base))
-    assert runner.built.numerics.plant.contact_approximation == "similar"
+    assert base.plant.multibody.discrete_contact_approximation == "lagged"
+    runner = trial_runner(walker.controller, other.terrain(), robot, other.numerics(base))
+    assert runner.built.numerics.plant.multibody.discrete_contact_approximation == "similar"
     assert str(runner.built.biped.plant.get_discrete_contact_approximation()).endswith(
         "kSimilar")
     slippery = suite["friction"][0]
-    runner = trial_runner(walker.controller, slippery.terrain(), slippery.numerics(base))
+    runner = trial_runner(walker.controller, slippery.terrain(), robot,
+                          slippery.numerics(base))
     assert runner.built.terrain.friction == 0.5
     heavy = suite["mass"][1]
-    runner = trial_runner(walker.controller, heavy.terrain(), heavy.numerics(base))
+    runner = trial_runner(walker.controller, heavy.terrain(), robot, heavy.numerics(base))
     runner.reset(walker.genome, heavy.trial(SHORT_S))
     plant = runner.built.biped.plant
     context = plant.GetMyContextFromRoot(runner.context)
@@ -114,11 +119,12 @@ def test_each_familys_trial_runs_on_what_it_names(walker):
 @pytest.mark.parametrize("family", robustness.FAMILIES)
 def test_a_cell_of_each_family_equals_its_hand_run_trial(walker, short, family):
     base = walker.numerics.plant
-    scenario = robustness.families(base.contact_approximation)[family][-1]
-    dut = robustness.cell_trial(walker, scenario)
-    plant = dataclasses.replace(
-        base, time_step=base.time_step * scenario.step_scale,
-        contact_approximation=scenario.contact_approximation or base.contact_approximation)
+    own = base.multibody.discrete_contact_approximation
+    scenario = robustness.families(own)[family][-1]
+    dut = robustness.cell_trial(walker, scenario, walker.robot, walker.numerics)
+    plant = base.replace(
+        time_step=base.multibody.time_step * scenario.step_scale,
+        discrete_contact_approximation=scenario.contact_approximation or own)
     terrain = (TerrainConfig(kind="compound", friction=scenario.friction) if scenario.segments
                else TerrainConfig(kind="slope" if scenario.slope_deg else "flat",
                                   slope_deg=scenario.slope_deg, friction=scenario.friction))
@@ -154,7 +160,7 @@ def test_the_suites_shares_count_its_cells(walker, short):
     assert result["overall_share"] == 0.0 and len(result["fell"]) == len(rows)
     # Each push and slope cell beside what the rigid robot stands on the same feet.
     from nmcpg_drake.support import support_capacity
-    support = support_capacity(walker.numerics.plant)
+    support = support_capacity(walker.robot, walker.numerics.plant)
     assert result["support"]["push_backward_n"] == support["push_backward_n"] > 0
     for row in rows:
         if row.get("push_force"):
@@ -176,15 +182,18 @@ def test_convergence_cells_equal_hand_run_trials(walker):
     result = convergence.run(walker, config=config)
     own = walker.numerics.plant
     rows = {(r["numerics"], r["contact_approximation"]): r for r in result["rows"]}
-    assert set(rows) == {("own", own.contact_approximation), ("own", "similar"),
-                         ("chosen", "similar")}
+    assert set(rows) == {("own", own.multibody.discrete_contact_approximation),
+                         ("own", "similar"), ("chosen", "similar")}
     for (numerics, approximation), row in rows.items():
-        base = own if numerics == "own" else PlantConfig(torso_axis=own.torso_axis)
+        base = own if numerics == "own" else Numerics().plant
+        # The chosen numerics take the chosen heel and toe for the walker's URDF corners.
+        robot = walker.robot if numerics == "own" else RobotConfig()
         for k, cell in zip(convergence.DIVISORS, row["cells"]):
-            plant = dataclasses.replace(base, contact_approximation=approximation,
-                                        time_step=base.time_step / k)
-            oracle = _hand_run(walker, plant=plant, duration=1.0)
-            assert cell["time_step_s"] == base.time_step / k
+            h = base.multibody.time_step
+            plant = base.replace(discrete_contact_approximation=approximation,
+                                 time_step=h / k)
+            oracle = _hand_run(walker, plant=plant, robot=robot, duration=1.0)
+            assert cell["time_step_s"] == h / k
             assert cell["distance_m"] == oracle.distance_m and cell["fell"] == oracle.fell
 
 
@@ -235,20 +244,22 @@ def test_the_chosen_numerics_keep_the_genomes_robot():
     takes the chosen heel and toe (there the same foot)."""
     from nmcpg_drake.model.genome import GenomeFile, Genome
     from nmcpg_drake.model.numerics import Numerics
-    from nmcpg_drake.robustness import numerics_of
+    from nmcpg_drake.robustness import setup_of
 
-    def genome_on(**plant):
-        record = Numerics().with_plant(time_step=0.002, contact_approximation="lagged",
-                                       **plant).record()
-        return GenomeFile(genome=Genome(), metadata={"numerics": record})
+    def genome_on(**robot):
+        record = Numerics().with_plant(time_step=0.002,
+                                       discrete_contact_approximation="lagged").record()
+        return GenomeFile(genome=Genome(), metadata={
+            "robot": RobotConfig(**robot).record(), "numerics": record})
 
     cases = [(dict(sole_contacts="long_quarter"), ("long_quarter", "lateral", "planar")),
              (dict(sole_contacts="corners"), ("heel_toe", "lateral", "planar")),
              (dict(sole_contacts="wide_corners", base="floating", torso_axis="forward"),
               ("wide_corners", "forward", "floating")),
              (dict(sole_contacts="corners", base="floating"), ("corners", "lateral", "floating"))]
-    for plant, robot in cases:
-        chosen = numerics_of(genome_on(**plant), "chosen")
-        assert (chosen.plant.sole_contacts, chosen.plant.torso_axis, chosen.plant.base) == robot
-        assert chosen.plant.time_step == Numerics().plant.time_step
-        assert chosen.plant.contact_approximation == Numerics().plant.contact_approximation
+    for own, robot in cases:
+        genome_file = genome_on(**own)
+        chosen_robot, chosen = setup_of(genome_file, "chosen")
+        assert (chosen_robot.sole_contacts, chosen_robot.torso_axis, chosen_robot.base) == robot
+        assert chosen == Numerics()
+        assert setup_of(genome_file, "own") == (genome_file.robot, genome_file.numerics)

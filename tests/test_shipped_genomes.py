@@ -41,7 +41,7 @@ def test_stage1_3d_walks_30_s_in_3d_keeping_its_heading(speed):
                 speed, "--json")
     assert out.returncode == 0, out.stderr
     result = json.loads(out.stdout)
-    assert result["numerics"]["base"] == "floating"
+    assert result["robot"]["base"] == "floating"
     assert not result["fell"] and result["sim_time_s"] == pytest.approx(30.0)
     assert result["distance_m"] >= 6.0
     assert result["heading_drift_deg"] <= 20.0 and result["roll_amplitude_deg"] is not None

@@ -9,7 +9,8 @@ import dataclasses
 
 import pytest
 
-from nmcpg_drake.model.biped import PlantConfig
+from nmcpg_drake.model.biped import RobotConfig
+from nmcpg_drake.model.numerics import PlantConfig
 from nmcpg_drake.model.terrain import Terrain, slope_terrain
 from nmcpg_drake.support import (RigidStance, SupportConfig, _grid_capacity,
                                  support_capacity, text)
@@ -17,7 +18,7 @@ from nmcpg_drake.support import (RigidStance, SupportConfig, _grid_capacity,
 
 @pytest.fixture(scope="module")
 def capacities():
-    return {sole: support_capacity(PlantConfig(sole_contacts=sole))
+    return {sole: support_capacity(RobotConfig(sole_contacts=sole), PlantConfig())
             for sole in ("heel_toe", "long_quarter")}
 
 
@@ -50,7 +51,7 @@ def test_the_long_quarter_foot_carries_three_times_the_backward_push(capacities)
 
 def test_bisection_finds_what_a_full_scan_finds():
     config = SupportConfig(force_step=0.5, max_force=6.0)
-    dut = RigidStance(PlantConfig(), Terrain.from_config(slope_terrain(0.0)), config)
+    dut = RigidStance(RobotConfig(), PlantConfig(), Terrain.from_config(slope_terrain(0.0)), config)
     grid = [0.5 * k for k in range(1, 13)]
     scan = [dut.stands(force=-f) for f in grid]
     # Monotone on this grid: stands up to some push, then falls at every larger one.
@@ -72,4 +73,4 @@ def test_grid_capacity_edges():
 def test_bad_probe_settings_raise_naming_the_field(field, value):
     config = dataclasses.replace(SupportConfig(), **{field: value})
     with pytest.raises(ValueError, match=field):
-        support_capacity(PlantConfig(), config=config)
+        support_capacity(RobotConfig(), PlantConfig(), config=config)

@@ -6,6 +6,7 @@ import dataclasses
 import pytest
 
 from nmcpg_drake.evolve.evolution import EvolutionConfig
+from nmcpg_drake.model.biped import RobotConfig
 from nmcpg_drake.model.numerics import Numerics
 from nmcpg_drake.typed_config import load_typed_config
 
@@ -17,7 +18,7 @@ def _write(folder, name, text):
 
 
 BASE = ('stage: "1"\npopulation: 12\nseed: 3\n'
-        "numerics: {plant: {sole_contacts: long_quarter}}\n"
+        "numerics: {plant: {contact_stiffness: 40000.0}}\nrobot: {sole_contacts: long_quarter}\n"
         "fitness:\n  scenarios: [{speed: 0.30}, {speed: 0.25}]\n  score: walk\n"
         "  pass_distance: 6.0\n")
 
@@ -32,8 +33,9 @@ def test_a_config_overrides_its_base_key_by_key(tmp_path):
     assert [s.slope_deg for s in dut.fitness.scenarios] == [2.0]
     assert (dut.fitness.score, dut.fitness.pass_distance, dut.fitness.time_share) == (
         "walk", 6.0, 0.05)
-    assert dut.numerics.plant.sole_contacts == "long_quarter"  # the base's record
-    assert dut.numerics.plant.time_step == Numerics().plant.time_step  # the rest: defaults
+    assert dut.numerics.plant.contact_stiffness == 40000.0  # the base's record
+    assert dut.numerics.plant == Numerics().plant.replace(contact_stiffness=40000.0)
+    assert dut.robot == RobotConfig(sole_contacts="long_quarter")  # the rest: defaults
 
 
 def test_bases_chain_and_a_cycle_is_refused(tmp_path):
@@ -65,6 +67,11 @@ def test_the_numerics_are_said_as_a_record_or_a_word(tmp_path):
     over = load_typed_config(EvolutionConfig, _write(tmp_path, "p.yaml",
                                                      "base: base.yaml\nnumerics: start\n"))
     assert over.numerics is None
+    # The robot goes with the numerics unless named: the start's, or the chosen robot.
+    assert start.robot is None and chosen.robot == RobotConfig()
+    named = load_typed_config(EvolutionConfig, _write(
+        tmp_path, "n.yaml", "numerics: start\nrobot: {torso_axis: forward}\n"))
+    assert named.numerics is None and named.robot == RobotConfig(torso_axis="forward")
     # A child that says nothing keeps the base's.
     kept = load_typed_config(EvolutionConfig, _write(tmp_path, "k.yaml", "base: base.yaml\n"))
     assert dataclasses.replace(kept) == load_typed_config(EvolutionConfig,
@@ -75,6 +82,7 @@ def test_the_numerics_are_said_as_a_record_or_a_word(tmp_path):
     ("numerics: {}\n", r"numerics: \{\} is refused .* say numerics: chosen or numerics: start"),
     ("population: 8\n", "say the run's numerics: numerics: start"),
     ("numerics: today\n", "numerics: today is not one of start, chosen"),
+    ("numerics: start\nrobot: {}\n", r"robot: \{\} is refused"),
 ])
 def test_numerics_left_implicit_are_refused(tmp_path, text, message):
     with pytest.raises(ValueError, match=message):

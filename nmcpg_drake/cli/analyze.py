@@ -79,8 +79,8 @@ def _add_analyze(sub):
                                       "beside the static bounds of a rigid body tipping "
                                       "about its sole's edge.")
     sp.add_argument("genome", nargs="?",
-                    help="genome file or shipped name: probe its feet (its numerics' "
-                         "plant); default the chosen plant")
+                    help="genome file or shipped name: probe its feet on its numerics' "
+                         "plant; default the chosen robot and plant")
     sp.add_argument("--sole-contacts", choices=sorted(SOLE_LAYOUTS),
                     help="probe this foot instead")
     sp.add_argument("--json", action="store_true")
@@ -90,18 +90,20 @@ def _add_analyze(sub):
 def _plan_support(args) -> dict:
     import dataclasses
 
-    from ..model.biped import PlantConfig
-    plant = (resolve_genome(args.genome).numerics.plant if args.genome is not None
-             else PlantConfig())
+    from ..model.biped import RobotConfig
+    from ..model.numerics import PlantConfig
+    genome_file = resolve_genome(args.genome) if args.genome is not None else None
+    robot = genome_file.robot if genome_file else RobotConfig()
+    plant = genome_file.numerics.plant if genome_file else PlantConfig()
     if args.sole_contacts is not None:
-        plant = dataclasses.replace(plant, sole_contacts=args.sole_contacts)
-    return {"plant": plant, "json": args.json}
+        robot = dataclasses.replace(robot, sole_contacts=args.sole_contacts)
+    return {"robot": robot, "plant": plant, "json": args.json}
 
 
 def _analyze_support(plan):
     from .. import support
     try:
-        result = support.support_capacity(plan["plant"])
+        result = support.support_capacity(plan["robot"], plan["plant"])
     except ValueError as e:
         raise UsageError(str(e)) from None
     print(json.dumps(result) if plan["json"] else support.text(result))
@@ -156,7 +158,8 @@ def _analyze_limit_cycle(plan):
     genome_file = resolve_genome(plan["genome"])
     try:
         result = analyze(genome_file.genome, controller=genome_file.controller,
-                         numerics=genome_file.numerics, config=config,
+                         robot=genome_file.robot, numerics=genome_file.numerics,
+                         config=config,
                          progress=_progress(plan["json"]))
     except (ValueError, SectionNotReached) as e:
         raise UsageError(str(e)) from None

@@ -18,6 +18,7 @@ import threading
 import time
 
 from .fitness import FitnessConfig, Scenario
+from ..model.biped import RobotConfig
 from ..model.genome import Genome
 from ..model.numerics import Numerics
 from ..model.terrain import TerrainConfig
@@ -32,23 +33,26 @@ class FitnessTask:
     duration: float  # s, trial length, > 0
     fitness: FitnessConfig  # the score and aggregate (its scenarios are resolved below)
     scenarios: tuple  # the Scenarios walked, in order (FitnessConfig.generation_scenarios)
+    robot: RobotConfig  # the robot walked (a run's, or a start genome's own)
     numerics: Numerics  # what the trials run on, plant and controller (a run's, or a start
-    #                 genome's own): named by the caller, never defaulted
+    #                 genome's own): both named by the caller, never defaulted
 
 
-_RUNNERS: dict = {}  # per process: (controller, terrain, numerics key) -> TrialRunner
+_RUNNERS: dict = {}  # per process: (controller, terrain, robot, numerics) -> TrialRunner
 
 
-def trial_runner(controller: str, terrain: TerrainConfig, numerics: Numerics) -> TrialRunner:
-    """This process's runner of unlogged trials (fused controller) on ``terrain`` with
-    ``numerics`` (the caller's: a genome file's own, a run's), built on first use and reused: fitness
-    evaluation and the analysis sweeps run through it."""
+def trial_runner(controller: str, terrain: TerrainConfig, robot: RobotConfig,
+                 numerics: Numerics) -> TrialRunner:
+    """This process's runner of unlogged trials (fused controller) of ``robot`` on
+    ``terrain`` with ``numerics`` (the caller's: a genome file's own, a run's), built on
+    first use and reused: fitness evaluation and the analysis sweeps run through it."""
     from ..builder import ControllerConfig, CpgBipedDiagram
     key = (controller, terrain.kind, terrain.slope_deg,
            tuple(tuple(segment) for segment in terrain.segments), terrain.friction,
-           numerics.key())
+           robot.key(), numerics.key())
     if key not in _RUNNERS:
-        built = CpgBipedDiagram(controller=controller, terrain=terrain, numerics=numerics,
+        built = CpgBipedDiagram(controller=controller, terrain=terrain, robot=robot,
+                                numerics=numerics,
                                 controller_config=ControllerConfig(log_period=0.0, fused=True))
         _RUNNERS[key] = TrialRunner(built)
     return _RUNNERS[key]
@@ -76,7 +80,8 @@ def _walk(task: FitnessTask, scenario: Scenario) -> dict:
     label = dict(scenario.label(), terrain=(
         terrain.kind if scenario.segments else f"{terrain.kind} {terrain.slope_deg:+g}"))
     try:
-        runner = trial_runner(task.controller, terrain, scenario.numerics(task.numerics))
+        runner = trial_runner(task.controller, terrain, task.robot,
+                              scenario.numerics(task.numerics))
         result = runner.run(Genome(**task.genome),
                             scenario.trial(task.duration, task.fitness.stall_window))
     except Exception as e:

@@ -43,8 +43,9 @@ from .evaluation import FitnessTask
 from .fitness import FitnessConfig
 from .run_folder import (CHAMPION_NAME, CHECKPOINT_NAME, HISTORY_COLUMNS,  # noqa: F401
                          HISTORY_NAME, _as_json, _bits_to_str, _git_commit,
-                         _str_to_bits, open_checkpoint, progress_bar, read_checkpoint,
+                         _str_to_bits, config_record, open_checkpoint, progress_bar, read_checkpoint,
                          read_history, write_history)
+from ..model.biped import RobotConfig
 from ..model.numerics import Numerics
 from ..model.genome import (BITS_PER_GENE, Genome, atomic_write_text, chromosome_length,
                             decode, encode, load_genome, save_genome, stage_genes)
@@ -77,10 +78,13 @@ class EvolutionConfig:
     fitness: FitnessConfig = dataclasses.field(default_factory=FitnessConfig)  # its
     #                 scenarios, score and aggregate (fitness.py); the default is the
     #                 study's fitness of the stage
+    robot: RobotConfig | None = None  # the robot walked (model.biped.RobotConfig; e.g.
+    #                 {torso_axis: forward}, the study's torso); None: with the numerics,
+    #                 the start's (numerics None), else the chosen robot (RobotConfig())
     numerics: Numerics | None = None  # what every trial runs on, plant and controller
-    #                 (model.numerics; e.g. {plant: {torso_axis: forward}}, the study's
-    #                 torso); None: the start's, the ``from_dir`` run's champion's record,
-    #                 or the chosen numerics (Numerics()) for a run from random bits
+    #                 (model.numerics); None: the start's, the ``from_dir`` run's
+    #                 champion's record, or the chosen numerics (Numerics()) for a run
+    #                 from random bits
     design: dict[str, int] = dataclasses.field(default_factory=dict)  # genome fields that
     #                 no stage evolves, held by every individual (genome.design_choices:
     #                 receptor_site_34, hip_feedback_frame, stance_feedback,
@@ -122,6 +126,8 @@ class EvolutionConfig:
             if value not in range(int(lo), int(hi) + 1):
                 raise ValueError(f"design {name} must be an integer in [{lo:g}, {hi:g}], got "
                                  f"{value!r}")
+        if self.robot is not None:
+            self.robot.validate()
         if self.numerics is not None:
             self.numerics.validate()
 
@@ -164,7 +170,7 @@ class Evolution:
         self.from_dir = Path(from_dir) if from_dir is not None else None
         if config.stage != "1" and self.from_dir is None:
             raise ValueError(f"stage {config.stage} starts from a stage-1 run: give from_dir")
-        self.numerics, self.numerics_from = self._numerics()
+        self.robot, self.numerics, self.numerics_from = self._setup()
         # Fitness by chromosome: for the whole run, or, with a draw, for one generation
         # (its scenarios); the validation's for the whole run.
         self._cache: dict[bytes, tuple[float, dict]] = {}
@@ -172,12 +178,12 @@ class Evolution:
         self._commits = [_git_commit()]  # the code a run started (and each resume) with
         self.scenarios = ()  # the scenarios of the generation being evaluated
 
-    def _numerics(self) -> tuple[Numerics, str]:
+    def _setup(self) -> tuple[RobotConfig, Numerics, str]:
         start = None
         if self.from_dir is not None and (self.from_dir / CHAMPION_NAME).exists():
             start = (load_genome(self.from_dir / CHAMPION_NAME), str(self.from_dir /
                                                                     CHAMPION_NAME))
-        return run_numerics(self.config.numerics, self.out_dir, start)
+        return run_setup(self.config.robot, self.config.numerics, self.out_dir, start)
 
     # ------------------------------------------------------------------ genomes
     def genome(self, bits) -> Genome:
@@ -256,7 +262,7 @@ class Evolution:
             genome=self.genome(ind).to_dict(), controller=cfg.controller,
             duration=cfg.duration, fitness=cfg.fitness,
             scenarios=self.scenarios if scenarios is None else tuple(scenarios),
-            numerics=self.numerics)
+            robot=self.robot, numerics=self.numerics)
 
     def _validation(self, population, fitness) -> tuple[float, int, dict]:
         """(value, index, details) of the best of this generation's elites (its
@@ -350,7 +356,7 @@ class Evolution:
 
     def _write(self, generation, population, fitness, rng, history, best, exact) -> None:
         cfg = self.config
-        state = {"config": dataclasses.asdict(self.config), "generation": generation,
+        state = {"config": config_record(self.config), "generation": generation,
                  "population": [_bits_to_str(ind) for ind in population],
                  "fitness": [float(f) for f in fitness],
                  "exact": [bool(e) for e in exact], "rng_state": rng.bit_generator.state,
@@ -368,9 +374,9 @@ class Evolution:
                     "scores": best["details"].get("scores", []),
                     "chosen_on": "validation" if cfg.fitness.validation else "fitness",
                     "commit": self._commits[0],
-                    "resumed_at_commits": self._commits[1:], "config": dataclasses.asdict(cfg),
+                    "resumed_at_commits": self._commits[1:], "config": config_record(cfg),
                     "from": str(self.from_dir) if self.from_dir else None,
-                    "numerics": self.numerics.record(),
+                    "robot": self.robot.record(), "numerics": self.numerics.record(),
                     "numerics_from": self.numerics_from}
         save_genome(self.out_dir / CHAMPION_NAME, self.genome(_str_to_bits(best["bits"])),
                     controller=cfg.controller, metadata=metadata)
@@ -391,20 +397,23 @@ def evaluate_cached(evaluator, cache: dict, keys, items, task
     return np.array([r[0] for r in results]), [r[1] for r in results], len(todo)
 
 
-def run_numerics(numerics, out_dir, start) -> tuple[Numerics, str]:
-    """(numerics, where they came from) of a run (evolution or refinement) into
-    ``out_dir``: the config's ``numerics`` where given; else, resuming, the run's own (its
-    champion's record: what it was evaluated on so far); else the start's (``start``: a
-    (GenomeFile, label) pair, or None), else the chosen ones (a run from random bits)."""
+def run_setup(robot, numerics, out_dir, start) -> tuple[RobotConfig, Numerics, str]:
+    """(robot, numerics, where the numerics came from) of a run (evolution or refinement)
+    into ``out_dir``: the config's ``numerics`` where given (and its ``robot``, or the
+    chosen robot); else, resuming, the run's own (its champion's records: what it was
+    evaluated on so far); else the start's (``start``: a (GenomeFile, label) pair, or
+    None), else the chosen ones (a run from random bits). A robot the config names is
+    walked whatever the numerics' source."""
     if numerics is not None:
-        return numerics, "config"
+        return robot or RobotConfig(), numerics, "config"
     own = Path(out_dir) / CHAMPION_NAME
     if own.exists():
         recorded = load_genome(own)
-        return recorded.numerics, recorded.metadata.get("numerics_from", "the run's own record")
+        return (robot or recorded.robot, recorded.numerics,
+                recorded.metadata.get("numerics_from", "the run's own record"))
     if start is not None:
         genome_file, label = start
-        return genome_file.numerics, f"start: {label}"
-    return Numerics(), "chosen"
+        return robot or genome_file.robot, genome_file.numerics, f"start: {label}"
+    return robot or RobotConfig(), Numerics(), "chosen"
 
 

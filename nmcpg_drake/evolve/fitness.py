@@ -81,7 +81,7 @@ class Scenario:
                     and value <= hi):
                 raise ValueError(f"scenario {name} must be in {'(' if lo_open else '['}"
                                  f"{lo:g}, {hi:g}]{' ' + unit if unit else ''}, got {value}")
-        from ..model.biped import CONTACT_APPROXIMATIONS
+        from ..model.numerics import CONTACT_APPROXIMATIONS
         if self.contact_approximation not in ("",) + CONTACT_APPROXIMATIONS:
             raise ValueError(f"unknown scenario contact_approximation "
                              f"{self.contact_approximation!r}; choose one of "
@@ -114,9 +114,9 @@ class Scenario:
         says."""
         changes = {}
         if self.step_scale != 1.0:
-            changes["time_step"] = base.plant.time_step * self.step_scale
+            changes["time_step"] = base.plant.multibody.time_step * self.step_scale
         if self.contact_approximation:
-            changes["contact_approximation"] = self.contact_approximation
+            changes["discrete_contact_approximation"] = self.contact_approximation
         return base.with_plant(**changes) if changes else base
 
     def trial(self, duration: float, stall_window: float = 0.0):

@@ -53,13 +53,15 @@ import numpy as np
 
 from .evaluation import FitnessTask
 from .fitness import FitnessConfig, Scenario
+from ..model.biped import RobotConfig
 from ..model.numerics import Numerics
 from ..model.genome import (BITS_PER_GENE, INTEGER_GENES, Genome, GenomeFile,
                             atomic_write_text, gene_range, quantize, read_parameters,
                             save_genome, stage_genes)
 from .evolution import (CHAMPION_NAME, CHECKPOINT_NAME, VALIDATION_FIELDS, _git_commit,
-                        evaluate_cached, open_checkpoint, progress_bar, run_numerics,
+                        evaluate_cached, open_checkpoint, progress_bar, run_setup,
                         write_history)
+from .run_folder import config_record
 
 REFINE_FIELDS = ("generation", "best", "mean", "std", "wall_time_s", "evaluations", "sigma")
 GENE_SETS = ("all", "1", "2", "monolithic", "feedback")
@@ -83,6 +85,9 @@ class RefineConfig:
     fitness: FitnessConfig = dataclasses.field(default_factory=lambda: FitnessConfig(
         scenarios=[Scenario(slope_deg=d) for d in DEFAULT_LEVELS], score="level",
         aggregate="sum", time_share=0.5))  # the scenarios, score and aggregate (fitness.py)
+    robot: RobotConfig | None = None  # the robot walked (model.biped.RobotConfig); None:
+    #                 with the numerics, the start genome's (numerics None), else the
+    #                 chosen robot
     numerics: Numerics | None = None  # what every trial runs on (model.numerics); None:
     #                 the start genome's own (its file's record)
 
@@ -112,6 +117,8 @@ class RefineConfig:
         if not (math.isfinite(self.duration) and self.duration > 0):
             raise ValueError(f"duration must be > 0 s, got {self.duration}")
         self.fitness.validate()
+        if self.robot is not None:
+            self.robot.validate()
         if self.numerics is not None:
             self.numerics.validate()
 
@@ -157,8 +164,8 @@ class Refinement:
         self.start_path = str(start_path)
         self.command = command
         self.names = refined_genes(config.genes, start.controller, start.genome)
-        self.numerics, self.numerics_from = run_numerics(
-            config.numerics, out_dir, (start, start_path or "the start genome"))
+        self.robot, self.numerics, self.numerics_from = run_setup(
+            config.robot, config.numerics, out_dir, (start, start_path or "the start genome"))
         self._ranges = np.array([gene_range(n) for n in self.names], dtype=float)
         self._cache: dict[tuple, tuple[float, dict]] = {}
         self._validation_cache: dict[tuple, tuple[float, dict]] = {}
@@ -189,7 +196,7 @@ class Refinement:
         return FitnessTask(genome=genome.to_dict(), controller=self.start.controller,
                            duration=cfg.duration, fitness=cfg.fitness,
                            scenarios=self.scenarios if scenarios is None else tuple(scenarios),
-                           numerics=self.numerics)
+                           robot=self.robot, numerics=self.numerics)
 
     def begin_iteration(self, iteration: int) -> None:
         """Sets the scenarios ``iteration`` walks; a draw's new ones void the cache."""
@@ -275,7 +282,7 @@ class Refinement:
 
     def _write(self, iteration, es, history, best) -> None:
         cfg = self.config
-        state = {"config": dataclasses.asdict(cfg), "iteration": iteration,
+        state = {"config": config_record(cfg), "iteration": iteration,
                  "start": self.start.genome.to_dict(), "start_path": self.start_path,
                  "strategy": base64.b64encode(pickle.dumps(es)).decode("ascii"),
                  "history": history, "best": best, "commits": self._commits}
@@ -291,8 +298,8 @@ class Refinement:
                     "scores": best["details"].get("scores", []),
                     "chosen_on": "validation" if cfg.fitness.validation else "fitness",
                     "commit": self._commits[0], "resumed_at_commits": self._commits[1:],
-                    "config": dataclasses.asdict(cfg),
-                    "numerics": self.numerics.record(),
+                    "config": config_record(cfg),
+                    "robot": self.robot.record(), "numerics": self.numerics.record(),
                     "numerics_from": self.numerics_from}
         save_genome(self.out_dir / CHAMPION_NAME, Genome(**best["genome"]),
                     controller=self.start.controller, metadata=metadata)

@@ -37,7 +37,7 @@ def open_checkpoint(out_dir, config, *, resume: bool, extend: str) -> dict | Non
                          "choose another --out")
     state = read_checkpoint(out_dir)
     fields = {f.name for f in dataclasses.fields(config)}
-    stored = dict(state["config"])
+    stored = _robot_apart(dict(state["config"]), fields)
     retired = sorted(set(stored) - fields)
     if retired:
         written = (state.get("commits") or ["an earlier commit"])[-1][:7]
@@ -59,7 +59,47 @@ def open_checkpoint(out_dir, config, *, resume: bool, extend: str) -> dict | Non
 
 def _as_json(config) -> dict:
     """A config dataclass as its checkpoint stores it (tuples as lists)."""
-    return json.loads(json.dumps(dataclasses.asdict(config)))
+    return json.loads(json.dumps(config_record(config)))
+
+
+def config_record(value):
+    """A config as plain data: a dataclass, or a Drake struct (``MultibodyPlantConfig``),
+    as a record of its fields, nested ones too; tuples as lists."""
+    if dataclasses.is_dataclass(value):
+        return {f.name: config_record(getattr(value, f.name))
+                for f in dataclasses.fields(value)}
+    if hasattr(type(value), "__fields__"):  # a Drake struct's serialized fields
+        return {f.name: config_record(getattr(value, f.name)) for f in type(value).__fields__}
+    if isinstance(value, dict):
+        return {key: config_record(item) for key, item in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [config_record(item) for item in value]
+    return value
+
+
+# A plant config's fields stored before the robot was its own (biped.RobotConfig) and
+# before Drake's MultibodyPlantConfig was embedded: the robot's, and the renamed ones.
+_ROBOT_FIELDS = ("sole_contacts", "torso_axis", "base")
+_MULTIBODY_RENAMED = {"time_step": "time_step",
+                      "contact_approximation": "discrete_contact_approximation",
+                      "stiction_tolerance": "stiction_tolerance"}
+
+
+def _robot_apart(stored: dict, fields) -> dict:
+    """A stored run config read as this build's: one written with the robot inside the
+    numerics' plant has it moved to its own ``robot`` (None where the numerics were the
+    start's), and the plant's step, contact approximation and stiction tolerance into
+    Drake's ``multibody`` config."""
+    if "robot" not in fields or "robot" in stored:
+        return stored
+    numerics = stored.get("numerics")
+    plant = dict((numerics or {}).get("plant") or {})
+    if numerics is None or "multibody" in plant:
+        return {**stored, "robot": None}
+    robot = {name: plant.pop(name) for name in _ROBOT_FIELDS if name in plant}
+    plant["multibody"] = {new: plant.pop(old) for old, new in _MULTIBODY_RENAMED.items()
+                          if old in plant}
+    return {**stored, "robot": robot, "numerics": {**numerics, "plant": plant}}
 
 
 def write_history(out_dir, history, fields) -> None:

@@ -22,16 +22,14 @@ import dataclasses
 import re
 
 import numpy as np
-from pydrake.geometry import AddContactMaterial, ProximityProperties
 from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.math import SpatialForce
-from pydrake.multibody.plant import (AddMultibodyPlant, CoulombFriction,
-                                     ExternallyAppliedSpatialForce, MultibodyPlantConfig)
+from pydrake.multibody.plant import AddMultibodyPlant, ExternallyAppliedSpatialForce
 from pydrake.multibody.tree import FixedOffsetFrame, PlanarJoint, RevoluteSpring
 
 from ..resources import urdf_path
-from .intervals import check_intervals
+from .numerics import PlantConfig, contact_properties, sole_material
 from .terrain import Terrain
 
 JOINTS = ("torso_joint", "left_hip", "right_hip", "left_knee", "right_knee",
@@ -104,124 +102,51 @@ TORSO_AXES = {"lateral": "0 -1 0", "forward": "1 0 0"}
 
 
 @dataclasses.dataclass(kw_only=True)
-class PlantConfig:
-    """The plant's numerics (typed config). The defaults are the chosen numerics (chosen
-    by ``nmcpg analyze convergence``: docs/design.md, "Plant numerics");
-    :data:`REFERENCE_PLANT` and :data:`LEGACY_CONTACT` are what older genomes were walked
-    on. A genome file records the numerics it was evolved on (:meth:`numerics`,
-    in its ``numerics.Numerics`` record) and is walked on them (``GenomeFile.numerics``).
+class RobotConfig:
+    """The robot a trial walks (typed config): its feet, its torso joint's axis and its
+    base, apart from the numerics it is simulated on (``numerics.Numerics``). The defaults
+    are the chosen robot; :data:`REFERENCE_ROBOT` is the one older genomes walked. A genome
+    file records its robot (:meth:`record`, the metadata's ``robot``) and is walked on it
+    (``GenomeFile.robot``)."""
 
-    The contact of a sole sphere with the ground is a compliant point contact with
-    Hunt-Crossley dissipation and regularized Coulomb friction, its parameters named here
-    and written into both geometries' proximity properties (so nothing is left to Drake's
-    defaults): the pair's normal force is k x (1 + d xdot) for a penetration x."""
-
-    time_step: float = 0.004  # s, discrete plant step, (0, 0.01]
-    contact_approximation: str = "similar"  # Drake's discrete contact approximation:
-    #   "similar" (the chosen), "lagged" or "sap" (CONTACT_APPROXIMATIONS)
-    contact_stiffness: float = 50000.0  # N/m, k of one sole sphere on the ground, (0, 1e7]
-    contact_dissipation: float = 5.0  # s/m, Hunt-Crossley d of that pair, [0, 100]
-    stiction_tolerance: float = 1e-4  # m/s, friction's regularization ("similar" and
-    #   "lagged"; SAP sets its own from the step), (0, 0.1]
-    sole_friction: float = 0.0  # 1, the soles' Coulomb friction, [0, 3]; 0: the terrain's,
-    #   so that the pair's friction is the terrain's (Drake combines the two harmonically)
-    sole_contacts: str = "heel_toe"  # one of SOLE_LAYOUTS
+    sole_contacts: str = "heel_toe"  # one of SOLE_LAYOUTS: the feet's sole spheres
     torso_axis: str = "lateral"  # one of TORSO_AXES: the torso joint's axis
-    base: str = "planar"  # one of BASE_MOBILITIES
-
-    def numerics(self) -> dict:
-        """The numerics a genome file records, the robot's base mobility among them (a
-        file without it was made on the planar base)."""
-        return {key: getattr(self, field) for key, (field, _) in _NUMERICS_FIELDS.items()}
-
-    @classmethod
-    def from_numerics(cls, numerics: dict | None) -> "PlantConfig":
-        """The plant a genome file's ``numerics`` record names. What it leaves out is the
-        reference's (files written before a field was recorded were made on it); a record
-        without ``contact_stiffness_n_per_m`` was made before the contact was named, on
-        Drake's default proximity properties, :data:`LEGACY_CONTACT` (its
-        ``penetration_allowance_m`` never reached the contact: Drake's defaults take
-        precedence over it)."""
-        numerics = dict(numerics or {})
-        legacy = "contact_stiffness_n_per_m" not in numerics
-        numerics.pop("penetration_allowance_m", None)
-        if legacy:
-            numerics = {**LEGACY_CONTACT, **numerics}
-        unknown = set(numerics) - set(_NUMERICS_FIELDS)
-        if unknown:
-            raise ValueError(f"unknown numerics {', '.join(sorted(unknown))}")
-        return cls(**{field: kind(numerics[key]) if key in numerics
-                      else getattr(REFERENCE_PLANT, field)
-                      for key, (field, kind) in _NUMERICS_FIELDS.items()})
+    base: str = "planar"  # one of BASE_MOBILITIES: the waist's joint to the world
 
     def validate(self) -> None:
-        check_intervals(self, (("time_step", 0.0, 0.01, True),
-                               ("contact_stiffness", 0.0, 1e7, True),
-                               ("contact_dissipation", 0.0, 100.0, False),
-                               ("stiction_tolerance", 0.0, 0.1, True),
-                               ("sole_friction", 0.0, 3.0, False)), label="plant ")
-        for name, choices in (("contact_approximation", CONTACT_APPROXIMATIONS),
-                              ("sole_contacts", SOLE_LAYOUTS), ("torso_axis", TORSO_AXES),
+        for name, choices in (("sole_contacts", SOLE_LAYOUTS), ("torso_axis", TORSO_AXES),
                               ("base", BASE_MOBILITIES)):
             if getattr(self, name) not in choices:
                 label = "base mobility" if name == "base" else name
                 raise ValueError(f"unknown {label} {getattr(self, name)!r}; choose one of "
                                  f"{', '.join(choices)}")
 
+    def record(self) -> dict:
+        """The record a genome file stores."""
+        return dataclasses.asdict(self)
 
-# The discrete contact approximations offered: the three convex ones, and TAMSI (deprecated
-# in Drake 1.51, and non-convex: its solver can fail, which the tests of a failed
-# simulation use; nothing kept walks on it).
-CONTACT_APPROXIMATIONS = ("similar", "lagged", "sap", "tamsi")
+    @classmethod
+    def from_record(cls, record: dict | None) -> "RobotConfig":
+        """The robot a genome file's ``robot`` record names, validated; what it leaves out
+        is the reference robot's (files written before a field was recorded were made on
+        it)."""
+        record = dict(record or {})
+        unknown = set(record) - set(ROBOT_KEYS)
+        if unknown:
+            raise ValueError(f"unknown robot fields {', '.join(sorted(unknown))}")
+        robot = dataclasses.replace(REFERENCE_ROBOT, **{k: str(v) for k, v in record.items()})
+        robot.validate()
+        return robot
 
-# A genome file's numerics record: its key -> (PlantConfig field, type).
-_NUMERICS_FIELDS = {"plant_time_step_s": ("time_step", float),
-                    "contact_approximation": ("contact_approximation", str),
-                    "contact_stiffness_n_per_m": ("contact_stiffness", float),
-                    "contact_dissipation_s_per_m": ("contact_dissipation", float),
-                    "stiction_tolerance_m_per_s": ("stiction_tolerance", float),
-                    "sole_friction": ("sole_friction", float),
-                    "sole_contacts": ("sole_contacts", str),
-                    "torso_axis": ("torso_axis", str),
-                    "base": ("base", str)}
-
-# The contact older genomes walked on (reproduced bit for bit, see
-# tests/model/test_contact.py): Drake's default proximity properties (a geometry stiffness
-# of 1e6 N/m on each side, so 5e5 N/m for the pair, and a dissipation of 50 s/m: they take
-# precedence over the penetration allowance those genomes recorded), the URDF parser's
-# friction of 1.0 on the soles (so a terrain's friction mu paired as 2 mu / (1 + mu): 0.667
-# at mu = 0.5, 1.2 at 1.5) and MultibodyPlantConfig's stiction tolerance.
-LEGACY_CONTACT = {"contact_stiffness_n_per_m": 5e5, "contact_dissipation_s_per_m": 50.0,
-                  "stiction_tolerance_m_per_s": 1e-4, "sole_friction": 1.0}
-
-# The numerics the first genomes were evolved on (the bench times both).
-REFERENCE_PLANT = PlantConfig(time_step=0.002, contact_approximation="lagged",
-                              sole_contacts="corners",
-                              contact_stiffness=LEGACY_CONTACT["contact_stiffness_n_per_m"],
-                              contact_dissipation=LEGACY_CONTACT["contact_dissipation_s_per_m"],
-                              sole_friction=LEGACY_CONTACT["sole_friction"])
-
-# The numerics chosen next, before the contact was named (4 ms, "lagged", heel and toe,
-# the legacy contact): what the bench sets the chosen numerics against.
-PREVIOUS_PLANT = dataclasses.replace(REFERENCE_PLANT, time_step=0.004,
-                                     sole_contacts="heel_toe")
+    def key(self) -> tuple:
+        """A hashable key of this robot (a cache's)."""
+        return dataclasses.astuple(self)
 
 
-def _contact_side(config: PlantConfig) -> tuple[float, float]:
-    """(stiffness N/m, dissipation s/m) of one side of a sole-ground pair: each side's
-    stiffness twice the pair's (Drake combines them in series), the same dissipation
-    (combined as their stiffness-weighted mean)."""
-    return 2.0 * config.contact_stiffness, config.contact_dissipation
+ROBOT_KEYS = tuple(field.name for field in dataclasses.fields(RobotConfig))
 
-
-def contact_properties(config: PlantConfig, friction: float):
-    """Proximity properties of one side of a sole-ground pair (``_contact_side``) with
-    ``friction``: the ground's."""
-    stiffness, dissipation = _contact_side(config)
-    props = ProximityProperties()
-    AddContactMaterial(dissipation=dissipation, point_stiffness=stiffness,
-                       friction=CoulombFriction(friction, friction), properties=props)
-    return props
+# The robot the first genomes walked: the URDF's four sole corners.
+REFERENCE_ROBOT = RobotConfig(sole_contacts="corners")
 
 
 @dataclasses.dataclass
@@ -360,17 +285,6 @@ _TORSO_AXIS_RE = re.compile(
     r'(<joint name="torso_joint" type=(?:(?!</joint>).)*?<axis xyz=")[^"]*(")', re.S)
 
 
-def _sole_material(config: PlantConfig, friction: float) -> str:
-    """The URDF's Drake proximity properties of a sole sphere: the other side of the pair
-    ``contact_properties`` makes (``_contact_side``) with ``friction``."""
-    stiffness, dissipation = _contact_side(config)
-    values = {"point_contact_stiffness": stiffness, "hunt_crossley_dissipation": dissipation,
-              "mu_dynamic": friction, "mu_static": friction}
-    return ("<drake:proximity_properties>"
-            + "".join(f'<drake:{tag} value="{value!r}"/>' for tag, value in values.items())
-            + "</drake:proximity_properties>")
-
-
 def _foot_box(layout) -> tuple[float, float, float]:
     """The foot's box for a sole layout (its centre's x, its length and width; m): as long
     as its sole (heel sphere to toe sphere) and at least as wide as the URDF's, spanning
@@ -416,26 +330,25 @@ def _urdf_text(layout, torso_axis: str, material: str = "") -> str:
     return "".join(out)
 
 
-def add_biped(builder, *, terrain: Terrain, config: PlantConfig = PlantConfig(),
-              finalize: bool = True) -> Biped:
-    """Adds the plant (biped + terrain) and its SceneGraph to the caller's ``builder`` and
-    returns their handles. With ``finalize`` (the default) the plant is finalized; without
-    it the plant is left open, as Drake's ``AddMultibodyPlant`` leaves it, for a caller who
-    adds models, forces or actuator gains of its own and then calls ``plant.Finalize()``
-    (the handles are valid before and after)."""
-    config.validate()
-    plant, scene_graph = AddMultibodyPlant(
-        MultibodyPlantConfig(time_step=config.time_step,
-                             discrete_contact_approximation=config.contact_approximation,
-                             stiction_tolerance=config.stiction_tolerance),
-        builder)
-    layout = SOLE_LAYOUTS[config.sole_contacts]
-    sole_friction = config.sole_friction or terrain.friction
+def add_biped(builder, *, terrain: Terrain, robot: RobotConfig = RobotConfig(),
+              plant_config: PlantConfig = PlantConfig(), finalize: bool = True) -> Biped:
+    """Adds the plant (``robot`` and the terrain, on ``plant_config``'s numerics: Drake's
+    ``MultibodyPlantConfig`` and the sole contact) and its SceneGraph to the caller's
+    ``builder`` and returns their handles. With ``finalize`` (the default) the plant is
+    finalized; without it the plant is left open, as Drake's ``AddMultibodyPlant`` leaves
+    it, for a caller who adds models, forces or actuator gains of its own and then calls
+    ``plant.Finalize()`` (the handles are valid before and after)."""
+    robot.validate()
+    plant_config.validate()
+    plant, scene_graph = AddMultibodyPlant(plant_config.multibody, builder)
+    layout = SOLE_LAYOUTS[robot.sole_contacts]
+    sole_friction = plant_config.sole_friction or terrain.friction
     Parser(plant).AddModelsFromString(
-        _urdf_text(layout, config.torso_axis, _sole_material(config, sole_friction)), "urdf")
-    terrain.add_to_plant(plant, contact_properties(config, terrain.friction))
+        _urdf_text(layout, robot.torso_axis, sole_material(plant_config, sole_friction)),
+        "urdf")
+    terrain.add_to_plant(plant, contact_properties(plant_config, terrain.friction))
     waist = plant.GetBodyByName("waist")
-    if config.base == "planar":
+    if robot.base == "planar":
         # The joint's frames are the world's and the waist's, rotated by _X_WF so that the
         # joint's rotation axis is the world's +y (the sagittal pitch axis).
         frame_f = plant.AddFrame(FixedOffsetFrame("base_F", plant.world_frame(), _X_WF))
@@ -451,7 +364,7 @@ def add_biped(builder, *, terrain: Terrain, config: PlantConfig = PlantConfig(),
     bottom = SOLE_Z_M - SOLE_SPHERE_RADIUS_M
     corners = np.array([[centre + a * length / 2, b * width / 2, bottom + c * FOOT_THICKNESS_M]
                         for a in (-1, 1) for b in (-1, 1) for c in (0, 1)]).T
-    return Biped(plant=plant, scene_graph=scene_graph, terrain=terrain, base=config.base,
+    return Biped(plant=plant, scene_graph=scene_graph, terrain=terrain, base=robot.base,
                  joints=joints, actuators=actuators, springs=springs, waist=waist,
                  torso=plant.GetBodyByName("torso"),
                  feet=[plant.GetBodyByName(name) for name in FEET], sole_points=sole,

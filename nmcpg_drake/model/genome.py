@@ -271,13 +271,41 @@ class GenomeFile:
         ``numerics`` record; the reference set-up where the file records none): a
         ``numerics.Numerics``."""
         from .numerics import Numerics
-        record = self.metadata.get("numerics")
-        if record is not None and not isinstance(record, dict):
-            raise GenomeError("genome metadata 'numerics' must be an object")
+        record = self._record("numerics")
+        if self._robot_in_numerics():  # a file written before the robot was its own
+            record = {k: v for k, v in record.items() if k not in _robot_keys()}
         try:
             return Numerics.from_record(record)
         except (TypeError, ValueError) as e:
             raise GenomeError(f"bad numerics in genome metadata: {e}") from None
+
+    @property
+    def robot(self):
+        """The robot the genome was evolved on (its metadata's ``robot`` record; a file
+        written before the robot was recorded apart holds it in its ``numerics``; the
+        reference robot where the file records neither): a ``biped.RobotConfig``."""
+        from .biped import RobotConfig
+        record = self._record("robot")
+        if self._robot_in_numerics():
+            record = {k: v for k, v in self._record("numerics").items() if k in _robot_keys()}
+        try:
+            return RobotConfig.from_record(record)
+        except (TypeError, ValueError) as e:
+            raise GenomeError(f"bad robot in genome metadata: {e}") from None
+
+    def _record(self, name: str) -> dict:
+        record = self.metadata.get(name)
+        if record is not None and not isinstance(record, dict):
+            raise GenomeError(f"genome metadata {name!r} must be an object")
+        return dict(record or {})
+
+    def _robot_in_numerics(self) -> bool:
+        return "robot" not in self.metadata
+
+
+def _robot_keys() -> tuple:
+    from .biped import ROBOT_KEYS
+    return ROBOT_KEYS
 
 
 def genome_document(genome: Genome, *, controller: str = "neuromodulated",

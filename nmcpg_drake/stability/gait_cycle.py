@@ -23,6 +23,7 @@ import numpy as np
 
 from ..model.biped import SOLE_SPHERE_RADIUS_M, waist_height_ratio
 from ..model.intervals import check_intervals
+from ..model.biped import RobotConfig
 from ..model.numerics import Numerics
 from ..builder import ControllerConfig, CpgBipedDiagram
 from ..model.genome import Genome
@@ -72,7 +73,7 @@ class BipedFlow(DrakeFlow):
         self._sole = built.biped.sole_points
         self._query_context = plant.CreateDefaultContext()
         trial = TrialConfig()
-        super().__init__(runner.simulator, dt=built.numerics.plant.time_step,
+        super().__init__(runner.simulator, dt=built.numerics.plant.multibody.time_step,
                          get_state=self._get_state, set_state=self._set_state,
                          section=self._foot_height, direction=-1,
                          min_return_time=min_return_time,
@@ -187,11 +188,13 @@ class LimitCycleConfig:
 FEET = ("left", "right")
 
 
-def analyze(genome: Genome, *, numerics: Numerics, controller: str = "neuromodulated",
+def analyze(genome: Genome, *, robot: RobotConfig, numerics: Numerics,
+            controller: str = "neuromodulated",
             config: LimitCycleConfig = LimitCycleConfig(), progress=None,
             near: dict | None = None) -> dict:
-    """Limit-cycle analysis of a genome's flat-ground gait on ``numerics`` (a
-    ``numerics.Numerics``, required: a genome file's own, or named); a dict of the
+    """Limit-cycle analysis of a genome's flat-ground gait as ``robot`` on ``numerics`` (a
+    ``biped.RobotConfig`` and a ``numerics.Numerics``, required: a genome file's own, or
+    named); a dict of the
     results. The map spans ``config.returns`` strides (its multipliers are those of that
     many strides); 0: the walk's own period, from :func:`walk_returns` (with ``near``: the earlier analysis's).
 
@@ -206,7 +209,7 @@ def analyze(genome: Genome, *, numerics: Numerics, controller: str = "neuromodul
     config.validate()
     foot, clearance, eps = config.foot, config.clearance, config.eps
     built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
-                            numerics=numerics,
+                            robot=robot, numerics=numerics,
                             controller_config=ControllerConfig(log_period=0.0, fused=True))
     flow = BipedFlow(built, genome, foot=foot, clearance=clearance)
     x0, scale, returns, recurrence = _start(flow, config, near=near, progress=progress)

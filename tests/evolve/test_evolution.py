@@ -6,6 +6,7 @@ import json
 import numpy as np
 import pytest
 
+from nmcpg_drake.model.biped import RobotConfig
 from nmcpg_drake.model.numerics import Numerics
 from nmcpg_drake.evolve.evaluation import (DaskEvaluator, FitnessTask, LocalEvaluator,
                                            SerialEvaluator, evaluate_task)
@@ -20,7 +21,7 @@ SMALL = dict(population=8, generations=3, duration=3.0, seed=7)
 def study_task(genome: dict, *, stage=1, duration: float, **fitness) -> FitnessTask:
     """The evaluation of ``genome`` on the stage's own scenarios (the study's fitness, with
     the ``fitness`` fields changed)."""
-    return FitnessTask(numerics=Numerics(), genome=genome, controller="neuromodulated", duration=duration,
+    return FitnessTask(robot=RobotConfig(), numerics=Numerics(), genome=genome, controller="neuromodulated", duration=duration,
                        fitness=FitnessConfig(**fitness), scenarios=tuple(stage_scenarios(stage)))
 
 
@@ -122,7 +123,7 @@ def test_scenarios_fitness_is_its_aggregate_of_each_scenarios_trial():
     # A push early enough to act before any fall on the default numerics.
     scenarios = (Scenario(speed=0.2, step_angle=0.15), Scenario(speed=0.45),
                  Scenario(speed=0.3, push_force=-40.0, push_window=[0.5, 1.0]))
-    task = FitnessTask(numerics=Numerics(), genome=walker.to_dict(), controller="neuromodulated", duration=6.0,
+    task = FitnessTask(robot=RobotConfig(), numerics=Numerics(), genome=walker.to_dict(), controller="neuromodulated", duration=6.0,
                        fitness=FitnessConfig(aggregate="mean"), scenarios=scenarios)
     fitness, details = evaluate_task(task)
     # The oracle: each scenario walked by a trial runner of its own.
@@ -308,6 +309,40 @@ def test_resume_reads_a_checkpoint_without_the_newer_fields(tmp_path, reference)
     assert len(read_history(tmp_path / "old" / "history.csv")) == 4
 
 
+def test_resume_reads_a_checkpoint_with_the_robot_inside_the_numerics(tmp_path):
+    """A run written before the robot was its own (its feet in the numerics' plant, the
+    step and contact approximation under their old names; its champion's record the same
+    mix) resumes under today's config with the robot apart, on the same robot; another
+    robot is another configuration."""
+    from nmcpg_drake.model.numerics import Numerics
+    long_foot = RobotConfig(sole_contacts="long_quarter")
+    config = EvolutionConfig(**dict(SMALL, generations=2), robot=long_foot,
+                             numerics=Numerics())
+    Evolution(config, out_dir=tmp_path, evaluator=SerialEvaluator()).run(progress=False)
+    state = json.loads((tmp_path / "checkpoint.json").read_text())
+    plant = state["config"]["numerics"]["plant"]
+    multibody = plant.pop("multibody")
+    plant.update(time_step=multibody["time_step"],
+                 contact_approximation=multibody["discrete_contact_approximation"],
+                 stiction_tolerance=multibody["stiction_tolerance"],
+                 **state["config"].pop("robot"))
+    (tmp_path / "checkpoint.json").write_text(json.dumps(state))
+    champion = json.loads((tmp_path / "champion.json").read_text())
+    metadata = champion["metadata"]
+    metadata["numerics"].update(metadata.pop("robot"))
+    (tmp_path / "champion.json").write_text(json.dumps(champion))
+    assert load_genome(tmp_path / "champion.json").robot == long_foot
+    Evolution(dataclasses.replace(config, generations=3), out_dir=tmp_path,
+              evaluator=SerialEvaluator()).run(resume=True, progress=False)
+    assert len(read_history(tmp_path / "history.csv")) == 3
+    resumed = load_genome(tmp_path / "champion.json")
+    assert resumed.robot == long_foot and resumed.metadata["robot"] == long_foot.record()
+    with pytest.raises(ValueError, match="written with another configuration"):
+        Evolution(dataclasses.replace(config, generations=4, robot=RobotConfig()),
+                  out_dir=tmp_path, evaluator=SerialEvaluator()).run(resume=True,
+                                                                     progress=False)
+
+
 def test_resume_reads_scenarios_written_before_a_scenario_field_was_added(tmp_path):
     # A run on fixed scenarios whose checkpoint lacks a field Scenario gained since
     # (segments): it resumes, the field read as its default.
@@ -398,19 +433,20 @@ def test_a_runs_numerics_are_the_plant_and_controller_its_fitness_walks(tmp_path
     """A run's numerics (the config's, e.g. the study's torso axis and a longer control
     period) reach its trials and its champion's record, which reads back the same."""
     from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
-    from nmcpg_drake.model.biped import PlantConfig
     from nmcpg_drake.model.numerics import Numerics
     from nmcpg_drake.trial import TrialConfig, TrialRunner
     stage1 = load_genome(REPO / "models" / "genomes" / "stage1.json").genome.to_dict()
     task = study_task(stage1, duration=3.0)
-    other = Numerics(plant=PlantConfig(torso_axis="forward"), control_period=0.01,
-                     cpg_substeps=5)
+    forward_robot = RobotConfig(torso_axis="forward")
+    other = Numerics(control_period=0.01, cpg_substeps=5)
     lateral, details = evaluate_task(task)
-    forward, forward_details = evaluate_task(dataclasses.replace(task, numerics=other))
+    forward, forward_details = evaluate_task(dataclasses.replace(task, robot=forward_robot,
+                                                                 numerics=other))
     # The oracle: the same trial walked by hand on each.
-    for numerics, fitness, trials in ((Numerics(), lateral, details),
-                                      (other, forward, forward_details)):
-        built = CpgBipedDiagram(numerics=numerics,
+    for robot, numerics, fitness, trials in (
+            (RobotConfig(), Numerics(), lateral, details),
+            (forward_robot, other, forward, forward_details)):
+        built = CpgBipedDiagram(robot=robot, numerics=numerics,
                                 controller_config=ControllerConfig(fused=True, log_period=0))
         assert built.systems["controller"]._period == numerics.control_period
         result = TrialRunner(built).run(Genome(**stage1), TrialConfig(duration=3.0))
@@ -418,25 +454,35 @@ def test_a_runs_numerics_are_the_plant_and_controller_its_fitness_walks(tmp_path
         assert trials["trials"][0]["distance_m"] == result.distance_m
     assert details["trials"][0]["distance_m"] != forward_details["trials"][0]["distance_m"]
     config = EvolutionConfig(population=4, generations=1, duration=0.5, seed=3,
-                             numerics=other)
+                             robot=forward_robot, numerics=other)
     Evolution(config, out_dir=tmp_path / "forward", evaluator=SerialEvaluator()).run(
         progress=False)
     champion = load_genome(tmp_path / "forward" / "champion.json")
     assert champion.numerics == other and champion.metadata["numerics_from"] == "config"
+    assert champion.robot == forward_robot
     # Seeded from that run with no numerics of its own: the start's, said so.
     seeded = EvolutionConfig(population=4, generations=1, duration=0.5, seed=4)
     Evolution(seeded, out_dir=tmp_path / "seeded", evaluator=SerialEvaluator(),
               from_dir=tmp_path / "forward").run(progress=False)
     champion = load_genome(tmp_path / "seeded" / "champion.json")
-    assert champion.numerics == other
+    assert champion.numerics == other and champion.robot == forward_robot
     assert champion.metadata["numerics_from"] == f"start: {tmp_path / 'forward' / 'champion.json'}"
     # From random bits: the chosen numerics.
     Evolution(dataclasses.replace(seeded, seed=5), out_dir=tmp_path / "fresh",
               evaluator=SerialEvaluator()).run(progress=False)
     champion = load_genome(tmp_path / "fresh" / "champion.json")
     assert champion.numerics == Numerics() and champion.metadata["numerics_from"] == "chosen"
+    assert champion.robot == RobotConfig()
+    # Chosen numerics with a robot of its own, from that start: its robot, not the start's.
+    Evolution(dataclasses.replace(seeded, seed=6, numerics=Numerics(),
+                                  robot=RobotConfig(sole_contacts="long_quarter")),
+              out_dir=tmp_path / "long", evaluator=SerialEvaluator(),
+              from_dir=tmp_path / "forward").run(progress=False)
+    champion = load_genome(tmp_path / "long" / "champion.json")
+    assert champion.robot == RobotConfig(sole_contacts="long_quarter")
+    assert champion.numerics == Numerics()
     with pytest.raises(ValueError, match="unknown torso_axis 'up'"):
-        EvolutionConfig(numerics=Numerics(plant=PlantConfig(torso_axis="up"))).validate()
+        EvolutionConfig(robot=RobotConfig(torso_axis="up")).validate()
     with pytest.raises(ValueError, match="control_period must be in"):
         EvolutionConfig(numerics=Numerics(control_period=0.5)).validate()
 

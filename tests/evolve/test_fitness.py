@@ -7,6 +7,7 @@ import json
 import numpy as np
 import pytest
 
+from nmcpg_drake.model.biped import RobotConfig
 from nmcpg_drake.model.numerics import Numerics
 from nmcpg_drake.evolve.evaluation import FitnessTask, SerialEvaluator, evaluate_task
 from nmcpg_drake.evolve.evolution import Evolution, EvolutionConfig, read_history
@@ -122,10 +123,10 @@ def test_a_course_scenario_walks_its_stretches():
     assert "segments" not in Scenario().label()
     # Oracle: the same genome and start walked on that compound terrain directly.
     genome = Genome().to_dict()
-    fitness, details = evaluate_task(FitnessTask(numerics=Numerics(), 
+    fitness, details = evaluate_task(FitnessTask(robot=RobotConfig(), numerics=Numerics(), 
         genome=genome, controller="neuromodulated", duration=2.0,
         fitness=FitnessConfig(), scenarios=(dut,)))
-    direct = trial_runner("neuromodulated", dut.terrain(), Numerics()).run(
+    direct = trial_runner("neuromodulated", dut.terrain(), RobotConfig(), Numerics()).run(
         Genome(**genome), TrialConfig(duration=2.0, forward_velocity=0.25)).summary()
     assert details["trials"][0]["terrain"] == "compound"
     assert details["trials"][0]["distance_m"] == direct["distance_m"]
@@ -167,7 +168,7 @@ def test_a_drawn_evolution_walks_each_generations_draw_and_chooses_on_validation
         ind = np.array([c == "1" for c in bits], dtype=np.uint8)
         assert evaluate_task(dut._task(ind))[0] == value
     # The champion is the best on the validation scenarios, and its metadata says so.
-    validation = FitnessTask(numerics=Numerics(), genome=champion.genome.to_dict(), controller="neuromodulated",
+    validation = FitnessTask(robot=RobotConfig(), numerics=Numerics(), genome=champion.genome.to_dict(), controller="neuromodulated",
                              duration=1.0, fitness=fitness, scenarios=tuple(fitness.validation))
     value, details = evaluate_task(validation)
     assert champion.metadata["fitness"] == result["best"]["fitness"] == value
@@ -187,12 +188,12 @@ def test_a_stall_window_ends_the_fitness_trials_of_a_robot_that_stands():
     fitness = dict(score="walk", pass_distance=6.0, time_share=0.05)
     scores = {}
     for window in (0.0, 3.0):
-        task = FitnessTask(numerics=stander.numerics, genome=stander.genome.to_dict(),
+        task = FitnessTask(robot=stander.robot, numerics=stander.numerics, genome=stander.genome.to_dict(),
                            controller=stander.controller, duration=12.0,
                            fitness=FitnessConfig(stall_window=window, **fitness),
                            scenarios=(scenario,))
         scores[window], details = evaluate_task(task)
-        direct = trial_runner(stander.controller, scenario.terrain(), stander.numerics).run(
+        direct = trial_runner(stander.controller, scenario.terrain(), stander.robot, stander.numerics).run(
             stander.genome, scenario.trial(12.0, window))
         assert details["trials"][0]["sim_time_s"] == direct.sim_time_s
         assert details["trials"][0]["stalled"] == direct.stalled == (window > 0)

@@ -6,6 +6,7 @@ import dataclasses
 import numpy as np
 import pytest
 
+from nmcpg_drake.model.biped import RobotConfig
 from nmcpg_drake.model.numerics import Numerics
 from nmcpg_drake.evolve.evaluation import (FitnessTask, LocalEvaluator, SerialEvaluator,
                                            evaluate_task, trial_runner)
@@ -54,14 +55,14 @@ def test_level_fitness_by_hand(start, combine):
     trial_score."""
     levels = [5.0, 0.0, -5.0]
     dut = RefineConfig(fitness=levels_fitness(levels, aggregate=combine))
-    task = FitnessTask(numerics=Numerics(), genome=start.genome.to_dict(), controller="neuromodulated",
+    task = FitnessTask(robot=RobotConfig(), numerics=Numerics(), genome=start.genome.to_dict(), controller="neuromodulated",
                        duration=4.0, fitness=dut.fitness, scenarios=tuple(dut.fitness.scenarios))
     fitness, details = evaluate_task(task)
     assert [t["terrain"] for t in details["trials"]] == ["slope +5", "flat +0", "slope -5"]
     scores = []
     for scenario in dut.fitness.scenarios:
         terrain = scenario.terrain()
-        r = trial_runner("neuromodulated", terrain, Numerics()).run(start.genome, TrialConfig(duration=4.0))
+        r = trial_runner("neuromodulated", terrain, RobotConfig(), Numerics()).run(start.genome, TrialConfig(duration=4.0))
         time_part = min(1.0, r.sim_time_s / 4.0)
         scores.append(time_part * (0.5 + 0.5 * min(1.0, max(0.0, r.distance_m) / 3.0)))
     expected = sum(scores) if combine == "sum" else scores[0] * scores[1] * scores[2]
@@ -143,7 +144,7 @@ def test_a_drawn_refinement_walks_each_iterations_draw_and_chooses_on_validation
     value, _ = evaluate_task(FitnessTask(genome=champion.genome.to_dict(),
                                          controller="neuromodulated", duration=1.5,
                                          fitness=fitness, scenarios=(Scenario(slope_deg=2.0),),
-                                         numerics=champion.numerics))
+                                         robot=champion.robot, numerics=champion.numerics))
     assert champion.metadata["fitness"] == value == result["best"]["fitness"]
     assert max(h["validation"] for h in result["history"]) == value
     # Each iteration walked its own draw: the last one's are in the details of its trials.
@@ -192,7 +193,7 @@ def test_outputs_and_candidates_on_the_chromosome_grid(tmp_path, start, referenc
     fitness, _ = evaluate_task(FitnessTask(
         genome=champion.genome.to_dict(), controller="neuromodulated", duration=1.5,
         fitness=SMALL["fitness"], scenarios=tuple(SMALL["fitness"].scenarios),
-        numerics=champion.numerics))  # the numerics it records: its start's own
+        robot=champion.robot, numerics=champion.numerics))  # its start's own, recorded
     assert fitness == result["best"]["fitness"]
     # It differs from the start, in the searched genes only.
     start_values = start.genome.to_dict()

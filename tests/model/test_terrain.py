@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from pydrake.systems.framework import DiagramBuilder
 
-from nmcpg_drake.model.biped import PlantConfig, add_biped
+from nmcpg_drake.model.biped import add_biped
 from nmcpg_drake.model.terrain import Terrain, TerrainConfig
 
 
@@ -39,7 +39,7 @@ def test_geometry_matches_profile(config):
     """A sole sphere placed on the profile touches the collision geometry, just there."""
     terrain = Terrain.from_config(config)
     builder = DiagramBuilder()
-    biped = add_biped(builder, terrain=terrain, config=PlantConfig())
+    biped = add_biped(builder, terrain=terrain)
     diagram = builder.Build()
     context = diagram.CreateDefaultContext()
     plant = biped.plant

@@ -1,6 +1,5 @@
 """The biped model: bodies, masses, inertias, joints, actuators, base mobility."""
 
-import dataclasses
 
 import numpy as np
 import pytest
@@ -9,7 +8,8 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import BodyIndex
 from pydrake.systems.framework import DiagramBuilder
 
-from nmcpg_drake.model.biped import BODIES, JOINTS, PlantConfig, add_biped
+from nmcpg_drake.model.biped import BODIES, JOINTS, RobotConfig, add_biped
+from nmcpg_drake.model.numerics import PlantConfig
 from nmcpg_drake.resources import urdf_path
 from nmcpg_drake.model.terrain import Terrain, slope_terrain
 
@@ -72,7 +72,7 @@ def test_feet_do_not_overlap():
 def test_base_mobility(base, nq, nv):
     builder = DiagramBuilder()
     biped = add_biped(builder, terrain=Terrain(segments=[(1.0, 0.0)]),
-                      config=PlantConfig(base=base))
+                      robot=RobotConfig(base=base))
     assert biped.plant.num_positions() == nq and biped.plant.num_velocities() == nv
     diagram = builder.Build()
     context = diagram.CreateDefaultContext()
@@ -90,14 +90,14 @@ def test_base_mobility(base, nq, nv):
 def test_bad_base_raises():
     with pytest.raises(ValueError, match="unknown base mobility"):
         add_biped(DiagramBuilder(), terrain=Terrain(segments=[(1.0, 0.0)]),
-                  config=PlantConfig(base="wheeled"))
+                  robot=RobotConfig(base="wheeled"))
 
 
-def _sole_spheres(config):
+def _sole_spheres(robot):
     """{foot: sorted sphere centres (x, y, z) in the foot's frame} of a built plant."""
     from pydrake.geometry import Sphere
     builder = DiagramBuilder()
-    biped = add_biped(builder, terrain=Terrain(segments=[(10.0, 0.0)]), config=config)
+    biped = add_biped(builder, terrain=Terrain(segments=[(10.0, 0.0)]), robot=robot)
     inspector = biped.scene_graph.model_inspector()
     out = {}
     for foot in biped.feet:
@@ -125,11 +125,11 @@ def _foot_drawings(biped):
 
 
 def test_sole_contacts_corners_are_the_urdfs_and_heel_toe_their_centre_line():
-    corners, biped = _sole_spheres(PlantConfig(sole_contacts="corners"))
+    corners, biped = _sole_spheres(RobotConfig(sole_contacts="corners"))
     expected = sorted((x, y, -0.04) for x in (-0.03, 0.07) for y in (-0.07, 0.07))
     assert corners == {"left_foot": expected, "right_foot": expected}
     np.testing.assert_allclose(sorted(map(tuple, biped.sole_points.T)), expected)
-    heel_toe, biped = _sole_spheres(PlantConfig(sole_contacts="heel_toe"))
+    heel_toe, biped = _sole_spheres(RobotConfig(sole_contacts="heel_toe"))
     expected = [(-0.03, 0.0, -0.04), (0.07, 0.0, -0.04)]
     assert heel_toe == {"left_foot": expected, "right_foot": expected}
     np.testing.assert_allclose(sorted(map(tuple, biped.sole_points.T)), expected)
@@ -137,7 +137,7 @@ def test_sole_contacts_corners_are_the_urdfs_and_heel_toe_their_centre_line():
     # quarter of the length from the heel or at its centre; drawn as they collide, with a
     # 1-kg uniform box's inertia (oracle: m (a^2 + b^2) / 12 about the box's centre).
     for name, heel, toe in (("long_quarter", -0.09, 0.27), ("long_centre", -0.18, 0.18)):
-        long_foot, biped = _sole_spheres(PlantConfig(sole_contacts=name))
+        long_foot, biped = _sole_spheres(RobotConfig(sole_contacts=name))
         expected = [(heel, 0.0, -0.04), (toe, 0.0, -0.04)]
         assert long_foot == {"left_foot": expected, "right_foot": expected}
         for box, pose in _foot_drawings(biped):
@@ -155,31 +155,56 @@ def test_sole_contacts_corners_are_the_urdfs_and_heel_toe_their_centre_line():
                 np.diag(about_com.CopyToFullMatrix3()),
                 [(0.10**2 + thickness**2) / 12, (0.36**2 + thickness**2) / 12,
                  (0.36**2 + 0.10**2) / 12], rtol=1e-12)
-        assert PlantConfig.from_numerics(PlantConfig(sole_contacts=name).numerics()
-                                         ).sole_contacts == name
+        assert RobotConfig.from_record(RobotConfig(sole_contacts=name).record()
+                                       ).sole_contacts == name
     # The wide foot: the corners of a 0.36-m-wide sole of the URDF's length, drawn as wide;
     # the two feet's spheres 2 x 0.09 - 2 x 0.17 = -0.16 m apart (they cross the midline).
-    wide, biped = _sole_spheres(PlantConfig(sole_contacts="wide_corners", base="floating"))
+    wide, biped = _sole_spheres(RobotConfig(sole_contacts="wide_corners", base="floating"))
     expected = sorted((x, y, -0.04) for x in (-0.03, 0.07) for y in (-0.17, 0.17))
     assert wide == {"left_foot": expected, "right_foot": expected}
     for box, _ in _foot_drawings(biped):
         np.testing.assert_allclose((box.width(), box.depth()), (0.10, 0.36))
     with pytest.raises(ValueError, match="unknown sole_contacts 'spikes'"):
-        _sole_spheres(PlantConfig(sole_contacts="spikes"))
+        _sole_spheres(RobotConfig(sole_contacts="spikes"))
 
 
 def test_numerics_round_trip_and_what_a_genome_file_reads():
-    from nmcpg_drake.model.biped import REFERENCE_PLANT
+    from nmcpg_drake.model.biped import REFERENCE_ROBOT
     from nmcpg_drake.model.genome import Genome, GenomeError, GenomeFile
+    from nmcpg_drake.model.numerics import REFERENCE_PLANT
     chosen = PlantConfig()
-    assert PlantConfig.from_numerics(chosen.numerics()) == chosen
-    # A file that records no numerics, or only some, was made on the reference.
+    assert PlantConfig.from_record(chosen.record()) == chosen
+    # A file that records no numerics, or only some, was made on the reference robot
+    # and numerics.
     assert GenomeFile(genome=Genome()).numerics.plant == REFERENCE_PLANT
+    assert GenomeFile(genome=Genome()).robot == REFERENCE_ROBOT
     partial = GenomeFile(genome=Genome(), metadata={"numerics": {"plant_time_step_s": 0.003}})
-    assert partial.numerics.plant == dataclasses.replace(REFERENCE_PLANT, time_step=0.003)
+    assert partial.numerics.plant == REFERENCE_PLANT.replace(time_step=0.003)
     with pytest.raises(GenomeError, match="bad numerics"):
         GenomeFile(genome=Genome(),
                    metadata={"numerics": {"plant_time_step_s": "fast"}}).numerics
+
+
+def test_a_genome_file_records_its_robot_apart_and_reads_an_older_files_mix():
+    """Today's files hold the robot and the numerics as two records; a file written before
+    holds the robot's fields in its numerics record, read as the same two."""
+    from nmcpg_drake.model.genome import Genome, GenomeError, GenomeFile
+    from nmcpg_drake.model.numerics import Numerics
+    robot = RobotConfig(sole_contacts="long_quarter", torso_axis="forward")
+    numerics = Numerics(control_period=0.01)
+    today = GenomeFile(genome=Genome(), metadata={"robot": robot.record(),
+                                                  "numerics": numerics.record()})
+    older = GenomeFile(genome=Genome(), metadata={"numerics": {
+        **numerics.record(), "sole_contacts": "long_quarter", "torso_axis": "forward"}})
+    for file in (today, older):
+        assert file.robot == robot and file.numerics == numerics
+    assert older.robot.base == "planar"  # left out: the reference's
+    with pytest.raises(GenomeError, match="bad robot in genome metadata: unknown robot "
+                                          "fields feet"):
+        GenomeFile(genome=Genome(), metadata={"robot": {"feet": 2}}).robot
+    with pytest.raises(GenomeError, match="bad numerics"):  # the robot only in its own
+        GenomeFile(genome=Genome(), metadata={"robot": robot.record(), "numerics": {
+            **numerics.record(), "torso_axis": "forward"}}).numerics
 
 
 def test_torso_axis_lateral_pitches_in_the_plane_and_forward_rolls_out_of_it():
@@ -191,7 +216,7 @@ def test_torso_axis_lateral_pitches_in_the_plane_and_forward_rolls_out_of_it():
     torso_q = None
     for axis, expected in (("lateral", [0.0, -1.0, 0.0]), ("forward", [1.0, 0.0, 0.0])):
         biped = add_biped(DiagramBuilder(), terrain=Terrain(segments=[(10.0, 0.0)]),
-                          config=PlantConfig(torso_axis=axis))
+                          robot=RobotConfig(torso_axis=axis))
         joint = biped.plant.GetJointByName("torso_joint")
         np.testing.assert_allclose(joint.revolute_axis(), expected)
         assert np.array_equal(TORSO_AXES[axis].split(), [f"{v:g}" for v in expected])
@@ -203,10 +228,10 @@ def test_torso_axis_lateral_pitches_in_the_plane_and_forward_rolls_out_of_it():
         assert row[2] == 1.0  # the base's pitch
     with pytest.raises(ValueError, match="unknown torso_axis 'up'"):
         add_biped(DiagramBuilder(), terrain=Terrain(segments=[(10.0, 0.0)]),
-                  config=PlantConfig(torso_axis="up"))
+                  robot=RobotConfig(torso_axis="up"))
     # A genome file records the axis; a file without it was made with the lateral one.
-    assert PlantConfig.from_numerics({"torso_axis": "forward"}).torso_axis == "forward"
-    assert PlantConfig.from_numerics({}).torso_axis == "lateral"
+    assert RobotConfig.from_record({"torso_axis": "forward"}).torso_axis == "forward"
+    assert RobotConfig.from_record({}).torso_axis == "lateral"
 
 
 def test_the_feet_overlap_only_when_wide_and_side_by_side():
@@ -216,7 +241,7 @@ def test_the_feet_overlap_only_when_wide_and_side_by_side():
     for sole_contacts, side_by_side in (("corners", False), ("wide_corners", True)):
         builder = DiagramBuilder()
         biped = add_biped(builder, terrain=Terrain(segments=[(10.0, 0.0)]),
-                          config=PlantConfig(sole_contacts=sole_contacts, base="floating"))
+                          robot=RobotConfig(sole_contacts=sole_contacts, base="floating"))
         np.testing.assert_allclose(np.ptp(biped.foot_corners, axis=1),
                                    (0.10, 0.16 if not side_by_side else 0.36, 0.04))
         context = biped.plant.CreateDefaultContext()
@@ -234,7 +259,7 @@ def test_add_biped_can_leave_the_plant_open_for_the_callers_models():
     from pydrake.math import RigidTransform
     from pydrake.multibody.tree import SpatialInertia, UnitInertia
     builder = DiagramBuilder()
-    biped = add_biped(builder, terrain=Terrain.from_config(slope_terrain(0.0)), config=PlantConfig(), finalize=False)
+    biped = add_biped(builder, terrain=Terrain.from_config(slope_terrain(0.0)), finalize=False)
     plant = biped.plant
     assert not plant.is_finalized()
     instance = plant.AddModelInstance("payload")
@@ -248,5 +273,5 @@ def test_add_biped_can_leave_the_plant_open_for_the_callers_models():
     assert plant.num_model_instances() == 4  # world, default, the biped, the payload
     assert plant.CalcTotalMass(context) == pytest.approx(sum(MASSES.values()) + 0.5)
     # Finalized by default, as before.
-    assert add_biped(DiagramBuilder(), terrain=Terrain.from_config(slope_terrain(0.0)), config=PlantConfig()
+    assert add_biped(DiagramBuilder(), terrain=Terrain.from_config(slope_terrain(0.0))
                      ).plant.is_finalized()

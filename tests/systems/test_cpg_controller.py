@@ -15,9 +15,8 @@ from nmcpg_drake.systems.controller import controller_params
 from nmcpg_drake.systems.cpg_controller import CpgController
 from nmcpg_drake.systems._params import ParamsMixin
 from nmcpg_drake.systems.hip_feedback import hip_feedback
-from nmcpg_drake.model.biped import PlantConfig
+from nmcpg_drake.model.biped import RobotConfig
 from nmcpg_drake.model.genome import Genome
-from nmcpg_drake.model.numerics import Numerics
 from nmcpg_drake.model.network import HIP_L, HIP_R, LEGS, NUM_NEURONS, TORSO, ext, flex
 from nmcpg_drake.model.terrain import TerrainConfig
 from nmcpg_drake.trial import PushConfig, TrialConfig, TrialRunner
@@ -275,12 +274,11 @@ def test_fused_equals_parts_bit_for_bit_in_3d_with_the_sway_feedback(example_gen
     """The floating base, the study's torso axis, corner soles: the incline and the roll
     read from the bodies' poses in both, the roll acting on the hips and torso; and with the
     sway feedback off (the fused controller then does not read the roll, the parts do)."""
-    numerics = Numerics(plant=PlantConfig(base="floating", torso_axis="forward",
-                                          sole_contacts="corners"))
+    robot = RobotConfig(base="floating", torso_axis="forward", sole_contacts="corners")
     genome = example_genome.replace(roll_feedback=1, roll_hip=4.0, roll_torso=-3.0)
     trial = TrialConfig(duration=1.5, push=PushConfig(force=15.0, start=0.3, end=0.6))
     runners = [TrialRunner(CpgBipedDiagram(
-        numerics=numerics, controller_config=ControllerConfig(log_period=0.01, fused=fused)))
+        robot=robot, controller_config=ControllerConfig(log_period=0.01, fused=fused)))
         for fused in (False, True)]
     for roll_feedback in (1, 0):
         parts, fused = (runner.run(genome.replace(roll_feedback=roll_feedback), trial)

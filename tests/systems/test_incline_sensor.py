@@ -4,8 +4,7 @@ from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
 from nmcpg_drake.model.biped import JOINTS
 from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
-from nmcpg_drake.model.biped import PlantConfig
-from nmcpg_drake.model.numerics import Numerics
+from nmcpg_drake.model.biped import RobotConfig
 from nmcpg_drake.systems.incline_sensor import InclineSensor, pitch, planar_pitch_map, state_pitch
 from nmcpg_drake.model.terrain import TerrainConfig
 
@@ -105,7 +104,7 @@ def test_state_pitch_wraps_to_one_turn():
 
 
 def test_no_pitch_map_for_a_floating_base():
-    built = CpgBipedDiagram(numerics=Numerics(plant=PlantConfig(base="floating")),
+    built = CpgBipedDiagram(robot=RobotConfig(base="floating"),
                             controller_config=ControllerConfig(log_period=0.0))
     plant = built.biped.plant
     assert planar_pitch_map(plant, plant.GetBodyByName("torso")) is None

@@ -4,8 +4,7 @@ import pytest
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
 from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
-from nmcpg_drake.model.biped import PlantConfig
-from nmcpg_drake.model.numerics import Numerics
+from nmcpg_drake.model.biped import RobotConfig
 from nmcpg_drake.systems.roll_sensor import RollSensor
 
 
@@ -33,7 +32,7 @@ def test_pitch_and_heading_do_not_change_the_roll(angle):
 def test_leaning_right_in_the_plant():
     """The 3D robot's waist rolled by hand: the sensor wired in the diagram of parts reads
     it, and its up axis tilts towards -y (its right)."""
-    built = CpgBipedDiagram(numerics=Numerics(plant=PlantConfig(base="floating")),
+    built = CpgBipedDiagram(robot=RobotConfig(base="floating"),
                             controller_config=ControllerConfig(log_period=0.0))
     plant = built.biped.plant
     context = built.diagram.CreateDefaultContext()
