@@ -47,8 +47,9 @@ from .run_folder import (CHAMPION_NAME, CHECKPOINT_NAME, HISTORY_COLUMNS,  # noq
                          read_history, write_history)
 from ..model.biped import RobotConfig
 from ..model.numerics import Numerics
-from ..model.genome import (BITS_PER_GENE, Genome, atomic_write_text, chromosome_length,
-                            decode, encode, load_genome, save_genome, stage_genes)
+from ..model.genome import (BITS_PER_GENE, DesignConfig, Genome, atomic_write_text,
+                            chromosome_length, decode, encode, load_genome, save_genome,
+                            stage_genes)
 
 STAGES = ("1", "2", "monolithic")
 HISTORY_FIELDS = ("generation", "best", "mean", "std", "wall_time_s", "evaluations")
@@ -85,11 +86,11 @@ class EvolutionConfig:
     #                 (model.numerics); None: the start's, the ``from_dir`` run's
     #                 champion's record, or the chosen numerics (Numerics()) for a run
     #                 from random bits
-    design: dict[str, int] = dataclasses.field(default_factory=dict)  # genome fields that
-    #                 no stage evolves, held by every individual (genome.design_choices:
+    design: DesignConfig = dataclasses.field(default_factory=DesignConfig)  # the design
+    #                 switches no stage evolves, held by every individual (genome.DesignConfig:
     #                 receptor_site_34, hip_feedback_frame, stance_feedback,
-    #                 roll_feedback); {}: their defaults. stance_feedback 1 adds the stance
-    #                 gains to stage 1's genes; roll_feedback 1 adds the sway gains
+    #                 roll_feedback; the study's circuit by default). stance_feedback 1 adds
+    #                 the stance gains to stage 1's genes; roll_feedback 1 adds the sway gains
 
     def validate(self) -> None:
         if self.stage not in STAGES:
@@ -116,16 +117,7 @@ class EvolutionConfig:
             if not self.evolve_base:
                 raise ValueError("base_mutation_rate applies with evolve_base only")
         self.fitness.validate()
-        from ..model.genome import design_choices
-        choices = design_choices()
-        for name, value in self.design.items():
-            if name not in choices:
-                raise ValueError(f"design takes the genome's design choices ("
-                                 f"{', '.join(choices)}), got {name!r}")
-            lo, hi = choices[name]
-            if value not in range(int(lo), int(hi) + 1):
-                raise ValueError(f"design {name} must be an integer in [{lo:g}, {hi:g}], got "
-                                 f"{value!r}")
+        self.design.validate()
         if self.robot is not None:
             self.robot.validate()
         if self.numerics is not None:
@@ -187,7 +179,7 @@ class Evolution:
 
     # ------------------------------------------------------------------ genomes
     def genome(self, bits) -> Genome:
-        return decode(bits, self.names, base=Genome(**self.config.design),
+        return decode(bits, self.names, base=Genome(**self.config.design.record()),
                       bits=self.config.bits)
 
     def _initial_population(self, rng) -> np.ndarray:
@@ -214,7 +206,7 @@ class Evolution:
             seed_names += stage_genes(cfg.stage_key, seed_design)
         if (base.shape[1] == chromosome_length(seed_names, cfg.bits)
                 and seed_names != names):
-            design = Genome(**cfg.design)
+            design = Genome(**cfg.design.record())
             base = np.array([encode(decode(c, seed_names, base=design, bits=cfg.bits), names,
                                     cfg.bits) for c in base])
         expected = self.n_base if seed_stage != cfg.stage else self.length

@@ -30,6 +30,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .design import DesignConfig
+
 GENOME_FORMAT = "nmcpg-genome"
 GENOME_VERSION = 1
 CONTROLLERS = ("neuromodulated", "monolithic")
@@ -234,11 +236,14 @@ def read_parameters(parameters: dict) -> dict:
 
 
 def stage_genes(stage, design=None) -> tuple[str, ...]:
-    """Names of the genes a stage evolves: 1, 2 or "monolithic", in a ``design`` (a dict of
-    design choices, the defaults for those it leaves out; or a Genome, its own): a gene
+    """Names of the genes a stage evolves: 1, 2 or "monolithic", in a ``design`` (a
+    ``DesignConfig``, a dict of design choices, the defaults for those it leaves out; or a
+    Genome, its own): a gene
     that ``needs`` a design choice is evolved where the design makes that choice."""
     if isinstance(design, Genome):
         design = design_of(design)
+    elif isinstance(design, DesignConfig):
+        design = design.record()
     design = {**design_of(Genome()), **(design or {})}
     names = tuple(f.name for f in GENES if stage in f.metadata["stage"]
                   and (f.metadata["needs"] is None
@@ -266,18 +271,17 @@ class GenomeFile:
     metadata: dict = dataclasses.field(default_factory=dict)
 
     @property
+    def design(self) -> DesignConfig:
+        """The genome's design switches (the file's ``design``)."""
+        return DesignConfig.of(self.genome)
+
+    @property
     def numerics(self):
         """The numerics the genome was evolved on, plant and controller (its metadata's
         ``numerics`` record; the reference set-up where the file records none): a
         ``numerics.Numerics``."""
         from .numerics import Numerics
-        record = self._record("numerics")
-        if self._robot_in_numerics():  # a file written before the robot was its own
-            record = {k: v for k, v in record.items() if k not in _robot_keys()}
-        try:
-            return Numerics.from_record(record)
-        except (TypeError, ValueError) as e:
-            raise GenomeError(f"bad numerics in genome metadata: {e}") from None
+        return self._read(Numerics, self._records()[1], "numerics")
 
     @property
     def robot(self):
@@ -285,27 +289,26 @@ class GenomeFile:
         written before the robot was recorded apart holds it in its ``numerics``; the
         reference robot where the file records neither): a ``biped.RobotConfig``."""
         from .biped import RobotConfig
-        record = self._record("robot")
-        if self._robot_in_numerics():
-            record = {k: v for k, v in self._record("numerics").items() if k in _robot_keys()}
+        return self._read(RobotConfig, self._records()[0], "robot")
+
+    def _records(self) -> tuple[dict, dict]:
+        """(robot, numerics) records of the metadata, an older file's mix parted."""
+        from .biped import ROBOT_KEYS
+        robot, numerics = (self.metadata.get(name) for name in ("robot", "numerics"))
+        for name, record in (("robot", robot), ("numerics", numerics)):
+            if record is not None and not isinstance(record, dict):
+                raise GenomeError(f"genome metadata {name!r} must be an object")
+        numerics = dict(numerics or {})
+        if "robot" not in self.metadata:  # written before the robot was its own
+            robot = {k: numerics.pop(k) for k in ROBOT_KEYS if k in numerics}
+        return dict(robot or {}), numerics
+
+    @staticmethod
+    def _read(schema, record: dict, name: str):
         try:
-            return RobotConfig.from_record(record)
+            return schema.from_record(record)
         except (TypeError, ValueError) as e:
-            raise GenomeError(f"bad robot in genome metadata: {e}") from None
-
-    def _record(self, name: str) -> dict:
-        record = self.metadata.get(name)
-        if record is not None and not isinstance(record, dict):
-            raise GenomeError(f"genome metadata {name!r} must be an object")
-        return dict(record or {})
-
-    def _robot_in_numerics(self) -> bool:
-        return "robot" not in self.metadata
-
-
-def _robot_keys() -> tuple:
-    from .biped import ROBOT_KEYS
-    return ROBOT_KEYS
+            raise GenomeError(f"bad {name} in genome metadata: {e}") from None
 
 
 def genome_document(genome: Genome, *, controller: str = "neuromodulated",
@@ -313,8 +316,10 @@ def genome_document(genome: Genome, *, controller: str = "neuromodulated",
     if controller not in CONTROLLERS:
         raise GenomeError(f"unknown controller {controller!r}; choose one of "
                           f"{', '.join(CONTROLLERS)}")
+    design = design_of(genome)
+    genes = {k: v for k, v in genome.to_dict().items() if k not in design}
     return {"format": GENOME_FORMAT, "version": GENOME_VERSION, "controller": controller,
-            "parameters": genome.to_dict(), "metadata": dict(metadata or {})}
+            "parameters": genes, "design": design, "metadata": dict(metadata or {})}
 
 
 def parse_genome_document(document) -> GenomeFile:
@@ -335,7 +340,7 @@ def parse_genome_document(document) -> GenomeFile:
     unknown = sorted(set(parameters) - set(GENE_NAMES) - set(RETIRED_GENES))
     if unknown:
         raise GenomeError(f"unknown parameter(s) in genome file: {', '.join(unknown)}")
-    parameters = read_parameters(parameters)
+    parameters = read_parameters({**_design_block(document, parameters), **parameters})
     missing = [name for name in GENE_NAMES if name not in parameters]
     if missing:
         raise GenomeError(f"genome file lacks parameter(s): {', '.join(missing)}")
@@ -343,6 +348,19 @@ def parse_genome_document(document) -> GenomeFile:
     if not isinstance(metadata, dict):
         raise GenomeError("genome 'metadata' must be an object")
     return GenomeFile(genome=Genome(**parameters), controller=controller, metadata=metadata)
+
+
+def _design_block(document: dict, parameters: dict) -> dict:
+    """A genome file's ``design`` (a file written before the design was its own holds the
+    choices among its parameters, and none here)."""
+    design = document.get("design", {})
+    if not isinstance(design, dict):
+        raise GenomeError("genome 'design' must be an object")
+    for names, problem in ((set(design) - set(design_choices()), "unknown design choice(s)"),
+                           (set(design) & set(parameters), "design and parameters both give")):
+        if names:
+            raise GenomeError(f"genome file: {problem} {', '.join(sorted(names))}")
+    return design
 
 
 def load_genome(path) -> GenomeFile:

@@ -12,7 +12,7 @@ from nmcpg_drake.evolve.evaluation import (DaskEvaluator, FitnessTask, LocalEval
                                            SerialEvaluator, evaluate_task)
 from nmcpg_drake.evolve.evolution import Evolution, EvolutionConfig, read_checkpoint, read_history
 from nmcpg_drake.evolve.fitness import FitnessConfig, Scenario, stage_scenarios
-from nmcpg_drake.model.genome import Genome, load_genome
+from nmcpg_drake.model.genome import DesignConfig, Genome, load_genome
 from tests import REPO
 
 SMALL = dict(population=8, generations=3, duration=3.0, seed=7)
@@ -222,7 +222,7 @@ def test_a_run_with_stance_feedback_reads_a_seed_without_it_gene_by_gene(tmp_pat
     tmp, _ = reference
     stage1 = read_checkpoint(tmp / "ref")
     config = EvolutionConfig(population=8, generations=2, duration=0.5, seed=4,
-                             mutation_rate=1.0, design={"stance_feedback": 1})
+                             mutation_rate=1.0, design=DesignConfig(stance_feedback=1))
     evolution = Evolution(config, out_dir=tmp_path / "stance", evaluator=SerialEvaluator(),
                           from_dir=tmp / "ref")
     assert evolution.names == stage_genes(1) + ("stance_hip", "stance_knee", "stance_ankle")
@@ -491,17 +491,20 @@ def test_a_runs_design_choices_are_held_by_every_individual(tmp_path):
     """EvolutionConfig.design: fields no stage evolves, the same in every individual (and
     its champion), whatever the chromosome."""
     config = EvolutionConfig(population=4, generations=1, duration=0.3, seed=2,
-                             design={"hip_feedback_frame": 1})
+                             design=DesignConfig(hip_feedback_frame=1))
     dut = Evolution(config, out_dir=tmp_path / "run", evaluator=SerialEvaluator())
     rng = np.random.default_rng(0)
     for bits in rng.integers(0, 2, size=(3, dut.length), dtype=np.uint8):
         assert dut.genome(bits).hip_feedback_frame == 1
     dut.run(progress=False)
     assert load_genome(tmp_path / "run" / "champion.json").genome.hip_feedback_frame == 1
-    for design, message in (({"tau_r": 1}, "design takes the genome's design choices"),
-                            ({"hip_feedback_frame": 3}, "must be an integer in")):
-        with pytest.raises(ValueError, match=message):
-            EvolutionConfig(design=design).validate()
+    with pytest.raises(ValueError, match="design: hip_feedback_frame must be one of 0, 1, 2"):
+        EvolutionConfig(design=DesignConfig(hip_feedback_frame=3)).validate()
+    # The champion's file records the design beside the genes, read back the same.
+    document = json.loads((tmp_path / "run" / "champion.json").read_text())
+    assert document["design"] == DesignConfig(hip_feedback_frame=1).record()
+    assert "hip_feedback_frame" not in document["parameters"]
+    assert load_genome(tmp_path / "run" / "champion.json").design == config.design
 
 
 @pytest.mark.parametrize("path", sorted((REPO / "configs").glob("*.yaml")), ids=lambda p: p.name)

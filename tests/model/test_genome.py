@@ -1,3 +1,4 @@
+import dataclasses
 import json
 
 import numpy as np
@@ -134,7 +135,7 @@ def test_bad_chromosome_length():
 
 def test_a_file_written_before_a_gene_was_added_reads_its_neutral_value(tmp_path):
     from nmcpg_drake.model.genome import ADDED_GENES
-    document = genome_document(Genome(theta_nm1=0.4))
+    document = _older_document(Genome(theta_nm1=0.4))
     for name in ADDED_GENES:
         document["parameters"].pop(name)
     path = tmp_path / "old.json"
@@ -152,10 +153,47 @@ def test_a_file_written_before_a_gene_was_added_reads_its_neutral_value(tmp_path
                            "roll_torso": 0.0}
 
 
+def _older_document(genome):
+    """A genome file as written before the design was its own: the design choices among
+    the parameters."""
+    document = genome_document(genome)
+    document["parameters"].update(document.pop("design"))
+    return document
+
+
 def _document_with(**retired):
-    document = genome_document(Genome(stance_feedback=1, stance_knee=-0.2, theta_nm1=0.4))
+    document = _older_document(Genome(stance_feedback=1, stance_knee=-0.2, theta_nm1=0.4))
     document["parameters"].update(retired)
     return document
+
+
+def test_a_file_records_the_design_beside_the_genes_and_reads_an_older_files(tmp_path):
+    """Today's file: the genes under ``parameters``, the design switches under ``design``;
+    a file written before holds the switches among its parameters and reads the same."""
+    from nmcpg_drake.model.genome import DesignConfig, design_choices
+    assert [f.name for f in dataclasses.fields(DesignConfig)] == list(design_choices())
+    genome = Genome(receptor_site_34=1, roll_feedback=1, roll_hip=2.0, theta_nm1=0.4)
+    document = genome_document(genome)
+    assert document["design"] == {"receptor_site_34": 1, "hip_feedback_frame": 0,
+                                  "stance_feedback": 0, "roll_feedback": 1}
+    assert not set(document["parameters"]) & set(design_choices())
+    for name, doc in (("today", document), ("older", _older_document(genome))):
+        path = tmp_path / f"{name}.json"
+        path.write_text(json.dumps(doc))
+        loaded = load_genome(path)
+        assert loaded.genome == genome
+        assert loaded.design == DesignConfig(receptor_site_34=1, roll_feedback=1)
+    for change, message in (
+            (lambda d: d["design"].update(wings=1), "unknown design choice"),
+            (lambda d: d["parameters"].update(roll_feedback=1), "design and parameters both give roll_feedback"),
+            (lambda d: d.update(design=[1]), "'design' must be an object"),
+            (lambda d: d["design"].update(roll_feedback=3), "roll_feedback must be one of")):
+        bad = genome_document(genome)
+        change(bad)
+        path = tmp_path / "bad.json"
+        path.write_text(json.dumps(bad))
+        with pytest.raises(GenomeError, match=message):
+            load_genome(path)
 
 
 def test_a_file_with_retired_genes_that_did_nothing_reads_without_them(tmp_path):
