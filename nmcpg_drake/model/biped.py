@@ -71,7 +71,10 @@ _X_WF = RigidTransform(RollPitchYaw(-np.pi / 2, 0.0, 0.0), [0.0, 0.0, 0.0])
 # the URDF's 0.10-m-long foot. "long_quarter" and "long_centre": heel and toe of the study's
 # foot table read as 0.36 m long and 0.10 m wide, the foot modelled whole (FOOT_BOXES: its
 # box, a 1-kg uniform box's inertia, drawn as it collides), with the ankle a quarter of the
-# length from the heel (as in humans) or at the centre. "wide_corners", the corners of a
+# length from the heel (as in humans) or at the centre; "long_quarter_corners", the same
+# foot's four corners (the spheres 0.01 m inside its 0.10-m width), for the floating base,
+# where two spheres on a centre line would roll the robot over: its feet, under hips
+# 0.18 m apart, lie at y 0.04..0.14 and -0.14..-0.04, 0.08 m apart. "wide_corners", the corners of a
 # 0.36-m-wide foot (the table read literally: d x w with 0.36 the width), the URDF foot's
 # length, mass and inertia. Two such feet overlap under the midline by 0.18 m, so in single
 # support the centre of mass lies over the stance foot with no sway (on the URDF's feet the
@@ -84,6 +87,7 @@ SOLE_LAYOUTS = {
     "heel_toe": ((-0.03, 0.0), (0.07, 0.0)),
     "long_quarter": ((-0.09, 0.0), (0.27, 0.0)),
     "long_centre": ((-0.18, 0.0), (0.18, 0.0)),
+    "long_quarter_corners": ((-0.09, 0.04), (-0.09, -0.04), (0.27, 0.04), (0.27, -0.04)),
     "wide_corners": ((-0.03, 0.17), (-0.03, -0.17), (0.07, 0.17), (0.07, -0.17)),
 }
 SOLE_Z_M = -0.04  # m, the sole spheres' centre height in the foot's frame
@@ -92,7 +96,8 @@ FOOT_MASS_KG = 1.0  # kg, each foot (the study's table)
 # The layouts whose foot is modelled whole: the foot's box (its centre's x in the foot's
 # frame, its length and width; m) spans the sole spheres' centres, and the foot's inertia
 # is that box's at FOOT_MASS_KG (the other layouts keep the URDF foot's).
-FOOT_BOXES = {"long_quarter": (0.09, 0.36, 0.10), "long_centre": (0.0, 0.36, 0.10)}
+FOOT_BOXES = {"long_quarter": (0.09, 0.36, 0.10), "long_centre": (0.0, 0.36, 0.10),
+              "long_quarter_corners": (0.09, 0.36, 0.10)}
 
 # The torso joint's axis in the waist's frame: "lateral" (the URDF's; the torso pitches in
 # the sagittal plane, a top-heavy pendulum the CPG must balance) or "forward" (the torso

@@ -253,6 +253,29 @@ def test_the_feet_overlap_only_when_wide_and_side_by_side():
         assert not biped.feet_overlap(context)
 
 
+def test_the_long_foots_corners_stand_apart_in_3d():
+    """The long foot with four corners (the floating base's): modelled whole as the
+    two-sphere long foot is, its spheres 0.01 m inside its width, and the two feet 0.08 m
+    apart standing side by side (#46: at least 0.01 m)."""
+    spheres, biped = _sole_spheres(RobotConfig(sole_contacts="long_quarter_corners",
+                                               base="floating"))
+    expected = sorted((x, y, -0.04) for x in (-0.09, 0.27) for y in (-0.04, 0.04))
+    assert spheres == {"left_foot": expected, "right_foot": expected}
+    for box, pose in _foot_drawings(biped):
+        assert (box.width(), box.depth()) == pytest.approx((0.36, 0.10))
+        assert pose.translation()[0] == pytest.approx(0.09)
+    context = biped.plant.CreateDefaultContext()
+    assert not biped.feet_overlap(context)
+    inner = []
+    for foot in biped.feet:
+        corners = biped.plant.CalcPointsPositions(context, foot.body_frame(),
+                                                  biped.foot_corners, biped.plant.world_frame())
+        inner.append(np.min(np.abs(corners[1])))
+    assert min(inner) == pytest.approx(0.04, abs=1e-9)  # each foot's inner edge, m
+    for foot in biped.feet:
+        assert foot.get_mass(context) == pytest.approx(1.0)
+
+
 def test_add_biped_can_leave_the_plant_open_for_the_callers_models():
     """Drake's AddMultibodyPlant leaves Finalize to the caller: so does add_biped with
     finalize=False, and a second model joins the same plant before it is finalized."""
