@@ -77,6 +77,8 @@ class ControllerConfig:
 
 
 # Initial CPG state: the two legs' hip oscillators start in opposite phases.
+REPLAY_VIEWS = ("side", "behind")  # where a Meshcat replay is seen from (replay_view)
+
 INITIAL_CPG_STATE = np.zeros(2 * NUM_NEURONS)
 INITIAL_CPG_STATE[[ext(HIP_L), flex(HIP_R)]] = 0.2
 
@@ -176,19 +178,29 @@ class CpgBipedDiagram:
     def finish_replay(self, context) -> str:
         """Stops the recording, publishes it with the camera framing the whole walk (from
         the start to where the waist is in ``context``, seen from the side), and returns
-        it as one self-contained HTML page."""
+        it as one self-contained HTML page (:meth:`replay_view` gives it from behind)."""
         self.visualizer.StopRecording()
         self.visualizer.PublishRecording()
+        return self.replay_view(context, "side")
+
+    def replay_view(self, context, view: str) -> str:
+        """The published replay as one HTML page seen from ``view`` (REPLAY_VIEWS): the
+        side, framing the walk from its start to where the waist is in ``context``, or
+        behind, 3 m back from the start along the walk, where a robot that sways out of
+        the sagittal plane is seen rocking."""
+        if view not in REPLAY_VIEWS:
+            raise ValueError(f"unknown view {view!r}; choose one of {', '.join(REPLAY_VIEWS)}")
         plant = self.biped.plant
         x_end, _ = self.biped.base_xz(plant.GetPositions(plant.GetMyContextFromRoot(context)))
         lo, hi = min(0.0, float(x_end)), max(0.0, float(x_end))
         span = max(hi - lo, 2.0)
         ground = float(np.mean(self.terrain.height(np.array([lo, hi]))))
         target = np.array([(lo + hi) / 2, 0.0, ground + 0.6])
-        # 60-deg field of view: the span fits at about 0.9 of its length away.
-        self.meshcat.SetCameraPose(camera_in_world=target + [0.0, -0.9 * span - 1.0,
-                                                             0.25 * span],
-                                   target_in_world=target)
+        if view == "side":  # 60-deg field of view: the span fits at about 0.9 of it away
+            camera = target + [0.0, -0.9 * span - 1.0, 0.25 * span]
+        else:
+            camera = np.array([lo - 3.0, 0.0, float(self.terrain.height(lo)) + 1.2])
+        self.meshcat.SetCameraPose(camera_in_world=camera, target_in_world=target)
         return self.meshcat.StaticHtml()
 
     def params_for(self, genome: Genome, *, knockout=(), hip_default_weights=None

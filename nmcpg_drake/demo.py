@@ -2,7 +2,8 @@
 
 :func:`run` walks the genome on flat ground, up and down 5 deg and over the compound
 course, and writes into its folder ``summary.json`` (every trial and gait metric), a
-Meshcat replay and a plot of the signals (of the compound course, or of flat ground for a
+Meshcat replay (and, for a robot on the floating base, the same replay from behind) and a
+plot of the signals (of the compound course, or of flat ground for a
 genome that stage 1 made: a flat-ground walker) and the diagram.
 """
 
@@ -30,7 +31,7 @@ def run(genome_file, *, name: str, duration: float = 30.0, out="out/demo") -> di
     from pydrake.geometry import Meshcat
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    rows = []
+    rows, replays = [], []
     meshcat = Meshcat()
     shown = shown_terrain(genome_file)
     for kind, slope in TERRAINS:
@@ -47,16 +48,21 @@ def run(genome_file, *, name: str, duration: float = 30.0, out="out/demo") -> di
         rows.append(dict(terrain=label, **result.summary(),
                          gait=gait_metrics(result.logs, built)))
         if replay:
-            (out / f"{shown}_replay.html").write_text(built.finish_replay(runner.context))
+            replays.append(f"{shown}_replay.html")
+            (out / replays[-1]).write_text(built.finish_replay(runner.context))
+            if built.robot.base != "planar":  # out of the plane: the sway, from behind
+                replays.append(f"{shown}_replay_behind.html")
+                (out / replays[-1]).write_text(built.replay_view(runner.context, "behind"))
             plot_walk(result.logs, built, out / f"{shown}_walk.png",
                       title=f"{name} on "
                             + ("flat ground" if shown == "flat" else "the compound course"))
             write_diagram(built.diagram, out / "diagram.svg")
     summary = {"genome": name, "controller": genome_file.controller,
                "genome_metadata": genome_file.metadata, "duration_s": duration,
-               "trials": rows, "shown": shown, "out": str(out)}
+               "trials": rows, "shown": shown, "replays": replays, "out": str(out)}
     (out / "summary.json").write_text(json.dumps(
-        {k: v for k, v in summary.items() if k not in ("shown", "out")}, indent=2) + "\n")
+        {k: v for k, v in summary.items() if k not in ("shown", "replays", "out")},
+        indent=2) + "\n")
     return summary
 
 
@@ -69,6 +75,7 @@ def table(summary: dict) -> str:
                      f"{row['gait'].get('speed_mps', 0):>9.2f} {row['gait']['steps']:>6} "
                      f"{row['real_time_factor']:>6.1f}")
     shown = summary["shown"]
-    lines.append(f"outputs in {summary['out']}/: summary.json, {shown}_replay.html (open in "
-                 f"a browser), {shown}_walk.png, diagram.svg")
+    replays = " and ".join(summary["replays"])
+    lines.append(f"outputs in {summary['out']}/: summary.json, {replays} (open in a browser), "
+                 f"{shown}_walk.png, diagram.svg")
     return "\n".join(lines)

@@ -414,3 +414,21 @@ def test_a_stall_ends_a_trial_where_the_robot_stopped_going():
     assert not walk.stalled and walk.distance_m > 1.0
     with pytest.raises(ValueError, match="stall_window must be in"):
         runner.run(stander.genome, TrialConfig(duration=5.0, stall_window=6.0))
+
+
+def test_a_replay_is_seen_from_the_side_or_from_behind(example_genome):
+    """One recording, two pages: the camera framing the walk from the side, or from
+    behind the start (where a robot out of the plane is seen swaying); an unknown view is
+    refused by name."""
+    from pydrake.geometry import Meshcat
+    built = CpgBipedDiagram(robot=RobotConfig(base="floating"), meshcat=Meshcat(),
+                            controller_config=ControllerConfig(log_period=0.01, fused=True))
+    built.start_replay()
+    runner = TrialRunner(built)
+    runner.run(example_genome, TrialConfig(duration=0.3))
+    side = built.finish_replay(runner.context)
+    behind = built.replay_view(runner.context, "behind")
+    assert "<html" in side.lower() and side != behind
+    assert built.replay_view(runner.context, "side") == side
+    with pytest.raises(ValueError, match="unknown view 'above'; choose one of side, behind"):
+        built.replay_view(runner.context, "above")

@@ -197,7 +197,8 @@ def test_demo_of_a_stage_1_genome_replays_and_plots_its_flat_walk(tmp_path):
     # the sway panel) are of flat ground, the terrain stage 1 evolves on.
     out = nmcpg("demo", "stage1_3d", "--duration", "2", "--out", tmp_path, timeout=600)
     assert out.returncode == 0, out.stderr
-    for name in ("flat_replay.html", "flat_walk.png", "summary.json"):
+    for name in ("flat_replay.html", "flat_replay_behind.html", "flat_walk.png",
+                 "summary.json"):
         assert (tmp_path / name).stat().st_size > 0
     assert not (tmp_path / "compound_replay.html").exists()
     summary = json.loads((tmp_path / "summary.json").read_text())
