@@ -14,6 +14,7 @@ import time
 from pathlib import Path
 
 from .evolve.evolution import read_history
+from .model.genome import load_genome
 from .plots import plot_histories
 from .resources import models_dir
 from .studies import compound_course, flat_gait, knockout, push_recovery, slope_gait
@@ -267,14 +268,25 @@ def _provenance(name: str, metadata: dict) -> dict:
             "commit": str(metadata.get("commit") or metadata.get("date") or "")[:12]}
 
 
+def walked_on(genome_file) -> str:
+    """A genome's robot and numerics in a few words, the numerics that do not converge as
+    the step shrinks (``lagged``) said so."""
+    plant = genome_file.numerics.plant.multibody
+    approximation = plant.discrete_contact_approximation
+    return (f"{genome_file.robot.sole_contacts} feet, {genome_file.robot.base} base; "
+            f"{approximation} at {plant.time_step * 1e3:g} ms"
+            + (" (does not converge)" if approximation == "lagged" else ""))
+
+
 def _section_genomes(report: dict, out: Path, quick: bool) -> list:
     rows = []
     for name in ("stage1", "stage2", "monolithic"):
         path = models_dir() / "genomes" / f"{name}.json"
         if path.exists():
-            rows.append(_provenance(name, json.loads(path.read_text())["metadata"]))
+            rows.append(dict(_provenance(name, json.loads(path.read_text())["metadata"]),
+                             walked_on=walked_on(load_genome(path))))
     columns = ["genome", "stage", "made_by", "from", "population", "generations", "seed",
-               "fitness", "commit"]
+               "fitness", "commit", "walked_on"]
     return ["<h2>Shipped genomes</h2>" + _table(rows, columns),
             "<h2>Distance walked in 30 s</h2>" + _table(
                 report["distances"], ["genome", "terrain", "distance_m", "fell",

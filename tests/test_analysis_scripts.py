@@ -41,7 +41,9 @@ def test_robustness_maps_short(tmp_path):
 
 @pytest.mark.skipif(not SHIPPED, reason="no shipped genomes")
 def test_incline_reading_short(tmp_path):
-    out = script("incline_reading", "--genome", "stage1", "--slopes", "0,5", "--duration", "2",
+    # On the 0.10-m foot (stage 2's): the shipped stage 1 rocks its 0.36-m foot, which then
+    # pitches up to 5 deg while the sensor counts it standing (research log, 2026-12-24).
+    out = script("incline_reading", "--genome", "stage2", "--slopes", "0,5", "--duration", "2",
                  "--skip", "0.5", "--out", tmp_path)
     assert out.returncode == 0, out.stderr
     data = json.loads((tmp_path / "incline_reading.json").read_text())

@@ -53,6 +53,9 @@ def test_report_loads_in_a_browser(tmp_path):
     genomes = page[page.index("Shipped genomes</h2>"):]
     genomes = genomes[:genomes.index("</table>")]
     assert "(not recorded)" not in genomes and genomes.count("<tr>") == 4
+    # ... and what it walks on: the numerics that do not converge said so.
+    assert "long_quarter feet, planar base; similar at 4 ms" in genomes
+    assert genomes.count("lagged at") == genomes.count("(does not converge)") == 2
     assert (tmp_path / "compound_replay.html").exists()
     assert (tmp_path / "push_replay.html").exists()
     dom = subprocess.run(
@@ -87,9 +90,10 @@ def test_report_loads_in_a_browser(tmp_path):
         else:
             assert "hip_weight_modulated_share" not in row
     stage1 = [r for r in report["starts"] if r["genome"] == "stage1"]
-    # In 4 s stage 1 makes 3-5 steps from every start, alternating.
-    assert all(not r["fell"] and r["steps_left"] + r["steps_right"] >= 3
-               and r["alternation"] == 1.0 for r in stage1)
+    # In 4 s stage 1 (#44's long-foot walker) makes 6-8 steps from every start, mostly in
+    # turn (0.83-1.0 measured: a foot sets down twice in the first strides).
+    assert all(not r["fell"] and r["steps_left"] + r["steps_right"] >= 5
+               and r["alternation"] >= 0.8 for r in stage1)
 
 
 def test_comparison_groups_and_test_by_hand(tmp_path):

@@ -13,7 +13,7 @@ def _add_demo(sub):
                        description="Walk the shipped evolved genome on flat ground, +5 and -5 "
                                    "deg slopes and the compound course; write a summary, a "
                                    "Meshcat replay, a plot and the diagram.")
-    _optional_genome(p, "demo", "stage2")
+    _optional_genome(p, "demo", "stage1")
     p.add_argument("--duration", type=_duration, default=30.0, help="s per terrain")
     p.add_argument("--out", default="out/demo", type=_out_dir("summary.json, a replay, a "
                                                               "plot and the diagram"),
