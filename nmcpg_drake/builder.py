@@ -88,8 +88,9 @@ class CpgBipedDiagram:
     on the two functions that add to anyone's builder, ``model.biped.add_biped`` and
     :func:`add_cpg_controller`, with a push input, loggers and an optional Meshcat replay.
     ``robot`` (``biped.RobotConfig``) and ``numerics`` (plant and controller, one
-    ``numerics.Numerics``) default to the chosen ones; :meth:`from_genome_file` takes a
-    genome file's own.
+    ``numerics.Numerics``) default to the chosen ones, a robot alone to the chosen numerics;
+    numerics alone are refused (a genome's numerics go with its robot):
+    :meth:`from_genome_file` takes a genome file's own.
 
     Attributes:
       diagram: the Drake Diagram.
@@ -106,9 +107,13 @@ class CpgBipedDiagram:
 
     def __init__(self, *, controller: str = "neuromodulated",
                  terrain: Terrain | TerrainConfig = TerrainConfig(),
-                 robot: RobotConfig = RobotConfig(), numerics: Numerics = Numerics(),
+                 robot: RobotConfig | None = None, numerics: Numerics | None = None,
                  controller_config: ControllerConfig = ControllerConfig(),
                  genome: Genome = Genome(), meshcat=None):
+        if robot is None and numerics is not None:  # a genome's numerics on another robot
+            raise ValueError("numerics without a robot: pass the robot they go with "
+                             "(robot=genome_file.robot, or from_genome_file)")
+        robot, numerics = robot or RobotConfig(), numerics or Numerics()
         if isinstance(terrain, TerrainConfig):
             terrain = Terrain.from_config(terrain)
         cc = controller_config

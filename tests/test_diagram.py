@@ -161,7 +161,8 @@ def test_the_out_of_plane_metrics_by_hand():
 def test_continuous_and_discrete_cpg_agree_at_first(example_genome):
     results = []
     for discrete in (True, False):
-        built = CpgBipedDiagram(numerics=Numerics(control_period=0.001, cpg_substeps=1),
+        built = CpgBipedDiagram(robot=RobotConfig(),
+                                numerics=Numerics(control_period=0.001, cpg_substeps=1),
                                 controller_config=ControllerConfig(discrete=discrete,
                                                                    log_period=0.01))
         results.append(TrialRunner(built).run(example_genome, TrialConfig(duration=0.3)))

@@ -105,12 +105,15 @@ def test_the_public_surface_builds_a_diagram_and_runs_a_trial():
     genome_file = nmcpg_drake.load_genome_named("stage1")
     built = nmcpg_drake.CpgBipedDiagram(
         controller=genome_file.controller, terrain=nmcpg_drake.TerrainConfig(kind="flat"),
-        numerics=genome_file.numerics)
+        robot=genome_file.robot, numerics=genome_file.numerics)
     result = nmcpg_drake.TrialRunner(built).run(
         genome_file.genome, nmcpg_drake.TrialConfig(duration=1.0))
     assert result.sim_time_s == pytest.approx(1.0)
     assert not result.fell and result.distance_m > 0.1
     assert set(result.logs) >= {"time", "plant_state"}
+    # A genome's numerics without its robot would walk it on the chosen feet: refused.
+    with pytest.raises(ValueError, match="numerics without a robot"):
+        nmcpg_drake.CpgBipedDiagram(numerics=genome_file.numerics)
     with pytest.raises(AttributeError, match="no attribute 'nope'"):
         nmcpg_drake.nope
 
