@@ -61,7 +61,8 @@ def run(*, config: Config) -> dict:
     course_length = sum(length for length, _ in course.segments)
     slope_runner = trial_runner(genome_file.controller, slope_terrain(config.slope),
                                 genome_file.robot, genome_file.numerics)
-    course_runner = trial_runner(genome_file.controller, course, genome_file.robot, genome_file.numerics)
+    course_runner = trial_runner(genome_file.controller, course, genome_file.robot,
+                                 genome_file.numerics)
     starts_walked = np.zeros((len(c3s), len(c4s)))
     rows = []
     for i, c3 in enumerate(c3s):

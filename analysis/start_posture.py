@@ -51,7 +51,8 @@ def run(*, config: Config) -> dict:
         for label, terrain in (("start", slope_terrain(slope)),
                                ("run_up", TerrainConfig(kind="compound", segments=[
                                    (config.run_up, 0.0), (40.0, slope)]))):
-            runner = trial_runner(genome_file.controller, terrain, genome_file.robot, genome_file.numerics)
+            runner = trial_runner(genome_file.controller, terrain, genome_file.robot,
+                                  genome_file.numerics)
             if label == "start":
                 left, right = start_clearances(runner)
                 rows["clearance_mm"] = [1000 * left, 1000 * right]

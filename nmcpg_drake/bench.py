@@ -73,9 +73,9 @@ class BenchConfig:
 
 def _closed_loop(genome, controller, *, duration, robot: RobotConfig, plant: PlantConfig,
                  log_period, fused=True, repeats=1):
-    """(built, runner, result) of one trial of ``robot`` on ``plant``'s numerics; with ``repeats`` > 1
-    the trial is run that many times and the result with the least wall time is kept (the
-    others are identical)."""
+    """(built, runner, result) of one trial of ``robot`` on ``plant``'s numerics; with
+    ``repeats`` > 1 the trial is run that many times and the result with the least wall
+    time is kept (the others are identical)."""
     built = CpgBipedDiagram(controller=controller, terrain=TerrainConfig(kind="flat"),
                             robot=robot, numerics=Numerics(plant=plant),
                             controller_config=ControllerConfig(log_period=log_period,

@@ -76,9 +76,9 @@ class ControllerConfig:
     fused: bool = False  # one CpgController system instead of one system per part
 
 
-# Initial CPG state: the two legs' hip oscillators start in opposite phases.
 REPLAY_VIEWS = ("side", "behind")  # where a Meshcat replay is seen from (replay_view)
 
+# Initial CPG state: the two legs' hip oscillators start in opposite phases.
 INITIAL_CPG_STATE = np.zeros(2 * NUM_NEURONS)
 INITIAL_CPG_STATE[[ext(HIP_L), flex(HIP_R)]] = 0.2
 
@@ -245,10 +245,9 @@ class CpgControllerHandles:
                              f"{', '.join(CONTROLLERS)}")
         numerics.validate()
         if biped.plant.time_step() != numerics.plant.multibody.time_step:
-            raise ValueError(f"the numerics' plant step ({numerics.plant.multibody.time_step} "
-                             f"s) is not "
-                             f"the plant's ({biped.plant.time_step()} s): build both from "
-                             "one Numerics")
+            raise ValueError(f"the numerics' plant step ({numerics.plant.multibody.time_step}"
+                             f" s) is not the plant's ({biped.plant.time_step()} s): build "
+                             "both from one Numerics")
         cc = controller_config
         self.controller = controller
         self.controller_config = cc

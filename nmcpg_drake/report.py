@@ -283,8 +283,9 @@ def _section_genomes(report: dict, out: Path, quick: bool) -> list:
     for name in ("stage1", "stage2", "monolithic"):
         path = models_dir() / "genomes" / f"{name}.json"
         if path.exists():
-            rows.append(dict(_provenance(name, json.loads(path.read_text())["metadata"]),
-                             walked_on=walked_on(load_genome(path))))
+            genome_file = load_genome(path)
+            rows.append(dict(_provenance(name, genome_file.metadata),
+                             walked_on=walked_on(genome_file)))
     columns = ["genome", "stage", "made_by", "from", "population", "generations", "seed",
                "fitness", "commit", "walked_on"]
     return ["<h2>Shipped genomes</h2>" + _table(rows, columns),

@@ -170,11 +170,11 @@ def _grid_capacity(stands, step: float, largest: float) -> float:
 
 def support_capacity(robot: RobotConfig, plant_config: PlantConfig, *,
                      config: SupportConfig = SupportConfig()) -> dict:
-    """The rigid robot's push and slope capacity on ``robot``'s feet (on the planar base)
-    and ``plant_config``'s numerics, beside the static bounds. Keys: ``push_forward_n``, ``push_backward_n``,
-    ``slope_up_deg``, ``slope_down_deg`` (the measured grid capacities), ``bound`` (the
-    static bounds, :meth:`RigidStance.static_bounds`), ``sole_contacts`` and the probe's
-    settings."""
+    """The rigid robot's push and slope capacity on ``robot``'s feet (on the planar base) and
+    ``plant_config``'s numerics, beside the static bounds. Keys: ``push_forward_n``,
+    ``push_backward_n``, ``slope_up_deg``, ``slope_down_deg`` (the measured grid
+    capacities), ``bound`` (the static bounds, :meth:`RigidStance.static_bounds`),
+    ``sole_contacts`` and the probe's settings."""
     config.validate()
     robot = dataclasses.replace(robot, base="planar")
     robot.validate()

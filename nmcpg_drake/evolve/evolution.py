@@ -43,8 +43,8 @@ from .evaluation import FitnessTask
 from .fitness import FitnessConfig
 from .run_folder import (CHAMPION_NAME, CHECKPOINT_NAME, HISTORY_COLUMNS,  # noqa: F401
                          HISTORY_NAME, _as_json, _bits_to_str, _git_commit,
-                         _str_to_bits, config_record, open_checkpoint, progress_bar, read_checkpoint,
-                         read_history, write_history)
+                         _str_to_bits, config_record, open_checkpoint, progress_bar,
+                         read_checkpoint, read_history, write_history)
 from ..model.biped import RobotConfig
 from ..model.numerics import Numerics
 from ..model.genome import (BITS_PER_GENE, DesignConfig, Genome, atomic_write_text,

@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 from pydrake.common.yaml import yaml_load_typed
 
+from ..model.biped import ROBOT_KEYS
 from ..model.genome import atomic_write_text
 
 CHECKPOINT_NAME = "checkpoint.json"
@@ -77,9 +78,8 @@ def config_record(value):
     return value
 
 
-# A plant config's fields stored before the robot was its own (biped.RobotConfig) and
-# before Drake's MultibodyPlantConfig was embedded: the robot's, and the renamed ones.
-_ROBOT_FIELDS = ("sole_contacts", "torso_axis", "base")
+# A plant config's fields stored before Drake's MultibodyPlantConfig was embedded, and
+# their names there.
 _MULTIBODY_RENAMED = {"time_step": "time_step",
                       "contact_approximation": "discrete_contact_approximation",
                       "stiction_tolerance": "stiction_tolerance"}
@@ -93,12 +93,13 @@ def _robot_apart(stored: dict, fields) -> dict:
     if "robot" not in fields or "robot" in stored:
         return stored
     numerics = stored.get("numerics")
-    plant = dict((numerics or {}).get("plant") or {})
-    if numerics is None or "multibody" in plant:
+    if numerics is None:
         return {**stored, "robot": None}
-    robot = {name: plant.pop(name) for name in _ROBOT_FIELDS if name in plant}
-    plant["multibody"] = {new: plant.pop(old) for old, new in _MULTIBODY_RENAMED.items()
-                          if old in plant}
+    plant = dict(numerics.get("plant") or {})
+    robot = {name: plant.pop(name) for name in ROBOT_KEYS if name in plant}
+    plant["multibody"] = {**plant.get("multibody", {}),
+                          **{new: plant.pop(old) for old, new in _MULTIBODY_RENAMED.items()
+                             if old in plant}}
     return {**stored, "robot": robot, "numerics": {**numerics, "plant": plant}}
 
 

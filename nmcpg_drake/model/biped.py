@@ -73,15 +73,15 @@ _X_WF = RigidTransform(RollPitchYaw(-np.pi / 2, 0.0, 0.0), [0.0, 0.0, 0.0])
 # box, a 1-kg uniform box's inertia, drawn as it collides), with the ankle a quarter of the
 # length from the heel (as in humans) or at the centre; "long_quarter_corners", the same
 # foot's four corners (the spheres 0.01 m inside its 0.10-m width), for the floating base,
-# where two spheres on a centre line would roll the robot over: its feet, under hips
-# 0.18 m apart, lie at y 0.04..0.14 and -0.14..-0.04, 0.08 m apart. "wide_corners", the corners of a
-# 0.36-m-wide foot (the table read literally: d x w with 0.36 the width), the URDF foot's
+# where two spheres on a centre line would roll the robot over: its feet, under hips 0.18 m
+# apart, lie at y 0.04..0.14 and -0.14..-0.04, 0.08 m apart. "wide_corners", the corners of
+# a 0.36-m-wide foot (the table read literally: d x w with 0.36 the width), the URDF foot's
 # length, mass and inertia. Two such feet overlap under the midline by 0.18 m, so in single
 # support the centre of mass lies over the stance foot with no sway (on the URDF's feet the
 # inner spheres are 0.02 m off the midline). Only the sole spheres collide, and those of the
 # two feet stay 0.16 m apart sideways, so in the model the feet pass through each other; a
-# real robot with such feet would have to lift the swing foot over the stance foot. Drawn
-# as wide.
+# real robot with such feet would have to lift the swing foot over the stance foot. Drawn as
+# wide.
 SOLE_LAYOUTS = {
     "corners": ((-0.03, 0.07), (-0.03, -0.07), (0.07, 0.07), (0.07, -0.07)),
     "heel_toe": ((-0.03, 0.0), (0.07, 0.0)),

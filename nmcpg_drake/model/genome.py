@@ -238,8 +238,8 @@ def read_parameters(parameters: dict) -> dict:
 def stage_genes(stage, design=None) -> tuple[str, ...]:
     """Names of the genes a stage evolves: 1, 2 or "monolithic", in a ``design`` (a
     ``DesignConfig``, a dict of design choices, the defaults for those it leaves out; or a
-    Genome, its own): a gene
-    that ``needs`` a design choice is evolved where the design makes that choice."""
+    Genome, its own): a gene that ``needs`` a design choice is evolved where the design
+    makes that choice."""
     if isinstance(design, Genome):
         design = design_of(design)
     elif isinstance(design, DesignConfig):

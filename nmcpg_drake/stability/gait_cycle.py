@@ -21,9 +21,8 @@ import dataclasses
 
 import numpy as np
 
-from ..model.biped import SOLE_SPHERE_RADIUS_M, waist_height_ratio
+from ..model.biped import SOLE_SPHERE_RADIUS_M, RobotConfig, waist_height_ratio
 from ..model.intervals import check_intervals
-from ..model.biped import RobotConfig
 from ..model.numerics import Numerics
 from ..builder import ControllerConfig, CpgBipedDiagram
 from ..model.genome import Genome
@@ -194,12 +193,12 @@ def analyze(genome: Genome, *, robot: RobotConfig, numerics: Numerics,
             near: dict | None = None) -> dict:
     """Limit-cycle analysis of a genome's flat-ground gait as ``robot`` on ``numerics`` (a
     ``biped.RobotConfig`` and a ``numerics.Numerics``, required: a genome file's own, or
-    named); a dict of the
-    results. The map spans ``config.returns`` strides (its multipliers are those of that
-    many strides); 0: the walk's own period, from :func:`walk_returns` (with ``near``: the earlier analysis's).
+    named); a dict of the results. The map spans ``config.returns`` strides (its multipliers
+    are those of that many strides); 0: the walk's own period, from :func:`walk_returns`
+    (with ``near``: the earlier analysis's).
 
-    Where a periodic orbit is found, perturbations of 1e-6 ... 1e-3 of the state's range
-    are followed for ``config.perturbation_returns`` strides
+    Where a periodic orbit is found, perturbations of 1e-6 ... 1e-3 of the state's range are
+    followed for ``config.perturbation_returns`` strides
     (``limit_cycle.perturbation_growth``; 0: not done): the multipliers describe the map
     only where it is smooth.
 
