@@ -9,8 +9,8 @@ Signal flow (neuromodulated controller)::
                                         -> ReceptorSynapses -> cpg.external_weights
     cpg.y ---------> AntagonisticActuator -> plant.actuation
 
-InclineFeedback carries the torso posture reflex (from the torso's pitch) in both
-controllers and, in the monolithic baseline, the fixed incline feedback to the hips (eqs
+InclineFeedback carries the posture reflex (from the torso's pitch, to the torso's
+oscillator, or to the hips' where the torso joint rolls) in both controllers and, in the monolithic baseline, the fixed incline feedback to the hips (eqs
 9-10) from the incline neuron's reading, the one the neuromodulated controller's NMs are
 diffused from; the baseline replaces the diffuser by a zero concentration source, so its
 synapses pass w_d unchanged.
@@ -423,7 +423,8 @@ class CpgControllerHandles:
         cc = self.controller_config
         cocontraction = (np.full(7, cc.cocontraction) if cc.use_cocontraction else None)
         return controller_params(genome, knockout=knockout, cocontraction=cocontraction,
-                                 hip_default_weights=hip_default_weights)
+                                 hip_default_weights=hip_default_weights,
+                                 posture_site=int(self.biped.torso_axis == "forward"))
 
     def set_genome(self, context, genome: Genome, *, knockout=(), hip_default_weights=None
                    ) -> None:

@@ -11,6 +11,11 @@ the robot is one rigid body on its feet: the ankle strategy, without stepping. T
 * **slope**: the robot set down with its soles flat on a uniform slope; the capacity is
   the steepest angle on a ``slope_step`` grid it stands on, up and down.
 
+On the study's torso (``torso_axis: forward``), one more bound, from the kinematics
+alone (:func:`one_foot_reach`): the legs have pitch joints only, so the torso's roll is the
+one joint that moves the weight sideways; at rest the robot stands on one foot only if it
+carries the centre of mass over that sole's inner contact line.
+
 Each is reported beside the static bound of a rigid body tipping about its sole's edge,
 F = m g r / h (r: the edge's horizontal reach past the centre of mass, h: the push's
 height above the ground) and tan(theta) = r / h_c (h_c: the centre of mass's height above
@@ -151,6 +156,56 @@ class RigidStance:
                 "slope_down_deg": math.degrees(math.atan2(toe, com_height))}
 
 
+def one_foot_reach(robot: RobotConfig, *, roll_step_deg: float = 0.1) -> dict:
+    """How far the torso's roll carries the centre of mass sideways, against where one
+    sole's support begins: the rigid robot on the floating base, every leg joint at 0, the
+    torso rolled over its joint's range on a ``roll_step_deg`` grid. Keys:
+    ``com_reach_m`` (the largest lateral offset of the centre of mass from the midline),
+    ``inner_contact_m`` (the stance sole's contact nearest the other foot: its inner sphere
+    centres' offset from the midline, negative where the soles overlap it), ``torso_limit_deg``, and ``torso_roll_needed_deg``, the least roll
+    that puts the centre of mass over the stance sole (None: beyond the joint's limit,
+    so the robot cannot stand on one foot at rest; every single support is then a fall
+    toward the swing foot, caught by its landing or by a rocking of the whole body).
+    ``body_roll_needed_deg``: how far the whole robot, held rigid with the torso upright,
+    must tip over about the stance sole's inner contact (lifting the other foot) to bring
+    the centre of mass (``com_height_m`` above the sole, the torso upright) over it;
+    ``body_roll_needed_at_limit_deg`` the same with the torso at its limit."""
+    if robot.torso_axis != "forward":
+        raise ValueError("the one-foot reach is the rolling torso's (torso_axis forward): "
+                         f"a torso about the {robot.torso_axis} axis moves no weight sideways")
+    builder = DiagramBuilder()
+    biped = add_biped(builder, terrain=Terrain.from_config(slope_terrain(0.0)),
+                      robot=dataclasses.replace(robot, base="floating"),
+                      plant_config=PlantConfig())
+    plant = biped.plant
+    context = plant.CreateDefaultContext()
+    torso = biped.joints[0]
+    limit = min(-float(torso.position_lower_limits()[0]),
+                float(torso.position_upper_limits()[0]))
+    # The right sole (the feet are mirror images): its contact nearest the left foot,
+    # measured from the midline toward the right (negative: the sole reaches past it).
+    soles = plant.CalcPointsPositions(context, biped.feet[1].body_frame(), biped.sole_points,
+                                      plant.world_frame())
+    inner = float(np.min(-soles[1]))
+    ground = float(np.min(soles[2])) - SOLE_SPHERE_RADIUS_M
+
+    def com(roll: float) -> tuple[float, float]:  # rad -> m: off the midline, above the sole
+        torso.set_angle(context, roll)
+        position = plant.CalcCenterOfMassPositionInWorld(context)
+        return abs(float(position[1])), float(position[2]) - ground
+
+    def body_roll(roll: float) -> float:  # deg: the robot tipped about the inner contact
+        reach, height = com(roll)
+        return math.degrees(math.atan2(max(0.0, inner - reach), height))
+
+    grid = (k * roll_step_deg for k in range(int(math.degrees(limit) / roll_step_deg) + 1))
+    needed = next((deg for deg in grid if com(math.radians(deg))[0] >= inner), None)
+    return {"com_reach_m": com(limit)[0], "inner_contact_m": inner,
+            "torso_limit_deg": math.degrees(limit), "torso_roll_needed_deg": needed,
+            "com_height_m": com(0.0)[1], "body_roll_needed_deg": body_roll(0.0),
+            "body_roll_needed_at_limit_deg": body_roll(limit)}
+
+
 def _grid_capacity(stands, step: float, largest: float) -> float:
     """The largest multiple of ``step`` up to ``largest`` for which ``stands(value)`` holds,
     found by bisection on the grid: standing is taken to be monotone in the value (a
@@ -197,6 +252,8 @@ def support_capacity(robot: RobotConfig, plant_config: PlantConfig, *,
     out["slope_down_deg"] = _grid_capacity(lambda d: on_slope(-d), config.slope_step,
                                            config.max_slope)
     out["bound"] = flat.static_bounds()
+    if robot.torso_axis == "forward":
+        out["one_foot"] = one_foot_reach(robot)
     out["probe"] = dataclasses.asdict(config)
     out["robot"] = robot.record()
     out["numerics"] = plant_config.record()
@@ -216,4 +273,16 @@ def text(result: dict) -> str:
              f"{'':14s} {'stands':>8s} {'static bound':>13s}"]
     lines += [f"{name:14s} {value:8.2f} {limit:9.2f} {unit}" for name, value, limit, unit
               in rows]
+    one_foot = result.get("one_foot")
+    if one_foot:
+        needed = one_foot["torso_roll_needed_deg"]
+        lines.append(
+            f"one foot: the torso's roll carries the centre of mass "
+            f"{one_foot['com_reach_m']:.4f} m sideways at its {one_foot['torso_limit_deg']:.1f}"
+            f"-deg limit; the sole's support begins {one_foot['inner_contact_m']:.4f} m out: "
+            + (f"stands on one foot from {needed:.1f} deg of roll" if needed is not None
+               else "cannot stand on one foot at rest")
+            + f"; the whole body must tip {one_foot['body_roll_needed_deg']:.1f} deg onto it "
+              f"({one_foot['body_roll_needed_at_limit_deg']:.1f} deg with the torso at its "
+              "limit)")
     return "\n".join(lines)

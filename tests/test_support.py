@@ -6,14 +6,16 @@ monotone in the push), and the lever arm (a longer heel carries a larger backwar
 """
 
 import dataclasses
+import math
 
+import numpy as np
 import pytest
 
 from nmcpg_drake.model.biped import RobotConfig
 from nmcpg_drake.model.numerics import PlantConfig
 from nmcpg_drake.model.terrain import Terrain, slope_terrain
 from nmcpg_drake.support import (RigidStance, SupportConfig, _grid_capacity,
-                                 support_capacity, text)
+                                 one_foot_reach, support_capacity, text)
 
 
 @pytest.fixture(scope="module")
@@ -74,3 +76,42 @@ def test_bad_probe_settings_raise_naming_the_field(field, value):
     config = dataclasses.replace(SupportConfig(), **{field: value})
     with pytest.raises(ValueError, match=field):
         support_capacity(RobotConfig(), PlantConfig(), config=config)
+
+
+def test_the_rolling_torso_reach_is_the_torso_share_of_the_mass_times_its_lever():
+    """The legs pitch only, so the torso's roll alone moves the weight sideways: the centre
+    of mass goes (m_torso / M) l sin(roll) out (l: the torso's centre 0.28 m above its
+    joint, the URDF's), which at the joint's 0.8-rad limit falls short of the long foot's
+    inner contact (0.09 m hip, 0.05 m half width, spheres 0.01 m in: 0.05 m) and reaches
+    the 0.10-m-wide corners' (0.07-m spheres: 0.02 m) at asin(0.02 / ((m_torso / M) l))."""
+    long_ = one_foot_reach(RobotConfig(sole_contacts="long_quarter_corners",
+                                       torso_axis="forward"))
+    lever = (2.0 / (7.0 + 2 * 1.0)) * 0.28  # torso 2 kg of 9: six links, the waist, two feet
+    np.testing.assert_allclose(long_["com_reach_m"], lever * math.sin(0.8), rtol=1e-9)
+    np.testing.assert_allclose(long_["inner_contact_m"], 0.05, atol=1e-12)
+    np.testing.assert_allclose(long_["torso_limit_deg"], math.degrees(0.8))
+    assert long_["torso_roll_needed_deg"] is None
+    # What is short must come from the whole body tipping about the sole's inner contact:
+    # atan(0.05 m / h) with the torso upright, atan(the 5.4 mm left / h) at its limit.
+    assert 0.55 < long_["com_height_m"] < 0.75
+    np.testing.assert_allclose(long_["body_roll_needed_deg"],
+                               math.degrees(math.atan(0.05 / long_["com_height_m"])), rtol=1e-9)
+    assert 0.0 < long_["body_roll_needed_at_limit_deg"] < 0.15 * long_["body_roll_needed_deg"]
+    corners = one_foot_reach(RobotConfig(sole_contacts="corners", torso_axis="forward"))
+    assert corners["torso_roll_needed_deg"] == pytest.approx(
+        math.degrees(math.asin(0.02 / lever)), abs=0.1)
+    # Feet that overlap the midline carry the weight with no roll at all.
+    wide = one_foot_reach(RobotConfig(sole_contacts="wide_corners", torso_axis="forward"))
+    assert wide["inner_contact_m"] < 0 and wide["torso_roll_needed_deg"] == 0.0
+    with pytest.raises(ValueError, match="rolling torso"):
+        one_foot_reach(RobotConfig(sole_contacts="corners"))
+
+
+def test_the_probe_of_the_rolling_torso_reports_its_one_foot_reach():
+    config = SupportConfig(force_step=5.0, max_force=10.0, slope_step=5.0, max_slope=10.0,
+                           after=1.0)
+    dut = support_capacity(RobotConfig(sole_contacts="long_quarter_corners",
+                                       torso_axis="forward"), PlantConfig(), config=config)
+    assert dut["one_foot"]["torso_roll_needed_deg"] is None
+    assert "cannot stand on one foot at rest" in text(dut)
+    assert "one_foot" not in support_capacity(RobotConfig(), PlantConfig(), config=config)

@@ -49,10 +49,13 @@ class ControllerParams:
 
 
 def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
-                      cocontraction=None, hip_default_weights=None) -> ControllerParams:
+                      cocontraction=None, hip_default_weights=None, posture_site=0
+                      ) -> ControllerParams:
     """Parameters of every controller system; ``knockout`` lists NM numbers (1-4) removed;
     ``hip_default_weights`` (ext, flex), if given, replaces both hips' w_d (any real value:
-    the weights the receptors could reach, beyond the gene's range)."""
+    the weights the receptors could reach, beyond the gene's range); ``posture_site``: the
+    posture reflex's oscillators, 0 the torso's, 1 the hips' (a robot whose torso joint
+    turns about the forward axis: ``InclineFeedback``)."""
     for k in knockout:
         if k not in (1, 2, 3, 4):
             raise ValueError(f"knock-out takes NM numbers 1-4, got {k!r}")
@@ -81,7 +84,7 @@ def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
                                 cocontraction=cocontraction),
         incline_feedback=InclineFeedbackParams(
             signal=genome.signal, w_e=genome.w_e, w_f=genome.w_f,
-            posture_gain=genome.posture_gain,
+            posture_gain=genome.posture_gain, posture_site=posture_site,
             roll_hip_gain=genome.roll_hip if genome.roll_feedback else 0.0,
             roll_torso_gain=genome.roll_torso if genome.roll_feedback else 0.0),
         stiffness=per_joint(genome, "k"),

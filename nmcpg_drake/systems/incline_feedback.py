@@ -24,6 +24,8 @@ class InclineFeedbackParams:
     posture_gain: float = 0.0  # 1/rad, torso posture reflex k_p, >= 0; evolved in [0, 5]
     roll_hip_gain: float = 0.0  # 1/rad, the waist's roll to the hips k_rh, signed; in [-8, 8]
     roll_torso_gain: float = 0.0  # 1/rad, the waist's roll to the torso k_rt, signed; [-8, 8]
+    posture_site: int = 0  # where the posture reflex acts: 0 the torso oscillator (the torso
+    #                        joint pitches), 1 the hips' (it rolls: the hips pitch the torso)
 
     def __post_init__(self):
         if self.signal not in (-1, 0, 1):
@@ -32,6 +34,9 @@ class InclineFeedbackParams:
             raise ValueError("incline feedback weights w_e, w_f must be >= 0")
         if not self.posture_gain >= 0:
             raise ValueError(f"posture gain must be >= 0, got {self.posture_gain}")
+        if self.posture_site not in (0, 1):
+            raise ValueError(f"posture site must be 0 (the torso) or 1 (the hips), got "
+                             f"{self.posture_site!r}")
         if not (math.isfinite(self.roll_hip_gain) and math.isfinite(self.roll_torso_gain)):
             raise ValueError(f"roll gains must be finite, got {self.roll_hip_gain} and "
                              f"{self.roll_torso_gain}")
@@ -43,10 +48,10 @@ class InclineFeedbackParams:
 
     @property
     def kernel_args(self) -> tuple:
-        """(signal, w_e, w_f, posture_gain, roll_hip_gain, roll_torso_gain) as the compiled
-        kernel takes them."""
+        """(signal, w_e, w_f, posture_gain, posture_site, roll_hip_gain, roll_torso_gain) as
+        the compiled kernel takes them."""
         return (float(self.signal), float(self.w_e), float(self.w_f),
-                float(self.posture_gain), float(self.roll_hip_gain),
+                float(self.posture_gain), int(self.posture_site), float(self.roll_hip_gain),
                 float(self.roll_torso_gain))
 
 
@@ -60,10 +65,12 @@ class InclineFeedback(ParamsMixin, LeafSystem):
     baseline this is the drop-in alternative to the diffuser and receptor synapses; the
     neuromodulated controller has signal = 0.
 
-    Torso (our posture reflex; the study is silent): +k_p incline to the torso extensor,
-    -k_p incline to its flexor, the incline the torso's own pitch, so leaning forward
-    drives the torso back (torso extension leans it back). Its output is added to the hip
-    feedback.
+    Posture (our reflex; the study is silent): +k_p incline to the torso extensor, -k_p
+    incline to its flexor, the incline the torso's own pitch, so leaning forward drives the
+    torso back (torso extension leans it back). Where the torso joint turns about the
+    forward axis (the study's torso, ``posture_site`` 1) it cannot pitch the torso, so the
+    same terms go to both hips' extensors and flexors instead: the standing hip's extension
+    is what leans the waist and torso back then. Its output is added to the hip feedback.
 
     Sway (ours, for the robot in 3D, where the study's torso joint turns about the forward
     axis): the waist's roll phi (``roll_sensor``; 0 on the planar base) fed to the hips
@@ -131,17 +138,20 @@ _HIP_SIDE = np.array([1.0, -1.0])  # the sway's sign at each hip (HIPS: left, ri
 
 
 @numba.njit(cache=True)
-def _incline_feedback(incline, reading, roll, signal, w_e, w_f, posture_gain, roll_hip,
-                      roll_torso):
-    """Eqs 9-10 from the incline neuron's reading, the posture reflex from the incline and
-    the sway from the roll (compiled, all rad): feed (14)."""
+def _incline_feedback(incline, reading, roll, signal, w_e, w_f, posture_gain, posture_site,
+                      roll_hip, roll_torso):
+    """Eqs 9-10 from the incline neuron's reading, the posture reflex from the incline (to
+    the torso, or with ``posture_site`` 1 to the hips) and the sway from the roll
+    (compiled, all rad): feed (14)."""
     feed = np.zeros(NUM_NEURONS)
+    posture = posture_gain * incline
+    hip_posture, torso_posture = (posture, 0.0) if posture_site == 1 else (0.0, posture)
     for k in range(_HIP_EXT.shape[0]):
         sway = _HIP_SIDE[k] * roll_hip * roll
-        feed[_HIP_EXT[k]] = signal * w_e * reading - sway
-        feed[_HIP_FLEX[k]] = -signal * w_f * reading + sway
-    feed[_TORSO_EXT] = posture_gain * incline + roll_torso * roll
-    feed[_TORSO_FLEX] = -posture_gain * incline - roll_torso * roll
+        feed[_HIP_EXT[k]] = signal * w_e * reading - sway + hip_posture
+        feed[_HIP_FLEX[k]] = -signal * w_f * reading + sway - hip_posture
+    feed[_TORSO_EXT] = torso_posture + roll_torso * roll
+    feed[_TORSO_FLEX] = -torso_posture - roll_torso * roll
     return feed
 
 

@@ -1,6 +1,7 @@
 """The fused controller: on its own against an independent oracle, then bit for bit
 against the diagram of one system per part."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -273,13 +274,18 @@ CASES = [
 def test_fused_equals_parts_bit_for_bit_in_3d_with_the_sway_feedback(example_genome):
     """The floating base, the study's torso axis, corner soles: the incline and the roll
     read from the bodies' poses in both, the roll acting on the hips and torso; and with the
-    sway feedback off (the fused controller then does not read the roll, the parts do)."""
+    sway feedback off (the fused controller then does not read the roll, the parts do);
+    the posture reflex goes to the hips in both (the rolling torso cannot pitch)."""
     robot = RobotConfig(base="floating", torso_axis="forward", sole_contacts="corners")
-    genome = example_genome.replace(roll_feedback=1, roll_hip=4.0, roll_torso=-3.0)
+    genome = example_genome.replace(roll_feedback=1, roll_hip=4.0, roll_torso=-3.0,
+                                    posture_gain=2.0)
     trial = TrialConfig(duration=1.5, push=PushConfig(force=15.0, start=0.3, end=0.6))
-    runners = [TrialRunner(CpgBipedDiagram(
-        robot=robot, controller_config=ControllerConfig(log_period=0.01, fused=fused)))
-        for fused in (False, True)]
+    built = [CpgBipedDiagram(robot=robot, controller_config=ControllerConfig(
+        log_period=0.01, fused=fused)) for fused in (False, True)]
+    assert [b.params_for(genome).incline_feedback.posture_site for b in built] == [1, 1]
+    assert CpgBipedDiagram(robot=dataclasses.replace(robot, torso_axis="lateral")).params_for(
+        genome).incline_feedback.posture_site == 0
+    runners = [TrialRunner(b) for b in built]
     for roll_feedback in (1, 0):
         parts, fused = (runner.run(genome.replace(roll_feedback=roll_feedback), trial)
                         for runner in runners)

@@ -36,7 +36,31 @@ def test_the_sway_feeds_the_hips_antisymmetrically_and_the_torso():
                                rtol=1e-14)
 
 
+def test_a_rolling_torso_takes_the_posture_reflex_to_both_hips():
+    """posture_site 1 (the torso joint about the forward axis cannot pitch the torso): the
+    reflex's +k_p incline goes to each hip's extensor and -k_p incline to its flexor,
+    summed with eqs 9-10 and the sway there, and the torso gets the sway alone."""
+    dut = InclineFeedback(params=InclineFeedbackParams(signal=1, w_e=3.0, w_f=5.0,
+                                                       posture_gain=2.0, posture_site=1,
+                                                       roll_hip_gain=4.0,
+                                                       roll_torso_gain=-1.5))
+    context = dut.CreateDefaultContext()
+    dut.get_incline_input_port().FixValue(context, [0.1])
+    dut.get_incline_reading_input_port().FixValue(context, [-0.04])
+    dut.get_roll_input_port().FixValue(context, [0.05])
+    expected = np.zeros(14)
+    expected[2] = 3.0 * -0.04 - 4.0 * 0.05 + 2.0 * 0.1  # left hip ext: eq 9, sway, reflex
+    expected[3] = -5.0 * -0.04 + 4.0 * 0.05 - 2.0 * 0.1  # left hip flex
+    expected[4] = 3.0 * -0.04 + 4.0 * 0.05 + 2.0 * 0.1  # right hip ext
+    expected[5] = -5.0 * -0.04 - 4.0 * 0.05 - 2.0 * 0.1  # right hip flex
+    expected[0], expected[1] = -1.5 * 0.05, 1.5 * 0.05  # the torso: the sway only
+    np.testing.assert_allclose(dut.get_feedback_output_port().Eval(context), expected,
+                               rtol=1e-14)
+
+
 def test_bad_params_raise():
+    with pytest.raises(ValueError, match="posture site must be 0"):
+        InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, posture_site=2)
     with pytest.raises(ValueError, match="signal must be -1, 0 or 1"):
         InclineFeedbackParams(signal=2, w_e=1.0, w_f=1.0)
     with pytest.raises(ValueError, match="must be >= 0"):
