@@ -176,6 +176,41 @@ def step_census(t: np.ndarray, clearances: np.ndarray, distance: np.ndarray, *,
             if steps else 0.0}
 
 
+def stride_period(t, clearances, *, settle_time: float = GAIT_SETTLE_S) -> float | None:
+    """The mean stride (s): the time from a foot's touchdown to its next (the touchdowns
+    of :func:`step_census`, from the same ``clearances``), averaged over the feet that
+    touched down at least twice after ``settle_time``; None if neither did."""
+    keep = np.asarray(t) >= settle_time
+    t = np.asarray(t)[keep]
+    stance = np.asarray(clearances)[:, keep] < 0.0
+    touchdowns = _touchdowns(stance, t, MIN_SWING_S, MIN_STANCE_S)[0] if len(t) >= 3 else []
+    strides = []
+    for foot in (0, 1):
+        times = [time for time, side in touchdowns if side == foot]
+        if len(times) >= 2:
+            strides.append((times[-1] - times[0]) / (len(times) - 1))
+    return float(np.mean(strides)) if strides else None
+
+
+def dominant_period(t, signal, *, settle_time: float = GAIT_SETTLE_S) -> float | None:
+    """The period (s) of ``signal``'s strongest oscillation after ``settle_time``: where the
+    magnitude of its Fourier transform (its mean removed, evenly sampled at times ``t``)
+    peaks, the FFT's peak bin refined on a grid a hundred times finer; None with fewer
+    than two cycles of the lowest frequency the samples resolve, or a constant signal."""
+    keep = np.asarray(t) >= settle_time
+    t, x = np.asarray(t)[keep], np.asarray(signal, dtype=float)[keep]
+    if len(t) < 8 or np.ptp(x) == 0.0:
+        return None
+    x = x - x.mean()
+    dt = (t[-1] - t[0]) / (len(t) - 1)
+    bins = np.abs(np.fft.rfft(x))
+    k = int(np.argmax(bins[2:])) + 2  # at least two cycles in the window
+    df = 1.0 / (len(t) * dt)
+    grid = np.linspace((k - 1) * df, (k + 1) * df, 201)
+    power = np.abs(np.exp(-2j * np.pi * np.outer(grid, t - t[0])) @ x)
+    return float(1.0 / grid[np.argmax(power)])
+
+
 def walk_credit(trial: dict) -> float:
     """How much a trial's gait is a walk, in [0, 1]: 1 for flight at most
     ``WALK_MAX_FLIGHT_SHARE`` and steps at least ``WALK_MIN_STEP_M`` long on average, down

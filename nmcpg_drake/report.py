@@ -176,7 +176,8 @@ def walk_3d(out: Path, *, duration: float) -> dict | None:
     summary = outcome(result, built)
     gait = summary.pop("gait", {})
     summary.update({key: getattr(result, key) for key in (
-        "heading_drift_deg", "lateral_drift_m", "roll_amplitude_deg", "feet_overlap_share")})
+        "heading_drift_deg", "lateral_drift_m", "roll_amplitude_deg", "feet_overlap_share",
+        "sway_period_s", "stride_period_s")})
     summary.update({key: gait.get(key) for key in (
         "steps", "double_support_fraction", "waist_roll_amplitude_deg",
         "waist_roll_peak_phase_deg", "torso_joint_amplitude_deg")})
@@ -393,8 +394,8 @@ def _section_3d(report: dict, out: Path, quick: bool) -> list:
             "which the two feet's boxes may intersect), from 0.30 m/s on flat ground. Its "
             "torso joint pitches (ours); the sway panel shows it and the waist's roll.</p>"
             + _table([three_d], ["distance_m", "fell", "sim_time_s", "heading_drift_deg",
-                                 "lateral_drift_m", "roll_amplitude_deg",
-                                 "waist_roll_amplitude_deg", "waist_roll_peak_phase_deg",
+                                 "lateral_drift_m", "roll_amplitude_deg", "sway_period_s",
+                                 "stride_period_s", "waist_roll_amplitude_deg", "waist_roll_peak_phase_deg",
                                  "torso_joint_amplitude_deg", "steps",
                                  "double_support_fraction", "feet_overlap_share"])
             + _figures(out, three_d["figures"])]

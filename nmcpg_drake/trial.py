@@ -10,7 +10,7 @@ from pydrake.math import RollPitchYaw
 from pydrake.systems.analysis import Simulator
 
 from .model.biped import horizontal_push, waist_height_ratio
-from .gait import recurrence, step_census
+from .gait import dominant_period, recurrence, step_census, stride_period
 from .builder import CpgBipedDiagram
 from .model.genome import Genome
 from .systems.incline_sensor import pitch
@@ -106,6 +106,9 @@ class TrialResult:
     lateral_drift_m: float | None = None  # m, y(end) - y(0), + to the robot's left
     feet_overlap_share: float | None = None  # 1, the share of checks in which the feet's
     #   boxes may intersect (Biped.feet_overlap; the model lets them pass through)
+    sway_period_s: float | None = None  # s, the torso roll's period (gait.dominant_period)
+    stride_period_s: float | None = None  # s, from a foot's touchdown to its next (gait.
+    #   stride_period): one sway a stride where the two agree
     logs: dict = dataclasses.field(default_factory=dict, repr=False)
     replay_html: str = dataclasses.field(default="", repr=False)  # a Meshcat replay, where
     #   the walk recorded one (experiments.walk)
@@ -117,17 +120,19 @@ class TrialResult:
         return out
 
 
-def _out_of_plane_metrics(t, samples, start) -> dict:
-    """The TrialResult's roll, heading, lateral and feet fields from the checks' (torso
-    roll, waist yaw, waist y, feet overlap) ``samples`` at times ``t`` and their value at
-    the ``start``."""
+def _out_of_plane_metrics(t, samples, start, clearances) -> dict:
+    """The TrialResult's roll, heading, lateral, feet and sway fields from the checks'
+    (torso roll, waist yaw, waist y, feet overlap) ``samples`` and the feet's
+    ``clearances`` (2 x checks) at times ``t``, and the samples' value at the ``start``."""
     roll, yaw, y, overlap = samples.T
     late = roll[t >= 1.0] if np.any(t >= 1.0) else roll
     return {"roll_amplitude_deg": float(np.degrees(np.ptp(late) / 2)),
             "heading_drift_deg": float(np.degrees(np.max(np.abs(
                 np.angle(np.exp(1j * (yaw - start[1]))))))),
             "lateral_drift_m": float(y[-1] - start[2]),
-            "feet_overlap_share": float(np.mean(overlap))}
+            "feet_overlap_share": float(np.mean(overlap)),
+            "sway_period_s": dominant_period(t, roll),
+            "stride_period_s": stride_period(t, clearances)}
 
 
 def _stalled(samples_t, samples_x, back: int, window: float, terrain) -> tuple:
@@ -266,7 +271,8 @@ class TrialRunner:
                                  terrain.distance_along(np.array(samples_x)))
         if lateral and len(samples_3d) > 1:
             census.update(_out_of_plane_metrics(np.array(samples_t),
-                                                np.array(samples_3d[1:]), samples_3d[0]))
+                                                np.array(samples_3d[1:]), samples_3d[0],
+                                                np.array(clearances).T))
         return TrialResult(
             distance_m=distance, fell=fell, fall_time_s=fall_time,
             min_waist_height_ratio=float(min_ratio) if math.isfinite(min_ratio) else 0.0,

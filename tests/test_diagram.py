@@ -150,12 +150,14 @@ def test_the_out_of_plane_metrics_by_hand():
     t = np.array([0.5, 1.0, 1.5, 2.0])
     samples = np.array([[0.9, 0.0, 0.0, 0.0],  # before 1 s: not in the roll's amplitude
                         [0.1, 0.1, 0.01, 1.0], [-0.3, -0.2, 0.02, 0.0], [0.2, 3.1, 0.05, 0.0]])
-    metrics = _out_of_plane_metrics(t, samples, (0.0, 3.0, 0.0))
+    metrics = _out_of_plane_metrics(t, samples, (0.0, 3.0, 0.0), np.full((2, 4), 0.01))
     assert metrics["roll_amplitude_deg"] == pytest.approx(math.degrees(0.25))
     # yaw from 3.0 rad: to 0.1 is 2.9, to -0.2 wraps to 2 pi - 3.2 = 3.083, to 3.1 is 0.1
     assert metrics["heading_drift_deg"] == pytest.approx(math.degrees(2 * math.pi - 3.2))
     assert metrics["lateral_drift_m"] == pytest.approx(0.05)
     assert metrics["feet_overlap_share"] == pytest.approx(0.25)  # 1 of the 4 checks
+    # Too short for a period, and no foot ever down: neither the sway's nor the stride's.
+    assert (metrics["sway_period_s"], metrics["stride_period_s"]) == (None, None)
 
 
 def test_continuous_and_discrete_cpg_agree_at_first(example_genome):

@@ -5,7 +5,8 @@ import pytest
 
 from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
 from nmcpg_drake.gait import (WALK_MAX_FLIGHT_SHARE, WALK_MIN_STEP_M, _close_gaps,
-                              gait_metrics, peak_phase, step_census, walk_credit)
+                              dominant_period, gait_metrics, peak_phase, step_census,
+                              stride_period, walk_credit)
 
 
 @pytest.fixture(scope="module")
@@ -132,6 +133,25 @@ def test_the_step_census_counts_a_patterns_steps_and_flight():
     short = step_census(np.array([0.0, 0.5, 1.0]), np.zeros((2, 3)), np.zeros(3))
     assert short == {"flight_share": 1.0, "steps": 0, "fewer_foot_steps": 0,
                      "step_length_m": 0.0}
+
+
+def test_the_stride_is_a_foots_touchdown_to_its_next_and_the_sway_its_period():
+    """The stride of the census's pattern (36 checks of 0.02 s: 0.72 s a stride), and the
+    period of a sampled sine (its frequency off the FFT's bins) with noise and a second,
+    weaker harmonic: within 0.3 %."""
+    dt = 0.02
+    stride = "L" * 15 + "B" * 3 + "R" * 15 + "B" * 3
+    t = np.arange(len(stride) * 8) * dt
+    clear = np.array([[-1e-4 if c in foot + "B" else 0.01 for c in stride * 8]
+                      for foot in "LR"])
+    np.testing.assert_allclose(stride_period(t, clear), 36 * dt, rtol=1e-12)
+    assert stride_period(t, np.full((2, len(t)), 0.01)) is None  # no touchdowns
+    t = np.arange(0.0, 29.0, dt)
+    rng = np.random.default_rng(3)
+    sway = (0.1 * np.sin(2 * np.pi * t / 0.83 + 0.4) + 0.03 * np.sin(4 * np.pi * t / 0.83)
+            + 0.01 * rng.standard_normal(len(t)))
+    np.testing.assert_allclose(dominant_period(t, sway), 0.83, rtol=3e-3)
+    assert dominant_period(t, np.ones_like(t)) is None
 
 
 def test_walk_credit_by_hand():

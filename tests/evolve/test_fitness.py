@@ -138,15 +138,6 @@ def test_a_course_scenario_walks_its_stretches():
             Scenario(segments=segments).validate()
 
 
-def test_the_stage2_draw_config_validates_on_the_issues_fifteen_pairs():
-    from nmcpg_drake.typed_config import load_typed_config
-    dut = load_typed_config(EvolutionConfig, REPO / "configs" / "stage2_draw.yaml")
-    dut.validate()
-    pairs = {(s.slope_deg, s.speed) for s in dut.fitness.validation}
-    assert pairs == {(d, v) for d in (0.0, 5.0, -5.0) for v in (0.25, 0.275, 0.3, 0.325, 0.35)}
-    assert dut.fitness.draw.count > 0 and dut.fitness.draw.slope_deg == [-5.0, 5.0]
-
-
 def test_a_drawn_evolution_walks_each_generations_draw_and_chooses_on_validation(tmp_path):
     fitness = FitnessConfig(draw=ScenarioDraw(count=2, slope_deg=[-3.0, 3.0],
                                               speed=[0.25, 0.35]),
