@@ -47,7 +47,7 @@ SAMPLES = {
     "--returns": ["2"], "--perturbation-returns": ["2"], "--eps": ["0.001"],
     "--figures": ["{tmp}/figures"], "--slopes": ["0"], "--approximations": ["sap"],
     "--base-mutation-rate": ["0.3"], "--terrain": ["slope"],
-    "--sole-contacts": ["long_centre"], "--comparison": [str(DATA / "comparison_ground")],
+    "--sole-contacts": ["long_quarter"], "--comparison": [str(DATA / "comparison_ground")],
 }
 NEEDS = {"--slope-deg": ["--terrain", "slope"], "--segments": ["--terrain", "compound"],
          "--push-start": ["--push-force", "5"], "--push-end": ["--push-force", "5"],

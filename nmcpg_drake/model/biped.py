@@ -68,13 +68,16 @@ _X_WF = RigidTransform(RollPitchYaw(-np.pi / 2, 0.0, 0.0), [0.0, 0.0, 0.0])
 # Sole contact geometry, the (x, y) of each sole sphere's centre in the foot's frame (m):
 # "corners", the URDF's four, or "heel_toe", two on the sole's centre line (for the planar
 # base the left and right corners are redundant: they lie on the same pitch axis), both on
-# the URDF's 0.10-m-long foot. "long_quarter" and "long_centre": heel and toe of the study's
-# foot table read as 0.36 m long and 0.10 m wide, the foot modelled whole (FOOT_BOXES: its
-# box, a 1-kg uniform box's inertia, drawn as it collides), with the ankle a quarter of the
-# length from the heel (as in humans) or at the centre; "long_quarter_corners", the same
-# foot's four corners (the spheres 0.01 m inside its 0.10-m width), for the floating base,
-# where two spheres on a centre line would roll the robot over: its feet, under hips 0.18 m
-# apart, lie at y 0.04..0.14 and -0.14..-0.04, 0.08 m apart. "wide_corners", the corners of
+# the URDF's 0.10-m-long foot. "long_quarter": heel and toe of the study's foot table read
+# as 0.36 m long and 0.10 m wide, the foot modelled whole (FOOT_BOXES: its box, a 1-kg
+# uniform box's inertia, drawn as it collides), with the ankle a quarter of the length from
+# the heel (as in humans); "long_quarter_corners", the same foot's four corners (the spheres
+# 0.01 m inside its 0.10-m width), for the floating base, where two spheres on a centre line
+# would roll the robot over: its feet, under hips 0.18 m apart, lie at y 0.04..0.14 and
+# -0.14..-0.04, 0.08 m apart, too far for the torso's roll to carry the weight over one
+# (support.one_foot_reach); "long_quarter_broad_corners", the same long foot at the URDF
+# foot's 0.16-m width, the feet 0.02 m apart (y 0.01..0.17), the inner spheres 0.02 m off
+# the midline, as the URDF's feet have them. "wide_corners", the corners of
 # a 0.36-m-wide foot (the table read literally: d x w with 0.36 the width), the URDF foot's
 # length, mass and inertia. Two such feet overlap under the midline by 0.18 m, so in single
 # support the centre of mass lies over the stance foot with no sway (on the URDF's feet the
@@ -86,8 +89,9 @@ SOLE_LAYOUTS = {
     "corners": ((-0.03, 0.07), (-0.03, -0.07), (0.07, 0.07), (0.07, -0.07)),
     "heel_toe": ((-0.03, 0.0), (0.07, 0.0)),
     "long_quarter": ((-0.09, 0.0), (0.27, 0.0)),
-    "long_centre": ((-0.18, 0.0), (0.18, 0.0)),
     "long_quarter_corners": ((-0.09, 0.04), (-0.09, -0.04), (0.27, 0.04), (0.27, -0.04)),
+    "long_quarter_broad_corners": ((-0.09, 0.07), (-0.09, -0.07), (0.27, 0.07),
+                                   (0.27, -0.07)),
     "wide_corners": ((-0.03, 0.17), (-0.03, -0.17), (0.07, 0.17), (0.07, -0.17)),
 }
 SOLE_Z_M = -0.04  # m, the sole spheres' centre height in the foot's frame
@@ -96,8 +100,11 @@ FOOT_MASS_KG = 1.0  # kg, each foot (the study's table)
 # The layouts whose foot is modelled whole: the foot's box (its centre's x in the foot's
 # frame, its length and width; m) spans the sole spheres' centres, and the foot's inertia
 # is that box's at FOOT_MASS_KG (the other layouts keep the URDF foot's).
-FOOT_BOXES = {"long_quarter": (0.09, 0.36, 0.10), "long_centre": (0.0, 0.36, 0.10),
-              "long_quarter_corners": (0.09, 0.36, 0.10)}
+FOOT_BOXES = {"long_quarter": (0.09, 0.36, 0.10),
+              "long_quarter_corners": (0.09, 0.36, 0.10),
+              "long_quarter_broad_corners": (0.09, 0.36, 0.16)}
+# Layouts retired, with the commit whose code still walks them.
+RETIRED_LAYOUTS = {"long_centre": "aa3df56"}  # the long foot with the ankle at its centre
 
 # The torso joint's axis in the waist's frame: "lateral" (the URDF's; the torso pitches in
 # the sagittal plane, a top-heavy pendulum the CPG must balance) or "forward" (the torso
@@ -121,6 +128,9 @@ class RobotConfig:
     def validate(self) -> None:
         for name, choices in (("sole_contacts", SOLE_LAYOUTS), ("torso_axis", TORSO_AXES),
                               ("base", BASE_MOBILITIES)):
+            if name == "sole_contacts" and self.sole_contacts in RETIRED_LAYOUTS:
+                raise ValueError(f"sole_contacts {self.sole_contacts!r} is retired; the code "
+                                 f"of commit {RETIRED_LAYOUTS[self.sole_contacts]} walks it")
             if getattr(self, name) not in choices:
                 label = "base mobility" if name == "base" else name
                 raise ValueError(f"unknown {label} {getattr(self, name)!r}; choose one of "

@@ -133,10 +133,10 @@ def test_sole_contacts_corners_are_the_urdfs_and_heel_toe_their_centre_line():
     expected = [(-0.03, 0.0, -0.04), (0.07, 0.0, -0.04)]
     assert heel_toe == {"left_foot": expected, "right_foot": expected}
     np.testing.assert_allclose(sorted(map(tuple, biped.sole_points.T)), expected)
-    # The long feet, modelled whole: heel and toe of a 0.36 x 0.10 m sole, the ankle a
-    # quarter of the length from the heel or at its centre; drawn as they collide, with a
-    # 1-kg uniform box's inertia (oracle: m (a^2 + b^2) / 12 about the box's centre).
-    for name, heel, toe in (("long_quarter", -0.09, 0.27), ("long_centre", -0.18, 0.18)):
+    # The long foot, modelled whole: heel and toe of a 0.36 x 0.10 m sole, the ankle a
+    # quarter of the length from the heel; drawn as it collides, with a 1-kg uniform box's
+    # inertia (oracle: m (a^2 + b^2) / 12 about the box's centre).
+    for name, heel, toe in (("long_quarter", -0.09, 0.27),):
         long_foot, biped = _sole_spheres(RobotConfig(sole_contacts=name))
         expected = [(heel, 0.0, -0.04), (toe, 0.0, -0.04)]
         assert long_foot == {"left_foot": expected, "right_foot": expected}
@@ -253,16 +253,21 @@ def test_the_feet_overlap_only_when_wide_and_side_by_side():
         assert not biped.feet_overlap(context)
 
 
-def test_the_long_foots_corners_stand_apart_in_3d():
-    """The long foot with four corners (the floating base's): modelled whole as the
-    two-sphere long foot is, its spheres 0.01 m inside its width, and the two feet 0.08 m
+@pytest.mark.parametrize("layout, width, gap", [("long_quarter_corners", 0.10, 0.08),
+                                                 ("long_quarter_broad_corners", 0.16, 0.02)])
+def test_the_long_foots_corners_stand_apart_in_3d(layout, width, gap):
+    """The long foot with four corners (the floating base's), at the study's 0.10-m width
+    or the URDF foot's 0.16 m: modelled whole as the two-sphere long foot is, its spheres
+    0.01 m inside its width, and the two feet, centred under hips 0.18 m apart, ``gap``
     apart standing side by side (#46: at least 0.01 m)."""
-    spheres, biped = _sole_spheres(RobotConfig(sole_contacts="long_quarter_corners",
-                                               base="floating"))
-    expected = sorted((x, y, -0.04) for x in (-0.09, 0.27) for y in (-0.04, 0.04))
-    assert spheres == {"left_foot": expected, "right_foot": expected}
+    spheres, biped = _sole_spheres(RobotConfig(sole_contacts=layout, base="floating"))
+    half = width / 2 - 0.01
+    expected = sorted((x, y, -0.04) for x in (-0.09, 0.27) for y in (-half, half))
+    assert spheres.keys() == {"left_foot", "right_foot"}
+    for got in spheres.values():
+        np.testing.assert_allclose(got, expected, atol=1e-12)
     for box, pose in _foot_drawings(biped):
-        assert (box.width(), box.depth()) == pytest.approx((0.36, 0.10))
+        assert (box.width(), box.depth()) == pytest.approx((0.36, width))
         assert pose.translation()[0] == pytest.approx(0.09)
     context = biped.plant.CreateDefaultContext()
     assert not biped.feet_overlap(context)
@@ -271,7 +276,7 @@ def test_the_long_foots_corners_stand_apart_in_3d():
         corners = biped.plant.CalcPointsPositions(context, foot.body_frame(),
                                                   biped.foot_corners, biped.plant.world_frame())
         inner.append(np.min(np.abs(corners[1])))
-    assert min(inner) == pytest.approx(0.04, abs=1e-9)  # each foot's inner edge, m
+    assert min(inner) == pytest.approx(gap / 2, abs=1e-9)  # each foot's inner edge, m
     for foot in biped.feet:
         assert foot.get_mass(context) == pytest.approx(1.0)
 
@@ -298,3 +303,9 @@ def test_add_biped_can_leave_the_plant_open_for_the_callers_models():
     # Finalized by default, as before.
     assert add_biped(DiagramBuilder(), terrain=Terrain.from_config(slope_terrain(0.0))
                      ).plant.is_finalized()
+
+
+def test_a_retired_sole_layout_is_refused_with_the_commit_that_walks_it():
+    with pytest.raises(ValueError, match="'long_centre' is retired; the code of commit "
+                                         "aa3df56 walks it"):
+        RobotConfig.from_record({"sole_contacts": "long_centre"})
