@@ -21,7 +21,9 @@ MIN_STANCE_S = 0.1  # s, a contact shorter than this is a scuff, not a step
 # A walk, as the fitness's gait credit and the robustness suite see it (step_census):
 WALK_MAX_FLIGHT_SHARE = 0.15  # 1, both feet off the ground at most this share of the time
 WALK_MIN_STEP_M = 0.15  # m, steps at least this long on average (the shipped walks:
-#                         about 0.4 m; the GA's hop-shuffles: 0.07 m)
+#                         0.16-0.4 m; the GA's hop-shuffles: 0.07 m)
+WALK_MAX_STEP_M = 0.6  # m, steps at most this long on average (2/3 of the 0.91-m leg, a
+#                        38-deg split): what goes farther a touchdown slides or skates
 
 
 def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
@@ -215,8 +217,10 @@ def walk_credit(trial: dict) -> float:
     """How much a trial's gait is a walk, in [0, 1]: 1 for flight at most
     ``WALK_MAX_FLIGHT_SHARE`` and steps at least ``WALK_MIN_STEP_M`` long on average, down
     linearly to 0 at a flight share of 0.5 (a hop) and at steps of 0 m (a shuffle on the
-    spot); the two factors multiplied. A trial without a census (a failure) gets 0."""
-    if "flight_share" not in trial:
+    spot); the two factors multiplied. A trial without a census (a failure), or whose
+    steps average more than ``WALK_MAX_STEP_M`` (a skate: the distance is not the steps'),
+    gets 0."""
+    if "flight_share" not in trial or trial["step_length_m"] > WALK_MAX_STEP_M:
         return 0.0
     flight = (0.5 - trial["flight_share"]) / (0.5 - WALK_MAX_FLIGHT_SHARE)
     step = trial["step_length_m"] / WALK_MIN_STEP_M

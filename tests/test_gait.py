@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
-from nmcpg_drake.gait import (WALK_MAX_FLIGHT_SHARE, WALK_MIN_STEP_M, _close_gaps,
-                              dominant_period, gait_metrics, peak_phase, step_census,
-                              stride_period, walk_credit)
+from nmcpg_drake.gait import (WALK_MAX_FLIGHT_SHARE, WALK_MAX_STEP_M, WALK_MIN_STEP_M,
+                              _close_gaps, dominant_period, gait_metrics, peak_phase,
+                              step_census, stride_period, walk_credit)
 
 
 @pytest.fixture(scope="module")
@@ -164,6 +164,10 @@ def test_walk_credit_by_hand():
     assert walk_credit({"flight_share": 0.325, "step_length_m": 0.075}) == pytest.approx(0.25)
     assert walk_credit(dict(walk, flight_share=0.6)) == 0.0
     assert walk_credit({"failed": True}) == 0.0
+    # A skate: 2.3 m in 30 s on two touchdowns (1.07-m "steps", the feet chattering under
+    # 60-ms lifts and sliding while loaded): no walk, however little it flies.
+    assert walk_credit(dict(walk, step_length_m=WALK_MAX_STEP_M)) == 1.0
+    assert walk_credit(dict(walk, step_length_m=1.07)) == 0.0
 
 
 def test_an_unlogged_trials_census_matches_its_logged_gait():
