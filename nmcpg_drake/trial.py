@@ -265,14 +265,12 @@ class TrialRunner:
         if not (fell or failed) and samples_t:
             periodicity, period = recurrence(np.array(samples_t), np.array(samples_q).T)
             period = None if math.isnan(period) else period
-        census = {}
+        census, t, clearance = {}, np.array(samples_t), np.array(clearances).T
         if not failed and samples_t:
-            census = step_census(np.array(samples_t), np.array(clearances).T,
-                                 terrain.distance_along(np.array(samples_x)))
+            census = step_census(t, clearance, terrain.distance_along(np.array(samples_x)))
         if lateral and len(samples_3d) > 1:
-            census.update(_out_of_plane_metrics(np.array(samples_t),
-                                                np.array(samples_3d[1:]), samples_3d[0],
-                                                np.array(clearances).T))
+            census.update(_out_of_plane_metrics(t, np.array(samples_3d[1:]), samples_3d[0],
+                                                clearance))
         return TrialResult(
             distance_m=distance, fell=fell, fall_time_s=fall_time,
             min_waist_height_ratio=float(min_ratio) if math.isfinite(min_ratio) else 0.0,
