@@ -29,7 +29,7 @@ MIDDLE = 0.6  # the share of a swing, about its middle, whose least height is re
 @dataclasses.dataclass(kw_only=True)
 class Config:
     genome: str = "stage1"
-    layouts: str = "heel_toe,long_quarter,long_centre"  # comma-separated SOLE_LAYOUTS
+    layouts: str = "heel_toe,long_quarter"  # comma-separated SOLE_LAYOUTS
     duration: float = 10.0  # s of flat ground
     out: str = "out/analysis"
 

@@ -59,7 +59,8 @@ from .model.genome import CONTROLLERS, Genome
 from .systems.ground_incline import foot_pitch_maps
 from .systems.hip_feedback import check_frame
 from .systems.incline_sensor import planar_pitch_map
-from .model.network import HIP_L, HIP_R, LEGS, NUM_NEURONS, ext, flex
+from .model.network import (CONNECTIVITY, HIP_L, HIP_R, LEGS, NUM_NEURONS,
+                            ROLLING_TORSO_CONNECTIVITY, ext, flex)
 from .model.terrain import Terrain, TerrainConfig
 
 
@@ -422,9 +423,11 @@ class CpgControllerHandles:
         """The controller systems' parameters for ``genome``."""
         cc = self.controller_config
         cocontraction = (np.full(7, cc.cocontraction) if cc.use_cocontraction else None)
+        rolls = self.biped.torso_axis == "forward"
         return controller_params(genome, knockout=knockout, cocontraction=cocontraction,
                                  hip_default_weights=hip_default_weights,
-                                 posture_site=int(self.biped.torso_axis == "forward"))
+                                 posture_site=int(rolls), connectivity=(
+                                     ROLLING_TORSO_CONNECTIVITY if rolls else CONNECTIVITY))
 
     def set_genome(self, context, genome: Genome, *, knockout=(), hip_default_weights=None
                    ) -> None:

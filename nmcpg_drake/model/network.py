@@ -29,7 +29,11 @@ def flex(j: int) -> int:
     return 2 * j + 1
 
 
-def _connectivity():
+def _connectivity(torso_rolls: bool = False):
+    """The (target, source, gene) inhibitory connections. ``torso_rolls``: the torso joint
+    turns about the forward axis, so it must move once a stride, not once a step: the right
+    hip drives it through the other pair (its "same" gene on the crossed connections and
+    its "cross" on the like ones), the two hips' drives opposite, not summed."""
     table = []
     # Within each oscillator: extensor and flexor inhibit each other.
     for j, group in enumerate(JOINT_GROUPS):
@@ -38,19 +42,22 @@ def _connectivity():
     for a, b in ((HIP_L, HIP_R), (HIP_R, HIP_L)):
         table += [(ext(a), ext(b), "w_hip_hip"), (flex(a), flex(b), "w_hip_hip")]
     # Each hip drives its own knee and ankle, and both hips the torso, through a
-    # "same" pair (ext->ext, flex->flex) and a "cross" pair (ext->flex, flex->ext).
+    # "same" pair (ext->ext, flex->flex) and a "cross" pair (ext->flex, flex->ext): for a
+    # pitching torso both hips alike (it moves once a step).
     targets = [(leg[0], leg[1], "knee") for leg in LEGS]
     targets += [(leg[0], leg[2], "ankle") for leg in LEGS]
     targets += [(hip, TORSO, "torso") for hip in HIPS]
     for hip, joint, name in targets:
-        table += [(ext(joint), ext(hip), f"w_hip_{name}_same"),
-                  (flex(joint), flex(hip), f"w_hip_{name}_same"),
-                  (flex(joint), ext(hip), f"w_hip_{name}_cross"),
-                  (ext(joint), flex(hip), f"w_hip_{name}_cross")]
+        same, cross = f"w_hip_{name}_same", f"w_hip_{name}_cross"
+        if torso_rolls and joint == TORSO and hip == HIP_R:
+            same, cross = cross, same
+        table += [(ext(joint), ext(hip), same), (flex(joint), flex(hip), same),
+                  (flex(joint), ext(hip), cross), (ext(joint), flex(hip), cross)]
     return tuple(table)
 
 
 CONNECTIVITY = _connectivity()
+ROLLING_TORSO_CONNECTIVITY = _connectivity(torso_rolls=True)  # the torso about the forward axis
 
 # Where receptors R3 and R4 sit (the genome's ``receptor_site_34``): 0 the hips, as R1 and
 # R2 always do (the study's, SPEC section 4), or 1 the knees (ours).

@@ -18,7 +18,9 @@ from nmcpg_drake.systems._params import ParamsMixin
 from nmcpg_drake.systems.hip_feedback import hip_feedback
 from nmcpg_drake.model.biped import RobotConfig
 from nmcpg_drake.model.genome import Genome
-from nmcpg_drake.model.network import HIP_L, HIP_R, LEGS, NUM_NEURONS, TORSO, ext, flex
+from nmcpg_drake.model.network import (CONNECTIVITY, HIP_L, HIP_R, LEGS, NUM_NEURONS,
+                                       ROLLING_TORSO_CONNECTIVITY, TORSO, ext, flex,
+                                       weight_matrix)
 from nmcpg_drake.model.terrain import TerrainConfig
 from nmcpg_drake.trial import PushConfig, TrialConfig, TrialRunner
 
@@ -278,13 +280,22 @@ def test_fused_equals_parts_bit_for_bit_in_3d_with_the_sway_feedback(example_gen
     the posture reflex goes to the hips in both (the rolling torso cannot pitch)."""
     robot = RobotConfig(base="floating", torso_axis="forward", sole_contacts="corners")
     genome = example_genome.replace(roll_feedback=1, roll_hip=4.0, roll_torso=-3.0,
-                                    posture_gain=2.0)
+                                    posture_gain=2.0, w_hip_torso_same=1.5,
+                                    w_hip_torso_cross=0.2)
     trial = TrialConfig(duration=1.5, push=PushConfig(force=15.0, start=0.3, end=0.6))
     built = [CpgBipedDiagram(robot=robot, controller_config=ControllerConfig(
         log_period=0.01, fused=fused)) for fused in (False, True)]
     assert [b.params_for(genome).incline_feedback.posture_site for b in built] == [1, 1]
-    assert CpgBipedDiagram(robot=dataclasses.replace(robot, torso_axis="lateral")).params_for(
-        genome).incline_feedback.posture_site == 0
+    pitching = CpgBipedDiagram(robot=dataclasses.replace(robot, torso_axis="lateral"))
+    assert pitching.params_for(genome).incline_feedback.posture_site == 0
+    # The rolling torso's drive from the hips: the right hip's pairs swapped.
+    values = genome.to_dict()
+    np.testing.assert_array_equal(built[1].params_for(genome).cpg.weights,
+                                  weight_matrix(values, ROLLING_TORSO_CONNECTIVITY))
+    np.testing.assert_array_equal(pitching.params_for(genome).cpg.weights,
+                                  weight_matrix(values, CONNECTIVITY))
+    assert not np.array_equal(weight_matrix(values, CONNECTIVITY),
+                              weight_matrix(values, ROLLING_TORSO_CONNECTIVITY))
     runners = [TrialRunner(b) for b in built]
     for roll_feedback in (1, 0):
         parts, fused = (runner.run(genome.replace(roll_feedback=roll_feedback), trial)
