@@ -10,10 +10,11 @@ Signal flow (neuromodulated controller)::
     cpg.y ---------> AntagonisticActuator -> plant.actuation
 
 InclineFeedback carries the posture reflex (from the torso's pitch, to the torso's
-oscillator, or to the hips' where the torso joint rolls) in both controllers and, in the monolithic baseline, the fixed incline feedback to the hips (eqs
-9-10) from the incline neuron's reading, the one the neuromodulated controller's NMs are
-diffused from; the baseline replaces the diffuser by a zero concentration source, so its
-synapses pass w_d unchanged.
+oscillator, or to the hips' where the torso joint rolls) in both controllers and, in the
+monolithic baseline, the fixed incline feedback to the hips (eqs 9-10) from the incline
+neuron's reading, the one the neuromodulated controller's NMs are diffused from; the
+baseline replaces the diffuser by a zero concentration source, so its synapses pass w_d
+unchanged.
 
 The CPG is discrete by default (the fast path): it samples its inputs once per control
 period; the actuator's torques depend on the CPG state alone, so they are held between

@@ -163,14 +163,12 @@ def step_census(t: np.ndarray, clearances: np.ndarray, distance: np.ndarray, *,
     times (as many as ``steps`` / 2 for alternating steps, 0 for a hop on one foot);
     ``step_length_m``, the distance walked over the steps (0 with none). 1, 0, 0 and 0
     with fewer than three samples after ``settle_time``."""
-    keep = np.asarray(t) >= settle_time
+    keep, stance, touchdowns = _settled_touchdowns(t, clearances, settle_time)
     if keep.sum() < 3:
         return {"flight_share": 1.0, "steps": 0, "fewer_foot_steps": 0,
                 "step_length_m": 0.0}
-    t = np.asarray(t)[keep]
-    stance = np.asarray(clearances)[:, keep] < 0.0
     distance = np.asarray(distance)[keep]
-    sides = [side for _, side in _touchdowns(stance, t, MIN_SWING_S, MIN_STANCE_S)[0]]
+    sides = [side for _, side in touchdowns]
     steps = len(sides)
     return {"flight_share": float(np.mean(~stance[0] & ~stance[1])), "steps": steps,
             "fewer_foot_steps": min(sides.count(0), sides.count(1)),
@@ -178,14 +176,21 @@ def step_census(t: np.ndarray, clearances: np.ndarray, distance: np.ndarray, *,
             if steps else 0.0}
 
 
+def _settled_touchdowns(t, clearances, settle_time: float) -> tuple:
+    """The fall checks after ``settle_time``: (which checks they are, each foot's stance in
+    them (2 x checks), their touchdowns [(time, foot)]: none with fewer than three)."""
+    keep = np.asarray(t) >= settle_time
+    stance = np.asarray(clearances)[:, keep] < 0.0
+    if keep.sum() < 3:
+        return keep, stance, []
+    return keep, stance, _touchdowns(stance, np.asarray(t)[keep], MIN_SWING_S, MIN_STANCE_S)[0]
+
+
 def stride_period(t, clearances, *, settle_time: float = GAIT_SETTLE_S) -> float | None:
     """The mean stride (s): the time from a foot's touchdown to its next (the touchdowns
     of :func:`step_census`, from the same ``clearances``), averaged over the feet that
     touched down at least twice after ``settle_time``; None if neither did."""
-    keep = np.asarray(t) >= settle_time
-    t = np.asarray(t)[keep]
-    stance = np.asarray(clearances)[:, keep] < 0.0
-    touchdowns = _touchdowns(stance, t, MIN_SWING_S, MIN_STANCE_S)[0] if len(t) >= 3 else []
+    touchdowns = _settled_touchdowns(t, clearances, settle_time)[2]
     strides = []
     for foot in (0, 1):
         times = [time for time, side in touchdowns if side == foot]

@@ -395,7 +395,8 @@ def _section_3d(report: dict, out: Path, quick: bool) -> list:
             "torso joint pitches (ours); the sway panel shows it and the waist's roll.</p>"
             + _table([three_d], ["distance_m", "fell", "sim_time_s", "heading_drift_deg",
                                  "lateral_drift_m", "roll_amplitude_deg", "sway_period_s",
-                                 "stride_period_s", "waist_roll_amplitude_deg", "waist_roll_peak_phase_deg",
+                                 "stride_period_s", "waist_roll_amplitude_deg",
+                                 "waist_roll_peak_phase_deg",
                                  "torso_joint_amplitude_deg", "steps",
                                  "double_support_fraction", "feet_overlap_share"])
             + _figures(out, three_d["figures"])]

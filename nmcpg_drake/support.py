@@ -162,10 +162,11 @@ def one_foot_reach(robot: RobotConfig, *, roll_step_deg: float = 0.1) -> dict:
     torso rolled over its joint's range on a ``roll_step_deg`` grid. Keys:
     ``com_reach_m`` (the largest lateral offset of the centre of mass from the midline),
     ``inner_contact_m`` (the stance sole's contact nearest the other foot: its inner sphere
-    centres' offset from the midline, negative where the soles overlap it), ``torso_limit_deg``, and ``torso_roll_needed_deg``, the least roll
-    that puts the centre of mass over the stance sole (None: beyond the joint's limit,
-    so the robot cannot stand on one foot at rest; every single support is then a fall
-    toward the swing foot, caught by its landing or by a rocking of the whole body).
+    centres' offset from the midline, negative where the soles overlap it),
+    ``torso_limit_deg``, and ``torso_roll_needed_deg``, the least roll that puts the centre
+    of mass over the stance sole (None: beyond the joint's limit, so the robot cannot
+    stand on one foot at rest; every single support is then a fall toward the swing foot,
+    caught by its landing or by a rocking of the whole body).
     ``body_roll_needed_deg``: how far the whole robot, held rigid with the torso upright,
     must tip over about the stance sole's inner contact (lifting the other foot) to bring
     the centre of mass (``com_height_m`` above the sole, the torso upright) over it;
@@ -278,8 +279,9 @@ def text(result: dict) -> str:
         needed = one_foot["torso_roll_needed_deg"]
         lines.append(
             f"one foot: the torso's roll carries the centre of mass "
-            f"{one_foot['com_reach_m']:.4f} m sideways at its {one_foot['torso_limit_deg']:.1f}"
-            f"-deg limit; the sole's support begins {one_foot['inner_contact_m']:.4f} m out: "
+            f"{one_foot['com_reach_m']:.4f} m sideways at its "
+            f"{one_foot['torso_limit_deg']:.1f}-deg limit; the sole's support begins "
+            f"{one_foot['inner_contact_m']:.4f} m out: "
             + (f"stands on one foot from {needed:.1f} deg of roll" if needed is not None
                else "cannot stand on one foot at rest")
             + f"; the whole body must tip {one_foot['body_roll_needed_deg']:.1f} deg onto it "

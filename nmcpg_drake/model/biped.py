@@ -381,7 +381,8 @@ def add_biped(builder, *, terrain: Terrain, robot: RobotConfig = RobotConfig(),
     corners = np.array([[centre + a * length / 2, b * width / 2, bottom + c * FOOT_THICKNESS_M]
                         for a in (-1, 1) for b in (-1, 1) for c in (0, 1)]).T
     return Biped(plant=plant, scene_graph=scene_graph, terrain=terrain, base=robot.base,
-                 torso_axis=robot.torso_axis, joints=joints, actuators=actuators, springs=springs, waist=waist,
+                 torso_axis=robot.torso_axis, joints=joints, actuators=actuators,
+                 springs=springs, waist=waist,
                  torso=plant.GetBodyByName("torso"),
                  feet=[plant.GetBodyByName(name) for name in FEET], sole_points=sole,
                  foot_corners=corners)

@@ -31,5 +31,6 @@ def test_a_rolling_torso_is_driven_by_the_hips_once_a_stride():
     y_first, y_second = np.zeros(14), np.zeros(14)
     y_first[[ext(HIP_L), flex(HIP_R)]] = 1.0
     y_second[[flex(HIP_L), ext(HIP_R)]] = 1.0
-    np.testing.assert_allclose([(pitching @ y)[t_ext] for y in (y_first, y_second)], [3.0, 3.0])
-    np.testing.assert_allclose([(rolling @ y)[t_ext] for y in (y_first, y_second)], [5.0, 1.0])
+    halves = (y_first, y_second)
+    np.testing.assert_allclose([(pitching @ y)[t_ext] for y in halves], [3.0, 3.0])
+    np.testing.assert_allclose([(rolling @ y)[t_ext] for y in halves], [5.0, 1.0])
