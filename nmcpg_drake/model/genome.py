@@ -15,8 +15,7 @@ JSON file format (``GENOME_FORMAT``, version ``GENOME_VERSION``)::
 :class:`GenomeError` with a one-line message.
 
 Chromosome: each evolved gene is ``BITS_PER_GENE`` bits, Gray-coded, mapped linearly onto
-its range (``2**bits`` levels, both ends included); an integer gene (``INTEGER_GENES``:
-``signal``, ``incline_source``, ``receptor_site_34``) takes each of its values as one level.
+its range's ``2**bits`` levels; an integer gene (``INTEGER_GENES``) codes each value as one.
 """
 
 from __future__ import annotations
@@ -49,7 +48,8 @@ INTEGER_GENES = ("signal", "incline_source", "receptor_site_34", "hip_feedback_f
 # Real genes with a range symmetric about 0 that code 2**bits - 1 levels (the last code reads
 # as the top level), so that 0, where they act not at all, is a level: a population seeded
 # without them takes them at exactly 0.
-CENTRED_GENES = ("stance_hip", "stance_knee", "stance_ankle", "roll_hip", "roll_torso")
+CENTRED_GENES = ("stance_hip", "stance_knee", "stance_ankle", "stance_torso", "roll_hip",
+                 "roll_torso")
 
 
 def _gene(default, lo, hi, unit, stage, doc, *, needs=None):
@@ -113,10 +113,9 @@ class Genome:
     c_nm2: float = _gene(0.0, -1.5, 4.0, "1", 2, "NM2 concentration")
     c_nm3: float = _gene(0.0, -1.5, 4.0, "1", 2, "NM3 concentration")
     c_nm4: float = _gene(0.0, -1.5, 4.0, "1", 2, "NM4 concentration")
-    # The incline sensory neuron's own dynamics (ours; 0 and 0 are the
-    # study's instantaneous reading): a leak of this time constant, then this offset.
-    # Evolved by stage 2 (the NMs read it) and by the monolithic
-    # baseline too (its fixed hip feedback reads it), so both sense alike.
+    # The incline sensory neuron's own dynamics (ours; 0 and 0 are the study's instantaneous
+    # reading): a leak of this time constant, then this offset. Evolved by stage 2 (the NMs
+    # read it) and by the monolithic baseline (its fixed hip feedback reads it) alike.
     tau_incline: float = _gene(0.0, 0.0, 2.0, "s", _SENSING, "incline neuron time constant")
     incline_offset: float = _gene(0.0, -0.6, 0.6, "rad", _SENSING, "incline neuron offset")
     # What the incline neuron reads (ours): 0 the torso's pitch (the
@@ -152,15 +151,17 @@ class Genome:
                                needs=("stance_feedback", 1))
     stance_ankle: float = _gene(0.0, -2.0, 2.0, "1", 1, "stance -> +ankle ext, -ankle flex",
                                 needs=("stance_feedback", 1))
-    # Sway feedback (ours; systems/incline_feedback.py, for the robot in
-    # 3D): the waist's roll to the hips, antisymmetrically (leaning right swings the left
-    # leg), and to the torso. A design choice (0 off: the study's circuit, the gains unread;
-    # on the planar base the roll is 0).
-    roll_feedback: int = _gene(0, 0, 1, "1", (), "sway feedback: 0 off, 1 on")
+    # Sway feedback (ours, for the robot in 3D; systems/incline_feedback.py): the waist's roll
+    # to the hips, antisymmetrically (leaning right swings the left leg), and to the torso;
+    # with 2 also the feet's lateral load to the torso (systems/stance_feedback.py). A design
+    # choice (0 off: the study's circuit, the gains unread; on the planar base the roll is 0).
+    roll_feedback: int = _gene(0, 0, 2, "1", (), "sway feedback: 0 off, 1 the roll, 2 + load")
     roll_hip: float = _gene(0.0, -8.0, 8.0, "1/rad", 1, "roll -> +left hip flex, +right ext",
                             needs=("roll_feedback", 1))
     roll_torso: float = _gene(0.0, -8.0, 8.0, "1/rad", 1, "roll -> +torso ext, -torso flex",
                               needs=("roll_feedback", 1))
+    stance_torso: float = _gene(0.0, -4.0, 4.0, "1", 1, "right stance -> +torso ext, left -",
+                                needs=("roll_feedback", 2))
     # The monolithic baseline (SPEC eqs 9-10).
     signal: int = _gene(0, -1, 1, "1", "monolithic", "incline feedback sign {-1, 0, 1}")
     w_e: float = _gene(0.0, 0.0, 20.0, "1/rad", "monolithic", "incline -> hip extensors")
@@ -196,7 +197,8 @@ GENE_NAMES = tuple(f.name for f in GENES)
 ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
                "receptor_site_34": 0, "hip_feedback_frame": 0, "hip_vertical_share": 0.0,
                "stance_feedback": 0, "stance_hip": 0.0, "stance_knee": 0.0,
-               "stance_ankle": 0.0, "roll_feedback": 0, "roll_hip": 0.0, "roll_torso": 0.0}
+               "stance_ankle": 0.0, "roll_feedback": 0, "roll_hip": 0.0, "roll_torso": 0.0,
+               "stance_torso": 0.0}
 # Genes retired since files of this version were written: the feedbacks that the
 # side-by-side comparison measured no better than none (docs/research-log.md).
 # A file that carries them still reads where they do nothing (the design choice that
@@ -380,9 +382,7 @@ def load_genome(path) -> GenomeFile:
         raise GenomeError(f"malformed genome file {path}: {e.msg} at line {e.lineno}") from None
     try:
         return parse_genome_document(document)
-    except GenomeError as e:
-        raise GenomeError(f"{path}: {e}") from None
-    except TypeError as e:
+    except (GenomeError, TypeError) as e:
         raise GenomeError(f"{path}: {e}") from None
 
 
@@ -482,8 +482,7 @@ def decode(chromosome, names, *, base: Genome, bits: int = BITS_PER_GENE) -> Gen
     if chromosome.shape != (chromosome_length(names, bits),):
         raise GenomeError(f"chromosome must have {chromosome_length(names, bits)} bits, "
                           f"got {chromosome.shape}")
-    values = {}
-    position = 0
+    values, position = {}, 0
     for name in names:
         nbits = gene_bits(name, bits)
         gray = 0

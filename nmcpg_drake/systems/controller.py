@@ -92,7 +92,8 @@ def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
                                            source=genome.incline_source),
         stance_feedback=StanceFeedbackParams(
             gains=(genome.stance_hip, genome.stance_knee, genome.stance_ankle)
-            if genome.stance_feedback >= 1 else (0.0, 0.0, 0.0)))
+            if genome.stance_feedback >= 1 else (0.0, 0.0, 0.0),
+            torso_gain=genome.stance_torso if genome.roll_feedback >= 2 else 0.0))
 
 
 # ------------------------------------------------------------------------ the wiring

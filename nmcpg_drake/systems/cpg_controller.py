@@ -63,9 +63,9 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, extra_
                        thigh_maps, frame, share, foot_maps, leg_v, still_rate, still_periods,
                        neuromodulated, h, substeps, alpha, offset, source, hip_gain, signal,
                        w_e, w_f, posture_gain, posture_site, roll_hip, roll_torso,
-                       stance_threshold, stance_gains, thresholds, concentrations, knockout,
-                       default_weights, receptors, weights, b, bias, tau_r, tau_a, gains,
-                       effort_limits, cocontraction):
+                       stance_threshold, stance_gains, stance_torso, thresholds,
+                       concentrations, knockout, default_weights, receptors, weights, b, bias,
+                       tau_r, tau_a, gains, effort_limits, cocontraction):
     """One control update (compiled), made of the parts' own kernels in the description's
     order (``controller.PARTS``): the incline (from the plant state through ``pitch_map``,
     or, with an empty map, ``incline`` as read from the body's pose), the sensed hip angles
@@ -88,7 +88,8 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, extra_
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
             + _incline_feedback(incline, reading, roll, signal, w_e, w_f, posture_gain,
                                 posture_site, roll_hip, roll_torso)
-            + _stance_feedback(contact_forces, leg_v, stance_threshold, stance_gains))
+            + _stance_feedback(contact_forces, leg_v, stance_threshold, stance_gains,
+                               stance_torso))
     for k in range(extra_feedback.shape[0] // NUM_NEURONS):
         feed = feed + extra_feedback[k * NUM_NEURONS:(k + 1) * NUM_NEURONS]
     if neuromodulated:
@@ -150,8 +151,8 @@ class CpgController(ParamsMixin, LeafSystem):
         ``thigh_pitch_maps`` where the hip feedback's frame is 1 or 2 (``HipFeedback``).
       contact_forces (nv): the plant's generalized contact forces on the robot (N m), for
         the stance feedback (``StanceFeedback``: the legs' joints at
-        ``leg_velocity_indices``); read only where the parameters' stance gains are not all
-        zero, so it may stay unconnected in a controller without stance feedback.
+        ``leg_velocity_indices``); read only where a stance gain (the legs' or the torso's)
+        is not zero, so it may stay unconnected in a controller without stance feedback.
       body_poses (abstract, list of RigidTransform): the plant's ``body_poses``; the incline
         is the pitch of body ``incline_body_index``, the sway the roll of body
         ``roll_body_index`` (``RollSensor``; read only where the sway gains are not both

@@ -15,11 +15,18 @@ leg feeds each of its hip, knee and ankle oscillators
 
     feed[ext(j)] = +k_j s_f,   feed[flex(j)] = -k_j s_f        (s_f = 1 if leg f stands)
 
-with one signed gain per joint group (left/right symmetric), nothing to the torso.
+with one signed gain per joint group (left/right symmetric). The genome's
+``stance_feedback`` design choice turns these on: 0 none (the study's circuit, every gain 0),
+1 the standing legs' gains. (Its value 2, a swing hip fed the waist's forward speed, was
+retired: measured no better than none, docs/research-log.md.)
 
-The genome's ``stance_feedback`` design choice turns these on: 0 none (the study's circuit,
-every gain 0), 1 the standing legs' gains. (Its value 2, a swing hip fed the waist's forward
-speed, was retired: measured no better than none, docs/research-log.md.)
+The lateral load to a rolling torso (ours, for the robot in 3D, the genome's
+``roll_feedback`` 2): the torso's oscillator fed which foot bears the weight,
+
+    feed[ext(torso)] = +k_t (s_R - s_L),   feed[flex(torso)] = -k_t (s_R - s_L)
+
+so with ``torso_axis`` forward (the torso's extension rolls it right) a positive k_t rolls
+the torso toward the standing foot, over it, and nothing while both feet or neither stand.
 """
 
 from __future__ import annotations
@@ -32,7 +39,7 @@ import numpy as np
 from pydrake.systems.framework import LeafSystem
 
 from ._params import ParamsMixin
-from ..model.network import LEGS, NUM_NEURONS, ext, flex
+from ..model.network import LEGS, NUM_NEURONS, TORSO, ext, flex
 
 NUM_LEG_JOINTS = 3  # hip, knee, ankle
 
@@ -41,12 +48,15 @@ NUM_LEG_JOINTS = 3  # hip, knee, ankle
 class StanceFeedbackParams:
     gains: tuple = (0.0, 0.0, 0.0)  # 1, (hip, knee, ankle) gains k_j, signed; evolved in [-2, 2]
     threshold: float = 1.0  # N m, a leg stands above this sum of |contact torques|, > 0
+    torso_gain: float = 0.0  # 1, the lateral load to the torso k_t, signed; evolved in [-4, 4]
 
     def __post_init__(self):
         gains = tuple(float(g) for g in self.gains)
         if len(gains) != NUM_LEG_JOINTS or not all(math.isfinite(g) for g in gains):
             raise ValueError(f"stance feedback needs three finite gains (hip, knee, ankle), "
                              f"got {self.gains!r}")
+        if not math.isfinite(self.torso_gain):
+            raise ValueError(f"stance torso gain must be finite, got {self.torso_gain}")
         if not (math.isfinite(self.threshold) and self.threshold > 0):
             raise ValueError(f"stance threshold must be > 0 N m, got {self.threshold}")
         object.__setattr__(self, "gains", gains)
@@ -54,13 +64,13 @@ class StanceFeedbackParams:
     @property
     def active(self) -> bool:
         """Whether it feeds anything (reads the contact forces) at all."""
-        return any(self.gains)
+        return any(self.gains) or self.torso_gain != 0.0
 
     @property
     def kernel_args(self) -> tuple:
         """The arguments of :func:`_stance_feedback` after the contact forces and the legs'
         indices."""
-        return (float(self.threshold), np.array(self.gains))
+        return (float(self.threshold), np.array(self.gains), float(self.torso_gain))
 
 
 _LEG_EXT = np.array([[ext(j) for j in leg] for leg in LEGS])  # (2 legs, hip/knee/ankle)
@@ -77,16 +87,25 @@ def _stands(contact_forces, leg_indices, f, threshold):
     return load > threshold
 
 
+_TORSO_EXT, _TORSO_FLEX = ext(TORSO), flex(TORSO)
+_LEG_SIDE = np.array([-1.0, 1.0])  # the lateral load's sign of each leg's stance (LEGS)
+
+
 @numba.njit(cache=True)
-def _stance_feedback(contact_forces, leg_indices, threshold, gains):
+def _stance_feedback(contact_forces, leg_indices, threshold, gains, torso_gain):
     """feed (14) (compiled) from the generalized contact forces: leg f stands where the
     magnitudes at ``leg_indices[f]`` (its hip, knee, ankle) sum above ``threshold``."""
     feed = np.zeros(NUM_NEURONS)
+    load = 0.0
     for f in range(_LEG_EXT.shape[0]):
         if _stands(contact_forces, leg_indices, f, threshold):
+            load += _LEG_SIDE[f]
             for k in range(_LEG_EXT.shape[1]):
                 feed[_LEG_EXT[f, k]] = gains[k]
                 feed[_LEG_FLEX[f, k]] = -gains[k]
+    if torso_gain != 0.0:
+        feed[_TORSO_EXT] = torso_gain * load
+        feed[_TORSO_FLEX] = -torso_gain * load
     return feed
 
 
@@ -110,7 +129,9 @@ def stance_feedback(contact_forces, leg_velocity_indices,
 
 class StanceFeedback(ParamsMixin, LeafSystem):
     """feed = +k_j to the extensor, -k_j to the flexor of each joint j (hip, knee, ankle) of
-    leg f while the ground pushes on leg f; nothing while it does not.
+    leg f while the ground pushes on leg f; nothing while it does not. And +k_t to the
+    torso's extensor, -k_t to its flexor while the right leg alone stands, the reverse while
+    the left alone does.
 
     .. pydrake_system::
 
@@ -126,7 +147,7 @@ class StanceFeedback(ParamsMixin, LeafSystem):
         Leg f's joints are at ``leg_velocity_indices[f]`` (hip, knee, ankle; left, right).
 
     Output ports:
-      feedback (14): feed_i per neuron (1); zero for the torso's two neurons.
+      feedback (14): feed_i per neuron (1); the torso's two zero where k_t is 0.
 
     Parameters: one ``StanceFeedbackParams`` (``set_params``).
     """

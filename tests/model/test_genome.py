@@ -52,6 +52,10 @@ def test_the_sway_gains_are_stage_1_genes_of_a_design_with_roll_feedback():
     assert stage_genes(1, {"roll_feedback": 1, "stance_feedback": 1}) == (
         stage_genes(1, {"stance_feedback": 1}) + ("roll_hip", "roll_torso"))
     assert gene_range("roll_hip") == (-8.0, 8.0)
+    # 2: the feet's lateral load to the torso as well; the roll-only runs keep their genes
+    assert stage_genes(1, {"roll_feedback": 2}) == stage_genes(1, {"roll_feedback": 1}) + (
+        "stance_torso",)
+    assert gene_range("stance_torso") == (-4.0, 4.0)
 
 
 def test_json_round_trip(tmp_path):
@@ -105,7 +109,7 @@ def test_chromosome_round_trip():
         # Exact except the redundant codes: a 3-valued gene's 4th (the signal's levels 2
         # and 3 both mean +1) and a centred gene's last (it reads as the top level).
         mask = np.ones(len(bits), bool)
-        for name in ("signal", "hip_feedback_frame", *CENTRED_GENES):
+        for name in ("signal", "hip_feedback_frame", "roll_feedback", *CENTRED_GENES):
             at = chromosome_length(names[:names.index(name)])
             mask[at:at + gene_bits(name)] = False
         np.testing.assert_array_equal(again[mask], bits[mask])
@@ -150,7 +154,7 @@ def test_a_file_written_before_a_gene_was_added_reads_its_neutral_value(tmp_path
                            "hip_vertical_share": 0.0,
                            "stance_feedback": 0, "stance_hip": 0.0, "stance_knee": 0.0,
                            "stance_ankle": 0.0, "roll_feedback": 0, "roll_hip": 0.0,
-                           "roll_torso": 0.0}
+                           "roll_torso": 0.0, "stance_torso": 0.0}
 
 
 def _older_document(genome):

@@ -58,7 +58,7 @@ def fix_inputs(dut, context, *, hips, lean, contact_forces=None, roll=0.0):
 def oracle_step(genome, x0, *, hips, lean, neuromodulated=True, standing=(False, False),
                 roll=0.0):
     """x after one control period, by solve_ivp on eqs 1-3 with hand-built inputs (the
-    legs ``standing`` fed the stance feedback's gains)."""
+    legs ``standing`` fed the stance feedback's gains, the torso the lateral load's)."""
     feed = np.zeros(NUM_NEURONS)
     for hip, angle in zip((HIP_L, HIP_R), hips):
         feed[ext(hip)] = genome.feedback_gain * -angle  # hip flexion = -joint angle
@@ -77,6 +77,10 @@ def oracle_step(genome, x0, *, hips, lean, neuromodulated=True, standing=(False,
         feed[ext(HIP_R)] += genome.roll_hip * roll
         feed[ext(TORSO)] += genome.roll_torso * roll
         feed[flex(TORSO)] -= genome.roll_torso * roll
+    if genome.roll_feedback >= 2:  # the right foot alone standing rolls the torso right
+        load = genome.stance_torso * (int(standing[1]) - int(standing[0]))
+        feed[ext(TORSO)] += load
+        feed[flex(TORSO)] -= load
     w_ext = controller_params(genome).synapses.default_weights.copy()
     if neuromodulated:  # lean 0.1 > theta_nm1 = 0.05, < theta_nm2 = 0.2: only NM1 diffuses
         for hip in (HIP_L, HIP_R):
@@ -139,6 +143,29 @@ def test_a_standing_leg_feeds_its_oscillators_against_solve_ivp():
     np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
     without = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.0, neuromodulated=False)
     assert np.max(np.abs(expected - without)) > 1e-3  # the feedback's effect is measurable
+
+
+def test_the_lateral_load_feeds_the_torso_against_solve_ivp():
+    """The sway feedback with the feet's load (roll_feedback 2), the legs' stance gains off:
+    the left leg alone stands (1.3 N m of contact torques), which drives the torso's
+    flexor by k_t and inhibits its extensor; both legs standing drive it not at all."""
+    genome = Genome(feedback_gain=1.5, roll_feedback=2, stance_torso=2.5)
+    for right, standing in ((0.0, (True, False)), (5.0, (True, True))):
+        dut, simulator, context, x0 = _started(genome, neuromodulated=False)
+        forces = np.zeros(NUM_VELOCITIES)
+        forces[[2, 4, 6]] = (0.5, -0.3, 0.5)
+        forces[3] = right
+        fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.0, contact_forces=forces)
+        simulator.AdvanceTo(PERIOD / 2)
+        expected = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.0, neuromodulated=False,
+                               standing=standing)
+        np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
+    without = oracle_step(genome.replace(roll_feedback=1), x0, hips=(0.2, -0.1), lean=0.0,
+                          neuromodulated=False, standing=(True, False))
+    one_foot = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.0, neuromodulated=False,
+                           standing=(True, False))
+    assert np.max(np.abs(one_foot - without)) > 1e-3  # the load's effect is measurable
+    np.testing.assert_array_equal(expected, without)  # both feet: no drive, as without
 
 
 def test_the_waists_roll_feeds_the_hips_and_torso_against_solve_ivp():
@@ -279,7 +306,7 @@ def test_fused_equals_parts_bit_for_bit_in_3d_with_the_sway_feedback(example_gen
     sway feedback off (the fused controller then does not read the roll, the parts do);
     the posture reflex goes to the hips in both (the rolling torso cannot pitch)."""
     robot = RobotConfig(base="floating", torso_axis="forward", sole_contacts="corners")
-    genome = example_genome.replace(roll_feedback=1, roll_hip=4.0, roll_torso=-3.0,
+    genome = example_genome.replace(roll_hip=4.0, roll_torso=-3.0, stance_torso=2.0,
                                     posture_gain=2.0, w_hip_torso_same=1.5,
                                     w_hip_torso_cross=0.2)
     trial = TrialConfig(duration=1.5, push=PushConfig(force=15.0, start=0.3, end=0.6))
@@ -297,15 +324,16 @@ def test_fused_equals_parts_bit_for_bit_in_3d_with_the_sway_feedback(example_gen
     assert not np.array_equal(weight_matrix(values, CONNECTIVITY),
                               weight_matrix(values, ROLLING_TORSO_CONNECTIVITY))
     runners = [TrialRunner(b) for b in built]
-    for roll_feedback in (1, 0):
+    states = {}
+    for roll_feedback in (2, 1, 0):  # 2: the feet's lateral load to the torso as well
         parts, fused = (runner.run(genome.replace(roll_feedback=roll_feedback), trial)
                         for runner in runners)
         assert fused.distance_m == parts.distance_m and fused.fell == parts.fell
         for name in parts.logs:
             np.testing.assert_array_equal(fused.logs[name], parts.logs[name], err_msg=name)
-        if roll_feedback:
-            on = fused
-    assert not np.array_equal(fused.logs["cpg_state"], on.logs["cpg_state"])  # the sway acts
+        states[roll_feedback] = fused.logs["cpg_state"]
+    assert not np.array_equal(states[0], states[1])  # the sway acts
+    assert not np.array_equal(states[1], states[2])  # and the load
 
 
 @pytest.mark.parametrize("controller, terrain, genes, trial", CASES)

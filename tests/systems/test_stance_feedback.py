@@ -13,8 +13,9 @@ def make_dut(params=StanceFeedbackParams()):
     return StanceFeedback(params=params, num_velocities=9, leg_velocity_indices=LEGS_V)
 
 
-def _feed(forces, gains=(0.0, 0.0, 0.0), *, threshold=1.0):
-    dut = make_dut(StanceFeedbackParams(gains=gains, threshold=threshold))
+def _feed(forces, gains=(0.0, 0.0, 0.0), *, threshold=1.0, torso_gain=0.0):
+    dut = make_dut(StanceFeedbackParams(gains=gains, threshold=threshold,
+                                        torso_gain=torso_gain))
     context = dut.CreateDefaultContext()
     dut.get_contact_forces_input_port().FixValue(context, forces)
     return dict(zip(NEURON_NAMES, dut.get_feedback_output_port().Eval(context)))
@@ -38,6 +39,22 @@ def test_a_standing_leg_excites_its_extensors_and_inhibits_its_flexors():
     assert {n for n, v in feed.items() if v} == {"left_hip_ext", "left_hip_flex",
                                                   "right_hip_ext", "right_hip_flex"}
     assert feed["right_hip_ext"] == 0.5 and feed["right_hip_flex"] == -0.5
+
+
+def test_the_foot_that_alone_stands_drives_the_torso():
+    # k_t = 1.5: the right leg alone standing feeds +1.5 to the torso's extensor (with the
+    # forward torso axis, rolling it right, over that foot), the left alone the reverse,
+    # both or neither nothing; the legs' own gains are independent of it.
+    right, left = _forces(0.0, (0.0, 2.0, 0.0)), _forces((0.0, 0.0, -2.0), 0.0)
+    for forces, sign in ((right, 1.0), (left, -1.0), (_forces(2.0, 2.0), 0.0),
+                         (np.zeros(9), 0.0)):
+        feed = _feed(forces, torso_gain=1.5)
+        assert (feed["torso_joint_ext"], feed["torso_joint_flex"]) == (1.5 * sign, -1.5 * sign)
+        assert not any(v for n, v in feed.items() if not n.startswith("torso"))
+    feed = _feed(left, (0.5, 0.0, 0.0), torso_gain=-2.0)
+    assert (feed["torso_joint_ext"], feed["torso_joint_flex"], feed["left_hip_ext"]) == (2.0, -2.0, 0.5)
+    assert StanceFeedbackParams(torso_gain=-2.0).active
+    assert not StanceFeedbackParams().active
 
 
 def test_the_threshold_separates_a_touch_from_a_stance():
@@ -77,7 +94,8 @@ def test_the_parameters_are_per_context():
 @pytest.mark.parametrize("kwargs, message", [
     (dict(gains=(1.0, 1.0)), "three finite gains"),
     (dict(gains=(1.0, float("nan"), 1.0)), "three finite gains"),
-    (dict(threshold=0.0), "threshold must be > 0 N m")])
+    (dict(threshold=0.0), "threshold must be > 0 N m"),
+    (dict(torso_gain=float("inf")), "stance torso gain must be finite")])
 def test_bad_parameters_raise(kwargs, message):
     with pytest.raises(ValueError, match=message):
         StanceFeedbackParams(**kwargs)
