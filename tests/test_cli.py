@@ -153,10 +153,9 @@ def test_refine_end_to_end_and_resume(tmp_path):
     assert out.returncode == 0, out.stderr
     assert json.loads(out.stdout)["distance_m"] == pytest.approx(
         champion["metadata"]["trials"][1]["distance_m"], abs=0)
-    # The feedback gains of a genome whose design has none: one line, exit 2, no run.
+    # A gene set retired (the feedback gains alone, "feedback"): one line, exit 2, no run.
     out = nmcpg(*common[:-1], tmp_path / "none", "--genes", "feedback")
-    assert out.returncode == 2 and "turns on no feedback" in out.stderr, out.stderr
-    assert len(out.stderr.strip().splitlines()) == 1
+    assert out.returncode == 2 and "invalid choice: 'feedback'" in out.stderr, out.stderr
     assert not (tmp_path / "none" / "checkpoint.json").exists()
 
 

@@ -20,9 +20,10 @@ def _add_refine(sub):
                         "scenarios, score and aggregate, is set there only; default: flat "
                         "ground and +-2, +-3.5, +-5 deg, each level's score summed); the "
                         "flags below override its fields")
-    p.add_argument("--genes", choices=("all", "1", "2", "monolithic", "feedback"),
+    p.add_argument("--genes", choices=("all", "1", "2", "monolithic", "gait"),
                    help="the genes searched (default all: stage 1 and the controller's own; "
-                        "feedback: the gains the start's design turns on, its gait held)")
+                        "gait: stage 1's but the gains the start's design turns on, those "
+                        "held)")
     p.add_argument("--sigma", type=_real(0.0, 0.5, lo_open=True),
                    help="initial step, a fraction of each gene's range (default 0.03)")
     p.add_argument("--popsize", type=_count(2, 10_000),

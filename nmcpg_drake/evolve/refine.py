@@ -64,7 +64,7 @@ from .evolution import (CHAMPION_NAME, CHECKPOINT_NAME, VALIDATION_FIELDS, _git_
 from .run_folder import config_record
 
 REFINE_FIELDS = ("generation", "best", "mean", "std", "wall_time_s", "evaluations", "sigma")
-GENE_SETS = ("all", "1", "2", "monolithic", "feedback")
+GENE_SETS = ("all", "1", "2", "monolithic", "gait")
 DEFAULT_LEVELS = (0.0, 2.0, -2.0, 3.5, -3.5, 5.0, -5.0)  # deg, the default fitness's slopes
 
 
@@ -74,8 +74,8 @@ class RefineConfig:
 
     genes: str = "all"  # one of GENE_SETS: "all" = the stage-1 genes and the controller's
     #                     own (NM genes, or w_e / w_f); "1", "2" or "monolithic": that set;
-    #                     "feedback": the gains the start's design turns on (stance,
-    #                     sway), its gait held
+    #                     "gait": the stage-1 genes but the feedback gains the start's
+    #                     design turns on (stance, sway, load), those held
     sigma: float = 0.03  # 1, initial step as a fraction of each gene's range, (0, 0.5]
     popsize: int = 12  # candidates per iteration, >= 4
     iterations: int = 100  # CMA-ES iterations, >= 1
@@ -127,13 +127,9 @@ def refined_genes(genes: str, controller: str, design=None) -> tuple[str, ...]:
     """Names of the genes a refinement searches (never the integer ones, ``signal`` and
     ``incline_source``), in the start genome's ``design`` (``genome.stage_genes``)."""
     own = "monolithic" if controller == "monolithic" else 2
-    if genes == "feedback":
-        names = tuple(n for n in stage_genes(1, design)
-                      if Genome.__dataclass_fields__[n].metadata["needs"] is not None)
-        if not names:
-            raise ValueError("genes 'feedback': the start genome's design turns on no "
-                             "feedback (stance_feedback and roll_feedback are 0)")
-        return names
+    if genes == "gait":  # the gains a design choice turns on held
+        return tuple(n for n in stage_genes(1, design) if n not in INTEGER_GENES
+                     and Genome.__dataclass_fields__[n].metadata["needs"] is None)
     key = {"all": None, "1": 1, "2": 2, "monolithic": "monolithic"}[genes]
     names = (stage_genes(1, design) + stage_genes(own, design) if key is None
              else stage_genes(key, design))

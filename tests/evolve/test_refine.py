@@ -160,14 +160,14 @@ def test_refined_genes_by_controller():
     # The baseline refines the incline neuron's real genes too: it reads through it.
     assert set(refined_genes("all", "monolithic")) == set(stage_genes(1)) | {
         "tau_incline", "incline_offset", "w_e", "w_f"}
-    # "feedback": the gains the design turns on, none of the gait's genes.
-    assert refined_genes("feedback", "neuromodulated", {"stance_feedback": 1}) == (
-        "stance_hip", "stance_knee", "stance_ankle")
-    assert refined_genes("feedback", "neuromodulated",
-                         {"stance_feedback": 1, "roll_feedback": 1}) == (
-        "stance_hip", "stance_knee", "stance_ankle", "roll_hip", "roll_torso")
-    with pytest.raises(ValueError, match="turns on no feedback"):
-        refined_genes("feedback", "neuromodulated")
+    # "gait": stage 1's genes but the gains a design choice turns on, held.
+    gait = stage_genes(1)
+    assert refined_genes("gait", "neuromodulated") == gait
+    for design in ({"stance_feedback": 1}, {"stance_feedback": 1, "roll_feedback": 2},
+                   {"hip_feedback_frame": 2}):
+        assert refined_genes("gait", "neuromodulated", design) == gait
+        assert len(refined_genes("1", "neuromodulated", design)) > len(gait)
+    assert "stance_torso" in refined_genes("1", "neuromodulated", {"roll_feedback": 2})
 
 
 def test_same_seed_same_history(tmp_path, start, reference):
