@@ -14,7 +14,10 @@ the robot is one rigid body on its feet: the ankle strategy, without stepping. T
 On the study's torso (``torso_axis: forward``), one more bound, from the kinematics
 alone (:func:`one_foot_reach`): the legs have pitch joints only, so the torso's roll is the
 one joint that moves the weight sideways; at rest the robot stands on one foot only if it
-carries the centre of mass over that sole's inner contact line.
+carries the centre of mass over that sole's inner contact line. And what the torso's
+rhythm does (:func:`torso_rocking`): the legs held rigid, the torso's roll driven through a
+sine of each amplitude and period on a grid; where the whole body rocks from foot to foot,
+each foot is unloaded (free to swing) for part of every cycle, far below that static roll.
 
 Each is reported beside the static bound of a rigid body tipping about its sole's edge,
 F = m g r / h (r: the edge's horizontal reach past the centre of mass, h: the push's
@@ -36,8 +39,13 @@ from .model.biped import (SOLE_SPHERE_RADIUS_M, RobotConfig, add_biped, horizont
 from .model.numerics import PlantConfig
 from .model.intervals import check_intervals
 from .model.terrain import Terrain, slope_terrain
+from .systems.foot_contact import FootContactSensor
+from .systems.roll_sensor import roll
 
 GRAVITY = 9.81  # m/s^2, Drake's default gravity's magnitude
+UNLOADED_N = 5.0  # N, a foot bears less: free to swing (the gait census's stance threshold)
+ROCKING_AMPLITUDES_DEG = (5.0, 10.0, 15.0, 20.0)  # the torso's roll, torso_rocking's grid
+ROCKING_PERIODS_S = (0.5, 0.6, 0.7, 0.8, 1.0)  # s, its period (the hips' cycle's range)
 
 
 @dataclasses.dataclass(kw_only=True)
@@ -83,6 +91,11 @@ class RigidStance:
                                             "desired_state")
         self._actuation = builder.ExportInput(plant.get_actuation_input_port(), "actuation")
         self._push = builder.ExportInput(plant.get_applied_spatial_force_input_port(), "push")
+        feet = builder.AddSystem(FootContactSensor(
+            foot_body_indices=[foot.index() for foot in biped.feet]))
+        builder.Connect(plant.get_contact_results_output_port(),
+                        feet.get_contact_results_input_port())
+        self._foot_forces = builder.ExportOutput(feet.get_forces_output_port(), "foot_forces")
         self.diagram = builder.Build()
         self.simulator = Simulator(self.diagram)
         self.context = self.simulator.get_mutable_context()
@@ -127,6 +140,39 @@ class RigidStance:
             if next_force is not None:
                 port.FixValue(self.context, self._push_value(next_force))
         return True
+
+    def rock(self, amplitude_deg: float, period: float, *, cycles: int = 10) -> dict:
+        """The torso's joint driven through A sin(2 pi t / T) (the PD's set point and rate,
+        A ramped in over the first period) from ``settle`` s, the legs held at 0; over
+        ``cycles`` periods after two more, sampled every 8 ms (the control period): the
+        share of the time each foot bears less than ``UNLOADED_N`` and its longest such
+        bout (s), the waist's roll amplitude (deg), or the time of a fall."""
+        cfg, n = self.config, len(self.biped.joints)
+        self.reset()
+        port = self.diagram.get_input_port(self._desired)
+        plant, dt = self.biped.plant, 0.008
+        plant_context = plant.GetMyContextFromRoot(self.context)
+        forces_port = self.diagram.get_output_port(self._foot_forces)
+        a, w = math.radians(amplitude_deg), 2 * math.pi / period
+        steps = int(round((cfg.settle + (cycles + 2) * period) / dt))
+        unloaded, rolls, desired = [], [], np.zeros(2 * n)
+        for k in range(1, steps + 1):
+            t = max(0.0, k * dt - cfg.settle)
+            ramp = min(1.0, t / period)
+            desired[0], desired[n] = ramp * a * math.sin(w * t), ramp * a * w * math.cos(w * t)
+            port.FixValue(self.context, desired)
+            self.simulator.AdvanceTo(k * dt)
+            q = plant.GetPositions(plant_context)
+            ratio = waist_height_ratio(*self.biped.base_xz(q), self.terrain)
+            if ratio < cfg.fall_height_ratio:
+                return {"fell_s": k * dt}
+            if t >= 2 * period:
+                unloaded.append(forces_port.Eval(self.context) < UNLOADED_N)
+                rolls.append(roll(plant.EvalBodyPoseInWorld(plant_context, self.biped.waist)))
+        free = np.array(unloaded).T
+        return {"fell_s": None, "waist_roll_deg": math.degrees(np.ptp(rolls) / 2),
+                "unloaded_share": [float(f.mean()) for f in free],
+                "longest_unloaded_s": [dt * _longest_run(f) for f in free]}
 
     def static_bounds(self) -> dict:
         """The static bounds of the rigid robot at rest (after ``settle`` s on its terrain):
@@ -207,6 +253,31 @@ def one_foot_reach(robot: RobotConfig, *, roll_step_deg: float = 0.1) -> dict:
             "body_roll_needed_at_limit_deg": body_roll(limit)}
 
 
+def torso_rocking(robot: RobotConfig, plant_config: PlantConfig, *,
+                  amplitudes_deg=ROCKING_AMPLITUDES_DEG, periods_s=ROCKING_PERIODS_S,
+                  config: SupportConfig = SupportConfig()) -> dict:
+    """What the torso's rhythm alone does to the feet (the rolling torso's): the rigid
+    robot on the floating base on flat ground, its torso rolled through each amplitude and
+    period of the grid (:meth:`RigidStance.rock`). Keys: ``rows``, one a grid cell
+    (``amplitude_deg``, ``period_s`` and ``rock``'s keys), and ``unloaded_n``."""
+    if robot.torso_axis != "forward":
+        raise ValueError("the torso's rocking is the rolling torso's (torso_axis forward)")
+    probe = RigidStance(dataclasses.replace(robot, base="floating"), plant_config,
+                        Terrain.from_config(slope_terrain(0.0)), config)
+    rows = [{"amplitude_deg": float(a), "period_s": float(t), **probe.rock(a, t)}
+            for a in amplitudes_deg for t in periods_s]
+    return {"rows": rows, "unloaded_n": UNLOADED_N}
+
+
+def _longest_run(flags) -> int:
+    """The length of the longest run of Trues in ``flags``."""
+    best = run = 0
+    for flag in flags:
+        run = run + 1 if flag else 0
+        best = max(best, run)
+    return best
+
+
 def _grid_capacity(stands, step: float, largest: float) -> float:
     """The largest multiple of ``step`` up to ``largest`` for which ``stands(value)`` holds,
     found by bisection on the grid: standing is taken to be monotone in the value (a
@@ -255,6 +326,7 @@ def support_capacity(robot: RobotConfig, plant_config: PlantConfig, *,
     out["bound"] = flat.static_bounds()
     if robot.torso_axis == "forward":
         out["one_foot"] = one_foot_reach(robot)
+        out["rocking"] = torso_rocking(robot, plant_config, config=config)
     out["probe"] = dataclasses.asdict(config)
     out["robot"] = robot.record()
     out["numerics"] = plant_config.record()
@@ -287,4 +359,22 @@ def text(result: dict) -> str:
             + f"; the whole body must tip {one_foot['body_roll_needed_deg']:.1f} deg onto it "
               f"({one_foot['body_roll_needed_at_limit_deg']:.1f} deg with the torso at its "
               "limit)")
+    if result.get("rocking"):
+        lines += _rocking_text(result["rocking"])
     return "\n".join(lines)
+
+
+def _rocking_text(rocking: dict) -> list[str]:
+    """The rocking grid as rows of amplitudes, columns of periods: the lesser foot's share
+    of the time unloaded (a fall: "falls")."""
+    rows = rocking["rows"]
+    periods = sorted({row["period_s"] for row in rows})
+    lines = ["rocking: the torso rolled through A sin(2 pi t / T), the legs rigid;",
+             f"the share of the time the less free foot bears < {rocking['unloaded_n']:g} N",
+             "  A \\ T " + "".join(f"{t:7.2f} s" for t in periods)]
+    for amplitude in sorted({row["amplitude_deg"] for row in rows}):
+        cells = {row["period_s"]: row for row in rows if row["amplitude_deg"] == amplitude}
+        lines.append(f"{amplitude:4.0f} deg" + "".join(
+            f"{'falls':>9s}" if cells[t]["fell_s"] is not None
+            else f"{min(cells[t]['unloaded_share']):9.2f}" for t in periods))
+    return lines

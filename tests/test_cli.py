@@ -380,3 +380,16 @@ def test_the_replay_frames_the_whole_walk(tmp_path):
     x, up, minus_y = _camera_target(html.read_text())
     assert distance > 1.0 and x == pytest.approx(distance / 2, rel=1e-9)
     assert up == pytest.approx(0.6) and minus_y == 0.0  # waist-high over the walk's middle
+
+
+def test_analyze_support_of_a_rolling_torso_genome_maps_its_rocking():
+    """End to end on runs/stage1_3d_sway's champion (the broad foot, the rolling torso):
+    the robot its file records, the one-foot reach and the rocking grid, text and JSON."""
+    genome = REPO / "runs" / "stage1_3d_sway" / "champion.json"
+    out = nmcpg("analyze", "support", genome, "--json")
+    assert out.returncode == 0, out.stderr
+    result = json.loads(out.stdout)
+    assert result["sole_contacts"] == "long_quarter_broad_corners"
+    rows = {(r["amplitude_deg"], r["period_s"]): r for r in result["rocking"]["rows"]}
+    assert len(rows) == 20 and min(rows[10.0, 0.6]["unloaded_share"]) > 0.3
+    assert rows[5.0, 1.0]["unloaded_share"] == [0.0, 0.0]

@@ -14,8 +14,8 @@ import pytest
 from nmcpg_drake.model.biped import RobotConfig
 from nmcpg_drake.model.numerics import PlantConfig
 from nmcpg_drake.model.terrain import Terrain, slope_terrain
-from nmcpg_drake.support import (RigidStance, SupportConfig, _grid_capacity,
-                                 one_foot_reach, support_capacity, text)
+from nmcpg_drake.support import (UNLOADED_N, RigidStance, SupportConfig, _grid_capacity,
+                                 one_foot_reach, support_capacity, text, torso_rocking)
 
 
 @pytest.fixture(scope="module")
@@ -114,4 +114,32 @@ def test_the_probe_of_the_rolling_torso_reports_its_one_foot_reach():
                                        torso_axis="forward"), PlantConfig(), config=config)
     assert dut["one_foot"]["torso_roll_needed_deg"] is None
     assert "cannot stand on one foot at rest" in text(dut)
-    assert "one_foot" not in support_capacity(RobotConfig(), PlantConfig(), config=config)
+    assert len(dut["rocking"]["rows"]) == 20 and "rocking: the torso rolled" in text(dut)
+    pitching = support_capacity(RobotConfig(), PlantConfig(), config=config)
+    assert "one_foot" not in pitching and "rocking" not in pitching
+
+
+def test_a_slow_torso_roll_unloads_no_foot_and_a_quick_one_rocks_the_body():
+    """The statics of compliant soles: the broad corners' four contact lines (0.02 and 0.16
+    m each side of the midline, springs alike) carry a rigid body of weight W whose centre
+    of mass is c out with W (1/2 - c (y_in + y_out) / sum y^2) on the far foot, so it is
+    unloaded only from c = sum y^2 / (2 (y_in + y_out)) = 0.144 m, beyond the torso's
+    0.0446-m reach: a slow roll (3 s) unloads nothing up to the joint's limit. Quicker,
+    at the body's rocking, 10 deg every 0.6 s lifts each foot in turn."""
+    robot = RobotConfig(sole_contacts="long_quarter_broad_corners", torso_axis="forward")
+    lines = np.array([0.02, 0.16, -0.02, -0.16])
+    onset = np.sum(lines ** 2) / (2 * (0.02 + 0.16))
+    assert onset == pytest.approx(0.1444, abs=1e-4)
+    assert onset > 3 * one_foot_reach(robot)["com_reach_m"]
+    rows = torso_rocking(robot, PlantConfig(), amplitudes_deg=(10.0, 45.0),
+                         periods_s=(3.0, 0.6))["rows"]
+    slow = [row for row in rows if row["period_s"] == 3.0]
+    assert all(row["fell_s"] is None and row["unloaded_share"] == [0.0, 0.0]
+               and row["waist_roll_deg"] < 0.5 for row in slow)
+    quick = next(row for row in rows if row["period_s"] == 0.6
+                 and row["amplitude_deg"] == 10.0)
+    assert quick["fell_s"] is None and quick["waist_roll_deg"] > 2.0
+    assert min(quick["unloaded_share"]) > 0.3 and min(quick["longest_unloaded_s"]) > 0.2
+    assert UNLOADED_N == 5.0
+    with pytest.raises(ValueError, match="rolling torso"):
+        torso_rocking(RobotConfig(), PlantConfig())
