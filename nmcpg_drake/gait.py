@@ -22,6 +22,8 @@ MIN_STANCE_S = 0.1  # s, a contact shorter than this is a scuff, not a step
 WALK_MAX_FLIGHT_SHARE = 0.15  # 1, both feet off the ground at most this share of the time
 WALK_MIN_STEP_M = 0.15  # m, steps at least this long on average (the shipped walks:
 #                         0.16-0.4 m; the GA's hop-shuffles: 0.07 m)
+WALK_SHUFFLE_M = 0.10  # m, steps at most this long on average earn no step credit (the 3D
+#                        rolling torso's shuffles: 0.04-0.09 m; its rocking steps 0.12-0.22)
 WALK_MAX_STEP_M = 0.6  # m, steps at most this long on average (2/3 of the 0.91-m leg, a
 #                        38-deg split): what goes farther a touchdown slides or skates
 
@@ -221,14 +223,14 @@ def dominant_period(t, signal, *, settle_time: float = GAIT_SETTLE_S) -> float |
 def walk_credit(trial: dict) -> float:
     """How much a trial's gait is a walk, in [0, 1]: 1 for flight at most
     ``WALK_MAX_FLIGHT_SHARE`` and steps at least ``WALK_MIN_STEP_M`` long on average, down
-    linearly to 0 at a flight share of 0.5 (a hop) and at steps of 0 m (a shuffle on the
-    spot); the two factors multiplied. A trial without a census (a failure), or whose
+    linearly to 0 at a flight share of 0.5 (a hop) and at steps of ``WALK_SHUFFLE_M`` (a
+    shuffle); the two factors multiplied. A trial without a census (a failure), or whose
     steps average more than ``WALK_MAX_STEP_M`` (a skate: the distance is not the steps'),
     gets 0."""
     if "flight_share" not in trial or trial["step_length_m"] > WALK_MAX_STEP_M:
         return 0.0
     flight = (0.5 - trial["flight_share"]) / (0.5 - WALK_MAX_FLIGHT_SHARE)
-    step = trial["step_length_m"] / WALK_MIN_STEP_M
+    step = (trial["step_length_m"] - WALK_SHUFFLE_M) / (WALK_MIN_STEP_M - WALK_SHUFFLE_M)
     return float(min(1.0, max(0.0, flight)) * min(1.0, max(0.0, step)))
 
 

@@ -158,10 +158,13 @@ def test_walk_credit_by_hand():
     walk = {"flight_share": 0.05, "step_length_m": 0.4}
     assert walk_credit(walk) == 1.0
     assert walk_credit(dict(walk, flight_share=WALK_MAX_FLIGHT_SHARE)) == 1.0
-    # Flight 0.325: half way from 0.15 to 0.5; steps 0.075 m: half of 0.15 m.
+    # Flight 0.325: half way from 0.15 to 0.5; steps 0.125 m: half way from 0.10 to 0.15 m.
     assert walk_credit(dict(walk, flight_share=0.325)) == pytest.approx(0.5)
-    assert walk_credit(dict(walk, step_length_m=WALK_MIN_STEP_M / 2)) == pytest.approx(0.5)
-    assert walk_credit({"flight_share": 0.325, "step_length_m": 0.075}) == pytest.approx(0.25)
+    assert walk_credit(dict(walk, step_length_m=0.125)) == pytest.approx(0.5)
+    assert walk_credit({"flight_share": 0.325, "step_length_m": 0.125}) == pytest.approx(0.25)
+    # A shuffle (0.07-m steps, the 3D rolling torso's 30-s walks) earns nothing.
+    assert walk_credit(dict(walk, step_length_m=0.07)) == 0.0
+    assert walk_credit(dict(walk, step_length_m=WALK_MIN_STEP_M)) == 1.0
     assert walk_credit(dict(walk, flight_share=0.6)) == 0.0
     assert walk_credit({"failed": True}) == 0.0
     # A skate: 2.3 m in 30 s on two touchdowns (1.07-m "steps", the feet chattering under

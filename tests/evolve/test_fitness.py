@@ -43,8 +43,9 @@ def test_the_walk_score_is_the_level_score_times_the_walk_credit():
     dut = FitnessConfig(score="walk", pass_distance=3.0)
     assert dut.bounded
     assert dut.trial_score(walk, 10.0) == level.trial_score(walk, 10.0) == 0.25
-    # A hop-shuffle: flight 0.325 and 7.5-cm steps, credit 0.5 x 0.5.
-    shuffle = dict(walk, flight_share=0.325, step_length_m=0.075)
+    # A hop-shuffle: flight 0.325 and 12.5-cm steps, credit 0.5 x 0.5; 7-cm steps, none.
+    shuffle = dict(walk, flight_share=0.325, step_length_m=0.125)
+    assert dut.trial_score(dict(walk, step_length_m=0.07), 10.0) == 0.0
     assert dut.trial_score(shuffle, 10.0) == pytest.approx(0.25 * 0.25)
     assert dut.trial_score(dict(walk, failed=True), 10.0) == 0.0
     # In 3D also times the heading credit: full within 20 deg, half at 55, none from 90.
@@ -171,12 +172,12 @@ def test_a_drawn_evolution_walks_each_generations_draw_and_chooses_on_validation
 
 def test_a_stall_window_ends_the_fitness_trials_of_a_robot_that_stands():
     """The fitness's stall window reaches each scenario's trial: the long-foot stander's
-    walk score falls with its time walked (its trials end at the stall, the oracle a trial
+    level score falls with its time walked (its trials end at the stall, the oracle a trial
     runner told the same), while without the window it stands the whole duration."""
     from nmcpg_drake.evolve.evaluation import trial_runner
     stander = load_genome(REPO / "tests/data/long_foot_stander.json")
     scenario = Scenario(speed=0.3)
-    fitness = dict(score="walk", pass_distance=6.0, time_share=0.05)
+    fitness = dict(score="level", pass_distance=6.0, time_share=0.05)
     scores = {}
     for window in (0.0, 3.0):
         task = FitnessTask(robot=stander.robot, numerics=stander.numerics, genome=stander.genome.to_dict(),
