@@ -26,7 +26,8 @@ The lateral load to a rolling torso (ours, for the robot in 3D, the genome's
     feed[ext(torso)] = +k_t (s_R - s_L),   feed[flex(torso)] = -k_t (s_R - s_L)
 
 so with ``torso_axis`` forward (the torso's extension rolls it right) a positive k_t rolls
-the torso toward the standing foot, over it, and nothing while both feet or neither stand.
+the torso over the foot that alone stands; while both feet stand, or neither, it feeds
+nothing.
 """
 
 from __future__ import annotations
