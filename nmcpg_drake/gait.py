@@ -18,6 +18,7 @@ from .model.network import HIPS, KNEES, TORSO, ext, flex
 GAIT_SETTLE_S = 1.0  # s, the metrics skip the start's first second
 MIN_SWING_S = 0.06  # s, a foot's contact gaps shorter than this are closed
 MIN_STANCE_S = 0.1  # s, a contact shorter than this is a scuff, not a step
+STANCE_FORCE_N = 5.0  # N, a foot whose logged contact force exceeds this is in stance
 # A walk, as the fitness's gait credit and the robustness suite see it (step_census):
 WALK_MAX_FLIGHT_SHARE = 0.15  # 1, both feet off the ground at most this share of the time
 WALK_MIN_STEP_M = 0.15  # m, steps at least this long on average (the shipped walks:
@@ -28,7 +29,7 @@ WALK_MAX_STEP_M = 0.6  # m, steps at most this long on average (2/3 of the 0.91-
 #                        38-deg split): what goes farther a touchdown slides or skates
 
 
-def gait_metrics(logs: dict, built, *, contact_threshold: float = 5.0,
+def gait_metrics(logs: dict, built, *, contact_threshold: float = STANCE_FORCE_N,
                  settle_time: float = GAIT_SETTLE_S, min_swing_s: float = MIN_SWING_S,
                  min_stance_s: float = MIN_STANCE_S) -> dict:
     """Metrics over the logged samples after ``settle_time`` (s).
@@ -271,7 +272,7 @@ def _touchdowns(stance, t, min_swing_s, min_stance_s):
     return sorted(touchdowns), scuffs
 
 
-def touchdown_times(logs: dict, *, foot: int = 0, contact_threshold: float = 5.0,
+def touchdown_times(logs: dict, *, foot: int = 0, contact_threshold: float = STANCE_FORCE_N,
                     min_swing_s: float = MIN_SWING_S,
                     min_stance_s: float = MIN_STANCE_S) -> np.ndarray:
     """Times (s) of one foot's steps (0 left, 1 right) over the whole log."""

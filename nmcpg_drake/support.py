@@ -36,6 +36,7 @@ from pydrake.systems.framework import DiagramBuilder
 
 from .model.biped import (SOLE_SPHERE_RADIUS_M, RobotConfig, add_biped, horizontal_push,
                           waist_height_ratio)
+from .gait import STANCE_FORCE_N
 from .model.numerics import PlantConfig
 from .model.intervals import check_intervals
 from .model.terrain import Terrain, slope_terrain
@@ -43,7 +44,7 @@ from .systems.foot_contact import FootContactSensor
 from .systems.roll_sensor import roll
 
 GRAVITY = 9.81  # m/s^2, Drake's default gravity's magnitude
-UNLOADED_N = 5.0  # N, a foot bears less: free to swing (the gait census's stance threshold)
+UNLOADED_N = STANCE_FORCE_N  # N, a foot that bears less is free to swing
 ROCKING_AMPLITUDES_DEG = (5.0, 10.0, 15.0, 20.0)  # the torso's roll, torso_rocking's grid
 ROCKING_PERIODS_S = (0.5, 0.6, 0.7, 0.8, 1.0)  # s, its period (the hips' cycle's range)
 
@@ -127,19 +128,24 @@ class RigidStance:
         port = self.diagram.get_input_port(self._push)
         edges = [(cfg.settle, force), (cfg.settle + cfg.push_window, 0.0),
                  (cfg.settle + cfg.push_window + cfg.after, None)]
-        plant_context = self.biped.plant.GetMyContextFromRoot(self.context)
         for end, next_force in edges:
             t = self.context.get_time()
             while t < end - 1e-9:
                 t = min(end, t + 0.05)
                 self.simulator.AdvanceTo(t)
-                q = self.biped.plant.GetPositions(plant_context)
-                ratio = waist_height_ratio(*self.biped.base_xz(q), self.terrain)
-                if not math.isfinite(ratio) or ratio < cfg.fall_height_ratio:
+                if self._fallen():
                     return False
             if next_force is not None:
                 port.FixValue(self.context, self._push_value(next_force))
         return True
+
+    def _fallen(self) -> bool:
+        """Whether the waist is below ``fall_height_ratio`` of its upright height (or the
+        state is no longer finite)."""
+        plant = self.biped.plant
+        q = plant.GetPositions(plant.GetMyContextFromRoot(self.context))
+        ratio = waist_height_ratio(*self.biped.base_xz(q), self.terrain)
+        return not math.isfinite(ratio) or ratio < self.config.fall_height_ratio
 
     def rock(self, amplitude_deg: float, period: float, *, cycles: int = 10) -> dict:
         """The torso's joint driven through A sin(2 pi t / T) (the PD's set point and rate,
@@ -162,9 +168,7 @@ class RigidStance:
             desired[0], desired[n] = ramp * a * math.sin(w * t), ramp * a * w * math.cos(w * t)
             port.FixValue(self.context, desired)
             self.simulator.AdvanceTo(k * dt)
-            q = plant.GetPositions(plant_context)
-            ratio = waist_height_ratio(*self.biped.base_xz(q), self.terrain)
-            if ratio < cfg.fall_height_ratio:
+            if self._fallen():
                 return {"fell_s": k * dt}
             if t >= 2 * period:
                 unloaded.append(forces_port.Eval(self.context) < UNLOADED_N)
