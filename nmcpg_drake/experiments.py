@@ -48,8 +48,8 @@ def outcome(result, built=None) -> dict:
     out = {"distance_m": result.distance_m, "fell": result.fell,
            "fall_time_s": result.fall_time_s, "sim_time_s": result.sim_time_s}
     if result.fell and built is not None:
-        x = result.logs["plant_state"][0, -1] if "plant_state" in result.logs else None
-        if x is not None:
+        if "plant_state" in result.logs:
+            x = built.biped.base_xz(result.logs["plant_state"][:, -1])[0]
             out["fall_x_m"] = float(x)
             out["fall_slope_deg"] = float(np.degrees(built.terrain.slope_at(x)))
     if built is not None and "foot_forces" in result.logs:

@@ -320,3 +320,53 @@ def test_swing_clearance_reads_each_layouts_spheres_by_hand_and_end_to_end(tmp_p
     assert sum(data["layouts"]["long_quarter"]["lowest_sphere_counts"]) == data["swings"]
     out = script("swing_clearance", "--layouts", "flat,long", "--out", tmp_path)
     assert out.returncode == 2 and "--layouts takes" in out.stderr
+
+
+def test_step_pace_rows_and_trends_by_hand():
+    sp = _load_script("step_pace")
+    time = np.round(np.arange(0.0, 3.005, 0.01), 2)
+    x = 0.2 * time + 0.05 * time ** 2  # the waist speeding up 0.1 m/s every second
+    pitch = 1.0 + 2.0 * time  # leaning 2 deg/s more
+    rows = sp.step_rows(time, [[0.5, 1.5], [1.0, 2.0]], x, pitch)
+    assert [(r["time_s"], r["foot"]) for r in rows] == [(0.5, 0), (1.0, 1), (1.5, 0)]
+    for r in rows:  # each interval 0.5 s, its samples t0, t0 + 0.01, ..., t0 + 0.49
+        t0, t1 = r["time_s"], r["time_s"] + 0.5
+        np.testing.assert_allclose(r["interval_s"], 0.5)
+        np.testing.assert_allclose(r["advance_m"], 0.2 * 0.5 + 0.05 * (t1 ** 2 - t0 ** 2))
+        np.testing.assert_allclose(r["speed_m_s"], 0.2 + 0.05 * (t0 + t1))
+        np.testing.assert_allclose(r["pitch_deg"], 1.0 + 2.0 * (t0 + 0.245))
+    trend = sp.trends(rows)
+    np.testing.assert_allclose(trend["pitch_trend_deg_s"], 2.0)
+    np.testing.assert_allclose(trend["speed_trend_m_s2"], 0.1)
+    assert sp.trends(rows[:2]) == {"pitch_trend_deg_s": None, "speed_trend_m_s2": None}
+
+
+@pytest.mark.skipif(not SHIPPED, reason="no shipped genomes")
+def test_step_pace_short(tmp_path):
+    out = script("step_pace", "--genome", "stage1_3d", "--speeds", "0.3", "--duration", "4",
+                 "--out", tmp_path)
+    assert out.returncode == 0, out.stderr
+    (start,) = json.loads((tmp_path / "step_pace.json").read_text())["starts"]
+    rows = start["rows"]
+    assert start["speed"] == 0.3 and not start["fell"] and len(rows) >= 5
+    times = [r["time_s"] for r in rows]
+    assert times == sorted(times) and {r["foot"] for r in rows} == {0, 1}
+    np.testing.assert_allclose([r["interval_s"] for r in rows[:-1]], np.diff(times))
+    assert 0 < sum(r["advance_m"] for r in rows) < start["distance_m"] + 0.1
+    assert all(-30 < r["pitch_deg"] < 30 for r in rows)
+    assert start["pitch_trend_deg_s"] is not None and start["speed_trend_m_s2"] is not None
+    assert (tmp_path / "step_pace.png").exists()
+    out = script("step_pace", "--speeds", "5", "--out", tmp_path)
+    assert out.returncode == 2 and "--speeds takes start speeds" in out.stderr
+
+
+def test_outcome_reads_a_floating_base_fall_where_the_waist_is():
+    # On the floating base the state's first entry is the waist's quaternion's w, not x.
+    from nmcpg_drake.experiments import load, outcome, walk
+    from nmcpg_drake.model.terrain import TerrainConfig
+    built, result = walk(load(str(REPO / "runs" / "refine_3d_rock" / "champion.json")),
+                         terrain=TerrainConfig(kind="flat"), duration=10.0)
+    report = outcome(result, built)
+    assert report["fell"] and report["fall_x_m"] > 1.0  # w is within [-1, 1]
+    np.testing.assert_allclose(report["fall_x_m"], result.logs["plant_state"][4, -1])
+    assert report["fall_slope_deg"] == 0.0
