@@ -2,7 +2,7 @@
 festinates, its steps quickening as it leans forward, until it falls.
 
 The genome walks flat ground from each start speed for ``duration`` s. Each step (a
-touchdown of either foot, as the gait census counts them: ``gait.touchdown_times``) but
+touchdown of either foot, as the gait census counts them: ``gait.touchdowns``) but
 the last gives a row: its time and foot, the interval to the next touchdown, the waist's
 advance over that interval, its speed (advance / interval) and the torso's mean pitch there
 (the incline sensor's reading, deg, forward +: with the forward torso axis the waist's
@@ -23,7 +23,7 @@ import numpy as np  # noqa: E402
 
 from nmcpg_drake.experiments import (load, outcome, parse_speeds, script_main,  # noqa: E402
                                      walk, write_json)
-from nmcpg_drake.gait import touchdown_times  # noqa: E402
+from nmcpg_drake.gait import touchdowns  # noqa: E402
 from nmcpg_drake.model.terrain import TerrainConfig  # noqa: E402
 from nmcpg_drake.plots import save_figure  # noqa: E402
 
@@ -36,14 +36,13 @@ class Config:
     out: str = "out/analysis"
 
 
-def step_rows(time: np.ndarray, touchdowns: list, x: np.ndarray, pitch_deg: np.ndarray
+def step_rows(time: np.ndarray, steps: list, x: np.ndarray, pitch_deg: np.ndarray
               ) -> list[dict]:
-    """One row per step but the last: ``touchdowns`` the two feet's touchdown times (left,
-    right), ``x`` the waist's forward position and ``pitch_deg`` the torso's pitch at the
-    log's ``time``. The advance is x at the next touchdown's sample less x at this one's;
-    the pitch the mean over the samples from this touchdown to the next (that one
-    excluded)."""
-    steps = sorted((float(t), foot) for foot, times in enumerate(touchdowns) for t in times)
+    """One row per step but the last: ``steps`` both feet's touchdowns in time order
+    ([(time, foot)], ``gait.touchdowns``), ``x`` the waist's forward position and
+    ``pitch_deg`` the torso's pitch at the log's ``time``. The advance is x at the next
+    touchdown's sample less x at this one's; the pitch the mean over the samples from this
+    touchdown to the next (that one excluded)."""
     rows = []
     for (t0, foot), (t1, _) in zip(steps, steps[1:]):
         i, j = np.searchsorted(time, [t0, t1])
@@ -77,13 +76,13 @@ def run(*, config: Config) -> dict:
         built, result = walk(genome_file, terrain=TerrainConfig(kind="flat"),
                              duration=config.duration, initial_speed=speed)
         logs = result.logs
-        x = np.array([built.biped.base_xz(state)[0] for state in logs["plant_state"].T])
-        rows = step_rows(logs["time"], [touchdown_times(logs, foot=f) for f in (0, 1)], x,
-                         np.degrees(logs["incline"][0]))
+        x = built.biped.base_xz(logs["plant_state"])[0]  # every sample's
+        pitch = np.degrees(logs["incline"][0])
+        rows = step_rows(logs["time"], touchdowns(logs), x, pitch)
         starts.append({"speed": speed, **outcome(result), **trends(rows), "rows": rows})
         ax_speed.plot([r["time_s"] for r in rows], [r["speed_m_s"] for r in rows], ".-",
                       label=f"from {speed:g} m/s")
-        ax_pitch.plot(logs["time"], np.degrees(logs["incline"][0]), lw=0.8)
+        ax_pitch.plot(logs["time"], pitch, lw=0.8)
     ax_speed.set_ylabel("step's speed (m/s)")
     ax_speed.legend()
     ax_pitch.set_ylabel("torso pitch (deg, forward +)")

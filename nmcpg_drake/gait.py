@@ -272,13 +272,18 @@ def _touchdowns(stance, t, min_swing_s, min_stance_s):
     return sorted(touchdowns), scuffs
 
 
-def touchdown_times(logs: dict, *, foot: int = 0, contact_threshold: float = STANCE_FORCE_N,
-                    min_swing_s: float = MIN_SWING_S,
-                    min_stance_s: float = MIN_STANCE_S) -> np.ndarray:
-    """Times (s) of one foot's steps (0 left, 1 right) over the whole log."""
+def touchdowns(logs: dict, *, contact_threshold: float = STANCE_FORCE_N,
+               min_swing_s: float = MIN_SWING_S, min_stance_s: float = MIN_STANCE_S) -> list:
+    """Both feet's steps over the whole log, in time order: [(time (s), foot (0 left, 1
+    right))]."""
     stance = logs["foot_forces"] > contact_threshold
-    steps, _ = _touchdowns(stance, logs["time"], min_swing_s, min_stance_s)
-    return np.array([time for time, side in steps if side == foot])
+    return _touchdowns(stance, logs["time"], min_swing_s, min_stance_s)[0]
+
+
+def touchdown_times(logs: dict, *, foot: int = 0, **census) -> np.ndarray:
+    """Times (s) of one foot's steps (0 left, 1 right) over the whole log (``census``:
+    :func:`touchdowns`' thresholds)."""
+    return np.array([time for time, side in touchdowns(logs, **census) if side == foot])
 
 
 def recurrence(t: np.ndarray, q: np.ndarray, *, window: float = 10.0,

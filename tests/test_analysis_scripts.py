@@ -327,7 +327,7 @@ def test_step_pace_rows_and_trends_by_hand():
     time = np.round(np.arange(0.0, 3.005, 0.01), 2)
     x = 0.2 * time + 0.05 * time ** 2  # the waist speeding up 0.1 m/s every second
     pitch = 1.0 + 2.0 * time  # leaning 2 deg/s more
-    rows = sp.step_rows(time, [[0.5, 1.5], [1.0, 2.0]], x, pitch)
+    rows = sp.step_rows(time, [(0.5, 0), (1.0, 1), (1.5, 0), (2.0, 1)], x, pitch)
     assert [(r["time_s"], r["foot"]) for r in rows] == [(0.5, 0), (1.0, 1), (1.5, 0)]
     for r in rows:  # each interval 0.5 s, its samples t0, t0 + 0.01, ..., t0 + 0.49
         t0, t1 = r["time_s"], r["time_s"] + 0.5
