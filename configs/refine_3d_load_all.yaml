@@ -7,6 +7,7 @@
 # not kept: docs/research-log.md) stalled: 13 generations at 0.494. The fitness is the
 # GA's (the 3D walk score, the mean over three starts and half the step):
 #   nmcpg refine runs/refine_3d_load_all/start.json --config configs/refine_3d_load_all.yaml --out runs/refine_3d_load_all --workers 1
+# (that run retired on 2026-12-24: commit db5c864 holds it, runs/README.md)
 # That and four more starts returned to 30-s shuffles (research log, 2026-12-24 (3D,
 # later)), so the walk credit's step factor now rises from 0.10-m steps (b71c7ae). At
 # that credit, from the torso's oscillator set free by hand (the hips' weights onto it 0,
