@@ -112,7 +112,8 @@ def test_floquet_sensitivity_bad_gene_exits_2(tmp_path):
 
 def test_floquet_neighbours_move_one_grid_step():
     fs = _load_script("floquet_sensitivity")
-    from nmcpg_drake.model.genome import Genome, decode, encode
+    from nmcpg_drake.model.chromosome import decode, encode
+    from nmcpg_drake.model.genome import Genome
     genome = Genome()
     rows = list(fs.neighbours(genome, ["tau_r", "feedback_gain"], 2))
     assert [(name, steps) for name, steps, _ in rows] == [

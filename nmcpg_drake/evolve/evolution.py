@@ -2,7 +2,7 @@
 
 Scheme (documented choices; the study gives only its rates):
 
-* Chromosome: the bits of the stage's genes (``genome.encode``, Gray code). Stage 1 evolves
+* Chromosome: the bits of the stage's genes (``chromosome.encode``, Gray code). Stage 1 evolves
   the CPG circuit, from random bits or, given ``from_dir``, from another stage-1 run's last
   population (to go on under a changed fitness; any stage may be seeded so from a run of
   its own stage); stage 2 and the monolithic baseline start from stage 1's last
@@ -47,9 +47,9 @@ from .run_folder import (CHAMPION_NAME, CHECKPOINT_NAME, HISTORY_COLUMNS,  # noq
                          read_checkpoint, read_history, write_history)
 from ..model.biped import RobotConfig
 from ..model.numerics import Numerics
+from ..model.chromosome import chromosome_length, decode, encode
 from ..model.genome import (BITS_PER_GENE, DesignConfig, Genome, atomic_write_text,
-                            chromosome_length, decode, encode, load_genome, save_genome,
-                            stage_genes)
+                            load_genome, save_genome, stage_genes)
 
 STAGES = ("1", "2", "monolithic")
 HISTORY_FIELDS = ("generation", "best", "mean", "std", "wall_time_s", "evaluations")

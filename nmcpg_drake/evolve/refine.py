@@ -55,9 +55,10 @@ from .evaluation import FitnessTask
 from .fitness import FitnessConfig, Scenario
 from ..model.biped import RobotConfig
 from ..model.numerics import Numerics
+from ..model.chromosome import quantize
 from ..model.genome import (BITS_PER_GENE, INTEGER_GENES, Genome, GenomeFile,
-                            atomic_write_text, gene_range, quantize, read_parameters,
-                            save_genome, stage_genes)
+                            atomic_write_text, gene_range, read_parameters, save_genome,
+                            stage_genes)
 from .evolution import (CHAMPION_NAME, CHECKPOINT_NAME, VALIDATION_FIELDS, _git_commit,
                         evaluate_cached, open_checkpoint, progress_bar, run_setup,
                         write_history)

@@ -3,7 +3,8 @@
 * :mod:`.biped`: the URDF in a ``MultibodyPlant``, its base joint and joint springs.
 * :mod:`.terrain`: flat ground, slopes and compound courses as collision geometry.
 * :mod:`.network`: oscillators, neurons, connectivity and receptors as tables.
-* :mod:`.genome`: the evolved parameters with units and ranges, files and chromosomes.
+* :mod:`.genome`: the evolved parameters with units and ranges, and their files.
+* :mod:`.chromosome`: the evolved genes as bits (Gray code), for the genetic algorithm.
 * :mod:`.numerics`: a trial's numerics, plant and controller, as the one record a genome
   file stores.
 

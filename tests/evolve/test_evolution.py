@@ -183,7 +183,8 @@ def test_evolve_base_changes_the_stage1_genes_too(tmp_path, reference):
 
 def test_base_mutation_rate_applies_to_the_stage1_genes(tmp_path, reference):
     import numpy as np
-    from nmcpg_drake.model.genome import chromosome_length, stage_genes
+    from nmcpg_drake.model.chromosome import chromosome_length
+    from nmcpg_drake.model.genome import stage_genes
     tmp, _ = reference
     base = dict(stage="2", population=8, crossover_rate=0.0, mutation_rate=1.0,
                 evolve_base=True, elite=0)
@@ -218,7 +219,8 @@ def test_a_run_with_stance_feedback_reads_a_seed_without_it_gene_by_gene(tmp_pat
     it: each seed's genes as they were, the three gains it lacks at 0 (its walk unchanged);
     then the gains evolve."""
     from nmcpg_drake.evolve.evolution import _str_to_bits
-    from nmcpg_drake.model.genome import decode, stage_genes
+    from nmcpg_drake.model.chromosome import decode
+    from nmcpg_drake.model.genome import stage_genes
     tmp, _ = reference
     stage1 = read_checkpoint(tmp / "ref")
     config = EvolutionConfig(population=8, generations=2, duration=0.5, seed=4,

@@ -11,7 +11,8 @@ from nmcpg_drake.model.numerics import Numerics
 from nmcpg_drake.evolve.evaluation import (FitnessTask, LocalEvaluator, SerialEvaluator,
                                            evaluate_task, trial_runner)
 from nmcpg_drake.evolve.fitness import FitnessConfig, Scenario, ScenarioDraw, trial_score
-from nmcpg_drake.model.genome import GenomeFile, load_genome_named, quantize, stage_genes
+from nmcpg_drake.model.chromosome import quantize
+from nmcpg_drake.model.genome import GenomeFile, load_genome_named, stage_genes
 from nmcpg_drake.evolve.evolution import read_checkpoint
 from nmcpg_drake.evolve.refine import RefineConfig, Refinement, refined_genes
 from nmcpg_drake.trial import TrialConfig

@@ -4,10 +4,10 @@ import json
 import numpy as np
 import pytest
 
+from nmcpg_drake.model.chromosome import chromosome_length, decode, encode, gene_bits, quantize
 from nmcpg_drake.model.genome import (BITS_PER_GENE, CENTRED_GENES, GENE_NAMES, GENES,
-                                      Genome, GenomeError, chromosome_length, decode, encode,
-                                      gene_bits, gene_range, genome_document, load_genome,
-                                      quantize, save_genome, stage_genes)
+                                      Genome, GenomeError, gene_range, genome_document,
+                                      load_genome, save_genome, stage_genes)
 
 
 def test_every_field_has_range_unit_stage():
@@ -241,7 +241,6 @@ def test_a_centred_gene_codes_0_exactly_and_both_ends():
 
 
 def test_integer_genes_take_one_level_a_value():
-    from nmcpg_drake.model.genome import gene_bits
     assert gene_bits("incline_source") == 1 and gene_bits("signal") == 2
     names = ("incline_source",)
     for value in (0, 1):
