@@ -89,8 +89,9 @@ class EvolutionConfig:
     design: DesignConfig = dataclasses.field(default_factory=DesignConfig)  # the design
     #                 switches no stage evolves, held by every individual (genome.DesignConfig:
     #                 receptor_site_34, hip_feedback_frame, stance_feedback,
-    #                 roll_feedback; the study's circuit by default). stance_feedback 1 adds
-    #                 the stance gains to stage 1's genes; roll_feedback 1 adds the sway gains
+    #                 roll_feedback, pitch_feedback; the study's circuit by default).
+    #                 stance_feedback 1 adds the stance gains to stage 1's genes;
+    #                 roll_feedback 1 adds the sway gains; pitch_feedback 1 the ankles'
 
     def validate(self) -> None:
         if self.stage not in STAGES:

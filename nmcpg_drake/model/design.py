@@ -20,6 +20,8 @@ class DesignConfig:
     #                              study's), 1 the thigh's to the vertical, 2 a blend
     stance_feedback: int = 0  # 0 off (the study's), 1 on: stage 1 evolves the stance gains
     roll_feedback: int = 0  # 0 off (the study's), 1 on: stage 1 evolves the sway gains
+    pitch_feedback: int = 0  # 0 off (the study's), 1 on: stage 1 evolves the torso's pitch
+    #                          to the ankles
 
     def validate(self) -> None:
         from .genome import Genome, GenomeError

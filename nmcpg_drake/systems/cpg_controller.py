@@ -62,7 +62,7 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, extra_
                        pitch_map, hip_q,
                        thigh_maps, frame, share, foot_maps, leg_v, still_rate, still_periods,
                        neuromodulated, h, substeps, alpha, offset, source, hip_gain, signal,
-                       w_e, w_f, posture_gain, posture_site, roll_hip, roll_torso,
+                       w_e, w_f, posture_gain, posture_site, roll_hip, roll_torso, pitch_ankle,
                        stance_threshold, stance_gains, stance_torso, thresholds,
                        concentrations, knockout, default_weights, receptors, weights, b, bias,
                        tau_r, tau_a, gains, effort_limits, cocontraction):
@@ -87,7 +87,7 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, extra_
     reading, r = _incline_reading(r, g[0] if source == 1 else incline, alpha, offset)
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
             + _incline_feedback(incline, reading, roll, signal, w_e, w_f, posture_gain,
-                                posture_site, roll_hip, roll_torso)
+                                posture_site, roll_hip, roll_torso, pitch_ankle)
             + _stance_feedback(contact_forces, leg_v, stance_threshold, stance_gains,
                                stance_torso))
     for k in range(extra_feedback.shape[0] // NUM_NEURONS):

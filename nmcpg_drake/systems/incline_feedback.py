@@ -13,7 +13,7 @@ import numpy as np
 from pydrake.systems.framework import LeafSystem
 
 from ._params import ParamsMixin
-from ..model.network import HIPS, NUM_NEURONS, TORSO, ext, flex
+from ..model.network import HIPS, LEGS, NUM_NEURONS, TORSO, ext, flex
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
@@ -26,6 +26,8 @@ class InclineFeedbackParams:
     roll_torso_gain: float = 0.0  # 1/rad, the waist's roll to the torso k_rt, signed; [-8, 8]
     posture_site: int = 0  # where the posture reflex acts: 0 the torso oscillator (the torso
     #                        joint pitches), 1 the hips' (it rolls: the hips pitch the torso)
+    pitch_ankle_gain: float = 0.0  # 1/rad, the torso's pitch to both ankles k_pa, signed;
+    #                                evolved in [-2, 2]
 
     def __post_init__(self):
         if self.signal not in (-1, 0, 1):
@@ -40,6 +42,8 @@ class InclineFeedbackParams:
         if not (math.isfinite(self.roll_hip_gain) and math.isfinite(self.roll_torso_gain)):
             raise ValueError(f"roll gains must be finite, got {self.roll_hip_gain} and "
                              f"{self.roll_torso_gain}")
+        if not math.isfinite(self.pitch_ankle_gain):
+            raise ValueError(f"pitch ankle gain must be finite, got {self.pitch_ankle_gain}")
 
     @property
     def sways(self) -> bool:
@@ -48,11 +52,11 @@ class InclineFeedbackParams:
 
     @property
     def kernel_args(self) -> tuple:
-        """(signal, w_e, w_f, posture_gain, posture_site, roll_hip_gain, roll_torso_gain) as
-        the compiled kernel takes them."""
+        """(signal, w_e, w_f, posture_gain, posture_site, roll_hip_gain, roll_torso_gain,
+        pitch_ankle_gain) as the compiled kernel takes them."""
         return (float(self.signal), float(self.w_e), float(self.w_f),
                 float(self.posture_gain), int(self.posture_site), float(self.roll_hip_gain),
-                float(self.roll_torso_gain))
+                float(self.roll_torso_gain), float(self.pitch_ankle_gain))
 
 
 class InclineFeedback(ParamsMixin, LeafSystem):
@@ -71,6 +75,11 @@ class InclineFeedback(ParamsMixin, LeafSystem):
     forward axis (the study's torso, ``posture_site`` 1) it cannot pitch the torso, so the
     same terms go to both hips' extensors and flexors instead: the standing hip's extension
     is what leans the waist and torso back then. Its output is added to the hip feedback.
+
+    Ankles (ours, ``pitch_ankle_gain`` k_pa; the design's ``pitch_feedback``): +k_pa incline
+    to both ankles' extensors, -k_pa incline to their flexors, so that leaning forward
+    presses the standing foot's toe down, which pushes the body back (the ankle's reflex,
+    the torque a standing human's calf answers a lean with).
 
     Sway (ours, for the robot in 3D, where the study's torso joint turns about the forward
     axis): the waist's roll phi (``roll_sensor``; 0 on the planar base) fed to the hips
@@ -96,7 +105,7 @@ class InclineFeedback(ParamsMixin, LeafSystem):
       roll (1): [0] the waist's roll phi (rad, positive leaning right; ``RollSensor``).
 
     Output ports:
-      feedback (14): feed per neuron (1); zero except the hip and torso neurons.
+      feedback (14): feed per neuron (1); zero except the hip, torso and ankle neurons.
     """
 
     def __init__(self, *, params: InclineFeedbackParams):
@@ -132,6 +141,8 @@ _HIP_FLEX = np.array([flex(j) for j in HIPS])
 
 
 _TORSO_EXT, _TORSO_FLEX = ext(TORSO), flex(TORSO)
+_ANKLE_EXT = np.array([ext(leg[2]) for leg in LEGS])
+_ANKLE_FLEX = np.array([flex(leg[2]) for leg in LEGS])
 
 
 _HIP_SIDE = np.array([1.0, -1.0])  # the sway's sign at each hip (HIPS: left, right)
@@ -139,10 +150,10 @@ _HIP_SIDE = np.array([1.0, -1.0])  # the sway's sign at each hip (HIPS: left, ri
 
 @numba.njit(cache=True)
 def _incline_feedback(incline, reading, roll, signal, w_e, w_f, posture_gain, posture_site,
-                      roll_hip, roll_torso):
+                      roll_hip, roll_torso, pitch_ankle):
     """Eqs 9-10 from the incline neuron's reading, the posture reflex from the incline (to
-    the torso, or with ``posture_site`` 1 to the hips) and the sway from the roll
-    (compiled, all rad): feed (14)."""
+    the torso, or with ``posture_site`` 1 to the hips), the sway from the roll and the
+    ankles' reflex from the incline (compiled, all rad): feed (14)."""
     feed = np.zeros(NUM_NEURONS)
     posture = posture_gain * incline
     hip_posture, torso_posture = (posture, 0.0) if posture_site == 1 else (0.0, posture)
@@ -152,6 +163,10 @@ def _incline_feedback(incline, reading, roll, signal, w_e, w_f, posture_gain, po
         feed[_HIP_FLEX[k]] = -signal * w_f * reading + sway - hip_posture
     feed[_TORSO_EXT] = torso_posture + roll_torso * roll
     feed[_TORSO_FLEX] = -torso_posture - roll_torso * roll
+    ankle = pitch_ankle * incline
+    for k in range(_ANKLE_EXT.shape[0]):
+        feed[_ANKLE_EXT[k]] = ankle
+        feed[_ANKLE_FLEX[k]] = -ankle
     return feed
 
 

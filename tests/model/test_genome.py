@@ -17,7 +17,8 @@ def test_every_field_has_range_unit_stage():
         assert lo < hi and field.metadata["unit"] and set(stages) <= {1, 2, "monolithic"}
         # The design choices, held by a genome and evolved by no stage.
         assert stages or field.name in ("receptor_site_34", "hip_feedback_frame",
-                                        "stance_feedback", "roll_feedback")
+                                        "stance_feedback", "roll_feedback",
+                                        "pitch_feedback")
     assert gene_range("tau_r") == (0.01, 0.075) and gene_range("tau_a") == (0.04, 0.75)
     assert gene_range("b") == (1.25, 2.0) and gene_range("bias") == (0.0, 5.0)
     assert gene_range("theta_nm3") == (-1.0, 0.0) and gene_range("c_nm2") == (-1.5, 4.0)
@@ -56,6 +57,9 @@ def test_the_sway_gains_are_stage_1_genes_of_a_design_with_roll_feedback():
     assert stage_genes(1, {"roll_feedback": 2}) == stage_genes(1, {"roll_feedback": 1}) + (
         "stance_torso",)
     assert gene_range("stance_torso") == (-4.0, 4.0)
+    # the ankles' pitch reflex: its gain evolved where the design turns it on
+    assert stage_genes(1, {"pitch_feedback": 1}) == stage_genes(1) + ("pitch_ankle",)
+    assert gene_range("pitch_ankle") == (-2.0, 2.0)
 
 
 def test_json_round_trip(tmp_path):
@@ -154,7 +158,8 @@ def test_a_file_written_before_a_gene_was_added_reads_its_neutral_value(tmp_path
                            "hip_vertical_share": 0.0,
                            "stance_feedback": 0, "stance_hip": 0.0, "stance_knee": 0.0,
                            "stance_ankle": 0.0, "roll_feedback": 0, "roll_hip": 0.0,
-                           "roll_torso": 0.0, "stance_torso": 0.0}
+                           "roll_torso": 0.0, "stance_torso": 0.0, "pitch_feedback": 0,
+                           "pitch_ankle": 0.0}
 
 
 def _older_document(genome):
@@ -179,7 +184,8 @@ def test_a_file_records_the_design_beside_the_genes_and_reads_an_older_files(tmp
     genome = Genome(receptor_site_34=1, roll_feedback=1, roll_hip=2.0, theta_nm1=0.4)
     document = genome_document(genome)
     assert document["design"] == {"receptor_site_34": 1, "hip_feedback_frame": 0,
-                                  "stance_feedback": 0, "roll_feedback": 1}
+                                  "stance_feedback": 0, "roll_feedback": 1,
+                                  "pitch_feedback": 0}
     assert not set(document["parameters"]) & set(design_choices())
     for name, doc in (("today", document), ("older", _older_document(genome))):
         path = tmp_path / f"{name}.json"

@@ -77,6 +77,10 @@ def oracle_step(genome, x0, *, hips, lean, neuromodulated=True, standing=(False,
         feed[ext(HIP_R)] += genome.roll_hip * roll
         feed[ext(TORSO)] += genome.roll_torso * roll
         feed[flex(TORSO)] -= genome.roll_torso * roll
+    if genome.pitch_feedback:  # the torso's lean to both ankles
+        for leg in LEGS:
+            feed[ext(leg[2])] += genome.pitch_ankle * lean
+            feed[flex(leg[2])] -= genome.pitch_ankle * lean
     if genome.roll_feedback >= 2:  # the right foot alone standing rolls the torso right
         load = genome.stance_torso * (int(standing[1]) - int(standing[0]))
         feed[ext(TORSO)] += load
@@ -181,6 +185,20 @@ def test_the_waists_roll_feeds_the_hips_and_torso_against_solve_ivp():
     without = oracle_step(genome.replace(roll_feedback=0), x0, hips=(0.2, -0.1), lean=0.05,
                           neuromodulated=False, roll=0.12)
     assert np.max(np.abs(expected - without)) > 1e-3  # the sway's effect is measurable
+
+
+def test_the_torsos_pitch_feeds_the_ankles_against_solve_ivp():
+    """The pitch feedback on (pitch_feedback 1): the torso (body 1) leans 0.1 rad forward,
+    which excites both ankles' extensors by k_pa times the lean and inhibits their flexors."""
+    genome = Genome(feedback_gain=1.5, posture_gain=2.0, pitch_feedback=1, pitch_ankle=1.2)
+    dut, simulator, context, x0 = _started(genome, neuromodulated=False)
+    fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.1)
+    simulator.AdvanceTo(PERIOD / 2)
+    expected = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.1, neuromodulated=False)
+    np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
+    without = oracle_step(genome.replace(pitch_feedback=0), x0, hips=(0.2, -0.1), lean=0.1,
+                          neuromodulated=False)
+    assert np.max(np.abs(expected - without)) > 1e-3  # the reflex's effect is measurable
 
 
 def test_torques_and_outputs_by_hand():
@@ -308,7 +326,7 @@ def test_fused_equals_parts_bit_for_bit_in_3d_with_the_sway_feedback(example_gen
     robot = RobotConfig(base="floating", torso_axis="forward", sole_contacts="corners")
     genome = example_genome.replace(roll_hip=4.0, roll_torso=-3.0, stance_torso=2.0,
                                     posture_gain=2.0, w_hip_torso_same=1.5,
-                                    w_hip_torso_cross=0.2)
+                                    w_hip_torso_cross=0.2, pitch_ankle=0.5)
     trial = TrialConfig(duration=1.5, push=PushConfig(force=15.0, start=0.3, end=0.6))
     built = [CpgBipedDiagram(robot=robot, controller_config=ControllerConfig(
         log_period=0.01, fused=fused)) for fused in (False, True)]
@@ -325,15 +343,17 @@ def test_fused_equals_parts_bit_for_bit_in_3d_with_the_sway_feedback(example_gen
                               weight_matrix(values, ROLLING_TORSO_CONNECTIVITY))
     runners = [TrialRunner(b) for b in built]
     states = {}
-    for roll_feedback in (2, 1, 0):  # 2: the feet's lateral load to the torso as well
-        parts, fused = (runner.run(genome.replace(roll_feedback=roll_feedback), trial)
-                        for runner in runners)
+    # 2: the feet's lateral load to the torso as well; pitch 1: the lean to the ankles
+    for roll_feedback, pitch_feedback in ((2, 1), (2, 0), (1, 0), (0, 0)):
+        design = dict(roll_feedback=roll_feedback, pitch_feedback=pitch_feedback)
+        parts, fused = (runner.run(genome.replace(**design), trial) for runner in runners)
         assert fused.distance_m == parts.distance_m and fused.fell == parts.fell
         for name in parts.logs:
             np.testing.assert_array_equal(fused.logs[name], parts.logs[name], err_msg=name)
-        states[roll_feedback] = fused.logs["cpg_state"]
-    assert not np.array_equal(states[0], states[1])  # the sway acts
-    assert not np.array_equal(states[1], states[2])  # and the load
+        states[roll_feedback, pitch_feedback] = fused.logs["cpg_state"]
+    assert not np.array_equal(states[0, 0], states[1, 0])  # the sway acts
+    assert not np.array_equal(states[1, 0], states[2, 0])  # and the load
+    assert not np.array_equal(states[2, 0], states[2, 1])  # and the ankles' reflex
 
 
 @pytest.mark.parametrize("controller, terrain, genes, trial", CASES)

@@ -58,6 +58,25 @@ def test_a_rolling_torso_takes_the_posture_reflex_to_both_hips():
                                rtol=1e-14)
 
 
+def test_the_torso_pitch_feeds_both_ankles():
+    """pitch_ankle_gain k_pa: +k_pa incline to each ankle's extensor (neurons 10, 12) and
+    -k_pa incline to its flexor (11, 13), beside the posture reflex at the hips; a lean
+    back (negative incline) the reverse."""
+    params = InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, posture_gain=2.0,
+                                   posture_site=1, pitch_ankle_gain=0.07)
+    dut = InclineFeedback(params=params)
+    context = dut.CreateDefaultContext()
+    dut.get_incline_reading_input_port().FixValue(context, [0.0])
+    dut.get_roll_input_port().FixValue(context, [0.0])
+    for incline in (0.1, -0.05):
+        dut.get_incline_input_port().FixValue(context, [incline])
+        expected = np.zeros(14)
+        expected[[2, 4]], expected[[3, 5]] = 2.0 * incline, -2.0 * incline  # the hips
+        expected[[10, 12]], expected[[11, 13]] = 0.07 * incline, -0.07 * incline  # ankles
+        np.testing.assert_allclose(dut.get_feedback_output_port().Eval(context), expected,
+                                   rtol=1e-14)
+
+
 def test_bad_params_raise():
     with pytest.raises(ValueError, match="posture site must be 0"):
         InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, posture_site=2)
@@ -67,3 +86,5 @@ def test_bad_params_raise():
         InclineFeedbackParams(signal=1, w_e=-1.0, w_f=1.0)
     with pytest.raises(ValueError, match="roll gains must be finite"):
         InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, roll_hip_gain=float("nan"))
+    with pytest.raises(ValueError, match="pitch ankle gain must be finite"):
+        InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, pitch_ankle_gain=float("inf"))
