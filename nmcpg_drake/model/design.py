@@ -17,7 +17,7 @@ class DesignConfig:
     receptor_site_34: int = 0  # R3 and R4 on: 0 the hips' synapses (the study's), 1 the
     #                            knees'
     hip_feedback_frame: int = 0  # the hip feedback's angle: 0 the thigh's to the waist (the
-    #                              study's), 1 the thigh's to the vertical, 2 a blend
+    #                              study's), 1 the thigh's to the vertical
     stance_feedback: int = 0  # 0 off (the study's), 1 on: stage 1 evolves the stance gains
     roll_feedback: int = 0  # 0 off (the study's), 1 on: stage 1 evolves the sway gains
     pitch_feedback: int = 0  # 0 off (the study's), 1 on: stage 1 evolves the torso's pitch

@@ -125,15 +125,10 @@ class Genome:
     receptor_site_34: int = _gene(0, 0, 1, "1", (), "R3, R4 on: 0 the hips, 1 the knees")
     # What the hip feedback (eqs 4-5) reads (ours; systems/hip_feedback.py):
     # 0 the hip angle, the thigh's to the waist (the study's), 1 the thigh's angle to the
-    # vertical, 2 the blend (1 - s) hip + s thigh-to-vertical, the share
-    # s evolved by stage 1 (0: exactly frame 0). A design choice that no stage evolves; a
-    # run holds it fixed (EvolutionConfig.design).
-    hip_feedback_frame: int = _gene(0, 0, 2, "1", (),
-                                    "hip feedback angle: 0 thigh to waist, 1 to vertical, "
-                                    "2 a blend")
-    hip_vertical_share: float = _gene(0.0, 0.0, 1.0, "1", 1,
-                                      "frame 2: the thigh-to-vertical share s",
-                                      needs=("hip_feedback_frame", 2))
+    # vertical. A design choice that no stage evolves; a run holds it fixed
+    # (EvolutionConfig.design). (Its value 2, a blend of the two, is retired: RETIRED_GENES.)
+    hip_feedback_frame: int = _gene(0, 0, 1, "1", (),
+                                    "hip feedback angle: 0 thigh to waist, 1 to vertical")
     # Stance feedback (ours; systems/stance_feedback.py): a leg whose foot
     # stands excites its hip, knee and ankle extensors and inhibits their flexors by these
     # gains. A design choice (0 off: the study's circuit, the gains unread); a run with it
@@ -198,7 +193,7 @@ GENE_NAMES = tuple(f.name for f in GENES)
 # Genes added after files of this version were first written, with the value that keeps
 # such a file's genome as it was: a file without them reads these.
 ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
-               "receptor_site_34": 0, "hip_feedback_frame": 0, "hip_vertical_share": 0.0,
+               "receptor_site_34": 0, "hip_feedback_frame": 0,
                "stance_feedback": 0, "stance_hip": 0.0, "stance_knee": 0.0,
                "stance_ankle": 0.0, "roll_feedback": 0, "roll_hip": 0.0, "roll_torso": 0.0,
                "stance_torso": 0.0, "pitch_feedback": 0, "pitch_ankle": 0.0}
@@ -206,17 +201,17 @@ ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
 # side-by-side comparison measured no better than none (docs/research-log.md).
 # A file that carries them still reads where they do nothing (the design choice that
 # turns them on off, or every gain at 0), and they are dropped; a file that uses them is
-# refused, with the commit whose code reads it.
-RETIRED_AT = "342bf8c"  # the last commit that reads them
-RETIRED_GENES = {
+# refused, with the last commit whose code reads it.
+_SPEED, _PLACEMENT = (("the swing hip's speed feed (stance_feedback 2)", "342bf8c"),
+                      ("the placement reflex", "342bf8c"))
+RETIRED_GENES = {  # name: (what it served, the last commit that reads it)
     # the swing hip's speed feed: stance_feedback 2, its gain and reference
-    "speed_gain": "the swing hip's speed feed (stance_feedback 2)",
-    "speed_ref": "the swing hip's speed feed (stance_feedback 2)",
+    "speed_gain": _SPEED, "speed_ref": _SPEED,
     # the placement reflex beside the CPG: its design choice, two gains and reference
-    "placement_reflex": "the placement reflex",
-    "placement_fast": "the placement reflex",
-    "placement_slow": "the placement reflex",
-    "placement_ref": "the placement reflex",
+    "placement_reflex": _PLACEMENT, "placement_fast": _PLACEMENT,
+    "placement_slow": _PLACEMENT, "placement_ref": _PLACEMENT,
+    # the blended hip-feedback frame: hip_feedback_frame 2 and its share
+    "hip_vertical_share": ("the blended hip-feedback frame (hip_feedback_frame 2)", "85ac735"),
 }
 
 
@@ -225,8 +220,9 @@ def read_parameters(parameters: dict) -> dict:
     (ADDED_GENES), the retired ones dropped where they did nothing and refused where they
     acted (a GenomeError naming the commit that reads them)."""
     def used(name, value):
-        raise GenomeError(f"{name} = {value} uses {RETIRED_GENES[name]}, retired; "
-                          f"read the file at commit {RETIRED_AT}")
+        what, commit = RETIRED_GENES[name]
+        raise GenomeError(f"{name} = {value} uses {what}, retired; read the file at commit "
+                          f"{commit}")
 
     parameters = dict(parameters)
     if parameters.get("placement_reflex", 0) != 0:
@@ -235,6 +231,11 @@ def read_parameters(parameters: dict) -> dict:
         if parameters.get("speed_gain", 0.0) != 0.0:
             used("speed_gain", parameters["speed_gain"])
         parameters["stance_feedback"] = 1  # the speed feed at gain 0 feeds nothing
+    if parameters.get("hip_feedback_frame") == 2:  # the blend's ends are the two frames
+        share = parameters.get("hip_vertical_share", 0.0)
+        if share not in (0.0, 1.0):
+            used("hip_vertical_share", share)
+        parameters["hip_feedback_frame"] = int(share)
     for name in RETIRED_GENES:
         parameters.pop(name, None)
     return {**ADDED_GENES, **parameters}

@@ -72,8 +72,7 @@ def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
     return ControllerParams(
         cpg=cpg,
         hip_feedback=HipFeedbackParams(gain=genome.feedback_gain,
-                                       frame=genome.hip_feedback_frame,
-                                       vertical_share=genome.hip_vertical_share),
+                                       frame=genome.hip_feedback_frame),
         diffuser=DiffuserParams(
             thresholds=(genome.theta_nm1, genome.theta_nm2, genome.theta_nm3, genome.theta_nm4),
             concentrations=(genome.c_nm1, genome.c_nm2, genome.c_nm3, genome.c_nm4),

@@ -60,7 +60,7 @@ STATE_SIZE = 2 * NUM_NEURONS + 4
 @numba.njit(cache=True)
 def _controller_update(state, plant_state, incline, roll, contact_forces, extra_feedback,
                        pitch_map, hip_q,
-                       thigh_maps, frame, share, foot_maps, leg_v, still_rate, still_periods,
+                       thigh_maps, frame, foot_maps, leg_v, still_rate, still_periods,
                        neuromodulated, h, substeps, alpha, offset, source, hip_gain, signal,
                        w_e, w_f, posture_gain, posture_site, roll_hip, roll_torso, pitch_ankle,
                        stance_threshold, stance_gains, stance_torso, thresholds,
@@ -70,7 +70,7 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, extra_
     order (``controller.PARTS``): the incline (from the plant state through ``pitch_map``,
     or, with an empty map, ``incline`` as read from the body's pose), the sensed hip angles
     (``hip_feedback._sensed_angles``: the hip joints at ``hip_q``, with ``frame`` 1 the
-    thighs' pitches, with 2 their blend by ``share``), then the incline neuron's reading
+    thighs' pitches), then the incline neuron's reading
     (of the incline, or with source 1 of the ground incline held in the state), feedback
     (the hips' from their angles, the fixed incline feedback from the reading and the sway
     from the waist's ``roll`` (0 on the planar base), the legs' stance feedback from the
@@ -83,7 +83,7 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, extra_
     x, r, g = state[:n], state[n], state[n + 1:n + 4]
     if pitch_map.shape[0] > 0:
         incline = state_pitch(plant_state, pitch_map)
-    hip_joint_angles = _sensed_angles(plant_state, hip_q, thigh_maps, frame, share)
+    hip_joint_angles = _sensed_angles(plant_state, hip_q, thigh_maps, frame)
     reading, r = _incline_reading(r, g[0] if source == 1 else incline, alpha, offset)
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
             + _incline_feedback(incline, reading, roll, signal, w_e, w_f, posture_gain,
@@ -367,8 +367,7 @@ class CpgController(ParamsMixin, LeafSystem):
             reads_forces = params.stance_feedback.active
             reads_roll = params.incline_feedback.sways
             args = ((self._kernel_pitch_map, self._hip_q, self._kernel_thigh_maps,
-                     int(params.hip_feedback.frame),
-                     float(params.hip_feedback.vertical_share), self._kernel_foot_maps,
+                     int(params.hip_feedback.frame), self._kernel_foot_maps,
                      self._legs, self._ground.still_rate, self._ground.still_periods,
                      self._neuromodulated, self._h, self._substeps)
                     + self._neuron_args(params) + _kernel_args(params))

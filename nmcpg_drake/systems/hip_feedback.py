@@ -5,10 +5,6 @@ The angle fed back is the hip's (the thigh's angle to the waist: the study's) or
 which carries the body's attitude: a waist pitched forward by a push or a slope reads as
 thighs swung back, so the oscillators entrain to the legs' orientation in the world, not
 only to the waist (Taga's global entrainment feeds the CPG the limbs' absolute angles).
-With ``frame`` 2 (ours) it is a blend, (1 - s) times the hip's angle plus
-s times the thigh's to the vertical, the share s evolved: a path from a gait entrained to
-the waist (s = 0, exactly frame 0) to one entrained to gravity (s = 1, exactly frame 1)
-that evolution can take a step at a time.
 """
 
 from __future__ import annotations
@@ -24,26 +20,21 @@ from .incline_sensor import state_pitch
 from ..model.network import HIPS, NUM_NEURONS, ext, flex
 
 
-FRAMES = (0, 1, 2)  # the angle fed back: 0 the hip's (thigh to waist), 1 the thigh's to
-#                     vertical, 2 a blend of the two
+FRAMES = (0, 1)  # the angle fed back: 0 the hip's (thigh to waist), 1 the thigh's to
+#                  vertical
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
 class HipFeedbackParams:
     gain: float  # 1/rad, feedback gain k, >= 0; evolved in [0, 3]
-    frame: int = 0  # one of FRAMES: 0 the hip angle (the study's), 1 the thigh to vertical,
-    #                 2 the blend (1 - vertical_share) hip + vertical_share thigh
-    vertical_share: float = 0.0  # 1, frame 2's share s of the thigh's angle, [0, 1]; evolved
+    frame: int = 0  # one of FRAMES: 0 the hip angle (the study's), 1 the thigh to vertical
 
     def __post_init__(self):
         if not self.gain >= 0:
             raise ValueError(f"hip feedback gain k must be >= 0, got {self.gain}")
         if self.frame not in FRAMES:
-            raise ValueError(f"hip feedback frame must be 0 (the hip angle), 1 (the thigh "
-                             f"to the vertical) or 2 (a blend), got {self.frame!r}")
-        if not 0.0 <= self.vertical_share <= 1.0:
-            raise ValueError(f"hip feedback vertical_share must be in [0, 1], got "
-                             f"{self.vertical_share}")
+            raise ValueError(f"hip feedback frame must be 0 (the hip angle) or 1 (the thigh "
+                             f"to the vertical), got {self.frame!r}")
 
 
 class HipFeedback(ParamsMixin, LeafSystem):
@@ -53,8 +44,7 @@ class HipFeedback(ParamsMixin, LeafSystem):
     minus the plant's extension-positive hip joint angle, so the feedback is entraining:
     a thigh swung forward excites its extensor. With the parameters' ``frame`` 1 it is
     the thigh's flexion from the vertical instead: minus the thigh body's pitch (the
-    hip angle plus the waist's pitch on the planar base); with ``frame`` 2,
-    (1 - s) theta_hip + s times that, s the parameters' ``vertical_share``.
+    hip angle plus the waist's pitch on the planar base).
 
     .. pydrake_system::
 
@@ -95,7 +85,7 @@ class HipFeedback(ParamsMixin, LeafSystem):
     def _calc_feedback(self, context, output):
         params = self.get_params(context)
         angles = sensed_angles(self._state_input.Eval(context), self._hip_q, self._thigh_maps,
-                               params.frame, params.vertical_share)
+                               params.frame)
         output.SetFromVector(hip_feedback(angles, params))
 
 
@@ -110,41 +100,34 @@ def check_thigh_maps(thigh_pitch_maps, num_plant_states: int):
 
 
 def check_frame(frame: int, thigh_pitch_maps) -> None:
-    """Refuses frames 1 and 2 (which read the thigh to the vertical) without the thighs'
-    pitch maps."""
+    """Refuses frame 1 (which reads the thigh to the vertical) without the thighs' pitch
+    maps."""
     if frame >= 1 and thigh_pitch_maps is None:
         raise ValueError(f"hip feedback frame {frame} (the thigh to the vertical) needs the "
                          f"thighs' pitch maps: a planar base")
 
 
 @numba.njit(cache=True)
-def _sensed_angles(plant_state, hip_position_indices, thigh_pitch_maps, frame, share):
+def _sensed_angles(plant_state, hip_position_indices, thigh_pitch_maps, frame):
     """The angles of :func:`sensed_angles` (compiled; ``thigh_pitch_maps`` (2, n), unread
-    in frame 0; ``share`` read in frame 2 only: there 0 gives frame 0's angles and 1 frame
-    1's, exactly)."""
+    in frame 0)."""
     if frame == 0:
         return plant_state[hip_position_indices]
-    thighs = np.array([state_pitch(plant_state, thigh_pitch_maps[0]),
-                       state_pitch(plant_state, thigh_pitch_maps[1])])
-    if frame == 1:
-        return thighs
-    return (1.0 - share) * plant_state[hip_position_indices] + share * thighs
+    return np.array([state_pitch(plant_state, thigh_pitch_maps[0]),
+                     state_pitch(plant_state, thigh_pitch_maps[1])])
 
 
 _NO_THIGH_MAPS = np.zeros((2, 0))
 
 
-def sensed_angles(plant_state, hip_position_indices, thigh_pitch_maps, frame: int,
-                  share: float = 0.0):
+def sensed_angles(plant_state, hip_position_indices, thigh_pitch_maps, frame: int):
     """The two angles (rad, extension-positive, left and right) the feedback reads: the hip
-    joints' (frame 0), the thighs' pitches (frame 1, which needs the pitch maps) or the
-    blend (1 - share) hip + share thigh (frame 2, the same)."""
+    joints' (frame 0) or the thighs' pitches (frame 1, which needs the pitch maps)."""
     check_frame(frame, thigh_pitch_maps)
     return _sensed_angles(np.asarray(plant_state, dtype=float),
                           np.asarray(hip_position_indices, dtype=np.int64),
                           _NO_THIGH_MAPS if thigh_pitch_maps is None
-                          else np.asarray(thigh_pitch_maps, dtype=float), int(frame),
-                          float(share))
+                          else np.asarray(thigh_pitch_maps, dtype=float), int(frame))
 
 
 _HIP_EXT = np.array([ext(j) for j in HIPS])

@@ -500,7 +500,7 @@ def test_a_runs_design_choices_are_held_by_every_individual(tmp_path):
         assert dut.genome(bits).hip_feedback_frame == 1
     dut.run(progress=False)
     assert load_genome(tmp_path / "run" / "champion.json").genome.hip_feedback_frame == 1
-    with pytest.raises(ValueError, match="design: hip_feedback_frame must be one of 0, 1, 2"):
+    with pytest.raises(ValueError, match="design: hip_feedback_frame must be one of 0, 1"):
         EvolutionConfig(design=DesignConfig(hip_feedback_frame=3)).validate()
     # The champion's file records the design beside the genes, read back the same.
     document = json.loads((tmp_path / "run" / "champion.json").read_text())

@@ -165,7 +165,7 @@ def test_refined_genes_by_controller():
     gait = stage_genes(1)
     assert refined_genes("gait", "neuromodulated") == gait
     for design in ({"stance_feedback": 1}, {"stance_feedback": 1, "roll_feedback": 2},
-                   {"hip_feedback_frame": 2}):
+                   {"pitch_feedback": 1}):
         assert refined_genes("gait", "neuromodulated", design) == gait
         assert len(refined_genes("1", "neuromodulated", design)) > len(gait)
     assert "stance_torso" in refined_genes("1", "neuromodulated", {"roll_feedback": 2})

@@ -41,11 +41,22 @@ def test_the_stance_gains_are_stage_1_genes_of_a_design_with_stance_feedback_onl
         Genome(stance_feedback=2)  # 2, the swing hip's speed feed, is retired
 
 
-def test_the_vertical_share_is_a_stage_1_gene_of_the_blended_frame_only():
-    assert "hip_vertical_share" not in stage_genes(1) + stage_genes(1, {"hip_feedback_frame": 1})
-    assert stage_genes(1, {"hip_feedback_frame": 2}) == tuple(
-        n for n in GENE_NAMES if n in stage_genes(1) or n == "hip_vertical_share")
-    assert gene_range("hip_vertical_share") == (0.0, 1.0)
+def test_a_file_of_the_retired_blended_frame_reads_at_its_ends_and_is_refused_between(
+        tmp_path):
+    """hip_feedback_frame 2 fed (1 - s) hip + s thigh-to-vertical: at s 0 exactly frame 0,
+    at s 1 exactly frame 1, which such a file now reads as; a share between is refused
+    with the commit that reads it. A file of frame 0 or 1 drops the unread share."""
+    for frame, share, reads in ((2, 0.0, 0), (2, 1.0, 1), (0, 0.7, 0), (1, 0.3, 1)):
+        document = _older_document(Genome(hip_feedback_frame=1, theta_nm1=0.4))
+        document["parameters"].update(hip_feedback_frame=frame, hip_vertical_share=share)
+        path = tmp_path / "blend.json"
+        path.write_text(json.dumps(document))
+        assert load_genome(path).genome == Genome(hip_feedback_frame=reads, theta_nm1=0.4)
+    document["parameters"].update(hip_feedback_frame=2, hip_vertical_share=0.4)
+    path.write_text(json.dumps(document))
+    with pytest.raises(GenomeError, match="hip_vertical_share = 0.4 uses the blended "
+                                          "hip-feedback frame .* commit 85ac735"):
+        load_genome(path)
 
 
 def test_the_sway_gains_are_stage_1_genes_of_a_design_with_roll_feedback():
@@ -155,7 +166,6 @@ def test_a_file_written_before_a_gene_was_added_reads_its_neutral_value(tmp_path
     # hip feedback (the hip angle) and no stance feedback
     assert ADDED_GENES == {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
                            "receptor_site_34": 0, "hip_feedback_frame": 0,
-                           "hip_vertical_share": 0.0,
                            "stance_feedback": 0, "stance_hip": 0.0, "stance_knee": 0.0,
                            "stance_ankle": 0.0, "roll_feedback": 0, "roll_hip": 0.0,
                            "roll_torso": 0.0, "stance_torso": 0.0, "pitch_feedback": 0,

@@ -299,10 +299,6 @@ CASES = [
     # The hip feedback reading the thighs' angles to the vertical (frame 1), with a push.
     ("neuromodulated", dict(kind="slope", slope_deg=3.0), dict(hip_feedback_frame=1),
      TrialConfig(duration=2.0, push=PushConfig(force=-20.0, start=0.5, end=0.9))),
-    # The blend of the two frames (frame 2), with a push.
-    ("neuromodulated", dict(kind="slope", slope_deg=-3.0),
-     dict(hip_feedback_frame=2, hip_vertical_share=0.4),
-     TrialConfig(duration=2.0, push=PushConfig(force=20.0, start=0.5, end=0.9))),
     # The stance feedback on (its gains), with a push: the feet's stance in both.
     ("neuromodulated", dict(kind="flat"),
      dict(stance_feedback=1, stance_hip=1.5, stance_knee=0.5, stance_ankle=1.0),

@@ -73,40 +73,9 @@ def test_frame_1_feeds_the_thighs_angle_to_the_vertical_from_the_plants_kinemati
                                        expected, atol=1e-12)
 
 
-def test_frame_2_feeds_the_blend_and_is_frame_0_or_1_exactly_at_its_ends():
-    """The oracle: (1 - s) hip + s (waist pitch + hip), by hand from the state, at s 0.3;
-    at s 0 and 1 the feeds equal frames 0 and 1 bit for bit."""
-    from nmcpg_drake.model.biped import JOINTS
-    biped, maps = _planar_biped()
-    plant = biped.plant
-    hips = biped.joint_position_indices[[JOINTS.index("left_hip"), JOINTS.index("right_hip")]]
-    n = plant.num_multibody_states()
-    plant_context = plant.CreateDefaultContext()
-    q = np.random.default_rng(7).uniform(-0.6, 0.6, plant.num_positions())
-    plant.SetPositions(plant_context, q)
-    state = plant.GetPositionsAndVelocities(plant_context)
-
-    def feed(frame, share=0.0):
-        dut = HipFeedback(params=HipFeedbackParams(gain=1.3, frame=frame, vertical_share=share),
-                          num_plant_states=n, hip_position_indices=hips, thigh_pitch_maps=maps)
-        context = dut.CreateDefaultContext()
-        dut.get_plant_state_input_port().FixValue(context, state)
-        return dut.get_feedback_output_port().Eval(context)
-
-    angles = 0.7 * q[hips] + 0.3 * (q[2] + q[hips])  # the waist's pitch is q[2]
-    expected = np.zeros(14)
-    for ext_i, flex_i, angle in ((2, 3, angles[0]), (4, 5, angles[1])):
-        expected[ext_i], expected[flex_i] = 1.3 * -angle, -1.3 * -angle
-    np.testing.assert_allclose(feed(2, 0.3), expected, atol=1e-12)
-    np.testing.assert_array_equal(feed(2, 0.0), feed(0))
-    np.testing.assert_array_equal(feed(2, 1.0), feed(1))
-
-
 def test_frame_1_without_pitch_maps_and_bad_frames_raise():
-    with pytest.raises(ValueError, match="frame must be 0 .*, 1 .* or 2"):
-        HipFeedbackParams(gain=1.0, frame=3)
-    with pytest.raises(ValueError, match=r"vertical_share must be in \[0, 1\], got 1.5"):
-        HipFeedbackParams(gain=1.0, frame=2, vertical_share=1.5)
+    with pytest.raises(ValueError, match="frame must be 0 .* or 1 .*, got 2"):
+        HipFeedbackParams(gain=1.0, frame=2)
     dut = HipFeedback(params=HipFeedbackParams(gain=1.0, frame=1), num_plant_states=20,
                       hip_position_indices=[4, 5])
     context = dut.CreateDefaultContext()
