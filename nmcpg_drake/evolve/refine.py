@@ -239,6 +239,8 @@ class Refinement:
                                  f"{len(self.names)} (genes were added since); resume it "
                                  f"with the commit in its history")
             history, best, iteration = state["history"], state["best"], state["iteration"]
+            if best is not None:  # read as a file's genes: one retired since dropped
+                best = {**best, "genome": read_parameters(best["genome"])}
             self._commits = state.get("commits", []) + self._commits
         else:
             es = self._strategy()

@@ -2,6 +2,7 @@
 candidates on the chromosome grid, bad configuration."""
 
 import dataclasses
+import json
 
 import numpy as np
 import pytest
@@ -230,6 +231,20 @@ def test_interrupted_and_resumed_equals_uninterrupted(tmp_path, start, reference
     other = GenomeFile(genome=start.genome.replace(tau_r=0.05), controller="neuromodulated")
     with pytest.raises(ValueError, match="another start genome"):
         run(tmp_path, "split", other, resume=True)
+
+
+def test_a_checkpoint_written_before_a_gene_was_retired_resumes(tmp_path, start, reference):
+    """A checkpoint's best genome reads as a genome file's genes do: one retired since,
+    at a value where it did nothing, is dropped, and the run resumes as it would have."""
+    _, full = reference
+    run(tmp_path, "old", start, iterations=2)
+    path = tmp_path / "old" / "checkpoint.json"
+    state = json.loads(path.read_text())
+    state["best"]["genome"]["hip_vertical_share"] = 0.0  # retired with the blended frame
+    path.write_text(json.dumps(state))
+    _, resumed = run(tmp_path, "old", start, resume=True)
+    assert strip_time(resumed["history"]) == strip_time(full["history"])
+    assert resumed["best"]["genome"] == full["best"]["genome"]
 
 
 def test_one_and_two_workers_equal(tmp_path, start, reference):
