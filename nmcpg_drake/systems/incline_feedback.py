@@ -1,7 +1,7 @@
 """Fixed incline feedback: the monolithic baseline's to the hips (SPEC eqs 9-10), from the
 incline sensory neuron's reading, a posture reflex to the torso oscillator from the
-torso's pitch (ours, in both controllers), and the body's lateral sway fed to the hip and
-torso oscillators (ours, for the robot in 3D)."""
+torso's pitch (ours, in both controllers), the body's lateral sway fed to the hip and
+torso oscillators, and the torso's pitch to the ankles' (both ours, for the robot in 3D)."""
 
 from __future__ import annotations
 
