@@ -365,8 +365,9 @@ def test_outcome_reads_a_floating_base_fall_where_the_waist_is():
     # On the floating base the state's first entry is the waist's quaternion's w, not x.
     from nmcpg_drake.experiments import load, outcome, walk
     from nmcpg_drake.model.terrain import TerrainConfig
-    built, result = walk(load(str(REPO / "runs" / "refine_3d_rock" / "champion.json")),
-                         terrain=TerrainConfig(kind="flat"), duration=10.0)
+    # runs/refine_3d_rock_restart's champion falls forward at 12.2 s from 0.30 m/s.
+    built, result = walk(load(str(REPO / "runs" / "refine_3d_rock_restart" / "champion.json")),
+                         terrain=TerrainConfig(kind="flat"), duration=13.0)
     report = outcome(result, built)
     assert report["fell"] and report["fall_x_m"] > 1.0  # w is within [-1, 1]
     np.testing.assert_allclose(report["fall_x_m"], result.logs["plant_state"][4, -1])
