@@ -17,6 +17,7 @@ NUM_NEURONS = 2 * NUM_OSCILLATORS
 TORSO, HIP_L, HIP_R, KNEE_L, KNEE_R, ANKLE_L, ANKLE_R = range(NUM_OSCILLATORS)
 HIPS = (HIP_L, HIP_R)
 KNEES = (KNEE_L, KNEE_R)
+ANKLES = (ANKLE_L, ANKLE_R)
 LEGS = ((HIP_L, KNEE_L, ANKLE_L), (HIP_R, KNEE_R, ANKLE_R))
 NEURON_NAMES = tuple(f"{joint}_{kind}" for joint in JOINTS for kind in ("ext", "flex"))
 

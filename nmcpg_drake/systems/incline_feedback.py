@@ -13,7 +13,7 @@ import numpy as np
 from pydrake.systems.framework import LeafSystem
 
 from ._params import ParamsMixin
-from ..model.network import HIPS, LEGS, NUM_NEURONS, TORSO, ext, flex
+from ..model.network import ANKLES, HIPS, NUM_NEURONS, TORSO, ext, flex
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
@@ -141,8 +141,8 @@ _HIP_FLEX = np.array([flex(j) for j in HIPS])
 
 
 _TORSO_EXT, _TORSO_FLEX = ext(TORSO), flex(TORSO)
-_ANKLE_EXT = np.array([ext(leg[2]) for leg in LEGS])
-_ANKLE_FLEX = np.array([flex(leg[2]) for leg in LEGS])
+_ANKLE_EXT = np.array([ext(j) for j in ANKLES])
+_ANKLE_FLEX = np.array([flex(j) for j in ANKLES])
 
 
 _HIP_SIDE = np.array([1.0, -1.0])  # the sway's sign at each hip (HIPS: left, right)
