@@ -60,6 +60,7 @@ from .model.genome import CONTROLLERS, Genome
 from .systems.ground_incline import foot_pitch_maps
 from .systems.hip_feedback import check_frame
 from .systems.incline_sensor import planar_pitch_map
+from .systems.speed_sensor import forward_speed_index
 from .model.network import (CONNECTIVITY, HIP_L, HIP_R, LEGS, NUM_NEURONS,
                             ROLLING_TORSO_CONNECTIVITY, ext, flex)
 from .model.terrain import Terrain, TerrainConfig
@@ -264,6 +265,8 @@ class CpgControllerHandles:
         self._thigh_maps = (np.array([planar_pitch_map(plant, plant.GetBodyByName(name))
                                       for name in ("left_thigh", "right_thigh")])
                             if biped.base == "planar" else None)
+        # Where the plant state holds the waist's forward speed (the speed sensor's).
+        self._speed_index = forward_speed_index(plant, biped.waist)
         params = self.params_for(genome)
         if cc.fused:
             if not cc.discrete or cc.use_cocontraction:
@@ -284,7 +287,7 @@ class CpgControllerHandles:
             hip_position_indices=biped.joint_position_indices[[HIP_L, HIP_R]],
             joint_position_indices=biped.joint_position_indices,
             incline_body_index=int(plant.GetBodyByName(cc.incline_body).index()),
-            roll_body_index=int(biped.waist.index()),
+            roll_body_index=int(biped.waist.index()), speed_index=self._speed_index,
             pitch_map=self._pitch_map(), foot_maps=self._foot_maps,
             thigh_pitch_maps=self._thigh_maps, initial_state=INITIAL_CPG_STATE,
             num_velocities=plant.num_velocities(self._instance),
@@ -369,7 +372,8 @@ class CpgControllerHandles:
             incline_body_index=c.incline_body_index, roll_body_index=c.roll_body_index,
             num_velocities=c.num_velocities, leg_velocity_indices=c.leg_velocity_indices,
             pitch_map=c.pitch_map, foot_maps=c.foot_maps,
-            thigh_pitch_maps=c.thigh_pitch_maps, num_extra_feedback=len(extra)))
+            thigh_pitch_maps=c.thigh_pitch_maps, num_extra_feedback=len(extra),
+            speed_index=c.speed_index))
         builder.Connect(plant.get_state_output_port(), controller.get_plant_state_input_port())
         builder.Connect(self._contact_forces_port(), controller.get_contact_forces_input_port())
         if controller.get_body_poses_input_port() is not None:

@@ -69,8 +69,8 @@ def plot_walk(logs: dict, built, path, *, title: str = "") -> None:
     save_figure(fig, path)
 
 
-def plot_histories(groups: dict, path, *, title: str = "", column: str = "best") -> None:
-    """Fitness over generations: per group, the mean over its runs with a +-1 sd band
+def plot_histories(groups: dict, path, *, title: str = "") -> None:
+    """The best fitness over generations: per group, the mean over its runs, +-1 sd band
     (the study's Figure 13 style); a group of one run is drawn as a line.
 
     ``groups`` maps a label to a list of histories (lists of dicts from history.csv).
@@ -78,7 +78,7 @@ def plot_histories(groups: dict, path, *, title: str = "", column: str = "best")
     fig, ax = plt.subplots(figsize=(7, 4.2))
     for label, runs in groups.items():
         length = min(len(run) for run in runs)
-        values = np.array([[row[column] for row in run[:length]] for run in runs])
+        values = np.array([[row["best"] for row in run[:length]] for run in runs])
         generations = np.arange(length)
         mean = values.mean(axis=0)
         (line,) = ax.plot(generations, mean, label=f"{label} (n={len(runs)})")
@@ -87,7 +87,7 @@ def plot_histories(groups: dict, path, *, title: str = "", column: str = "best")
             ax.fill_between(generations, mean - sd, mean + sd, color=line.get_color(),
                             alpha=0.25)
     ax.set_xlabel("generation")
-    ax.set_ylabel(f"{column} fitness")
+    ax.set_ylabel("best fitness")
     ax.grid(alpha=0.3)
     ax.legend()
     if title:

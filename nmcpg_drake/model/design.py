@@ -21,7 +21,7 @@ class DesignConfig:
     stance_feedback: int = 0  # 0 off (the study's), 1 on: stage 1 evolves the stance gains
     roll_feedback: int = 0  # 0 off (the study's), 1 on: stage 1 evolves the sway gains
     pitch_feedback: int = 0  # 0 off (the study's), 1 on: stage 1 evolves the torso's pitch
-    #                          to the ankles
+    #                          to the ankles; 2 also the waist's excess speed in the lean
 
     def validate(self) -> None:
         from .genome import Genome, GenomeError

@@ -25,6 +25,7 @@ from ..model.network import (CONNECTIVITY, HIP_L, HIP_R, NUM_NEURONS, ext, flex,
                              weight_matrix)
 from .receptor_synapses import ReceptorParams, ReceptorSynapses
 from .roll_sensor import RollSensor
+from .speed_sensor import SpeedSensor
 from .stance_feedback import StanceFeedback, StanceFeedbackParams
 
 EFFORT_LIMITS = np.array([30.0, 40.0, 40.0, 40.0, 40.0, 20.0, 20.0])  # N m, as the URDF
@@ -86,7 +87,9 @@ def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
             posture_gain=genome.posture_gain, posture_site=posture_site,
             roll_hip_gain=genome.roll_hip if genome.roll_feedback else 0.0,
             roll_torso_gain=genome.roll_torso if genome.roll_feedback else 0.0,
-            pitch_ankle_gain=genome.pitch_ankle if genome.pitch_feedback else 0.0),
+            pitch_ankle_gain=genome.pitch_ankle if genome.pitch_feedback else 0.0,
+            speed_lean_gain=genome.speed_lean if genome.pitch_feedback >= 2 else 0.0,
+            speed_set=genome.speed_set if genome.pitch_feedback >= 2 else 0.0),
         stiffness=per_joint(genome, "k"),
         incline_neuron=InclineNeuronParams(tau=genome.tau_incline, offset=genome.incline_offset,
                                            source=genome.incline_source),
@@ -151,6 +154,7 @@ class PartContext:
     joint_position_indices: np.ndarray
     incline_body_index: int
     roll_body_index: int  # the body whose roll the sway feedback reads (the waist)
+    speed_index: int  # where the plant state holds the waist's forward speed
     pitch_map: object  # the incline's planar pitch map, or None (read the body's pose)
     foot_maps: object  # the ground incline sensor's, or None
     thigh_pitch_maps: object  # the hip feedback's frames 1 and 2, or None
@@ -177,6 +181,10 @@ def _make_incline_sensor(c):
 
 def _make_roll_sensor(c):
     return RollSensor(body_index=c.roll_body_index)
+
+
+def _make_speed_sensor(c):
+    return SpeedSensor(num_plant_states=c.num_plant_states, speed_index=c.speed_index)
 
 
 def _make_ground_incline(c):
@@ -232,6 +240,7 @@ PARTS = (
          inputs=(("plant_state", "plant.state"), ("body_poses", "plant.body_poses")),
          logs=(("incline", "incline", "incline"),)),
     Part("roll_sensor", _make_roll_sensor, inputs=(("body_poses", "plant.body_poses"),)),
+    Part("speed_sensor", _make_speed_sensor, inputs=(("plant_state", "plant.state"),)),
     Part("incline_neuron", _make_incline_neuron, params="incline_neuron",
          inputs=(("incline", "incline_sensor.incline"),
                  ("ground_incline", "ground_incline.ground_incline")),
@@ -242,7 +251,8 @@ PARTS = (
     Part("incline_feedback", _make_incline_feedback, params="incline_feedback",
          inputs=(("incline", "incline_sensor.incline"),
                  ("incline_reading", "incline_neuron.incline_reading"),
-                 ("roll", "roll_sensor.roll")),
+                 ("roll", "roll_sensor.roll"),
+                 ("forward_speed", "speed_sensor.forward_speed")),
          feedback=True, kernel="_incline_feedback"),
     Part("stance_feedback", _make_stance_feedback, params="stance_feedback",
          inputs=(("contact_forces", "plant.contact_forces"),), feedback=True,

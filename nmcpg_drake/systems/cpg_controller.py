@@ -44,7 +44,7 @@ _NO_EXTRA_FEEDBACK = np.zeros(0)
 # controller's other parts run beside it as their own systems, their feedback summed in
 # after these' (the ``extra_feedback`` input).
 COMPUTED = frozenset((
-    "incline_sensor", "roll_sensor", "incline_neuron", "hip_feedback", "incline_feedback",
+    "incline_sensor", "roll_sensor", "speed_sensor", "incline_neuron", "hip_feedback", "incline_feedback",
     "stance_feedback", "feedback_sum", "diffuser", "no_neuromodulators",
     "receptor_synapses", "cpg", "joint_angles", "actuator", "ground_incline"))
 
@@ -59,16 +59,17 @@ STATE_SIZE = 2 * NUM_NEURONS + 4
 
 @numba.njit(cache=True)
 def _controller_update(state, plant_state, incline, roll, contact_forces, extra_feedback,
-                       pitch_map, hip_q,
+                       pitch_map, speed_index, hip_q,
                        thigh_maps, frame, foot_maps, leg_v, still_rate, still_periods,
                        neuromodulated, h, substeps, alpha, offset, source, hip_gain, signal,
                        w_e, w_f, posture_gain, posture_site, roll_hip, roll_torso, pitch_ankle,
-                       stance_threshold, stance_gains, stance_torso, thresholds,
+                       speed_lean, speed_set, stance_threshold, stance_gains, stance_torso, thresholds,
                        concentrations, knockout, default_weights, receptors, weights, b, bias,
                        tau_r, tau_a, gains, effort_limits, cocontraction):
     """One control update (compiled), made of the parts' own kernels in the description's
     order (``controller.PARTS``): the incline (from the plant state through ``pitch_map``,
-    or, with an empty map, ``incline`` as read from the body's pose), the sensed hip angles
+    or, with an empty map, ``incline`` as read from the body's pose), the waist's forward
+    speed (the plant state at ``speed_index``; 0 where it is -1), the sensed hip angles
     (``hip_feedback._sensed_angles``: the hip joints at ``hip_q``, with ``frame`` 1 the
     thighs' pitches), then the incline neuron's reading
     (of the incline, or with source 1 of the ground incline held in the state), feedback
@@ -83,11 +84,13 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, extra_
     x, r, g = state[:n], state[n], state[n + 1:n + 4]
     if pitch_map.shape[0] > 0:
         incline = state_pitch(plant_state, pitch_map)
+    speed = plant_state[speed_index] if speed_index >= 0 else 0.0
     hip_joint_angles = _sensed_angles(plant_state, hip_q, thigh_maps, frame)
     reading, r = _incline_reading(r, g[0] if source == 1 else incline, alpha, offset)
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
-            + _incline_feedback(incline, reading, roll, signal, w_e, w_f, posture_gain,
-                                posture_site, roll_hip, roll_torso, pitch_ankle)
+            + _incline_feedback(incline, reading, roll, speed, signal, w_e, w_f,
+                                posture_gain, posture_site, roll_hip, roll_torso,
+                                pitch_ankle, speed_lean, speed_set)
             + _stance_feedback(contact_forces, leg_v, stance_threshold, stance_gains,
                                stance_torso))
     for k in range(extra_feedback.shape[0] // NUM_NEURONS):
@@ -148,7 +151,8 @@ class CpgController(ParamsMixin, LeafSystem):
     Input ports:
       plant_state (nq + nv): the MultibodyPlant's state; hip angles at
         ``hip_position_indices`` (left, right), or the thighs' pitches through
-        ``thigh_pitch_maps`` where the hip feedback's frame is 1 or 2 (``HipFeedback``).
+        ``thigh_pitch_maps`` where the hip feedback's frame is 1 (``HipFeedback``); the
+        waist's forward speed at ``speed_index`` (``SpeedSensor``; -1: none, read as 0).
       contact_forces (nv): the plant's generalized contact forces on the robot (N m), for
         the stance feedback (``StanceFeedback``: the legs' joints at
         ``leg_velocity_indices``); read only where a stance gain (the legs' or the torso's)
@@ -201,7 +205,7 @@ class CpgController(ParamsMixin, LeafSystem):
                  hip_position_indices, incline_body_index: int, roll_body_index: int,
                  num_velocities: int, leg_velocity_indices,
                  pitch_map=None, foot_maps=None, thigh_pitch_maps=None,
-                 num_extra_feedback: int = 0):
+                 num_extra_feedback: int = 0, speed_index: int = -1):
         super().__init__()
         if not period > 0:
             raise ValueError(f"period must be > 0 s, got {period}")
@@ -221,6 +225,10 @@ class CpgController(ParamsMixin, LeafSystem):
         self._cached_args = (None, False, False, ())
         self._incline_body = int(incline_body_index)
         self._roll_body = int(roll_body_index)
+        if not (isinstance(speed_index, int) and -1 <= speed_index < num_plant_states):
+            raise ValueError(f"speed_index must be -1 or in [0, {num_plant_states}), got "
+                             f"{speed_index!r}")
+        self._speed_index = speed_index
         self._declare_params(params)
         self._state_input = self.DeclareVectorInputPort("plant_state", num_plant_states)
         self._legs = check_leg_indices(leg_velocity_indices, num_velocities)
@@ -366,7 +374,8 @@ class CpgController(ParamsMixin, LeafSystem):
             check_frame(params.hip_feedback.frame, self._thigh_maps)
             reads_forces = params.stance_feedback.active
             reads_roll = params.incline_feedback.sways
-            args = ((self._kernel_pitch_map, self._hip_q, self._kernel_thigh_maps,
+            args = ((self._kernel_pitch_map, self._speed_index, self._hip_q,
+                     self._kernel_thigh_maps,
                      int(params.hip_feedback.frame), self._kernel_foot_maps,
                      self._legs, self._ground.still_rate, self._ground.still_periods,
                      self._neuromodulated, self._h, self._substeps)

@@ -1,7 +1,8 @@
 """Fixed incline feedback: the monolithic baseline's to the hips (SPEC eqs 9-10), from the
 incline sensory neuron's reading, a posture reflex to the torso oscillator from the
 torso's pitch (ours, in both controllers), the body's lateral sway fed to the hip and
-torso oscillators, and the torso's pitch to the ankles' (both ours, for the robot in 3D)."""
+torso oscillators, the torso's pitch to the ankles' and the body's excess speed added to the
+lean those reflexes answer (all ours, for the robot in 3D)."""
 
 from __future__ import annotations
 
@@ -28,6 +29,8 @@ class InclineFeedbackParams:
     #                        joint pitches), 1 the hips' (it rolls: the hips pitch the torso)
     pitch_ankle_gain: float = 0.0  # 1/rad, the torso's pitch to both ankles k_pa, signed;
     #                                evolved in [-2, 2]
+    speed_lean_gain: float = 0.0  # rad s/m, the excess speed's lean k_v, signed; [-0.5, 0.5]
+    speed_set: float = 0.0  # m/s, the speed that adds no lean v_s, >= 0; evolved in [0, 1]
 
     def __post_init__(self):
         if self.signal not in (-1, 0, 1):
@@ -44,6 +47,10 @@ class InclineFeedbackParams:
                              f"{self.roll_torso_gain}")
         if not math.isfinite(self.pitch_ankle_gain):
             raise ValueError(f"pitch ankle gain must be finite, got {self.pitch_ankle_gain}")
+        if not math.isfinite(self.speed_lean_gain):
+            raise ValueError(f"speed lean gain must be finite, got {self.speed_lean_gain}")
+        if not (math.isfinite(self.speed_set) and self.speed_set >= 0):
+            raise ValueError(f"set speed must be >= 0 m/s, got {self.speed_set}")
 
     @property
     def sways(self) -> bool:
@@ -53,10 +60,11 @@ class InclineFeedbackParams:
     @property
     def kernel_args(self) -> tuple:
         """(signal, w_e, w_f, posture_gain, posture_site, roll_hip_gain, roll_torso_gain,
-        pitch_ankle_gain) as the compiled kernel takes them."""
+        pitch_ankle_gain, speed_lean_gain, speed_set) as the compiled kernel takes them."""
         return (float(self.signal), float(self.w_e), float(self.w_f),
                 float(self.posture_gain), int(self.posture_site), float(self.roll_hip_gain),
-                float(self.roll_torso_gain), float(self.pitch_ankle_gain))
+                float(self.roll_torso_gain), float(self.pitch_ankle_gain),
+                float(self.speed_lean_gain), float(self.speed_set))
 
 
 class InclineFeedback(ParamsMixin, LeafSystem):
@@ -81,6 +89,13 @@ class InclineFeedback(ParamsMixin, LeafSystem):
     presses the standing foot's toe down, which pushes the body back (the ankle's reflex,
     the torque a standing human's calf answers a lean with).
 
+    Speed (ours, ``speed_lean_gain`` k_v and ``speed_set`` v_s; the design's
+    ``pitch_feedback`` 2): the posture and ankle reflexes answer the lean
+    incline + k_v (v - v_s), v the waist's forward speed (``SpeedSensor``), instead of the
+    incline alone: a body faster than v_s (k_v > 0) is answered as if it leaned further
+    forward, so the reflexes brake a walker that festinates (leans and speeds up
+    together); the incline neuron and the hips' eqs 9-10 still read the pitch alone.
+
     Sway (ours, for the robot in 3D, where the study's torso joint turns about the forward
     axis): the waist's roll phi (``roll_sensor``; 0 on the planar base) fed to the hips
     antisymmetrically, +k_rh phi to the left hip's flexor and the right hip's extensor and
@@ -96,6 +111,7 @@ class InclineFeedback(ParamsMixin, LeafSystem):
         - incline
         - incline_reading
         - roll
+        - forward_speed
         output_ports:
         - feedback
 
@@ -103,6 +119,8 @@ class InclineFeedback(ParamsMixin, LeafSystem):
       incline (1): [0] the incline sensor's reading, the torso's pitch (rad).
       incline_reading (1): [0] the incline sensory neuron's reading y (rad).
       roll (1): [0] the waist's roll phi (rad, positive leaning right; ``RollSensor``).
+      forward_speed (1): [0] the waist's forward speed v (m/s; ``SpeedSensor``); read only
+        where k_v is not 0.
 
     Output ports:
       feedback (14): feed per neuron (1); zero except the hip, torso and ankle neurons.
@@ -114,6 +132,7 @@ class InclineFeedback(ParamsMixin, LeafSystem):
         self._incline_input = self.DeclareVectorInputPort("incline", 1)
         self._reading_input = self.DeclareVectorInputPort("incline_reading", 1)
         self._roll_input = self.DeclareVectorInputPort("roll", 1)
+        self._speed_input = self.DeclareVectorInputPort("forward_speed", 1)
         self._feedback_output = self.DeclareVectorOutputPort(
             "feedback", NUM_NEURONS, self._calc_feedback)
 
@@ -126,14 +145,20 @@ class InclineFeedback(ParamsMixin, LeafSystem):
     def get_roll_input_port(self):
         return self._roll_input
 
+    def get_forward_speed_input_port(self):
+        return self._speed_input
+
     def get_feedback_output_port(self):
         return self._feedback_output
 
     def _calc_feedback(self, context, output):
+        params = self.get_params(context)
+        speed = (self._speed_input.Eval(context)[0] if params.speed_lean_gain != 0.0
+                 else 0.0)
         output.SetFromVector(incline_feedback(self._incline_input.Eval(context)[0],
                                               self._reading_input.Eval(context)[0],
-                                              self._roll_input.Eval(context)[0],
-                                              self.get_params(context)))
+                                              self._roll_input.Eval(context)[0], params,
+                                              speed=speed))
 
 
 _HIP_EXT = np.array([ext(j) for j in HIPS])
@@ -149,13 +174,15 @@ _HIP_SIDE = np.array([1.0, -1.0])  # the sway's sign at each hip (HIPS: left, ri
 
 
 @numba.njit(cache=True)
-def _incline_feedback(incline, reading, roll, signal, w_e, w_f, posture_gain, posture_site,
-                      roll_hip, roll_torso, pitch_ankle):
-    """Eqs 9-10 from the incline neuron's reading, the posture reflex from the incline (to
+def _incline_feedback(incline, reading, roll, speed, signal, w_e, w_f, posture_gain,
+                      posture_site, roll_hip, roll_torso, pitch_ankle, speed_lean, speed_set):
+    """Eqs 9-10 from the incline neuron's reading, the posture reflex from the lean (to
     the torso, or with ``posture_site`` 1 to the hips), the sway from the roll and the
-    ankles' reflex from the incline (compiled, all rad): feed (14)."""
+    ankles' reflex from the lean, the lean the incline plus ``speed_lean`` times the
+    speed's excess over ``speed_set`` (compiled; angles rad, speeds m/s): feed (14)."""
     feed = np.zeros(NUM_NEURONS)
-    posture = posture_gain * incline
+    lean = incline + speed_lean * (speed - speed_set) if speed_lean != 0.0 else incline
+    posture = posture_gain * lean
     hip_posture, torso_posture = (posture, 0.0) if posture_site == 1 else (0.0, posture)
     for k in range(_HIP_EXT.shape[0]):
         sway = _HIP_SIDE[k] * roll_hip * roll
@@ -163,7 +190,7 @@ def _incline_feedback(incline, reading, roll, signal, w_e, w_f, posture_gain, po
         feed[_HIP_FLEX[k]] = -signal * w_f * reading + sway - hip_posture
     feed[_TORSO_EXT] = torso_posture + roll_torso * roll
     feed[_TORSO_FLEX] = -torso_posture - roll_torso * roll
-    ankle = pitch_ankle * incline
+    ankle = pitch_ankle * lean
     for k in range(_ANKLE_EXT.shape[0]):
         feed[_ANKLE_EXT[k]] = ankle
         feed[_ANKLE_FLEX[k]] = -ankle
@@ -171,9 +198,9 @@ def _incline_feedback(incline, reading, roll, signal, w_e, w_f, posture_gain, po
 
 
 def incline_feedback(incline: float, reading: float, roll: float,
-                     params: InclineFeedbackParams) -> np.ndarray:
+                     params: InclineFeedbackParams, *, speed: float = 0.0) -> np.ndarray:
     """feed (14) to the hip neurons from the incline neuron's ``reading`` and the waist's
-    ``roll``, and to the torso neurons from the ``incline`` (the torso's pitch) and the
-    roll, all rad."""
-    return _incline_feedback(float(incline), float(reading), float(roll),
+    ``roll``, and to the torso (or hip) and ankle neurons from the lean (the ``incline``,
+    the torso's pitch, and the waist's forward ``speed``) and the roll (rad, m/s)."""
+    return _incline_feedback(float(incline), float(reading), float(roll), float(speed),
                              *params.kernel_args)

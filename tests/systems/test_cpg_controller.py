@@ -29,6 +29,7 @@ HIP_INDICES = (4, 5)  # where this test puts the hips in its made-up plant state
 NUM_VELOCITIES = 10
 LEG_VELOCITIES = ((2, 4, 6), (3, 5, 7))  # its legs' hip, knee, ankle in the contact forces
 PERIOD = 0.004
+SPEED_INDEX = 15  # where it puts the waist's forward speed
 
 # NMs that do diffuse at a forward lean of 0.1 rad (NM1, NM2) and not the others.
 ACTIVE_NM = dict(theta_nm1=0.05, theta_nm2=0.2, theta_nm3=-0.05, theta_nm4=-0.3,
@@ -41,12 +42,13 @@ def make_dut(genome, *, neuromodulated=True, substeps=2):
                          num_plant_states=NUM_STATES, hip_position_indices=HIP_INDICES,
                          incline_body_index=1, roll_body_index=2,
                          num_velocities=NUM_VELOCITIES,
-                         leg_velocity_indices=LEG_VELOCITIES)
+                         leg_velocity_indices=LEG_VELOCITIES, speed_index=SPEED_INDEX)
 
 
-def fix_inputs(dut, context, *, hips, lean, contact_forces=None, roll=0.0):
+def fix_inputs(dut, context, *, hips, lean, contact_forces=None, roll=0.0, speed=0.0):
     state = np.zeros(NUM_STATES)
     state[list(HIP_INDICES)] = hips
+    state[SPEED_INDEX] = speed
     dut.get_plant_state_input_port().FixValue(context, state)
     if contact_forces is not None:
         dut.get_contact_forces_input_port().FixValue(context, contact_forces)
@@ -56,10 +58,13 @@ def fix_inputs(dut, context, *, hips, lean, contact_forces=None, roll=0.0):
 
 
 def oracle_step(genome, x0, *, hips, lean, neuromodulated=True, standing=(False, False),
-                roll=0.0):
+                roll=0.0, speed=0.0):
     """x after one control period, by solve_ivp on eqs 1-3 with hand-built inputs (the
-    legs ``standing`` fed the stance feedback's gains, the torso the lateral load's)."""
+    legs ``standing`` fed the stance feedback's gains, the torso the lateral load's, the
+    reflexes with pitch_feedback 2 the lean plus the excess ``speed``'s)."""
     feed = np.zeros(NUM_NEURONS)
+    if genome.pitch_feedback >= 2:  # (the incline neuron reads the pitch alone)
+        lean = lean + genome.speed_lean * (speed - genome.speed_set)
     for hip, angle in zip((HIP_L, HIP_R), hips):
         feed[ext(hip)] = genome.feedback_gain * -angle  # hip flexion = -joint angle
         feed[flex(hip)] = -genome.feedback_gain * -angle
@@ -201,6 +206,27 @@ def test_the_torsos_pitch_feeds_the_ankles_against_solve_ivp():
     assert np.max(np.abs(expected - without)) > 1e-3  # the reflex's effect is measurable
 
 
+def test_the_excess_speed_adds_to_the_lean_against_solve_ivp():
+    """pitch_feedback 2: the waist 0.5 m/s fast against a set speed of 0.2 adds
+    0.3 x 0.3 rad to the torso's 0.05-rad lean that the posture reflex (here the torso's)
+    and the ankles' answer; at the set speed it adds nothing."""
+    genome = Genome(feedback_gain=1.5, posture_gain=2.0, pitch_feedback=2, pitch_ankle=1.2,
+                    speed_lean=0.3, speed_set=0.2)
+    for speed in (0.5, 0.2):
+        dut, simulator, context, x0 = _started(genome, neuromodulated=False)
+        fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.05, speed=speed)
+        simulator.AdvanceTo(PERIOD / 2)
+        expected = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.05, neuromodulated=False,
+                               speed=speed)
+        np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
+    at_set = oracle_step(genome.replace(pitch_feedback=1), x0, hips=(0.2, -0.1), lean=0.05,
+                         neuromodulated=False, speed=0.5)
+    np.testing.assert_allclose(expected, at_set, rtol=0, atol=1e-12)
+    fast = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.05, neuromodulated=False,
+                       speed=0.5)
+    assert np.max(np.abs(fast - at_set)) > 1e-3  # the speed's effect is measurable
+
+
 def test_torques_and_outputs_by_hand():
     genome = Genome(p_torso=1.0, p_hip=30.0, p_knee=5.0, p_ankle=2.0)
     dut = make_dut(genome)
@@ -322,7 +348,8 @@ def test_fused_equals_parts_bit_for_bit_in_3d_with_the_sway_feedback(example_gen
     robot = RobotConfig(base="floating", torso_axis="forward", sole_contacts="corners")
     genome = example_genome.replace(roll_hip=4.0, roll_torso=-3.0, stance_torso=2.0,
                                     posture_gain=2.0, w_hip_torso_same=1.5,
-                                    w_hip_torso_cross=0.2, pitch_ankle=0.5)
+                                    w_hip_torso_cross=0.2, pitch_ankle=0.5,
+                                    speed_lean=0.3, speed_set=0.2)
     trial = TrialConfig(duration=1.5, push=PushConfig(force=15.0, start=0.3, end=0.6))
     built = [CpgBipedDiagram(robot=robot, controller_config=ControllerConfig(
         log_period=0.01, fused=fused)) for fused in (False, True)]
@@ -339,8 +366,9 @@ def test_fused_equals_parts_bit_for_bit_in_3d_with_the_sway_feedback(example_gen
                               weight_matrix(values, ROLLING_TORSO_CONNECTIVITY))
     runners = [TrialRunner(b) for b in built]
     states = {}
-    # 2: the feet's lateral load to the torso as well; pitch 1: the lean to the ankles
-    for roll_feedback, pitch_feedback in ((2, 1), (2, 0), (1, 0), (0, 0)):
+    # 2: the feet's lateral load to the torso as well; pitch 1: the lean to the ankles,
+    # 2: the excess speed in the lean
+    for roll_feedback, pitch_feedback in ((2, 2), (2, 1), (2, 0), (1, 0), (0, 0)):
         design = dict(roll_feedback=roll_feedback, pitch_feedback=pitch_feedback)
         parts, fused = (runner.run(genome.replace(**design), trial) for runner in runners)
         assert fused.distance_m == parts.distance_m and fused.fell == parts.fell
@@ -350,6 +378,7 @@ def test_fused_equals_parts_bit_for_bit_in_3d_with_the_sway_feedback(example_gen
     assert not np.array_equal(states[0, 0], states[1, 0])  # the sway acts
     assert not np.array_equal(states[1, 0], states[2, 0])  # and the load
     assert not np.array_equal(states[2, 0], states[2, 1])  # and the ankles' reflex
+    assert not np.array_equal(states[2, 1], states[2, 2])  # and the speed in the lean
 
 
 @pytest.mark.parametrize("controller, terrain, genes, trial", CASES)

@@ -77,6 +77,39 @@ def test_the_torso_pitch_feeds_both_ankles():
                                    rtol=1e-14)
 
 
+def test_the_excess_speed_adds_to_the_lean_of_the_posture_and_ankle_reflexes():
+    """speed_lean_gain k_v, speed_set v_s: the hips' posture reflex and the ankles' answer
+    incline + k_v (v - v_s); eqs 9-10 still read the incline neuron's reading alone."""
+    params = InclineFeedbackParams(signal=1, w_e=3.0, w_f=5.0, posture_gain=2.0,
+                                   posture_site=1, pitch_ankle_gain=0.07,
+                                   speed_lean_gain=0.25, speed_set=0.3)
+    dut = InclineFeedback(params=params)
+    context = dut.CreateDefaultContext()
+    dut.get_incline_reading_input_port().FixValue(context, [-0.04])
+    dut.get_roll_input_port().FixValue(context, [0.0])
+    dut.get_incline_input_port().FixValue(context, [0.1])
+    for speed, lean in ((0.7, 0.1 + 0.25 * 0.4), (0.3, 0.1), (0.1, 0.1 - 0.25 * 0.2)):
+        dut.get_forward_speed_input_port().FixValue(context, [speed])
+        expected = np.zeros(14)
+        expected[[2, 4]] = 3.0 * -0.04 + 2.0 * lean  # hip ext: eq 9 and the reflex
+        expected[[3, 5]] = -5.0 * -0.04 - 2.0 * lean  # hip flex
+        expected[[10, 12]], expected[[11, 13]] = 0.07 * lean, -0.07 * lean  # ankles
+        np.testing.assert_allclose(dut.get_feedback_output_port().Eval(context), expected,
+                                   rtol=1e-14)
+
+
+def test_the_speed_is_not_read_without_its_gain():
+    dut = InclineFeedback(params=InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0,
+                                                       posture_gain=2.0, speed_set=0.3))
+    context = dut.CreateDefaultContext()
+    for port, value in ((dut.get_incline_input_port(), 0.1),
+                        (dut.get_incline_reading_input_port(), 0.0),
+                        (dut.get_roll_input_port(), 0.0)):
+        port.FixValue(context, [value])
+    feedback = dut.get_feedback_output_port().Eval(context)  # forward_speed unconnected
+    np.testing.assert_allclose(feedback[:2], [0.2, -0.2], rtol=1e-14)
+
+
 def test_bad_params_raise():
     with pytest.raises(ValueError, match="posture site must be 0"):
         InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, posture_site=2)
@@ -88,3 +121,7 @@ def test_bad_params_raise():
         InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, roll_hip_gain=float("nan"))
     with pytest.raises(ValueError, match="pitch ankle gain must be finite"):
         InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, pitch_ankle_gain=float("inf"))
+    with pytest.raises(ValueError, match="speed lean gain must be finite"):
+        InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, speed_lean_gain=float("nan"))
+    with pytest.raises(ValueError, match="set speed must be >= 0 m/s"):
+        InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, speed_set=-0.1)
