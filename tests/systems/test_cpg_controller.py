@@ -135,23 +135,40 @@ def test_one_control_period_against_solve_ivp(neuromodulated):
     np.testing.assert_allclose(c, [1.5, 0, 0, 0] if neuromodulated else [0, 0, 0, 0])
 
 
+def _one_period(genome, *, lean=0.0, contact_forces=None, standing=(False, False), roll=0.0,
+                speed=0.0):
+    """(x0, x): the controller's CPG state after one control period from x0 with these
+    inputs (the hips at 0.2 and -0.1 rad), checked against :func:`oracle_step`'s."""
+    dut, simulator, context, x0 = _started(genome, neuromodulated=False)
+    fix_inputs(dut, context, hips=(0.2, -0.1), lean=lean, contact_forces=contact_forces,
+               roll=roll, speed=speed)
+    simulator.AdvanceTo(PERIOD / 2)
+    expected = oracle_step(genome, x0, hips=(0.2, -0.1), lean=lean, neuromodulated=False,
+                           standing=standing, roll=roll, speed=speed)
+    np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
+    return x0, expected
+
+
+def _effect(genome, x0, other, **inputs) -> float:
+    """How far the oracle's state after one period moves from ``genome`` to ``other``."""
+    step = [oracle_step(g, x0, hips=(0.2, -0.1), neuromodulated=False, **inputs)
+            for g in (genome, other)]
+    return float(np.max(np.abs(step[0] - step[1])))
+
+
 def test_a_standing_leg_feeds_its_oscillators_against_solve_ivp():
     """The stance feedback on: the left leg's contact torques sum to 1.3 N m (> 1 N m, it
     stands), the right's to 0.9 (it does not); a force at a torso index counts for neither."""
     genome = Genome(feedback_gain=1.5, stance_feedback=1, stance_hip=1.2, stance_knee=0.4,
                     stance_ankle=2.0)
-    dut, simulator, context, x0 = _started(genome, neuromodulated=False)
     forces = np.zeros(NUM_VELOCITIES)
     forces[[2, 4, 6]] = (0.5, -0.3, 0.5)
     forces[[3, 5, 7]] = (0.3, 0.3, -0.3)
     forces[0] = 50.0
-    fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.0, contact_forces=forces)
-    simulator.AdvanceTo(PERIOD / 2)
-    expected = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.0, neuromodulated=False,
-                           standing=(True, False))
-    np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
-    without = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.0, neuromodulated=False)
-    assert np.max(np.abs(expected - without)) > 1e-3  # the feedback's effect is measurable
+    x0, _ = _one_period(genome, contact_forces=forces, standing=(True, False))
+    # the feedback's effect is measurable
+    assert _effect(genome, x0, genome.replace(stance_feedback=0), lean=0.0,
+                   standing=(True, False)) > 1e-3
 
 
 def test_the_lateral_load_feeds_the_torso_against_solve_ivp():
@@ -160,50 +177,29 @@ def test_the_lateral_load_feeds_the_torso_against_solve_ivp():
     flexor by k_t and inhibits its extensor; both legs standing drive it not at all."""
     genome = Genome(feedback_gain=1.5, roll_feedback=2, stance_torso=2.5)
     for right, standing in ((0.0, (True, False)), (5.0, (True, True))):
-        dut, simulator, context, x0 = _started(genome, neuromodulated=False)
         forces = np.zeros(NUM_VELOCITIES)
         forces[[2, 4, 6]] = (0.5, -0.3, 0.5)
         forces[3] = right
-        fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.0, contact_forces=forces)
-        simulator.AdvanceTo(PERIOD / 2)
-        expected = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.0, neuromodulated=False,
-                               standing=standing)
-        np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
-    without = oracle_step(genome.replace(roll_feedback=1), x0, hips=(0.2, -0.1), lean=0.0,
-                          neuromodulated=False, standing=(True, False))
-    one_foot = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.0, neuromodulated=False,
-                           standing=(True, False))
-    assert np.max(np.abs(one_foot - without)) > 1e-3  # the load's effect is measurable
-    np.testing.assert_array_equal(expected, without)  # both feet: no drive, as without
+        x0, _ = _one_period(genome, contact_forces=forces, standing=standing)
+    without = genome.replace(roll_feedback=1)
+    assert _effect(genome, x0, without, lean=0.0, standing=(True, False)) > 1e-3  # one foot
+    assert _effect(genome, x0, without, lean=0.0, standing=(True, True)) == 0.0  # both: none
 
 
 def test_the_waists_roll_feeds_the_hips_and_torso_against_solve_ivp():
     """The sway feedback on: body 2 (the waist here) rolls 0.12 rad to the right."""
     genome = Genome(feedback_gain=1.5, posture_gain=2.0, roll_feedback=1, roll_hip=3.0,
                     roll_torso=-2.5)
-    dut, simulator, context, x0 = _started(genome, neuromodulated=False)
-    fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.05, roll=0.12)
-    simulator.AdvanceTo(PERIOD / 2)
-    expected = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.05, neuromodulated=False,
-                           roll=0.12)
-    np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
-    without = oracle_step(genome.replace(roll_feedback=0), x0, hips=(0.2, -0.1), lean=0.05,
-                          neuromodulated=False, roll=0.12)
-    assert np.max(np.abs(expected - without)) > 1e-3  # the sway's effect is measurable
+    x0, _ = _one_period(genome, lean=0.05, roll=0.12)
+    assert _effect(genome, x0, genome.replace(roll_feedback=0), lean=0.05, roll=0.12) > 1e-3
 
 
 def test_the_torsos_pitch_feeds_the_ankles_against_solve_ivp():
     """The pitch feedback on (pitch_feedback 1): the torso (body 1) leans 0.1 rad forward,
     which excites both ankles' extensors by k_pa times the lean and inhibits their flexors."""
     genome = Genome(feedback_gain=1.5, posture_gain=2.0, pitch_feedback=1, pitch_ankle=1.2)
-    dut, simulator, context, x0 = _started(genome, neuromodulated=False)
-    fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.1)
-    simulator.AdvanceTo(PERIOD / 2)
-    expected = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.1, neuromodulated=False)
-    np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
-    without = oracle_step(genome.replace(pitch_feedback=0), x0, hips=(0.2, -0.1), lean=0.1,
-                          neuromodulated=False)
-    assert np.max(np.abs(expected - without)) > 1e-3  # the reflex's effect is measurable
+    x0, _ = _one_period(genome, lean=0.1)
+    assert _effect(genome, x0, genome.replace(pitch_feedback=0), lean=0.1) > 1e-3
 
 
 def test_the_excess_speed_adds_to_the_lean_against_solve_ivp():
@@ -213,18 +209,10 @@ def test_the_excess_speed_adds_to_the_lean_against_solve_ivp():
     genome = Genome(feedback_gain=1.5, posture_gain=2.0, pitch_feedback=2, pitch_ankle=1.2,
                     speed_lean=0.3, speed_set=0.2)
     for speed in (0.5, 0.2):
-        dut, simulator, context, x0 = _started(genome, neuromodulated=False)
-        fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.05, speed=speed)
-        simulator.AdvanceTo(PERIOD / 2)
-        expected = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.05, neuromodulated=False,
-                               speed=speed)
-        np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
-    at_set = oracle_step(genome.replace(pitch_feedback=1), x0, hips=(0.2, -0.1), lean=0.05,
-                         neuromodulated=False, speed=0.5)
-    np.testing.assert_allclose(expected, at_set, rtol=0, atol=1e-12)
-    fast = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.05, neuromodulated=False,
-                       speed=0.5)
-    assert np.max(np.abs(fast - at_set)) > 1e-3  # the speed's effect is measurable
+        x0, _ = _one_period(genome, lean=0.05, speed=speed)
+    without = genome.replace(pitch_feedback=1)
+    assert _effect(genome, x0, without, lean=0.05, speed=0.2) == 0.0  # at the set speed
+    assert _effect(genome, x0, without, lean=0.05, speed=0.5) > 1e-3  # faster: measurable
 
 
 def test_torques_and_outputs_by_hand():
