@@ -15,6 +15,7 @@
 #   nmcpg refine runs/refine_3d_rock/start.json --config configs/refine_3d_load_all.yaml --seed 67 --out runs/refine_3d_rock --workers 1
 # (that run retired on 2026-12-24 (night): commit f0d3c5a holds it, runs/README.md)
 #   nmcpg refine runs/refine_3d_rock_load/start.json --config configs/refine_3d_load_all.yaml --seed 68 --out runs/refine_3d_rock_load --workers 1
+# (that run retired on 2026-12-24 (late night): commit e08a66c holds it, runs/README.md)
 # From its iteration-97 champion, seed 71, runs/refine_3d_rock_restart; from that one's champion
 # with the ankles' pitch reflex on at k_pa 0.07 (design pitch_feedback 1):
 #   nmcpg refine runs/refine_3d_ankle/start.json --config configs/refine_3d_load_all.yaml --seed 76 --out runs/refine_3d_ankle --workers 2
