@@ -44,8 +44,8 @@ _NO_EXTRA_FEEDBACK = np.zeros(0)
 # controller's other parts run beside it as their own systems, their feedback summed in
 # after these' (the ``extra_feedback`` input).
 COMPUTED = frozenset((
-    "incline_sensor", "roll_sensor", "speed_sensor", "incline_neuron", "hip_feedback", "incline_feedback",
-    "stance_feedback", "feedback_sum", "diffuser", "no_neuromodulators",
+    "incline_sensor", "roll_sensor", "speed_sensor", "incline_neuron", "hip_feedback",
+    "incline_feedback", "stance_feedback", "feedback_sum", "diffuser", "no_neuromodulators",
     "receptor_synapses", "cpg", "joint_angles", "actuator", "ground_incline"))
 
 
@@ -63,9 +63,9 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, extra_
                        thigh_maps, frame, foot_maps, leg_v, still_rate, still_periods,
                        neuromodulated, h, substeps, alpha, offset, source, hip_gain, signal,
                        w_e, w_f, posture_gain, posture_site, roll_hip, roll_torso, pitch_ankle,
-                       speed_lean, speed_set, stance_threshold, stance_gains, stance_torso, thresholds,
-                       concentrations, knockout, default_weights, receptors, weights, b, bias,
-                       tau_r, tau_a, gains, effort_limits, cocontraction):
+                       speed_lean, speed_set, stance_threshold, stance_gains, stance_torso,
+                       thresholds, concentrations, knockout, default_weights, receptors,
+                       weights, b, bias, tau_r, tau_a, gains, effort_limits, cocontraction):
     """One control update (compiled), made of the parts' own kernels in the description's
     order (``controller.PARTS``): the incline (from the plant state through ``pitch_map``,
     or, with an empty map, ``incline`` as read from the body's pose), the waist's forward
