@@ -92,7 +92,7 @@ class EvolutionConfig:
     #                 roll_feedback, pitch_feedback; the study's circuit by default).
     #                 stance_feedback 1 adds the stance gains to stage 1's genes;
     #                 roll_feedback 1 adds the sway gains; pitch_feedback 1 the ankles'
-    #                 gain, 2 the speed's two as well
+    #                 gain, 2 the speed's three as well
 
     def validate(self) -> None:
         if self.stage not in STAGES:

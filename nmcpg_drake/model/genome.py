@@ -157,14 +157,17 @@ class Genome:
     # Pitch feedback (ours, for the rolling torso in 3D; systems/incline_feedback.py): the
     # torso's pitch to both ankles, a forward lean exciting their extensors (the ankle's
     # reflex); with 2 the lean that reflex and the posture reflex answer adds the waist's
-    # speed over a set speed (systems/speed_sensor.py). A design choice (0 off: the
-    # study's circuit, the gains unread).
+    # speed (or its leaky mean, with speed_tau > 0) over a set speed
+    # (systems/speed_sensor.py). A design choice (0 off: the study's circuit, the gains
+    # unread).
     pitch_feedback: int = _gene(0, 0, 2, "1", (), "pitch feedback: 0 off, 1 on, 2 + speed")
     pitch_ankle: float = _gene(0.0, -2.0, 2.0, "1/rad", 1, "pitch -> +ankle ext, -ankle flex",
                                needs=("pitch_feedback", 1))
     speed_lean: float = _gene(0.0, -0.5, 0.5, "rad s/m", 1, "speed - set -> the lean",
                               needs=("pitch_feedback", 2))
     speed_set: float = _gene(0.3, 0.0, 1.0, "m/s", 1, "the speed adding no lean",
+                             needs=("pitch_feedback", 2))
+    speed_tau: float = _gene(0.0, 0.0, 2.0, "s", 1, "the speed's mean: 0 none, its leak",
                              needs=("pitch_feedback", 2))
     # The monolithic baseline (SPEC eqs 9-10).
     signal: int = _gene(0, -1, 1, "1", "monolithic", "incline feedback sign {-1, 0, 1}")
@@ -203,7 +206,7 @@ ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
                "stance_feedback": 0, "stance_hip": 0.0, "stance_knee": 0.0,
                "stance_ankle": 0.0, "roll_feedback": 0, "roll_hip": 0.0, "roll_torso": 0.0,
                "stance_torso": 0.0, "pitch_feedback": 0, "pitch_ankle": 0.0,
-               "speed_lean": 0.0, "speed_set": 0.3}
+               "speed_lean": 0.0, "speed_set": 0.3, "speed_tau": 0.0}
 # Genes retired since files of this version were written: the feedbacks that the
 # side-by-side comparison measured no better than none (docs/research-log.md).
 # A file that carries them still reads where they do nothing (the design choice that

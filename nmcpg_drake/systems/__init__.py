@@ -5,7 +5,8 @@
 * :mod:`.incline_sensor`: a body's sagittal pitch relative to gravity (``InclineSensor``).
 * :mod:`.roll_sensor`: a body's lateral tilt relative to gravity (``RollSensor``; ours, for
   the robot in 3D).
-* :mod:`.speed_sensor`: a body's forward speed (``SpeedSensor``; ours, for the robot in 3D).
+* :mod:`.speed_sensor`: a body's forward speed or its leaky mean (``SpeedSensor``; ours,
+  for the robot in 3D).
 * :mod:`.incline_neuron`: the incline sensory neuron's leaky, offset reading
   (``InclineNeuron``; the study's instantaneous reading with tau = 0, offset = 0).
 * :mod:`.diffuser`: the incline neuron's neuromodulator diffusion (``NeuromodulatorDiffuser``).
@@ -42,7 +43,7 @@ from .matsuoka import MatsuokaCpg, MatsuokaParams
 from .noop_event import NoOpEvent
 from .receptor_synapses import ReceptorParams, ReceptorSynapses
 from .roll_sensor import RollSensor
-from .speed_sensor import SpeedSensor
+from .speed_sensor import SpeedSensor, SpeedSensorParams
 from .stance_feedback import StanceFeedback, StanceFeedbackParams
 
 # The public surface: every LeafSystem and its parameters' class, for one's own diagram.
@@ -52,5 +53,6 @@ __all__ = [
     "HipFeedback", "HipFeedbackParams", "InclineFeedback", "InclineFeedbackParams",
     "InclineNeuron", "InclineNeuronParams", "InclineSensor", "MatsuokaCpg", "MatsuokaParams",
     "NeuromodulatorDiffuser", "NoOpEvent", "ReceptorParams", "ReceptorSynapses", "RollSensor",
-    "SpeedSensor", "StanceFeedback", "StanceFeedbackParams", "controller_params",
+    "SpeedSensor", "SpeedSensorParams", "StanceFeedback", "StanceFeedbackParams",
+    "controller_params",
 ]

@@ -25,7 +25,7 @@ from ..model.network import (CONNECTIVITY, HIP_L, HIP_R, NUM_NEURONS, ext, flex,
                              weight_matrix)
 from .receptor_synapses import ReceptorParams, ReceptorSynapses
 from .roll_sensor import RollSensor
-from .speed_sensor import SpeedSensor
+from .speed_sensor import SpeedSensor, SpeedSensorParams
 from .stance_feedback import StanceFeedback, StanceFeedbackParams
 
 EFFORT_LIMITS = np.array([30.0, 40.0, 40.0, 40.0, 40.0, 20.0, 20.0])  # N m, as the URDF
@@ -47,6 +47,7 @@ class ControllerParams:
     stiffness: np.ndarray  # N m/rad, (7,) passive joint stiffness, JOINTS order
     incline_neuron: InclineNeuronParams = InclineNeuronParams()
     stance_feedback: StanceFeedbackParams = StanceFeedbackParams()
+    speed_sensor: SpeedSensorParams = SpeedSensorParams()
 
 
 def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
@@ -96,7 +97,9 @@ def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
         stance_feedback=StanceFeedbackParams(
             gains=(genome.stance_hip, genome.stance_knee, genome.stance_ankle)
             if genome.stance_feedback >= 1 else (0.0, 0.0, 0.0),
-            torso_gain=genome.stance_torso if genome.roll_feedback >= 2 else 0.0))
+            torso_gain=genome.stance_torso if genome.roll_feedback >= 2 else 0.0),
+        speed_sensor=SpeedSensorParams(
+            time_constant=genome.speed_tau if genome.pitch_feedback >= 2 else 0.0))
 
 
 # ------------------------------------------------------------------------ the wiring
@@ -184,7 +187,8 @@ def _make_roll_sensor(c):
 
 
 def _make_speed_sensor(c):
-    return SpeedSensor(num_plant_states=c.num_plant_states, speed_index=c.speed_index)
+    return SpeedSensor(num_plant_states=c.num_plant_states, speed_index=c.speed_index,
+                       period=c.control_period, params=c.params.speed_sensor)
 
 
 def _make_ground_incline(c):
@@ -240,7 +244,8 @@ PARTS = (
          inputs=(("plant_state", "plant.state"), ("body_poses", "plant.body_poses")),
          logs=(("incline", "incline", "incline"),)),
     Part("roll_sensor", _make_roll_sensor, inputs=(("body_poses", "plant.body_poses"),)),
-    Part("speed_sensor", _make_speed_sensor, inputs=(("plant_state", "plant.state"),)),
+    Part("speed_sensor", _make_speed_sensor, params="speed_sensor",
+         inputs=(("plant_state", "plant.state"),), kernel="_incline_reading"),
     Part("incline_neuron", _make_incline_neuron, params="incline_neuron",
          inputs=(("incline", "incline_sensor.incline"),
                  ("ground_incline", "ground_incline.ground_incline")),

@@ -50,18 +50,21 @@ COMPUTED = frozenset((
 
 
 # The controller's state vector (group 0): the CPG's [u; f], then the incline neuron's r,
-# then the ground incline sensor's state (its held reading and the feet's still counts).
+# then the ground incline sensor's state (its held reading and the feet's still counts),
+# then the speed sensor's mean.
 _X = slice(0, 2 * NUM_NEURONS)
 _R = 2 * NUM_NEURONS
 _G = slice(2 * NUM_NEURONS + 1, 2 * NUM_NEURONS + 4)
-STATE_SIZE = 2 * NUM_NEURONS + 4
+_V = 2 * NUM_NEURONS + 4
+STATE_SIZE = 2 * NUM_NEURONS + 5
 
 
 @numba.njit(cache=True)
 def _controller_update(state, plant_state, incline, roll, contact_forces, extra_feedback,
                        pitch_map, speed_index, hip_q,
                        thigh_maps, frame, foot_maps, leg_v, still_rate, still_periods,
-                       neuromodulated, h, substeps, alpha, offset, source, hip_gain, signal,
+                       neuromodulated, h, substeps, alpha, offset, source, speed_alpha,
+                       hip_gain, signal,
                        w_e, w_f, posture_gain, posture_site, roll_hip, roll_torso, pitch_ankle,
                        speed_lean, speed_set, stance_threshold, stance_gains, stance_torso,
                        thresholds, concentrations, knockout, default_weights, receptors,
@@ -69,7 +72,8 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, extra_
     """One control update (compiled), made of the parts' own kernels in the description's
     order (``controller.PARTS``): the incline (from the plant state through ``pitch_map``,
     or, with an empty map, ``incline`` as read from the body's pose), the waist's forward
-    speed (the plant state at ``speed_index``; 0 where it is -1), the sensed hip angles
+    speed (the plant state at ``speed_index``; 0 where it is -1) and its leaky mean
+    (``speed_sensor``, ``speed_alpha`` 1: the speed itself), the sensed hip angles
     (``hip_feedback._sensed_angles``: the hip joints at ``hip_q``, with ``frame`` 1 the
     thighs' pitches), then the incline neuron's reading
     (of the incline, or with source 1 of the ground incline held in the state), feedback
@@ -79,12 +83,13 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, extra_
     this system, ``extra_feedback``: 14 values a part), diffusion, synapses, the CPG's RK4
     steps, then the torques of the new CPG state, and the ground incline sensor's next
     state (kept as is without foot maps: a (2, 0) array).
-    ``state`` is [x; r; g] (``STATE_SIZE``); returns (the next state, torques)."""
+    ``state`` is [x; r; g; m] (``STATE_SIZE``); returns (the next state, torques)."""
     n = 2 * NUM_NEURONS
     x, r, g = state[:n], state[n], state[n + 1:n + 4]
     if pitch_map.shape[0] > 0:
         incline = state_pitch(plant_state, pitch_map)
-    speed = plant_state[speed_index] if speed_index >= 0 else 0.0
+    speed, mean_speed = _incline_reading(
+        state[n + 4], plant_state[speed_index] if speed_index >= 0 else 0.0, speed_alpha, 0.0)
     hip_joint_angles = _sensed_angles(plant_state, hip_q, thigh_maps, frame)
     reading, r = _incline_reading(r, g[0] if source == 1 else incline, alpha, offset)
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
@@ -105,10 +110,11 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, extra_
                                     cocontraction, _NO_ANGLES, False)
     if foot_maps.shape[1] > 0:
         g = _ground_incline_update(g, plant_state, foot_maps, still_rate, still_periods)
-    out = np.empty(n + 4)
+    out = np.empty(n + 5)
     out[:n] = x
     out[n] = r
-    out[n + 1:] = g
+    out[n + 1:n + 4] = g
+    out[n + 4] = mean_speed
     return out, torques
 
 
@@ -187,13 +193,15 @@ class CpgController(ParamsMixin, LeafSystem):
       weights (14): external-input synapse weights (1), from the current inputs.
 
     State (discrete), two groups (one read and two writes an update: each costs a call
-    into Drake): group 0 (``STATE_SIZE`` = 32), [0:28] the CPG's [u; f], advanced every
+    into Drake): group 0 (``STATE_SIZE`` = 33), [0:28] the CPG's [u; f], advanced every
     ``period`` s by ``substeps`` RK4 steps with the inputs sampled at the update, [28] the
     incline neuron's state r (rad), advanced by the same update and set to the incline by
     an initialization event (to the ground incline where the neuron's source is 1), and
     [29:32] the ground incline sensor's state (its held reading, rad, and the two feet's
     still counts, ``ground_incline``), kept given ``foot_maps`` (the planar base) and set
-    at initialization to [the feet's mean pitch, 0, 0]; group 1, the torques (7, N m) of
+    at initialization to [the feet's mean pitch, 0, 0], and [32] the speed sensor's mean
+    m (m/s, ``SpeedSensor``), advanced by the same update and set to the speed at
+    initialization; group 1, the torques (7, N m) of
     the actuators for the CPG state, T = antagonistic_torques(max(u, 0)), written by the
     same update, by :meth:`set_state`, and by the initialization event (so that a context
     reset to its defaults and given new parameters holds the right torques once the
@@ -379,7 +387,8 @@ class CpgController(ParamsMixin, LeafSystem):
                      int(params.hip_feedback.frame), self._kernel_foot_maps,
                      self._legs, self._ground.still_rate, self._ground.still_periods,
                      self._neuromodulated, self._h, self._substeps)
-                    + self._neuron_args(params) + _kernel_args(params))
+                    + self._neuron_args(params)
+                    + (params.speed_sensor.alpha(self._period),) + _kernel_args(params))
             self._cached_args = (params, reads_forces, reads_roll, args)
         return reads_forces, reads_roll, args
 
@@ -420,6 +429,8 @@ class CpgController(ParamsMixin, LeafSystem):
             raise ValueError("the ground incline (source 1) needs foot_maps (a planar base)")
         state[_R] = state[_G.start] if params.incline_neuron.source == 1 else self._incline(
             context)
+        state[_V] = (self._state_input.Eval(context)[self._speed_index]
+                     if self._speed_index >= 0 else 0.0)
         discrete_state.set_value(self._state_index, state)
 
     def _y(self, context) -> np.ndarray:

@@ -50,7 +50,13 @@ class InclineNeuronParams:
 
     def alpha(self, period: float) -> float:
         """The fraction of the gap to the input closed per period (1: no leak)."""
-        return 1.0 if self.tau == 0.0 else -math.expm1(-period / self.tau)
+        return leak_alpha(self.tau, period)
+
+
+def leak_alpha(tau: float, period: float) -> float:
+    """alpha = 1 - exp(-period / tau), the fraction of the gap to a held input that a leak
+    of time constant ``tau`` (s) closes in one ``period`` (s); 1 (no leak) where tau is 0."""
+    return 1.0 if tau == 0.0 else -math.expm1(-period / tau)
 
 
 @numba.njit(cache=True)

@@ -70,9 +70,10 @@ def test_the_sway_gains_are_stage_1_genes_of_a_design_with_roll_feedback():
     assert gene_range("stance_torso") == (-4.0, 4.0)
     # the ankles' pitch reflex: its gain evolved where the design turns it on
     assert stage_genes(1, {"pitch_feedback": 1}) == stage_genes(1) + ("pitch_ankle",)
-    assert stage_genes(1, {"pitch_feedback": 2}) == stage_genes(1) + ("pitch_ankle",
-                                                                      "speed_lean", "speed_set")
-    assert (gene_range("speed_lean"), gene_range("speed_set")) == ((-0.5, 0.5), (0.0, 1.0))
+    assert stage_genes(1, {"pitch_feedback": 2}) == stage_genes(1) + (
+        "pitch_ankle", "speed_lean", "speed_set", "speed_tau")
+    assert [gene_range(name) for name in ("speed_lean", "speed_set", "speed_tau")] == [
+        (-0.5, 0.5), (0.0, 1.0), (0.0, 2.0)]
     assert gene_range("pitch_ankle") == (-2.0, 2.0)
 
 
@@ -173,7 +174,8 @@ def test_a_file_written_before_a_gene_was_added_reads_its_neutral_value(tmp_path
                            "stance_feedback": 0, "stance_hip": 0.0, "stance_knee": 0.0,
                            "stance_ankle": 0.0, "roll_feedback": 0, "roll_hip": 0.0,
                            "roll_torso": 0.0, "stance_torso": 0.0, "pitch_feedback": 0,
-                           "pitch_ankle": 0.0, "speed_lean": 0.0, "speed_set": 0.3}
+                           "pitch_ankle": 0.0, "speed_lean": 0.0, "speed_set": 0.3,
+                           "speed_tau": 0.0}
 
 
 def _older_document(genome):

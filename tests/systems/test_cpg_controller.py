@@ -215,6 +215,26 @@ def test_the_excess_speed_adds_to_the_lean_against_solve_ivp():
     assert _effect(genome, x0, without, lean=0.05, speed=0.5) > 1e-3  # faster: measurable
 
 
+def test_the_mean_speed_adds_to_the_lean_against_solve_ivp():
+    """pitch_feedback 2 with speed_tau 0.5 s: the mean starts at the 0.25 m/s read at
+    initialization; the update then reads 0.9 m/s and the reflexes answer the mean that
+    speed advances it to, m = 0.25 + (1 - exp(-P / 0.5)) (0.9 - 0.25), not the speed."""
+    genome = Genome(feedback_gain=1.5, posture_gain=2.0, pitch_feedback=2, pitch_ankle=1.2,
+                    speed_lean=0.3, speed_set=0.2, speed_tau=0.5)
+    dut, simulator, context, x0 = _started(genome, neuromodulated=False)
+    fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.05, speed=0.25)
+    simulator.Initialize()
+    fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.05, speed=0.9)
+    simulator.AdvanceTo(PERIOD / 2)
+    mean = 0.25 + -math.expm1(-PERIOD / 0.5) * (0.9 - 0.25)
+    expected = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.05, neuromodulated=False,
+                           speed=mean)
+    np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
+    raw = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.05, neuromodulated=False,
+                      speed=0.9)
+    assert np.max(np.abs(raw - expected)) > 1e-3  # the speed itself: measurably another
+
+
 def test_torques_and_outputs_by_hand():
     genome = Genome(p_torso=1.0, p_hip=30.0, p_knee=5.0, p_ankle=2.0)
     dut = make_dut(genome)
@@ -356,17 +376,23 @@ def test_fused_equals_parts_bit_for_bit_in_3d_with_the_sway_feedback(example_gen
     states = {}
     # 2: the feet's lateral load to the torso as well; pitch 1: the lean to the ankles,
     # 2: the excess speed in the lean
-    for roll_feedback, pitch_feedback in ((2, 2), (2, 1), (2, 0), (1, 0), (0, 0)):
-        design = dict(roll_feedback=roll_feedback, pitch_feedback=pitch_feedback)
+    # (speed_tau: the speed's mean, 0 none)
+    for roll_feedback, pitch_feedback, speed_tau in ((2, 2, 0.3), (2, 2, 0.0), (2, 1, 0.0),
+                                                     (2, 0, 0.0), (1, 0, 0.0), (0, 0, 0.0)):
+        design = dict(roll_feedback=roll_feedback, pitch_feedback=pitch_feedback,
+                      speed_tau=speed_tau)
         parts, fused = (runner.run(genome.replace(**design), trial) for runner in runners)
         assert fused.distance_m == parts.distance_m and fused.fell == parts.fell
         for name in parts.logs:
             np.testing.assert_array_equal(fused.logs[name], parts.logs[name], err_msg=name)
-        states[roll_feedback, pitch_feedback] = fused.logs["cpg_state"]
+        states[roll_feedback, pitch_feedback, speed_tau] = fused.logs["cpg_state"]
+    states = {key[:2]: value for key, value in states.items() if key[2] == 0.0} | {
+        "mean": states[2, 2, 0.3]}
     assert not np.array_equal(states[0, 0], states[1, 0])  # the sway acts
     assert not np.array_equal(states[1, 0], states[2, 0])  # and the load
     assert not np.array_equal(states[2, 0], states[2, 1])  # and the ankles' reflex
     assert not np.array_equal(states[2, 1], states[2, 2])  # and the speed in the lean
+    assert not np.array_equal(states[2, 2], states["mean"])  # and its mean
 
 
 @pytest.mark.parametrize("controller, terrain, genes, trial", CASES)
