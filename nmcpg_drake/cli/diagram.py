@@ -15,19 +15,18 @@ def _add_diagram(sub):
     p.add_argument("--format", choices=("svg", "png", "dot"), default="svg")
     p.add_argument("--controller", choices=("neuromodulated", "monolithic"),
                    default="neuromodulated")
-    p.add_argument("--with-loggers", action="store_true", help="draw the loggers too")
     _command(p, _plan_diagram, _diagram)
 
 
 def _plan_diagram(args) -> dict:
     return {"out": str(Path(args.out) / f"diagram.{args.format}"),
-            "controller": args.controller, "with_loggers": args.with_loggers}
+            "controller": args.controller}
 
 
 def _diagram(plan):
     from ..builder import ControllerConfig, CpgBipedDiagram
     from ..diagram_drawing import write_diagram
-    built = CpgBipedDiagram(controller=plan["controller"], controller_config=ControllerConfig(
-        log_period=0.01 if plan["with_loggers"] else 0.0))
+    built = CpgBipedDiagram(controller=plan["controller"],
+                            controller_config=ControllerConfig(log_period=0.0))
     Path(plan["out"]).parent.mkdir(parents=True, exist_ok=True)
     print(write_diagram(built.diagram, plan["out"]))
