@@ -19,6 +19,7 @@
 # From its iteration-97 champion, seed 71, runs/refine_3d_rock_restart; from that one's champion
 # with the ankles' pitch reflex on at k_pa 0.07 (design pitch_feedback 1):
 #   nmcpg refine runs/refine_3d_ankle/start.json --config configs/refine_3d_load_all.yaml --seed 76 --out runs/refine_3d_ankle --workers 2
+#   (runs/refine_3d_ankle retired since: runs/README.md)
 genes: all
 sigma: 0.01
 popsize: 12
