@@ -196,7 +196,7 @@ class CpgController(ParamsMixin, LeafSystem):
     into Drake): group 0 (``STATE_SIZE`` = 33), [0:28] the CPG's [u; f], advanced every
     ``period`` s by ``substeps`` RK4 steps with the inputs sampled at the update, [28] the
     incline neuron's state r (rad), advanced by the same update and set to the incline by
-    an initialization event (to the ground incline where the neuron's source is 1), and
+    an initialization event (to the ground incline where the neuron's source is 1),
     [29:32] the ground incline sensor's state (its held reading, rad, and the two feet's
     still counts, ``ground_incline``), kept given ``foot_maps`` (the planar base) and set
     at initialization to [the feet's mean pitch, 0, 0], and [32] the speed sensor's mean
