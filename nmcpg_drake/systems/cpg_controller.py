@@ -88,8 +88,9 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, extra_
     x, r, g = state[:n], state[n], state[n + 1:n + 4]
     if pitch_map.shape[0] > 0:
         incline = state_pitch(plant_state, pitch_map)
-    speed, mean_speed = _incline_reading(
-        state[n + 4], plant_state[speed_index] if speed_index >= 0 else 0.0, speed_alpha, 0.0)
+    speed = _incline_reading(  # the mean (offset 0: the reading is the next state)
+        state[n + 4], plant_state[speed_index] if speed_index >= 0 else 0.0, speed_alpha,
+        0.0)[1]
     hip_joint_angles = _sensed_angles(plant_state, hip_q, thigh_maps, frame)
     reading, r = _incline_reading(r, g[0] if source == 1 else incline, alpha, offset)
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
@@ -114,7 +115,7 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, extra_
     out[:n] = x
     out[n] = r
     out[n + 1:n + 4] = g
-    out[n + 4] = mean_speed
+    out[n + 4] = speed
     return out, torques
 
 

@@ -226,7 +226,7 @@ def test_the_mean_speed_adds_to_the_lean_against_solve_ivp():
     simulator.Initialize()
     fix_inputs(dut, context, hips=(0.2, -0.1), lean=0.05, speed=0.9)
     simulator.AdvanceTo(PERIOD / 2)
-    mean = 0.25 + -math.expm1(-PERIOD / 0.5) * (0.9 - 0.25)
+    mean = 0.25 + (1 - math.exp(-PERIOD / 0.5)) * (0.9 - 0.25)
     expected = oracle_step(genome, x0, hips=(0.2, -0.1), lean=0.05, neuromodulated=False,
                            speed=mean)
     np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
@@ -386,13 +386,11 @@ def test_fused_equals_parts_bit_for_bit_in_3d_with_the_sway_feedback(example_gen
         for name in parts.logs:
             np.testing.assert_array_equal(fused.logs[name], parts.logs[name], err_msg=name)
         states[roll_feedback, pitch_feedback, speed_tau] = fused.logs["cpg_state"]
-    states = {key[:2]: value for key, value in states.items() if key[2] == 0.0} | {
-        "mean": states[2, 2, 0.3]}
-    assert not np.array_equal(states[0, 0], states[1, 0])  # the sway acts
-    assert not np.array_equal(states[1, 0], states[2, 0])  # and the load
-    assert not np.array_equal(states[2, 0], states[2, 1])  # and the ankles' reflex
-    assert not np.array_equal(states[2, 1], states[2, 2])  # and the speed in the lean
-    assert not np.array_equal(states[2, 2], states["mean"])  # and its mean
+    assert not np.array_equal(states[0, 0, 0.0], states[1, 0, 0.0])  # the sway acts
+    assert not np.array_equal(states[1, 0, 0.0], states[2, 0, 0.0])  # and the load
+    assert not np.array_equal(states[2, 0, 0.0], states[2, 1, 0.0])  # and the ankles' reflex
+    assert not np.array_equal(states[2, 1, 0.0], states[2, 2, 0.0])  # the speed in the lean
+    assert not np.array_equal(states[2, 2, 0.0], states[2, 2, 0.3])  # and its mean
 
 
 @pytest.mark.parametrize("controller, terrain, genes, trial", CASES)
