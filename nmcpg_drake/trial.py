@@ -13,7 +13,6 @@ from .model.biped import horizontal_push, waist_height_ratio
 from .gait import dominant_period, recurrence, step_census, stride_period
 from .builder import CpgBipedDiagram
 from .model.genome import Genome
-from .systems.incline_sensor import pitch
 from .model.network import HIP_L, HIP_R, KNEE_L, KNEE_R, ANKLE_L, ANKLE_R
 
 DIVERGED_M = 1e4  # a position (m or rad) beyond this means the simulation blew up
@@ -37,8 +36,6 @@ class TrialConfig:
 
     duration: float = 30.0  # s, simulated time, > 0
     fall_height_ratio: float = 0.7  # 1, a fall: waist below this x its upright height
-    fall_pitch: float = 0.0  # rad, also a fall: the torso pitched beyond this from the
-    #                          vertical, either way, (0, pi/2]; 0: off (the study's fall)
     step_angle: float = 0.2  # rad, initial hip split: leading (left) thigh forward by this
     forward_velocity: float = 0.3  # m/s, initial speed of the whole robot along the ground
     stall_window: float = 0.0  # s, >= 0; > 0: the trial also ends, a stall (not a fall),
@@ -62,8 +59,6 @@ class TrialConfig:
                              f"{self.stall_window}")
         if not 0 < self.fall_height_ratio < 1:
             raise ValueError("fall_height_ratio must be in (0, 1)")
-        if not 0 <= self.fall_pitch <= math.pi / 2:
-            raise ValueError(f"fall_pitch must be in [0, pi/2] rad, got {self.fall_pitch}")
         if not (math.isfinite(self.mass_scale) and 0.5 <= self.mass_scale <= 2):
             raise ValueError(f"mass_scale must be in [0.5, 2], got {self.mass_scale}")
         if self.push is not None and not 0 <= self.push.start < self.push.end:
@@ -242,9 +237,7 @@ class TrialRunner:
                 clearances.append(biped.sole_clearances(plant_context))
                 if lateral:
                     samples_3d.append(self._out_of_plane(plant_context))
-                if ratio < config.fall_height_ratio or (
-                        config.fall_pitch > 0 and abs(pitch(plant.EvalBodyPoseInWorld(
-                            plant_context, self._torso))) > config.fall_pitch):
+                if ratio < config.fall_height_ratio:
                     fell, fall_time = True, float(t)
                     break
                 if config.stall_window > 0 and t >= config.stall_window:

@@ -84,8 +84,6 @@ CASES = [
     ("simulate-push-force-inf", ["simulate", "stage1", "--push-force", "inf"], "finite"),
     ("simulate-push-window", ["simulate", "stage1", "--push-force", "10", "--push-start",
                               "5", "--push-end", "4"], "push window"),
-    ("simulate-fall-pitch-100", ["simulate", "stage1", "--fall-pitch-deg", "100"],
-     "[0, 90]"),
     ("simulate-segments", ["simulate", "stage1", "--terrain", "compound", "--segments",
                            "4:0,x"], "--segments takes LEN:DEG"),
     ("simulate-segments-pair", ["simulate", "stage1", "--terrain", "compound", "--segments",

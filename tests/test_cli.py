@@ -331,12 +331,15 @@ def test_bench_json(tmp_path):
 
 
 def test_a_flag_that_reaches_no_config_field_is_an_error_not_a_no_op():
-    """evolve's retired --fall-pitch-deg is gone (its field was retired), and any flag of
+    """evolve's retired --fall-pitch-deg is gone (its field was retired), as is simulate's
+    (TrialConfig.fall_pitch, retired for the fitness's step_agreement), and any flag of
     evolve or refine that no field of their config takes stops the command at start-up."""
     import argparse
     from nmcpg_drake import cli
     from nmcpg_drake.evolve.evolution import EvolutionConfig
     out = nmcpg("evolve", "--stage", "1", "--fall-pitch-deg", "30", "--out", "unused")
+    assert out.returncode == 2 and "unrecognized arguments: --fall-pitch-deg" in out.stderr
+    out = nmcpg("simulate", "stage1", "--fall-pitch-deg", "30")
     assert out.returncode == 2 and "unrecognized arguments: --fall-pitch-deg" in out.stderr
     args = argparse.Namespace(config=None, stage="1", population=None, fall_pitch_deg=30.0,
                               out="unused", resume=False)

@@ -39,7 +39,7 @@ SAMPLES = {
     "--dask-scheduler": ["tcp://127.0.0.1:1"], "--from": [str(DATA / "runs" / "stage1")],
     "--sigma": ["0.1"], "--popsize": ["7"], "--iterations": ["3"],
     "--slope-deg": ["3"], "--segments": ["1:0,20:5"], "--initial-speed": ["0.25"],
-    "--fall-pitch-deg": ["30"], "--push-force": ["5"], "--push-start": ["3"],
+    "--push-force": ["5"], "--push-start": ["3"],
     "--push-end": ["5"], "--knockout": ["1"], "--base": ["floating"],
     "--log": ["{tmp}/x.npz"], "--meshcat-html": ["{tmp}/x.html"], "--title": ["a title"],
     "--generation-size": ["8"], "--repeats": ["2"], "--clearance": ["0.01"],

@@ -91,18 +91,6 @@ def test_push_knocks_the_robot_over(runner, stage1_genome):
     assert pushed.distance_m > calm.distance_m
 
 
-def test_torso_pitch_fall(runner, stage1_genome):
-    calm = runner.run(stage1_genome, TrialConfig(duration=3.0))
-    lenient = runner.run(stage1_genome, TrialConfig(duration=3.0, fall_pitch=np.pi / 2))
-    strict = runner.run(stage1_genome, TrialConfig(duration=3.0, fall_pitch=0.02))
-    assert not calm.fell and not lenient.fell and lenient.distance_m == calm.distance_m
-    # The torso sways more than 0.02 rad: a fall by pitch, the waist still high.
-    incline = np.abs(calm.logs["incline"][0])
-    first_over = calm.logs["time"][np.argmax(incline > 0.02)]
-    assert strict.fell and strict.min_waist_height_ratio > 0.7
-    assert first_over <= strict.fall_time_s <= first_over + 0.03
-
-
 def test_monolithic_and_floating_base_run(example_genome):
     mono = TrialRunner(CpgBipedDiagram(controller="monolithic",
                                        controller_config=ControllerConfig(log_period=0.01)))
@@ -208,8 +196,6 @@ def test_bad_trial_config_raises(runner, example_genome):
         runner.run(example_genome, TrialConfig(push=PushConfig(force=1, start=2, end=1)))
     with pytest.raises(ValueError, match="knock-out takes NM numbers 1-4"):
         runner.run(example_genome, TrialConfig(knockout=[5]))
-    with pytest.raises(ValueError, match="fall_pitch must be in"):
-        runner.run(example_genome, TrialConfig(fall_pitch=-0.1))
     with pytest.raises(ValueError, match="hip_default_weights takes"):
         runner.run(example_genome, TrialConfig(hip_default_weights=[1.0]))
     with pytest.raises(ValueError, match="hip_default_weights takes"):

@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 import json
-import math
 
 from ._common import (DEFAULT_INITIAL_SPEED, MAX_DURATION_S, MAX_SPEED_MPS, UsageError,
-                      _command, _duration, _output_file, _pitch_deg, _real, _slope, _speed,
+                      _command, _duration, _output_file, _real, _slope, _speed,
                       _time, parse_segments, resolve_genome)
 
 
@@ -28,9 +27,6 @@ def _add_simulate(sub):
     p.add_argument("--initial-speed", type=_speed, default=DEFAULT_INITIAL_SPEED,
                    help=f"initial speed along the ground, m/s, [0, {MAX_SPEED_MPS:g}] (the "
                         "evolution's: %(default)s)")
-    p.add_argument("--fall-pitch-deg", type=_pitch_deg, default=0.0,
-                   help="also a fall: the torso beyond this from the vertical, deg; "
-                        "0 (default): the waist-height fall only")
     p.add_argument("--push-force", type=_real(-5000.0, 5000.0), default=0.0,
                    help="N, + forward, [-5000, 5000]")
     p.add_argument("--push-start", type=_time,
@@ -81,8 +77,7 @@ def _plan_simulate(args) -> dict:
                           start=window.start if args.push_start is None else args.push_start,
                           end=window.end if args.push_end is None else args.push_end)
     trial = TrialConfig(duration=args.duration, push=push, knockout=list(args.knockout),
-                        forward_velocity=args.initial_speed,
-                        fall_pitch=math.radians(args.fall_pitch_deg))
+                        forward_velocity=args.initial_speed)
     try:
         trial.validate()
     except ValueError as e:

@@ -69,6 +69,7 @@ def evaluate_task(task: FitnessTask) -> tuple[float, dict]:
         scores.append(task.fitness.trial_score(trials[-1], task.duration))
         if task.fitness.decided_early(scores[-1]):
             break
+    scores = task.fitness.agreed(task.scenarios, trials, scores)
     return task.fitness.combine(scores), {"trials": trials, "scores": scores}
 
 

@@ -19,6 +19,11 @@ scenarios, a score per trial and an aggregate of the scores (:class:`FitnessConf
   divided by
   1 + P / ``recurrence_scale`` when that is > 0, P the trial's recurrence error (0: a
   periodic walk, 1: a fall). A simulation that failed scores 0.
+* step agreement: with ``step_agreement`` a > 0, a scenario walked at a ``step_scale``
+  below 1 also scores times its distance's agreement with its reference, the first
+  scenario alike but at the run's own step (:func:`step_agreement`: 1 while the two
+  distances differ by at most a x the reference's, down linearly to 0 at 2a), so that a
+  walk the integrator makes at h/4, not the walk at h, earns nothing.
 * aggregate: ``"product"`` (the study's D_up x D_down), ``"mean"``, ``"sum"`` or ``"min"``.
 * validation: scenarios the champion is chosen on. Fitness values on different draws
   are not comparable, so a fitness with a draw needs them: each generation's elites are
@@ -211,6 +216,9 @@ class FitnessConfig:
     stall_window: float = 0.0  # s, >= 0; > 0: a trial also ends when the robot went less
     #                 than trial.STALL_DISTANCE_M in this long (it stands or rocks), its
     #                 time walked then short of the duration; 0: only a fall ends it
+    step_agreement: float = 0.0  # 1, [0, 0.5]; > 0: a scenario at a step_scale < 1 scores
+    #                 times its distance's agreement with its reference (module
+    #                 docstring); 0: off
 
     def validate(self) -> None:
         if self.score not in SCORES:
@@ -235,6 +243,15 @@ class FitnessConfig:
             raise ValueError(f"recurrence_scale must be >= 0, got {self.recurrence_scale}")
         if not (math.isfinite(self.stall_window) and self.stall_window >= 0):
             raise ValueError(f"stall_window must be >= 0 s, got {self.stall_window}")
+        if not 0 <= self.step_agreement <= 0.5:
+            raise ValueError(f"step_agreement must be in [0, 0.5], got {self.step_agreement}")
+        for name, one in (("scenarios", "scenario"), ("validation", "validation scenario")):
+            scenarios = getattr(self, name) if self.step_agreement else ()
+            for scenario in scenarios:
+                if scenario.step_scale < 1 and _reference(scenarios, scenario) is None:
+                    raise ValueError(f"step_agreement: the {one} at step_scale "
+                                     f"{scenario.step_scale:g} has no reference (the same "
+                                     f"scenario at step_scale 1) among the {name}")
 
     @property
     def bounded(self) -> bool:
@@ -264,6 +281,22 @@ class FitnessConfig:
             value /= 1.0 + trial["recurrence"] / self.recurrence_scale
         return float(value)
 
+    def agreed(self, scenarios, trials: list[dict], scores: list[float]) -> list[float]:
+        """``scores`` of the ``trials`` walked in ``scenarios`` (in order, perhaps fewer
+        trials than scenarios) with the step agreement applied; each scaled trial gets its
+        ``step_agreement`` credit recorded. Unchanged with ``step_agreement`` 0."""
+        if not self.step_agreement:
+            return scores
+        agreed = list(scores)
+        walked = list(scenarios)[:len(trials)]
+        for i, scenario in enumerate(walked):
+            reference = _reference(walked, scenario) if scenario.step_scale < 1 else None
+            if reference is not None:
+                trials[i]["step_agreement"] = step_agreement(
+                    trials[i], trials[reference], self.step_agreement, self.pass_distance)
+                agreed[i] *= trials[i]["step_agreement"]
+        return agreed
+
     def combine(self, scores) -> float:
         return float(AGGREGATES[self.aggregate](list(scores)))
 
@@ -279,6 +312,26 @@ def stage_scenarios(stage) -> list[Scenario]:
     if stage in (1, "1"):
         return [Scenario()]
     return [Scenario(slope_deg=STUDY_SLOPE_DEG), Scenario(slope_deg=-STUDY_SLOPE_DEG)]
+
+
+def _reference(scenarios, scenario: Scenario) -> int | None:
+    """The index of ``scenario``'s reference in ``scenarios``: the first scenario equal to
+    it but at step_scale 1; None without one."""
+    alike = dataclasses.replace(scenario, step_scale=1.0)
+    return next((i for i, other in enumerate(scenarios) if other == alike), None)
+
+
+def step_agreement(trial: dict, reference: dict, tolerance: float,
+                   pass_distance: float) -> float:
+    """How well ``trial``'s distance agrees with ``reference``'s, in [0, 1]: 1 while they
+    differ by at most ``tolerance`` x the reference's distance (at least ``pass_distance``,
+    so that two short walks are not told apart by centimetres), down linearly to 0 at
+    twice that; 0 if either simulation failed."""
+    if trial.get("failed") or reference.get("failed"):
+        return 0.0
+    share = (abs(trial["distance_m"] - reference["distance_m"])
+             / max(abs(reference["distance_m"]), pass_distance))
+    return float(min(1.0, max(0.0, 2.0 - share / tolerance)))
 
 
 def trial_score(distance_m: float, time_s: float, duration: float, pass_distance: float,

@@ -11,7 +11,8 @@ from nmcpg_drake.model.biped import RobotConfig
 from nmcpg_drake.model.numerics import Numerics
 from nmcpg_drake.evolve.evaluation import FitnessTask, SerialEvaluator, evaluate_task
 from nmcpg_drake.evolve.evolution import Evolution, EvolutionConfig, read_history
-from nmcpg_drake.evolve.fitness import FitnessConfig, Scenario, ScenarioDraw, trial_score
+from nmcpg_drake.evolve.fitness import (FitnessConfig, Scenario, ScenarioDraw, step_agreement,
+                                        trial_score)
 from nmcpg_drake.model.genome import load_genome
 from tests import REPO
 
@@ -66,6 +67,34 @@ def test_aggregates_and_early_decision_by_hand():
     assert not FitnessConfig(aggregate="product").decided_early(0.1)
 
 
+def test_the_step_agreement_by_hand():
+    """Full credit while the distances differ by at most the tolerance x the reference's
+    (at least pass_distance), none at twice it; only the scaled scenarios are scaled, each
+    by its own reference, and a failed trial agrees with nothing."""
+    reference = _trial(20.0, 10.0)
+    for distance, credit in ((20.0, 1.0), (21.0, 1.0), (19.0, 1.0), (18.5, 0.5),
+                             (22.0, 0.0), (10.0, 0.0)):
+        assert step_agreement(_trial(distance, 10.0), reference, 0.05, 6.0) == (
+            pytest.approx(credit, abs=1e-12))
+    # A short reference: the share is of pass_distance, 0.45 / 6 = 0.075 -> 0.5.
+    assert step_agreement(_trial(1.45, 10.0), _trial(1.0, 10.0), 0.05, 6.0) == (
+        pytest.approx(0.5))
+    assert step_agreement(_trial(20.0, 10.0, failed=True), reference, 0.05, 6.0) == 0.0
+    assert step_agreement(reference, _trial(20.0, 10.0, failed=True), 0.05, 6.0) == 0.0
+    scenarios = [Scenario(speed=0.25), Scenario(speed=0.3), Scenario(speed=0.3, step_scale=0.5),
+                 Scenario(speed=0.25, step_scale=0.25)]
+    trials = [_trial(10.0, 10.0), _trial(20.0, 10.0), _trial(18.5, 10.0), _trial(10.0, 10.0)]
+    dut = FitnessConfig(step_agreement=0.05, scenarios=scenarios)
+    dut.validate()
+    assert dut.agreed(scenarios, trials, [0.9, 0.8, 0.7, 0.6]) == pytest.approx(
+        [0.9, 0.8, 0.35, 0.6])
+    assert [t.get("step_agreement") for t in trials] == pytest.approx([None, None, 0.5, 1.0])
+    # Off, or the reference not walked (a product decided early): the scores as they were.
+    assert FitnessConfig().agreed(scenarios, trials, [0.9, 0.8, 0.7, 0.6]) == [0.9, 0.8, 0.7,
+                                                                                0.6]
+    assert dut.agreed(scenarios[2:], trials[2:3], [0.7]) == [0.7]
+
+
 def test_a_draw_is_fixed_by_seed_and_generation_and_within_its_ranges():
     dut = ScenarioDraw(count=50, slope_deg=[-5.0, 5.0], speed=[0.25, 0.35],
                        step_angle=[0.15, 0.25])
@@ -105,7 +134,15 @@ def test_bad_fitness_raises_a_clear_error():
              (FitnessConfig(time_share=0.5), "time_share applies to the level score only"),
              (FitnessConfig(score="level", time_share=1.0), r"time_share must be in \[0, 1\)"),
              (FitnessConfig(score="level", pass_distance=0.0), "pass_distance must be > 0"),
-             (FitnessConfig(stall_window=-1.0), "stall_window must be >= 0 s")]
+             (FitnessConfig(stall_window=-1.0), "stall_window must be >= 0 s"),
+             (FitnessConfig(step_agreement=0.6), r"step_agreement must be in \[0, 0.5\]"),
+             (FitnessConfig(step_agreement=0.05, scenarios=[Scenario(speed=0.3),
+                                                            Scenario(speed=0.25,
+                                                                     step_scale=0.5)]),
+              "the scenario at step_scale 0.5 has no reference"),
+             (FitnessConfig(step_agreement=0.05, scenarios=[Scenario()],
+                            validation=[Scenario(step_scale=0.25)]),
+              "the validation scenario at step_scale 0.25 has no reference")]
     for dut, message in cases:
         with pytest.raises(ValueError, match=message):
             dut.validate()
@@ -190,3 +227,27 @@ def test_a_stall_window_ends_the_fitness_trials_of_a_robot_that_stands():
         assert details["trials"][0]["sim_time_s"] == direct.sim_time_s
         assert details["trials"][0]["stalled"] == direct.stalled == (window > 0)
     assert 0 < scores[3.0] < scores[0.0]
+
+
+def test_the_step_agreement_scales_the_finer_steps_walk_in_an_evaluation():
+    """Through evaluate_task: the same trials as without the agreement (a trial is
+    deterministic), the walk at the run's step scored as it was and the walk at half of it
+    times the credit its two distances give by hand (the tolerance set to two thirds of
+    their measured difference, so 0.5)."""
+    walker = load_genome(REPO / "tests/data/walker.json")
+    scenarios = (Scenario(), Scenario(step_scale=0.5))
+    fitness = dict(score="distance", aggregate="sum", pass_distance=0.1)
+    task = FitnessTask(robot=walker.robot, numerics=walker.numerics,
+                       genome=walker.genome.to_dict(), controller=walker.controller,
+                       duration=2.0, fitness=FitnessConfig(**fitness), scenarios=scenarios)
+    _, plain = evaluate_task(task)
+    h, half = (trial["distance_m"] for trial in plain["trials"])
+    share = abs(half - h) / max(h, 0.1)
+    assert share > 0  # the two steps walk measurably apart in 2 s
+    agreed = dataclasses.replace(task, fitness=FitnessConfig(step_agreement=share / 1.5,
+                                                             **fitness))
+    value, details = evaluate_task(agreed)
+    assert [t["distance_m"] for t in details["trials"]] == [h, half]
+    np.testing.assert_allclose(details["scores"], [h, 0.5 * half], rtol=1e-12)
+    assert value == pytest.approx(h + 0.5 * half, rel=1e-12)
+    assert details["trials"][1]["step_agreement"] == pytest.approx(0.5, rel=1e-12)
