@@ -41,7 +41,7 @@ SAMPLES = {
     "--slope-deg": ["3"], "--segments": ["1:0,20:5"], "--initial-speed": ["0.25"],
     "--push-force": ["5"], "--push-start": ["3"],
     "--push-end": ["5"], "--knockout": ["1"], "--base": ["floating"],
-    "--log": ["{tmp}/x.npz"], "--meshcat-html": ["{tmp}/x.html"], "--title": ["a title"],
+    "--log": ["{tmp}/x.npz"], "--meshcat-html": ["{tmp}/x.html"],
     "--generation-size": ["8"], "--repeats": ["2"], "--clearance": ["0.01"],
     "--settle-time": ["5"], "--secant-steps": ["3"], "--newton-steps": ["3"],
     "--returns": ["2"], "--perturbation-returns": ["2"], "--eps": ["0.001"],

@@ -14,14 +14,13 @@ def _add_plot_history(sub):
                                    "as their mean with a +-1 sd band.")
     p.add_argument("runs", nargs="+", metavar="[LABEL=]RUN",
                    help="history.csv or run folder; runs sharing a LABEL are averaged")
-    p.add_argument("--title", default="")
     p.add_argument("--out", default="out", type=_out_dir("history.png"),
                    help="output folder (default out): writes history.png there")
     _command(p, _plan_plot_history, _plot_history)
 
 
 def _plan_plot_history(args) -> dict:
-    return {"runs": list(args.runs), "title": args.title,
+    return {"runs": list(args.runs),
             "out": str(Path(args.out) / "history.png")}
 
 
@@ -32,5 +31,5 @@ def _plot_history(plan):
     except ValueError as e:
         raise UsageError(str(e)) from None
     Path(plan["out"]).parent.mkdir(parents=True, exist_ok=True)
-    plot_histories(groups, plan["out"], title=plan["title"])
+    plot_histories(groups, plan["out"])
     print(f"wrote {plan['out']}")

@@ -24,6 +24,11 @@ scenarios, a score per trial and an aggregate of the scores (:class:`FitnessConf
   scenario alike but at the run's own step (:func:`step_agreement`: 1 while the two
   distances differ by at most a x the reference's, down linearly to 0 at 2a), so that a
   walk the integrator makes at h/4, not the walk at h, earns nothing.
+* sway agreement: with ``sway_agreement`` a > 0, every trial also scores times how well
+  its torso's roll keeps step with its stride (:func:`sway_credit`: 1 while the sway's
+  period is within a x the stride's, down linearly to 0 at 2a; 1 on the planar base,
+  which cannot roll), so that a walk whose torso wobbles slowly while it steps, not once
+  a stride as the study's does, earns less.
 * aggregate: ``"product"`` (the study's D_up x D_down), ``"mean"``, ``"sum"`` or ``"min"``.
 * validation: scenarios the champion is chosen on. Fitness values on different draws
   are not comparable, so a fitness with a draw needs them: each generation's elites are
@@ -219,6 +224,8 @@ class FitnessConfig:
     step_agreement: float = 0.0  # 1, [0, 0.5]; > 0: a scenario at a step_scale < 1 scores
     #                 times its distance's agreement with its reference (module
     #                 docstring); 0: off
+    sway_agreement: float = 0.0  # 1, [0, 0.5]; > 0: each score times its sway credit
+    #                 (module docstring); 0: off
 
     def validate(self) -> None:
         if self.score not in SCORES:
@@ -243,8 +250,9 @@ class FitnessConfig:
             raise ValueError(f"recurrence_scale must be >= 0, got {self.recurrence_scale}")
         if not (math.isfinite(self.stall_window) and self.stall_window >= 0):
             raise ValueError(f"stall_window must be >= 0 s, got {self.stall_window}")
-        if not 0 <= self.step_agreement <= 0.5:
-            raise ValueError(f"step_agreement must be in [0, 0.5], got {self.step_agreement}")
+        for name in ("step_agreement", "sway_agreement"):
+            if not 0 <= getattr(self, name) <= 0.5:
+                raise ValueError(f"{name} must be in [0, 0.5], got {getattr(self, name)}")
         for name, one in (("scenarios", "scenario"), ("validation", "validation scenario")):
             scenarios = getattr(self, name) if self.step_agreement else ()
             for scenario in scenarios:
@@ -277,6 +285,8 @@ class FitnessConfig:
                                 self.pass_distance, self.time_share)
             if self.score == "walk":
                 value *= walk_credit(trial) * heading_credit(trial)
+        if self.sway_agreement > 0:
+            value *= sway_credit(trial, self.sway_agreement)
         if self.recurrence_scale > 0:
             value /= 1.0 + trial["recurrence"] / self.recurrence_scale
         return float(value)
@@ -331,6 +341,25 @@ def step_agreement(trial: dict, reference: dict, tolerance: float,
         return 0.0
     share = (abs(trial["distance_m"] - reference["distance_m"])
              / max(abs(reference["distance_m"]), pass_distance))
+    return _within(share, tolerance)
+
+
+def sway_credit(trial: dict, tolerance: float) -> float:
+    """How well a trial's torso sway keeps step with its stride, in [0, 1]: 1 while
+    ``sway_period_s`` differs from ``stride_period_s`` by at most ``tolerance`` x the
+    stride's, down linearly to 0 at twice that; 0 without either period (no sway, or no
+    strides, on the floating base); 1 on the planar base (no ``roll_amplitude_deg``)."""
+    if trial.get("roll_amplitude_deg") is None:
+        return 1.0
+    sway, stride = trial.get("sway_period_s"), trial.get("stride_period_s")
+    if not sway or not stride:
+        return 0.0
+    return _within(abs(sway - stride) / stride, tolerance)
+
+
+def _within(share: float, tolerance: float) -> float:
+    """1 for a relative difference ``share`` up to ``tolerance``, down linearly to 0 at
+    twice it."""
     return float(min(1.0, max(0.0, 2.0 - share / tolerance)))
 
 

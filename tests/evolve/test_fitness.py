@@ -12,7 +12,7 @@ from nmcpg_drake.model.numerics import Numerics
 from nmcpg_drake.evolve.evaluation import FitnessTask, SerialEvaluator, evaluate_task
 from nmcpg_drake.evolve.evolution import Evolution, EvolutionConfig, read_history
 from nmcpg_drake.evolve.fitness import (FitnessConfig, Scenario, ScenarioDraw, step_agreement,
-                                        trial_score)
+                                        sway_credit, trial_score)
 from nmcpg_drake.model.genome import load_genome
 from tests import REPO
 
@@ -95,6 +95,23 @@ def test_the_step_agreement_by_hand():
     assert dut.agreed(scenarios[2:], trials[2:3], [0.7]) == [0.7]
 
 
+def test_the_sway_credit_by_hand():
+    """Full credit while the sway's period is within the tolerance x the stride's, none at
+    twice it; none without a sway or a stride on the floating base, full on the planar
+    one; through trial_score, each score times it."""
+    walk = dict(_trial(9.0, 10.0), roll_amplitude_deg=8.0, stride_period_s=0.4)
+    for sway, credit in ((0.4, 1.0), (0.42, 1.0), (0.38, 1.0), (0.43, 0.5), (0.37, 0.5),
+                         (0.44, 0.0), (1.9, 0.0), (None, 0.0)):
+        assert sway_credit(dict(walk, sway_period_s=sway), 0.05) == pytest.approx(
+            credit, abs=1e-12)
+    assert sway_credit(dict(walk, sway_period_s=0.4, stride_period_s=None), 0.05) == 0.0
+    assert sway_credit(_trial(9.0, 10.0), 0.05) == 1.0  # the planar base: no roll
+    dut = FitnessConfig(score="level", pass_distance=3.0, sway_agreement=0.05)
+    assert dut.trial_score(dict(walk, sway_period_s=0.43), 10.0) == pytest.approx(0.5)
+    assert FitnessConfig(score="level", pass_distance=3.0).trial_score(
+        dict(walk, sway_period_s=0.43), 10.0) == 1.0
+
+
 def test_a_draw_is_fixed_by_seed_and_generation_and_within_its_ranges():
     dut = ScenarioDraw(count=50, slope_deg=[-5.0, 5.0], speed=[0.25, 0.35],
                        step_angle=[0.15, 0.25])
@@ -136,6 +153,7 @@ def test_bad_fitness_raises_a_clear_error():
              (FitnessConfig(score="level", pass_distance=0.0), "pass_distance must be > 0"),
              (FitnessConfig(stall_window=-1.0), "stall_window must be >= 0 s"),
              (FitnessConfig(step_agreement=0.6), r"step_agreement must be in \[0, 0.5\]"),
+             (FitnessConfig(sway_agreement=-0.1), r"sway_agreement must be in \[0, 0.5\]"),
              (FitnessConfig(step_agreement=0.05, scenarios=[Scenario(speed=0.3),
                                                             Scenario(speed=0.25,
                                                                      step_scale=0.5)]),
