@@ -44,7 +44,7 @@ SAMPLES = {
     "--log": ["{tmp}/x.npz"], "--meshcat-html": ["{tmp}/x.html"],
     "--generation-size": ["8"], "--repeats": ["2"], "--clearance": ["0.01"],
     "--settle-time": ["5"], "--secant-steps": ["3"], "--newton-steps": ["3"],
-    "--returns": ["2"], "--perturbation-returns": ["2"], "--eps": ["0.001"],
+    "--returns": ["2"], "--eps": ["0.001"],
     "--figures": ["{tmp}/figures"], "--slopes": ["0"], "--approximations": ["sap"],
     "--base-mutation-rate": ["0.3"], "--terrain": ["slope"],
     "--sole-contacts": ["long_quarter"], "--comparison": [str(DATA / "comparison_ground")],

@@ -40,8 +40,6 @@ def _add_analyze(sub):
                     help="analyse the map of this many section crossings (a gait whose "
                          "pattern repeats every k strides); 0 (default): the walk's own, "
                          "found from its strides")
-    lc.add_argument("--perturbation-returns", type=_count(0, 1_000),
-                    help="strides each perturbation of the orbit is followed, default 10")
     lc.add_argument("--eps", type=_real(0.0, 0.1, lo_open=True),
                     help="difference step, relative to each coordinate's scale; checked at "
                          "a tenth of it (default 1e-5)")

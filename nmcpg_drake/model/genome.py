@@ -46,7 +46,7 @@ INTEGER_GENES = ("signal", "incline_source", "receptor_site_34", "hip_feedback_f
 # as the top level), so that 0, where they act not at all, is a level: a population seeded
 # without them takes them at exactly 0.
 CENTRED_GENES = ("stance_hip", "stance_knee", "stance_ankle", "stance_torso", "roll_hip",
-                 "roll_torso", "pitch_ankle", "speed_lean")
+                 "roll_torso", "pitch_ankle", "speed_lean", "heading_hip")
 
 
 def _gene(default, lo, hi, unit, stage, doc, *, needs=None):
@@ -145,15 +145,21 @@ class Genome:
                                 needs=("stance_feedback", 1))
     # Sway feedback (ours, for the robot in 3D; systems/incline_feedback.py): the waist's roll
     # to the hips, antisymmetrically (leaning right swings the left leg), and to the torso;
-    # with 2 also the feet's lateral load to the torso (systems/stance_feedback.py). A design
-    # choice (0 off: the study's circuit, the gains unread; on the planar base the roll is 0).
-    roll_feedback: int = _gene(0, 0, 2, "1", (), "sway feedback: 0 off, 1 the roll, 2 + load")
+    # with 2 also the feet's lateral load to the torso (systems/stance_feedback.py); with 3
+    # also the waist's heading to the hips, as the roll (systems/heading_sensor.py). A design
+    # choice (0 off: the study's circuit, the gains unread; on the planar base the roll and
+    # the heading are 0).
+    roll_feedback: int = _gene(0, 0, 3, "1", (), "sway feedback: 0 off, 1 the roll, 2 + load, "
+                               "3 + heading")
     roll_hip: float = _gene(0.0, -8.0, 8.0, "1/rad", 1, "roll -> +left hip flex, +right ext",
                             needs=("roll_feedback", 1))
     roll_torso: float = _gene(0.0, -8.0, 8.0, "1/rad", 1, "roll -> +torso ext, -torso flex",
                               needs=("roll_feedback", 1))
     stance_torso: float = _gene(0.0, -4.0, 4.0, "1", 1, "right stance -> +torso ext, left -",
                                 needs=("roll_feedback", 2))
+    heading_hip: float = _gene(0.0, -1.0, 1.0, "1/rad", 1,
+                               "heading -> +left hip flex, +right ext",
+                               needs=("roll_feedback", 3))
     # Pitch feedback (ours, for the rolling torso in 3D; systems/incline_feedback.py): the
     # torso's pitch to both ankles, a forward lean exciting their extensors (the ankle's
     # reflex); with 2 the lean that reflex and the posture reflex answer adds the waist's
@@ -206,7 +212,7 @@ ADDED_GENES = {"tau_incline": 0.0, "incline_offset": 0.0, "incline_source": 0,
                "stance_feedback": 0, "stance_hip": 0.0, "stance_knee": 0.0,
                "stance_ankle": 0.0, "roll_feedback": 0, "roll_hip": 0.0, "roll_torso": 0.0,
                "stance_torso": 0.0, "pitch_feedback": 0, "pitch_ankle": 0.0,
-               "speed_lean": 0.0, "speed_set": 0.3, "speed_tau": 0.0}
+               "speed_lean": 0.0, "speed_set": 0.3, "speed_tau": 0.0, "heading_hip": 0.0}
 # Genes retired since files of this version were written: the feedbacks that the
 # side-by-side comparison measured no better than none (docs/research-log.md).
 # A file that carries them still reads where they do nothing (the design choice that

@@ -5,6 +5,8 @@
 * :mod:`.incline_sensor`: a body's sagittal pitch relative to gravity (``InclineSensor``).
 * :mod:`.roll_sensor`: a body's lateral tilt relative to gravity (``RollSensor``; ours, for
   the robot in 3D).
+* :mod:`.heading_sensor`: a body's turn from the course's direction (``HeadingSensor``;
+  ours, for the robot in 3D).
 * :mod:`.speed_sensor`: a body's forward speed or its leaky mean (``SpeedSensor``; ours,
   for the robot in 3D).
 * :mod:`.incline_neuron`: the incline sensory neuron's leaky, offset reading
@@ -35,6 +37,7 @@ from .cpg_controller import CpgController
 from .diffuser import DiffuserParams, NeuromodulatorDiffuser
 from .foot_contact import FootContactSensor
 from .ground_incline import GroundInclineParams, GroundInclineSensor
+from .heading_sensor import HeadingSensor
 from .hip_feedback import HipFeedback, HipFeedbackParams
 from .incline_feedback import InclineFeedback, InclineFeedbackParams
 from .incline_neuron import InclineNeuron, InclineNeuronParams
@@ -50,7 +53,7 @@ from .stance_feedback import StanceFeedback, StanceFeedbackParams
 __all__ = [
     "ActuatorParams", "AntagonisticActuator", "ControllerParams", "CpgController",
     "DiffuserParams", "FootContactSensor", "GroundInclineParams", "GroundInclineSensor",
-    "HipFeedback", "HipFeedbackParams", "InclineFeedback", "InclineFeedbackParams",
+    "HeadingSensor", "HipFeedback", "HipFeedbackParams", "InclineFeedback", "InclineFeedbackParams",
     "InclineNeuron", "InclineNeuronParams", "InclineSensor", "MatsuokaCpg", "MatsuokaParams",
     "NeuromodulatorDiffuser", "NoOpEvent", "ReceptorParams", "ReceptorSynapses", "RollSensor",
     "SpeedSensor", "SpeedSensorParams", "StanceFeedback", "StanceFeedbackParams",

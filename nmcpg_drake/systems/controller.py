@@ -24,6 +24,7 @@ from ..model.network import (CONNECTIVITY, HIP_L, HIP_R, NUM_NEURONS, ext, flex,
                              receptor_matrix,
                              weight_matrix)
 from .receptor_synapses import ReceptorParams, ReceptorSynapses
+from .heading_sensor import HeadingSensor
 from .roll_sensor import RollSensor
 from .speed_sensor import SpeedSensor, SpeedSensorParams
 from .stance_feedback import StanceFeedback, StanceFeedbackParams
@@ -90,7 +91,8 @@ def controller_params(genome: Genome, *, knockout=(), connectivity=CONNECTIVITY,
             roll_torso_gain=genome.roll_torso if genome.roll_feedback else 0.0,
             pitch_ankle_gain=genome.pitch_ankle if genome.pitch_feedback else 0.0,
             speed_lean_gain=genome.speed_lean if genome.pitch_feedback >= 2 else 0.0,
-            speed_set=genome.speed_set if genome.pitch_feedback >= 2 else 0.0),
+            speed_set=genome.speed_set if genome.pitch_feedback >= 2 else 0.0,
+            heading_hip_gain=genome.heading_hip if genome.roll_feedback >= 3 else 0.0),
         stiffness=per_joint(genome, "k"),
         incline_neuron=InclineNeuronParams(tau=genome.tau_incline, offset=genome.incline_offset,
                                            source=genome.incline_source),
@@ -156,7 +158,8 @@ class PartContext:
     hip_position_indices: np.ndarray
     joint_position_indices: np.ndarray
     incline_body_index: int
-    roll_body_index: int  # the body whose roll the sway feedback reads (the waist)
+    roll_body_index: int  # the body whose roll (and heading) the sway feedback reads (the
+    #                       waist)
     speed_index: int  # where the plant state holds the waist's forward speed
     pitch_map: object  # the incline's planar pitch map, or None (read the body's pose)
     foot_maps: object  # the ground incline sensor's, or None
@@ -184,6 +187,10 @@ def _make_incline_sensor(c):
 
 def _make_roll_sensor(c):
     return RollSensor(body_index=c.roll_body_index)
+
+
+def _make_heading_sensor(c):
+    return HeadingSensor(body_index=c.roll_body_index)
 
 
 def _make_speed_sensor(c):
@@ -244,6 +251,8 @@ PARTS = (
          inputs=(("plant_state", "plant.state"), ("body_poses", "plant.body_poses")),
          logs=(("incline", "incline", "incline"),)),
     Part("roll_sensor", _make_roll_sensor, inputs=(("body_poses", "plant.body_poses"),)),
+    Part("heading_sensor", _make_heading_sensor,
+         inputs=(("body_poses", "plant.body_poses"),)),
     Part("speed_sensor", _make_speed_sensor, params="speed_sensor",
          inputs=(("plant_state", "plant.state"),), kernel="_incline_reading"),
     Part("incline_neuron", _make_incline_neuron, params="incline_neuron",
@@ -257,7 +266,8 @@ PARTS = (
          inputs=(("incline", "incline_sensor.incline"),
                  ("incline_reading", "incline_neuron.incline_reading"),
                  ("roll", "roll_sensor.roll"),
-                 ("forward_speed", "speed_sensor.forward_speed")),
+                 ("forward_speed", "speed_sensor.forward_speed"),
+                 ("heading", "heading_sensor.heading")),
          feedback=True, kernel="_incline_feedback"),
     Part("stance_feedback", _make_stance_feedback, params="stance_feedback",
          inputs=(("contact_forces", "plant.contact_forces"),), feedback=True,

@@ -31,6 +31,7 @@ from .hip_feedback import _hip_feedback, _sensed_angles, check_frame, check_thig
 from .incline_feedback import _incline_feedback
 from .incline_neuron import _incline_reading
 from .incline_sensor import pitch, state_pitch
+from .heading_sensor import heading as body_heading
 from .roll_sensor import roll as body_roll
 from .matsuoka import _rk4_advance
 from ..model.network import NUM_NEURONS, NUM_OSCILLATORS
@@ -44,8 +45,8 @@ _NO_EXTRA_FEEDBACK = np.zeros(0)
 # controller's other parts run beside it as their own systems, their feedback summed in
 # after these' (the ``extra_feedback`` input).
 COMPUTED = frozenset((
-    "incline_sensor", "roll_sensor", "speed_sensor", "incline_neuron", "hip_feedback",
-    "incline_feedback", "stance_feedback", "feedback_sum", "diffuser", "no_neuromodulators",
+    "incline_sensor", "roll_sensor", "heading_sensor", "speed_sensor", "incline_neuron",
+    "hip_feedback", "incline_feedback", "stance_feedback", "feedback_sum", "diffuser", "no_neuromodulators",
     "receptor_synapses", "cpg", "joint_angles", "actuator", "ground_incline"))
 
 
@@ -60,13 +61,15 @@ STATE_SIZE = 2 * NUM_NEURONS + 5
 
 
 @numba.njit(cache=True)
-def _controller_update(state, plant_state, incline, roll, contact_forces, extra_feedback,
+def _controller_update(state, plant_state, incline, roll, heading, contact_forces,
+                       extra_feedback,
                        pitch_map, speed_index, hip_q,
                        thigh_maps, frame, foot_maps, leg_v, still_rate, still_periods,
                        neuromodulated, h, substeps, alpha, offset, source, speed_alpha,
                        hip_gain, signal,
                        w_e, w_f, posture_gain, posture_site, roll_hip, roll_torso, pitch_ankle,
-                       speed_lean, speed_set, stance_threshold, stance_gains, stance_torso,
+                       speed_lean, speed_set, heading_hip, stance_threshold, stance_gains,
+                       stance_torso,
                        thresholds, concentrations, knockout, default_weights, receptors,
                        weights, b, bias, tau_r, tau_a, gains, effort_limits, cocontraction):
     """One control update (compiled), made of the parts' own kernels in the description's
@@ -78,7 +81,8 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, extra_
     thighs' pitches), then the incline neuron's reading
     (of the incline, or with source 1 of the ground incline held in the state), feedback
     (the hips' from their angles, the fixed incline feedback from the reading and the sway
-    from the waist's ``roll`` (0 on the planar base), the legs' stance feedback from the
+    from the waist's ``roll`` and ``heading`` (0 on the planar base), the legs' stance
+    feedback from the
     generalized ``contact_forces`` at ``leg_v``, then the terms of the parts run beside
     this system, ``extra_feedback``: 14 values a part), diffusion, synapses, the CPG's RK4
     steps, then the torques of the new CPG state, and the ground incline sensor's next
@@ -94,9 +98,9 @@ def _controller_update(state, plant_state, incline, roll, contact_forces, extra_
     hip_joint_angles = _sensed_angles(plant_state, hip_q, thigh_maps, frame)
     reading, r = _incline_reading(r, g[0] if source == 1 else incline, alpha, offset)
     feed = (_hip_feedback(hip_joint_angles, hip_gain)
-            + _incline_feedback(incline, reading, roll, speed, signal, w_e, w_f,
+            + _incline_feedback(incline, reading, roll, speed, heading, signal, w_e, w_f,
                                 posture_gain, posture_site, roll_hip, roll_torso,
-                                pitch_ankle, speed_lean, speed_set)
+                                pitch_ankle, speed_lean, speed_set, heading_hip)
             + _stance_feedback(contact_forces, leg_v, stance_threshold, stance_gains,
                                stance_torso))
     for k in range(extra_feedback.shape[0] // NUM_NEURONS):
@@ -167,7 +171,9 @@ class CpgController(ParamsMixin, LeafSystem):
       body_poses (abstract, list of RigidTransform): the plant's ``body_poses``; the incline
         is the pitch of body ``incline_body_index``, the sway the roll of body
         ``roll_body_index`` (``RollSensor``; read only where the sway gains are not both
-        zero, and taken as 0 with a pitch map: the planar base, where it is 0). Declared
+        zero, and taken as 0 with a pitch map: the planar base, where it is 0), its
+        heading that body's (``HeadingSensor``; read only where the heading gain is not
+        zero, 0 with a pitch map). Declared
         only without a ``pitch_map``;
         with one (``incline_sensor.planar_pitch_map``) the incline is read from
         plant_state, as ``InclineSensor`` does with the same map.
@@ -231,7 +237,7 @@ class CpgController(ParamsMixin, LeafSystem):
         self._thigh_maps = check_thigh_maps(thigh_pitch_maps, num_plant_states)
         self._kernel_thigh_maps = (np.zeros((2, 0)) if self._thigh_maps is None
                                    else np.ascontiguousarray(self._thigh_maps, dtype=float))
-        self._cached_args = (None, False, False, ())
+        self._cached_args = (None, False, False, False, ())
         self._incline_body = int(incline_body_index)
         self._roll_body = int(roll_body_index)
         if not (isinstance(speed_index, int) and -1 <= speed_index < num_plant_states):
@@ -372,17 +378,19 @@ class CpgController(ParamsMixin, LeafSystem):
         return diffused_concentrations(incline, params.diffuser)
 
     def _update_args(self, params: ControllerParams) -> tuple:
-        """(whether the update reads the contact forces, whether it reads the roll, the
-        arguments of :func:`_controller_update` after the state, the plant state, the
-        incline, the roll and the contact forces): this system's maps and numerics and
-        ``params``' values, packed once per parameter object (a trial's) and kept. The
-        forces are read only where the stance feedback acts (a gain not 0), the roll only
-        where the sway feedback does."""
-        cached, reads_forces, reads_roll, args = self._cached_args
+        """(whether the update reads the contact forces, whether it reads the roll, whether
+        the heading, the arguments of :func:`_controller_update` after the state, the plant
+        state, the incline, the roll, the heading and the contact forces): this system's
+        maps and numerics and ``params``' values, packed once per parameter object (a
+        trial's) and kept. The forces are read only where the stance feedback acts (a gain
+        not 0), the roll only where the sway feedback does, the heading only where its gain
+        is not 0."""
+        cached, reads_forces, reads_roll, reads_heading, args = self._cached_args
         if cached is not params:
             check_frame(params.hip_feedback.frame, self._thigh_maps)
             reads_forces = params.stance_feedback.active
             reads_roll = params.incline_feedback.sways
+            reads_heading = params.incline_feedback.steers
             args = ((self._kernel_pitch_map, self._speed_index, self._hip_q,
                      self._kernel_thigh_maps,
                      int(params.hip_feedback.frame), self._kernel_foot_maps,
@@ -390,8 +398,8 @@ class CpgController(ParamsMixin, LeafSystem):
                      self._neuromodulated, self._h, self._substeps)
                     + self._neuron_args(params)
                     + (params.speed_sensor.alpha(self._period),) + _kernel_args(params))
-            self._cached_args = (params, reads_forces, reads_roll, args)
-        return reads_forces, reads_roll, args
+            self._cached_args = (params, reads_forces, reads_roll, reads_heading, args)
+        return reads_forces, reads_roll, reads_heading, args
 
     def _discrete_update(self, context, discrete_state):
         # One read of the plant state (the incline and the hip angles come from it in the
@@ -399,20 +407,23 @@ class CpgController(ParamsMixin, LeafSystem):
         # roll, from the bodies' poses, here), one of the contact forces where the stance
         # feedback acts, one of the parts beside it where there are any, one of the
         # state, one write of each state group.
-        reads_forces, reads_roll, args = self._update_args(self.get_params(context))
+        reads_forces, reads_roll, reads_heading, args = self._update_args(
+            self.get_params(context))
         plant_state = self._state_input.Eval(context)
-        incline = roll = 0.0
+        incline = roll = heading = 0.0
         if self._poses_input is not None:
             poses = self._poses_input.Eval(context)
             incline = pitch(poses[self._incline_body])
             if reads_roll:
                 roll = body_roll(poses[self._roll_body])
+            if reads_heading:
+                heading = body_heading(poses[self._roll_body])
         forces = self._forces_input.Eval(context) if reads_forces else self._no_contact
         extra = (_NO_EXTRA_FEEDBACK if self._extra_input is None
                  else self._extra_input.Eval(context))
         state, torques = _controller_update(
             context.get_discrete_state(self._state_index).value(), plant_state, incline,
-            roll, forces, extra, *args)
+            roll, heading, forces, extra, *args)
         discrete_state.set_value(self._state_index, state)
         discrete_state.set_value(self._torques_index, torques)
 

@@ -1,8 +1,9 @@
 """Fixed incline feedback: the monolithic baseline's to the hips (SPEC eqs 9-10), from the
 incline sensory neuron's reading, a posture reflex to the torso oscillator from the
 torso's pitch (ours, in both controllers), the body's lateral sway fed to the hip and
-torso oscillators, the torso's pitch to the ankles' and the body's excess speed added to the
-lean those reflexes answer (all ours, for the robot in 3D)."""
+torso oscillators, the body's heading to the hips, the torso's pitch to the ankles' and the
+body's excess speed added to the lean those reflexes answer (all ours, for the robot in
+3D)."""
 
 from __future__ import annotations
 
@@ -31,6 +32,8 @@ class InclineFeedbackParams:
     #                                evolved in [-2, 2]
     speed_lean_gain: float = 0.0  # rad s/m, the excess speed's lean k_v, signed; [-0.5, 0.5]
     speed_set: float = 0.0  # m/s, the speed that adds no lean v_s, >= 0; evolved in [0, 1]
+    heading_hip_gain: float = 0.0  # 1/rad, the waist's heading to the hips k_yh, signed;
+    #                                evolved in [-1, 1]
 
     def __post_init__(self):
         if self.signal not in (-1, 0, 1):
@@ -51,6 +54,8 @@ class InclineFeedbackParams:
             raise ValueError(f"speed lean gain must be finite, got {self.speed_lean_gain}")
         if not (math.isfinite(self.speed_set) and self.speed_set >= 0):
             raise ValueError(f"set speed must be >= 0 m/s, got {self.speed_set}")
+        if not math.isfinite(self.heading_hip_gain):
+            raise ValueError(f"heading hip gain must be finite, got {self.heading_hip_gain}")
 
     @property
     def sways(self) -> bool:
@@ -58,13 +63,20 @@ class InclineFeedbackParams:
         return self.roll_hip_gain != 0.0 or self.roll_torso_gain != 0.0
 
     @property
+    def steers(self) -> bool:
+        """Whether the heading feeds anything (is read) at all."""
+        return self.heading_hip_gain != 0.0
+
+    @property
     def kernel_args(self) -> tuple:
         """(signal, w_e, w_f, posture_gain, posture_site, roll_hip_gain, roll_torso_gain,
-        pitch_ankle_gain, speed_lean_gain, speed_set) as the compiled kernel takes them."""
+        pitch_ankle_gain, speed_lean_gain, speed_set, heading_hip_gain) as the compiled
+        kernel takes them."""
         return (float(self.signal), float(self.w_e), float(self.w_f),
                 float(self.posture_gain), int(self.posture_site), float(self.roll_hip_gain),
                 float(self.roll_torso_gain), float(self.pitch_ankle_gain),
-                float(self.speed_lean_gain), float(self.speed_set))
+                float(self.speed_lean_gain), float(self.speed_set),
+                float(self.heading_hip_gain))
 
 
 class InclineFeedback(ParamsMixin, LeafSystem):
@@ -104,6 +116,12 @@ class InclineFeedback(ParamsMixin, LeafSystem):
     phi to its flexor: how a 3D CPG walker locks its stepping to its lateral rocking
     (Miyakoshi, Taga et al. 1998).
 
+    Heading (ours, ``heading_hip_gain`` k_yh; the design's ``roll_feedback`` 3): the waist's
+    heading psi (``HeadingSensor``, from the course's direction, + turned left) to the hips
+    in the sway's antisymmetric pattern, +k_yh psi to the left hip's flexor and the right
+    hip's extensor and -k_yh psi to the others, so that the legs' unequal swings steer the
+    walk back; a robot whose legs only pitch has no other way to turn.
+
     .. pydrake_system::
 
         name: InclineFeedback
@@ -112,6 +130,7 @@ class InclineFeedback(ParamsMixin, LeafSystem):
         - incline_reading
         - roll
         - forward_speed
+        - heading
         output_ports:
         - feedback
 
@@ -121,6 +140,8 @@ class InclineFeedback(ParamsMixin, LeafSystem):
       roll (1): [0] the waist's roll phi (rad, positive leaning right; ``RollSensor``).
       forward_speed (1): [0] the waist's forward speed v (m/s; ``SpeedSensor``); read only
         where k_v is not 0.
+      heading (1): [0] the waist's heading psi (rad, + turned left; ``HeadingSensor``); read
+        only where k_yh is not 0.
 
     Output ports:
       feedback (14): feed per neuron (1); zero except the hip, torso and ankle neurons.
@@ -133,6 +154,7 @@ class InclineFeedback(ParamsMixin, LeafSystem):
         self._reading_input = self.DeclareVectorInputPort("incline_reading", 1)
         self._roll_input = self.DeclareVectorInputPort("roll", 1)
         self._speed_input = self.DeclareVectorInputPort("forward_speed", 1)
+        self._heading_input = self.DeclareVectorInputPort("heading", 1)
         self._feedback_output = self.DeclareVectorOutputPort(
             "feedback", NUM_NEURONS, self._calc_feedback)
 
@@ -148,6 +170,9 @@ class InclineFeedback(ParamsMixin, LeafSystem):
     def get_forward_speed_input_port(self):
         return self._speed_input
 
+    def get_heading_input_port(self):
+        return self._heading_input
+
     def get_feedback_output_port(self):
         return self._feedback_output
 
@@ -155,10 +180,11 @@ class InclineFeedback(ParamsMixin, LeafSystem):
         params = self.get_params(context)
         speed = (self._speed_input.Eval(context)[0] if params.speed_lean_gain != 0.0
                  else 0.0)
+        heading = self._heading_input.Eval(context)[0] if params.steers else 0.0
         output.SetFromVector(incline_feedback(self._incline_input.Eval(context)[0],
                                               self._reading_input.Eval(context)[0],
                                               self._roll_input.Eval(context)[0], params,
-                                              speed=speed))
+                                              speed=speed, heading=heading))
 
 
 _HIP_EXT = np.array([ext(j) for j in HIPS])
@@ -174,18 +200,22 @@ _HIP_SIDE = np.array([1.0, -1.0])  # the sway's sign at each hip (HIPS: left, ri
 
 
 @numba.njit(cache=True)
-def _incline_feedback(incline, reading, roll, speed, signal, w_e, w_f, posture_gain,
-                      posture_site, roll_hip, roll_torso, pitch_ankle, speed_lean, speed_set):
+def _incline_feedback(incline, reading, roll, speed, heading, signal, w_e, w_f, posture_gain,
+                      posture_site, roll_hip, roll_torso, pitch_ankle, speed_lean, speed_set,
+                      heading_hip):
     """Eqs 9-10 from the incline neuron's reading, the posture reflex from the lean (to
-    the torso, or with ``posture_site`` 1 to the hips), the sway from the roll and the
-    ankles' reflex from the lean, the lean the incline plus ``speed_lean`` times the
-    speed's excess over ``speed_set`` (compiled; angles rad, speeds m/s): feed (14)."""
+    the torso, or with ``posture_site`` 1 to the hips), the sway from the roll (and the
+    heading, with ``heading_hip``) and the ankles' reflex from the lean, the lean the
+    incline plus ``speed_lean`` times the speed's excess over ``speed_set`` (compiled;
+    angles rad, speeds m/s): feed (14)."""
     feed = np.zeros(NUM_NEURONS)
     lean = incline + speed_lean * (speed - speed_set) if speed_lean != 0.0 else incline
     posture = posture_gain * lean
     hip_posture, torso_posture = (posture, 0.0) if posture_site == 1 else (0.0, posture)
     for k in range(_HIP_EXT.shape[0]):
         sway = _HIP_SIDE[k] * roll_hip * roll
+        if heading_hip != 0.0:
+            sway += _HIP_SIDE[k] * heading_hip * heading
         feed[_HIP_EXT[k]] = signal * w_e * reading - sway + hip_posture
         feed[_HIP_FLEX[k]] = -signal * w_f * reading + sway - hip_posture
     feed[_TORSO_EXT] = torso_posture + roll_torso * roll
@@ -198,9 +228,11 @@ def _incline_feedback(incline, reading, roll, speed, signal, w_e, w_f, posture_g
 
 
 def incline_feedback(incline: float, reading: float, roll: float,
-                     params: InclineFeedbackParams, *, speed: float = 0.0) -> np.ndarray:
-    """feed (14) to the hip neurons from the incline neuron's ``reading`` and the waist's
-    ``roll``, and to the torso (or hip) and ankle neurons from the lean (the ``incline``,
-    the torso's pitch, and the waist's forward ``speed``) and the roll (rad, m/s)."""
+                     params: InclineFeedbackParams, *, speed: float = 0.0,
+                     heading: float = 0.0) -> np.ndarray:
+    """feed (14) to the hip neurons from the incline neuron's ``reading``, the waist's
+    ``roll`` and its ``heading``, and to the torso (or hip) and ankle neurons from the lean
+    (the ``incline``, the torso's pitch, and the waist's forward ``speed``) and the roll
+    (rad, m/s)."""
     return _incline_feedback(float(incline), float(reading), float(roll), float(speed),
-                             *params.kernel_args)
+                             float(heading), *params.kernel_args)

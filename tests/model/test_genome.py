@@ -68,6 +68,10 @@ def test_the_sway_gains_are_stage_1_genes_of_a_design_with_roll_feedback():
     assert stage_genes(1, {"roll_feedback": 2}) == stage_genes(1, {"roll_feedback": 1}) + (
         "stance_torso",)
     assert gene_range("stance_torso") == (-4.0, 4.0)
+    # 3: the heading to the hips as well (ours)
+    assert stage_genes(1, {"roll_feedback": 3}) == stage_genes(1, {"roll_feedback": 2}) + (
+        "heading_hip",)
+    assert gene_range("heading_hip") == (-1.0, 1.0)
     # the ankles' pitch reflex: its gain evolved where the design turns it on
     assert stage_genes(1, {"pitch_feedback": 1}) == stage_genes(1) + ("pitch_ankle",)
     assert stage_genes(1, {"pitch_feedback": 2}) == stage_genes(1) + (
@@ -175,7 +179,7 @@ def test_a_file_written_before_a_gene_was_added_reads_its_neutral_value(tmp_path
                            "stance_ankle": 0.0, "roll_feedback": 0, "roll_hip": 0.0,
                            "roll_torso": 0.0, "stance_torso": 0.0, "pitch_feedback": 0,
                            "pitch_ankle": 0.0, "speed_lean": 0.0, "speed_set": 0.3,
-                           "speed_tau": 0.0}
+                           "speed_tau": 0.0, "heading_hip": 0.0}
 
 
 def _older_document(genome):
@@ -213,7 +217,7 @@ def test_a_file_records_the_design_beside_the_genes_and_reads_an_older_files(tmp
             (lambda d: d["design"].update(wings=1), "unknown design choice"),
             (lambda d: d["parameters"].update(roll_feedback=1), "design and parameters both give roll_feedback"),
             (lambda d: d.update(design=[1]), "'design' must be an object"),
-            (lambda d: d["design"].update(roll_feedback=3), "roll_feedback must be one of")):
+            (lambda d: d["design"].update(roll_feedback=4), "roll_feedback must be one of")):
         bad = genome_document(genome)
         change(bad)
         path = tmp_path / "bad.json"

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import LeafSystem
 from scipy.integrate import solve_ivp
@@ -45,7 +45,8 @@ def make_dut(genome, *, neuromodulated=True, substeps=2):
                          leg_velocity_indices=LEG_VELOCITIES, speed_index=SPEED_INDEX)
 
 
-def fix_inputs(dut, context, *, hips, lean, contact_forces=None, roll=0.0, speed=0.0):
+def fix_inputs(dut, context, *, hips, lean, contact_forces=None, roll=0.0, speed=0.0,
+               heading=0.0):
     state = np.zeros(NUM_STATES)
     state[list(HIP_INDICES)] = hips
     state[SPEED_INDEX] = speed
@@ -53,12 +54,12 @@ def fix_inputs(dut, context, *, hips, lean, contact_forces=None, roll=0.0, speed
     if contact_forces is not None:
         dut.get_contact_forces_input_port().FixValue(context, contact_forces)
     poses = [RigidTransform(), RigidTransform(RotationMatrix.MakeYRotation(lean), [0, 0, 1]),
-             RigidTransform(RotationMatrix.MakeXRotation(roll), [0, 0, 1])]  # body 2 rolls
+             RigidTransform(RollPitchYaw(roll, 0.0, heading), [0, 0, 1])]  # body 2 rolls, turns
     dut.get_body_poses_input_port().FixValue(context, poses)
 
 
 def oracle_step(genome, x0, *, hips, lean, neuromodulated=True, standing=(False, False),
-                roll=0.0, speed=0.0):
+                roll=0.0, speed=0.0, heading=0.0):
     """x after one control period, by solve_ivp on eqs 1-3 with hand-built inputs (the
     legs ``standing`` fed the stance feedback's gains, the torso the lateral load's, the
     reflexes with pitch_feedback 2 the lean plus the excess ``speed``'s)."""
@@ -82,6 +83,11 @@ def oracle_step(genome, x0, *, hips, lean, neuromodulated=True, standing=(False,
         feed[ext(HIP_R)] += genome.roll_hip * roll
         feed[ext(TORSO)] += genome.roll_torso * roll
         feed[flex(TORSO)] -= genome.roll_torso * roll
+    if genome.roll_feedback >= 3:  # turned left (heading > 0): as leaning right
+        feed[flex(HIP_L)] += genome.heading_hip * heading
+        feed[ext(HIP_L)] -= genome.heading_hip * heading
+        feed[flex(HIP_R)] -= genome.heading_hip * heading
+        feed[ext(HIP_R)] += genome.heading_hip * heading
     if genome.pitch_feedback:  # the torso's lean to both ankles
         for leg in LEGS:
             feed[ext(leg[2])] += genome.pitch_ankle * lean
@@ -136,15 +142,15 @@ def test_one_control_period_against_solve_ivp(neuromodulated):
 
 
 def _one_period(genome, *, lean=0.0, contact_forces=None, standing=(False, False), roll=0.0,
-                speed=0.0):
+                speed=0.0, heading=0.0):
     """(x0, x): the controller's CPG state after one control period from x0 with these
     inputs (the hips at 0.2 and -0.1 rad), checked against :func:`oracle_step`'s."""
     dut, simulator, context, x0 = _started(genome, neuromodulated=False)
     fix_inputs(dut, context, hips=(0.2, -0.1), lean=lean, contact_forces=contact_forces,
-               roll=roll, speed=speed)
+               roll=roll, speed=speed, heading=heading)
     simulator.AdvanceTo(PERIOD / 2)
     expected = oracle_step(genome, x0, hips=(0.2, -0.1), lean=lean, neuromodulated=False,
-                           standing=standing, roll=roll, speed=speed)
+                           standing=standing, roll=roll, speed=speed, heading=heading)
     np.testing.assert_allclose(dut.get_state(context), expected, rtol=0, atol=1e-5)
     return x0, expected
 
@@ -192,6 +198,19 @@ def test_the_waists_roll_feeds_the_hips_and_torso_against_solve_ivp():
                     roll_torso=-2.5)
     x0, _ = _one_period(genome, lean=0.05, roll=0.12)
     assert _effect(genome, x0, genome.replace(roll_feedback=0), lean=0.05, roll=0.12) > 1e-3
+
+
+def test_the_waists_heading_feeds_the_hips_against_solve_ivp():
+    """The heading feedback on (roll_feedback 3): body 2 (the waist here) rolls 0.12 rad
+    and has turned 0.3 rad to the left; the heading acts as the roll does at the hips (the
+    oracle's terms), and not at all with its gain 0 or with roll_feedback 2."""
+    genome = Genome(feedback_gain=1.5, roll_feedback=3, roll_hip=3.0, roll_torso=-2.5,
+                    heading_hip=-0.8)
+    x0, _ = _one_period(genome, roll=0.12, heading=0.3)
+    assert _effect(genome, x0, genome.replace(roll_feedback=2), lean=0.0, roll=0.12,
+                   heading=0.3) > 1e-3
+    _one_period(genome.replace(roll_feedback=2), roll=0.12, heading=0.3)
+    _one_period(genome.replace(heading_hip=0.0), roll=0.12, heading=0.3)
 
 
 def test_the_torsos_pitch_feeds_the_ankles_against_solve_ivp():
@@ -357,7 +376,7 @@ def test_fused_equals_parts_bit_for_bit_in_3d_with_the_sway_feedback(example_gen
     genome = example_genome.replace(roll_hip=4.0, roll_torso=-3.0, stance_torso=2.0,
                                     posture_gain=2.0, w_hip_torso_same=1.5,
                                     w_hip_torso_cross=0.2, pitch_ankle=0.5,
-                                    speed_lean=0.3, speed_set=0.2)
+                                    speed_lean=0.3, speed_set=0.2, heading_hip=-0.9)
     trial = TrialConfig(duration=1.5, push=PushConfig(force=15.0, start=0.3, end=0.6))
     built = [CpgBipedDiagram(robot=robot, controller_config=ControllerConfig(
         log_period=0.01, fused=fused)) for fused in (False, True)]
@@ -376,8 +395,9 @@ def test_fused_equals_parts_bit_for_bit_in_3d_with_the_sway_feedback(example_gen
     states = {}
     # 2: the feet's lateral load to the torso as well; pitch 1: the lean to the ankles,
     # 2: the excess speed in the lean
-    # (speed_tau: the speed's mean, 0 none)
-    for roll_feedback, pitch_feedback, speed_tau in ((2, 2, 0.3), (2, 2, 0.0), (2, 1, 0.0),
+    # (speed_tau: the speed's mean, 0 none); roll 3: the heading to the hips as well
+    for roll_feedback, pitch_feedback, speed_tau in ((3, 2, 0.3), (2, 2, 0.3), (2, 2, 0.0),
+                                                     (2, 1, 0.0),
                                                      (2, 0, 0.0), (1, 0, 0.0), (0, 0, 0.0)):
         design = dict(roll_feedback=roll_feedback, pitch_feedback=pitch_feedback,
                       speed_tau=speed_tau)
@@ -391,6 +411,7 @@ def test_fused_equals_parts_bit_for_bit_in_3d_with_the_sway_feedback(example_gen
     assert not np.array_equal(states[2, 0, 0.0], states[2, 1, 0.0])  # and the ankles' reflex
     assert not np.array_equal(states[2, 1, 0.0], states[2, 2, 0.0])  # the speed in the lean
     assert not np.array_equal(states[2, 2, 0.0], states[2, 2, 0.3])  # and its mean
+    assert not np.array_equal(states[2, 2, 0.3], states[3, 2, 0.3])  # and the heading
 
 
 @pytest.mark.parametrize("controller, terrain, genes, trial", CASES)

@@ -36,6 +36,36 @@ def test_the_sway_feeds_the_hips_antisymmetrically_and_the_torso():
                                rtol=1e-14)
 
 
+def test_the_heading_feeds_the_hips_as_the_sway_does():
+    """Turned 0.2 rad left, leaning 0.05 rad right: each hip's term is the sway's plus
+    k_yh times the heading, in the same antisymmetric pattern; the torso takes the sway
+    alone. Without its gain the heading port is not read (left unconnected)."""
+    params = InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, roll_hip_gain=4.0,
+                                   roll_torso_gain=-1.5, heading_hip_gain=-0.7)
+    dut = InclineFeedback(params=params)
+    context = dut.CreateDefaultContext()
+    for port, value in ((dut.get_incline_input_port(), 0.0),
+                        (dut.get_incline_reading_input_port(), 0.0),
+                        (dut.get_roll_input_port(), 0.05), (dut.get_heading_input_port(), 0.2)):
+        port.FixValue(context, [value])
+    hip = 4.0 * 0.05 - 0.7 * 0.2
+    expected = np.zeros(14)
+    expected[2], expected[3] = -hip, hip  # the left hip: ext -, flex +
+    expected[4], expected[5] = hip, -hip  # the right hip: ext +, flex -
+    expected[0], expected[1] = -1.5 * 0.05, 1.5 * 0.05
+    np.testing.assert_allclose(dut.get_feedback_output_port().Eval(context), expected,
+                               rtol=1e-14)
+    unread = InclineFeedback(params=InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0,
+                                                          roll_hip_gain=4.0))
+    context = unread.CreateDefaultContext()
+    for port, value in ((unread.get_incline_input_port(), 0.0),
+                        (unread.get_incline_reading_input_port(), 0.0),
+                        (unread.get_roll_input_port(), 0.05)):
+        port.FixValue(context, [value])
+    np.testing.assert_allclose(unread.get_feedback_output_port().Eval(context)[2:6],
+                               [-0.2, 0.2, 0.2, -0.2], rtol=1e-14)
+
+
 def test_a_rolling_torso_takes_the_posture_reflex_to_both_hips():
     """posture_site 1 (the torso joint about the forward axis cannot pitch the torso): the
     reflex's +k_p incline goes to each hip's extensor and -k_p incline to its flexor,
@@ -125,3 +155,5 @@ def test_bad_params_raise():
         InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, speed_lean_gain=float("nan"))
     with pytest.raises(ValueError, match="set speed must be >= 0 m/s"):
         InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, speed_set=-0.1)
+    with pytest.raises(ValueError, match="heading hip gain must be finite"):
+        InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, heading_hip_gain=float("inf"))
