@@ -9,10 +9,14 @@
 #   0.05): a first run of this config without it (five iterations, not kept) found 0.997
 #   in a walk whose torso's roll, from 0.25 and 0.35 m/s, swung most at 1.9-2.2 s against
 #   strides of 0.37 s.
-# From runs/refine_3d_2ms's iteration-7 champion (converged, every sway in step, but
-# turned 21.8 deg from 0.25 m/s), at half that run's sigma (0.005: at 0.01 none of the
-# first run's first 12 candidates walked all five), seed 81:
-#   nmcpg refine runs/refine_3d_agree/start.json --config configs/refine_3d_agree.yaml --seed 81 --out runs/refine_3d_agree --workers 2
+# From runs/refine_3d_2ms's iteration-7 champion (converged, every sway in step, turned
+# 21.8 deg from 0.25 m/s): two runs of seed 81 (sigma 0.01 without the sway agreement,
+# then this config; 5 and 8 iterations, stopped and not kept: their best turned 21-24 deg
+# from 0.25 m/s; docs/research-log.md, 2026-12-24 (3D, the heading)); then with the
+# heading feedback (design roll_feedback 3) at k_yh -0.1 1/rad set by hand, seed 82:
+#   nmcpg refine runs/refine_3d_heading/start.json --config configs/refine_3d_agree.yaml --seed 82 --out runs/refine_3d_heading --workers 2
+# (sigma 0.005, half runs/refine_3d_2ms's: at 0.01 none of the first 12 candidates walked
+# all five scenarios.)
 genes: all
 sigma: 0.005
 popsize: 12

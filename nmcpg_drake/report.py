@@ -161,16 +161,17 @@ def robustness_table(*, quick: bool) -> dict:
 
 
 def walk_3d(out: Path, *, duration: float) -> dict | None:
-    """The shipped 3D walker (``stage1_3d``, #34) on flat ground from the evolution's start:
-    its outcome, heading drift, sideways drift, sway and feet overlap, and its walk figure
-    (OUT/walk_3d.png: the hips, the CPG and the sway); None where it is not shipped."""
+    """The shipped 3D walker (``stage1_3d``, #34, #46) on flat ground from the evolution's
+    start: its robot, outcome, heading drift, sideways drift, sway and feet overlap, and
+    its walk figure (OUT/walk_3d.png: the hips, the CPG and the sway); None where it is not
+    shipped."""
     from .experiments import outcome, shipped, walk
     from .model.terrain import TerrainConfig
     from .plots import plot_walk
     if not (models_dir() / "genomes" / "stage1_3d.json").exists():
         return None
-    built, result = walk(shipped("stage1_3d"), terrain=TerrainConfig(kind="flat"),
-                         duration=duration)
+    genome_file = shipped("stage1_3d")
+    built, result = walk(genome_file, terrain=TerrainConfig(kind="flat"), duration=duration)
     plot_walk(result.logs, built, out / "walk_3d.png",
               title=f"stage1_3d on flat ground in 3D, {duration:g} s")
     summary = outcome(result, built)
@@ -181,6 +182,7 @@ def walk_3d(out: Path, *, duration: float) -> dict | None:
     summary.update({key: gait.get(key) for key in (
         "steps", "double_support_fraction", "waist_roll_amplitude_deg",
         "waist_roll_peak_phase_deg", "torso_joint_amplitude_deg")})
+    summary["robot"] = genome_file.robot.record()
     summary["figures"] = ["walk_3d.png"]
     return summary
 
@@ -388,11 +390,15 @@ def _section_3d(report: dict, out: Path, quick: bool) -> list:
     three_d = report["results"]["walk_3d"]
     if three_d is None:
         return []
+    robot = three_d["robot"]
+    torso = ("rolls in the lateral plane (the study's torso)" if robot["torso_axis"] ==
+             "forward" else "pitches (ours)")
     return ["<h2>The biped in 3D</h2><p>The shipped <code>stage1_3d</code> on the floating "
-            "base, on the study's foot table read literally (0.36-m-wide feet, which overlap "
-            "under the midline; <code>feet_overlap_share</code> is the share of checks in "
-            "which the two feet's boxes may intersect), from 0.30 m/s on flat ground. Its "
-            "torso joint pitches (ours); the sway panel shows it and the waist's roll.</p>"
+            f"base, its feet <code>{robot['sole_contacts']}</code>, from 0.30 m/s on flat "
+            f"ground. Its torso joint {torso}; the sway panel shows it and the waist's roll. "
+            "<code>feet_overlap_share</code> is the share of checks in which the two feet's "
+            "boxes may intersect; the torso rolls once a stride where "
+            "<code>sway_period_s</code> is <code>stride_period_s</code>.</p>"
             + _table([three_d], ["distance_m", "fell", "sim_time_s", "heading_drift_deg",
                                  "lateral_drift_m", "roll_amplitude_deg", "sway_period_s",
                                  "stride_period_s", "waist_roll_amplitude_deg",

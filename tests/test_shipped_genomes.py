@@ -34,37 +34,44 @@ def test_stage1_walks_flat_ground_with_alternating_steps(speed):
 
 
 @pytest.mark.parametrize("speed", ["0.25", "0.3", "0.35"])
-def test_stage1_3d_walks_30_s_in_3d_keeping_its_heading(speed):
-    # Issue #34's must-show: the 3D robot (the floating base, the wide feet) walks 30 s on
-    # flat ground from each start, with alternating steps, its heading within 20 deg; the
-    # JSON reports the torso's roll and the heading drift.
+def test_stage1_3d_walks_30_s_rolling_its_torso_once_a_stride(speed):
+    # Issue #46's must-show: the study's 3D robot (the floating base, the torso rolling
+    # about the forward axis, feet that do not overlap) walks 30 s on flat ground from each
+    # start: at least 6 m, its heading within 20 deg, the feet never overlapping, the
+    # torso rolling at least 3 deg once a stride (its period within 10 % of the stride's),
+    # both legs stepping in turn, the waist up.
     out = nmcpg("simulate", "stage1_3d", "--duration", "30", "--gait", "--initial-speed",
                 speed, "--json")
     assert out.returncode == 0, out.stderr
     result = json.loads(out.stdout)
     assert result["robot"]["base"] == "floating"
+    assert result["robot"]["torso_axis"] == "forward"
     assert not result["fell"] and result["sim_time_s"] == pytest.approx(30.0)
     assert result["distance_m"] >= 6.0
-    assert result["heading_drift_deg"] <= 20.0 and result["roll_amplitude_deg"] is not None
+    assert result["heading_drift_deg"] <= 20.0
+    assert result["feet_overlap_share"] == 0.0
+    assert result["roll_amplitude_deg"] >= 3.0
+    assert abs(result["sway_period_s"] / result["stride_period_s"] - 1) <= 0.1
     gait = result["gait"]
-    # Both legs step, mostly in turn (0.85-0.92 measured: a foot that sets down twice in a
-    # stride now and then), the waist up.
     assert gait["steps_left"] >= 10 and gait["steps_right"] >= 10
     assert gait["alternation"] >= 0.8 and gait["flight_fraction"] < 0.2
     assert gait["mean_waist_height_ratio"] > 0.9
 
 
 def test_stage1_3d_walk_converges_as_the_plant_step_shrinks():
-    # The physics issue's criterion: the same outcome at h, h/2 and h/4, each distance
-    # within 10 % of the h/4 one.
+    # The physics issue's criterion: the same outcome at h, h/2 and h/4 (h the genome's
+    # own plant step), each distance within 10 % of the h/4 one.
     out = nmcpg("analyze", "convergence", "stage1_3d", "--slopes", "0", "--approximations",
                 "similar", "--numerics", "own", "--json", timeout=900)
     assert out.returncode == 0, out.stderr
     (row,) = json.loads(out.stdout)["rows"]
     assert row["converged"]
-    cells = {cell["time_step_s"]: cell for cell in row["cells"]}
-    assert not any(cells[h]["fell"] for h in (0.004, 0.002, 0.001))
-    assert abs(cells[0.004]["distance_m"] / cells[0.001]["distance_m"] - 1) <= 0.1
+    h = load_genome_named("stage1_3d").numerics.plant.multibody.time_step
+    cells = sorted(row["cells"], key=lambda cell: -cell["time_step_s"])[:3]
+    np.testing.assert_allclose([cell["time_step_s"] for cell in cells], [h, h / 2, h / 4])
+    assert not any(cell["fell"] for cell in cells)
+    for cell in cells[:2]:
+        assert abs(cell["distance_m"] / cells[2]["distance_m"] - 1) <= 0.1
 
 
 def test_stage1_limit_cycle_analysis_reports_what_it_finds():
