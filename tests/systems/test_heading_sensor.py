@@ -3,9 +3,8 @@
 import pytest
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
-from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
-from nmcpg_drake.model.biped import RobotConfig
 from nmcpg_drake.systems.heading_sensor import HeadingSensor
+from tests.systems._posed import posed_waist
 
 
 def _heading(pose, body_index=1):
@@ -33,17 +32,8 @@ def test_roll_and_pitch_do_not_change_the_heading(angle):
 def test_turning_left_in_the_plant():
     """The 3D robot's waist turned by hand: the sensor wired in the diagram of parts reads
     it, and its forward axis points to +y's side (its left)."""
-    built = CpgBipedDiagram(robot=RobotConfig(base="floating"),
-                            controller_config=ControllerConfig(log_period=0.0))
-    plant = built.biped.plant
-    context = built.diagram.CreateDefaultContext()
-    plant_context = plant.GetMyMutableContextFromRoot(context)
-    q = plant.GetPositions(plant_context)
-    q[:4] = RollPitchYaw(0.0, 0.0, 0.3).ToQuaternion().wxyz()
-    plant.SetPositions(plant_context, q)
-    forward = plant.EvalBodyPoseInWorld(plant_context,
-                                        built.biped.waist).rotation().matrix()[:, 0]
-    assert forward[1] > 0
+    built, context, rotation = posed_waist(0.0, 0.0, 0.3)
+    assert rotation[1, 0] > 0  # the forward axis's y
     sensor = built.systems["heading_sensor"]
     assert sensor.get_heading_output_port().Eval(
         sensor.GetMyContextFromRoot(context))[0] == pytest.approx(0.3, abs=1e-12)

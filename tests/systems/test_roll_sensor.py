@@ -3,9 +3,8 @@
 import pytest
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
-from nmcpg_drake.builder import ControllerConfig, CpgBipedDiagram
-from nmcpg_drake.model.biped import RobotConfig
 from nmcpg_drake.systems.roll_sensor import RollSensor
+from tests.systems._posed import posed_waist
 
 
 def _roll(pose, body_index=1):
@@ -32,16 +31,8 @@ def test_pitch_and_heading_do_not_change_the_roll(angle):
 def test_leaning_right_in_the_plant():
     """The 3D robot's waist rolled by hand: the sensor wired in the diagram of parts reads
     it, and its up axis tilts towards -y (its right)."""
-    built = CpgBipedDiagram(robot=RobotConfig(base="floating"),
-                            controller_config=ControllerConfig(log_period=0.0))
-    plant = built.biped.plant
-    context = built.diagram.CreateDefaultContext()
-    plant_context = plant.GetMyMutableContextFromRoot(context)
-    q = plant.GetPositions(plant_context)
-    q[:4] = RollPitchYaw(0.2, 0.0, 0.0).ToQuaternion().wxyz()
-    plant.SetPositions(plant_context, q)
-    up = plant.EvalBodyPoseInWorld(plant_context, built.biped.waist).rotation().matrix()[:, 2]
-    assert up[1] < 0
+    built, context, rotation = posed_waist(0.2, 0.0, 0.0)
+    assert rotation[1, 2] < 0  # the up axis's y
     sensor = built.systems["roll_sensor"]
     assert sensor.get_roll_output_port().Eval(
         sensor.GetMyContextFromRoot(context))[0] == pytest.approx(0.2, abs=1e-12)
