@@ -187,24 +187,39 @@ def _cost_row(trial, time_step: float) -> dict:
             "us_per_plant_step": _us_per_plant_step(trial, time_step)}
 
 
-def _floating_base_row(planar_trial, planar: PlantConfig, config: BenchConfig) -> dict | None:
+def _floating_base_row(genome, controller, planar: PlantConfig,
+                       config: BenchConfig) -> dict | None:
     """The shipped 3D walker's trial on its own numerics beside the planar trial (the
-    bench genome's on the chosen numerics), and the ratio of their costs per plant step;
-    None where no 3D walker is shipped."""
+    bench genome's on the chosen numerics), each built once, run once to warm and then
+    ``config.repeats`` times in turn with no logging, so that the machine's drifting speed
+    falls on both alike: each row is its fastest run, the ratio of their costs per plant
+    step the median of the pairs'; None where no 3D walker is shipped."""
     from .experiments import shipped
     from .resources import models_dir
     if not (models_dir() / "genomes" / "stage1_3d.json").exists():
         return None
     genome_file = shipped("stage1_3d")
     plant = genome_file.numerics.plant
-    _, _, trial = _closed_loop(genome_file.genome, genome_file.controller,
-                               duration=config.duration, robot=genome_file.robot,
-                               plant=plant, log_period=0.0, repeats=config.repeats)
-    rows = {"planar": _cost_row(planar_trial, planar.multibody.time_step),
-            "floating": {**_cost_row(trial, plant.multibody.time_step), "genome": "stage1_3d",
-                         "robot": genome_file.robot.record(), "numerics": plant.record()}}
-    rows["floating_over_planar_us_per_step"] = (rows["floating"]["us_per_plant_step"]
-                                                / rows["planar"]["us_per_plant_step"])
+    trial = TrialConfig(duration=config.duration)
+    sides = (("planar", genome, controller, RobotConfig(), planar),
+             ("floating", genome_file.genome, genome_file.controller, genome_file.robot,
+              plant))
+    runners = {label: (_closed_loop(g, c, duration=config.duration, robot=robot, plant=p,
+                                    log_period=0.0)[1], g, p.multibody.time_step)
+               for label, g, c, robot, p in sides}
+    runs = {label: [] for label in runners}
+    for _ in range(config.repeats):
+        for label, (runner, g, _) in runners.items():
+            runs[label].append(runner.run(g, trial))
+    rows = {label: _cost_row(min(runs[label], key=lambda r: r.wall_time_s), step)
+            for label, (_, _, step) in runners.items()}
+    rows["floating"].update(genome="stage1_3d", robot=genome_file.robot.record(),
+                            numerics=plant.record())
+    costs = {label: [_us_per_plant_step(r, runners[label][2]) for r in runs[label]]
+             for label in runs}
+    pairs = [f / p for p, f in zip(costs["planar"], costs["floating"]) if p and f]
+    rows["floating_over_planar_pairs"] = pairs
+    rows["floating_over_planar_us_per_step"] = float(np.median(pairs)) if pairs else None
     return rows
 
 
@@ -357,7 +372,7 @@ def _accuracy(out: dict, sims: dict, *, genome: Genome, controller: str,
                         "relative_difference": abs(half.distance_m - trial.distance_m)
                         / max(abs(trial.distance_m), 1e-9)}
     progress("the 3D walker's trial ...")
-    out["floating_base"] = _floating_base_row(trial, chosen, config)
+    out["floating_base"] = _floating_base_row(genome, controller, chosen, config)
     progress("contact approximations and time steps ...")
     sweep = []
     for approximation in ("lagged", "sap", "similar"):  # TAMSI is deprecated in Drake 1.51
@@ -440,7 +455,7 @@ def text(result: dict, *, duration: float) -> str:
         lines.append(f"3D trial (stage1_3d) "
                      f"{floating['floating']['us_per_plant_step']:7.1f} us/step, "
                      f"{floating['floating']['real_time_factor']:.1f}x real time, x"
-                     f"{floating['floating_over_planar_us_per_step']:.2f} the planar trial's "
+                     f"{floating['floating_over_planar_us_per_step']:.2f} (in turn) the planar trial's "
                      f"{floating['planar']['us_per_plant_step']:.1f} us/step")
     for workers, row in result["generation"].items():
         lines.append(f"generation, {workers} worker(s) {row['evaluations_per_s']:6.2f} "

@@ -8,6 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from nmcpg_drake.evolve.fitness import trial_score
@@ -322,8 +323,12 @@ def test_bench_json(tmp_path):
     for row in (floating["planar"], floating["floating"]):
         assert row["us_per_plant_step"] == pytest.approx(
             row["wall_time_s"] / (row["sim_time_s"] / row["time_step_s"]) * 1e6)
-    assert floating["floating_over_planar_us_per_step"] == pytest.approx(
-        floating["floating"]["us_per_plant_step"] / floating["planar"]["us_per_plant_step"])
+    # The planar row is the chosen trial again, timed as the 3D one is (no logging).
+    assert floating["planar"]["distance_m"] == result["chosen"]["trial"]["distance_m"]
+    # The ratio is the median of the pairs run in turn.
+    pairs = floating["floating_over_planar_pairs"]
+    assert len(pairs) == result["repeats"]
+    assert floating["floating_over_planar_us_per_step"] == pytest.approx(np.median(pairs))
     assert len(result["numerics_sweep"]) == 9
     assert all(r["contact_approximation"] != "tamsi" for r in result["numerics_sweep"])
     assert "racing" not in result and "racing_wall_share" not in result  # retired
