@@ -201,22 +201,23 @@ def _floating_base_row(genome, controller, planar: PlantConfig,
     genome_file = shipped("stage1_3d")
     plant = genome_file.numerics.plant
     trial = TrialConfig(duration=config.duration)
-    sides = (("planar", genome, controller, RobotConfig(), planar),
-             ("floating", genome_file.genome, genome_file.controller, genome_file.robot,
-              plant))
-    runners = {label: (_closed_loop(g, c, duration=config.duration, robot=robot, plant=p,
-                                    log_period=0.0)[1], g, p.multibody.time_step)
-               for label, g, c, robot, p in sides}
-    runs = {label: [] for label in runners}
+    sides = {"planar": (genome, controller, RobotConfig(), planar),
+             "floating": (genome_file.genome, genome_file.controller, genome_file.robot,
+                          plant)}
+    runners = {label: _closed_loop(g, c, duration=config.duration, robot=robot, plant=p,
+                                   log_period=0.0)[1]
+               for label, (g, c, robot, p) in sides.items()}
+    runs = {label: [] for label in sides}
     for _ in range(config.repeats):
-        for label, (runner, g, _) in runners.items():
-            runs[label].append(runner.run(g, trial))
-    rows = {label: _cost_row(min(runs[label], key=lambda r: r.wall_time_s), step)
-            for label, (_, _, step) in runners.items()}
+        for label, runner in runners.items():
+            runs[label].append(runner.run(sides[label][0], trial))
+    steps = {label: side[3].multibody.time_step for label, side in sides.items()}
+    rows = {label: _cost_row(min(runs[label], key=lambda r: r.wall_time_s), steps[label])
+            for label in sides}
     rows["floating"].update(genome="stage1_3d", robot=genome_file.robot.record(),
                             numerics=plant.record())
-    costs = {label: [_us_per_plant_step(r, runners[label][2]) for r in runs[label]]
-             for label in runs}
+    costs = {label: [_us_per_plant_step(r, steps[label]) for r in runs[label]]
+             for label in sides}
     pairs = [f / p for p, f in zip(costs["planar"], costs["floating"]) if p and f]
     rows["floating_over_planar_pairs"] = pairs
     rows["floating_over_planar_us_per_step"] = float(np.median(pairs)) if pairs else None
@@ -455,8 +456,8 @@ def text(result: dict, *, duration: float) -> str:
         lines.append(f"3D trial (stage1_3d) "
                      f"{floating['floating']['us_per_plant_step']:7.1f} us/step, "
                      f"{floating['floating']['real_time_factor']:.1f}x real time, x"
-                     f"{floating['floating_over_planar_us_per_step']:.2f} (in turn) the planar trial's "
-                     f"{floating['planar']['us_per_plant_step']:.1f} us/step")
+                     f"{floating['floating_over_planar_us_per_step']:.2f} (in turn) the "
+                     f"planar trial's {floating['planar']['us_per_plant_step']:.1f} us/step")
     for workers, row in result["generation"].items():
         lines.append(f"generation, {workers} worker(s) {row['evaluations_per_s']:6.2f} "
                      "evaluations/s")

@@ -53,9 +53,9 @@ from .stance_feedback import StanceFeedback, StanceFeedbackParams
 __all__ = [
     "ActuatorParams", "AntagonisticActuator", "ControllerParams", "CpgController",
     "DiffuserParams", "FootContactSensor", "GroundInclineParams", "GroundInclineSensor",
-    "HeadingSensor", "HipFeedback", "HipFeedbackParams", "InclineFeedback", "InclineFeedbackParams",
-    "InclineNeuron", "InclineNeuronParams", "InclineSensor", "MatsuokaCpg", "MatsuokaParams",
-    "NeuromodulatorDiffuser", "NoOpEvent", "ReceptorParams", "ReceptorSynapses", "RollSensor",
-    "SpeedSensor", "SpeedSensorParams", "StanceFeedback", "StanceFeedbackParams",
-    "controller_params",
+    "HeadingSensor", "HipFeedback", "HipFeedbackParams", "InclineFeedback",
+    "InclineFeedbackParams", "InclineNeuron", "InclineNeuronParams", "InclineSensor",
+    "MatsuokaCpg", "MatsuokaParams", "NeuromodulatorDiffuser", "NoOpEvent", "ReceptorParams",
+    "ReceptorSynapses", "RollSensor", "SpeedSensor", "SpeedSensorParams", "StanceFeedback",
+    "StanceFeedbackParams", "controller_params",
 ]

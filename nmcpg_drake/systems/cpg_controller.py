@@ -46,8 +46,9 @@ _NO_EXTRA_FEEDBACK = np.zeros(0)
 # after these' (the ``extra_feedback`` input).
 COMPUTED = frozenset((
     "incline_sensor", "roll_sensor", "heading_sensor", "speed_sensor", "incline_neuron",
-    "hip_feedback", "incline_feedback", "stance_feedback", "feedback_sum", "diffuser", "no_neuromodulators",
-    "receptor_synapses", "cpg", "joint_angles", "actuator", "ground_incline"))
+    "hip_feedback", "incline_feedback", "stance_feedback", "feedback_sum", "diffuser",
+    "no_neuromodulators", "receptor_synapses", "cpg", "joint_angles", "actuator",
+    "ground_incline"))
 
 
 # The controller's state vector (group 0): the CPG's [u; f], then the incline neuron's r,
@@ -62,14 +63,13 @@ STATE_SIZE = 2 * NUM_NEURONS + 5
 
 @numba.njit(cache=True)
 def _controller_update(state, plant_state, incline, roll, heading, contact_forces,
-                       extra_feedback,
-                       pitch_map, speed_index, hip_q,
+                       extra_feedback, pitch_map, speed_index, hip_q,
                        thigh_maps, frame, foot_maps, leg_v, still_rate, still_periods,
                        neuromodulated, h, substeps, alpha, offset, source, speed_alpha,
                        hip_gain, signal,
                        w_e, w_f, posture_gain, posture_site, roll_hip, roll_torso, pitch_ankle,
-                       speed_lean, speed_set, heading_hip, stance_threshold, stance_gains,
-                       stance_torso,
+                       speed_lean, speed_set, heading_hip,
+                       stance_threshold, stance_gains, stance_torso,
                        thresholds, concentrations, knockout, default_weights, receptors,
                        weights, b, bias, tau_r, tau_a, gains, effort_limits, cocontraction):
     """One control update (compiled), made of the parts' own kernels in the description's
@@ -82,11 +82,10 @@ def _controller_update(state, plant_state, incline, roll, heading, contact_force
     (of the incline, or with source 1 of the ground incline held in the state), feedback
     (the hips' from their angles, the fixed incline feedback from the reading and the sway
     from the waist's ``roll`` and ``heading`` (0 on the planar base), the legs' stance
-    feedback from the
-    generalized ``contact_forces`` at ``leg_v``, then the terms of the parts run beside
-    this system, ``extra_feedback``: 14 values a part), diffusion, synapses, the CPG's RK4
-    steps, then the torques of the new CPG state, and the ground incline sensor's next
-    state (kept as is without foot maps: a (2, 0) array).
+    feedback from the generalized ``contact_forces`` at ``leg_v``, then the terms of the
+    parts run beside this system, ``extra_feedback``: 14 values a part), diffusion,
+    synapses, the CPG's RK4 steps, then the torques of the new CPG state, and the ground
+    incline sensor's next state (kept as is without foot maps: a (2, 0) array).
     ``state`` is [x; r; g; m] (``STATE_SIZE``); returns (the next state, torques)."""
     n = 2 * NUM_NEURONS
     x, r, g = state[:n], state[n], state[n + 1:n + 4]
@@ -173,8 +172,7 @@ class CpgController(ParamsMixin, LeafSystem):
         ``roll_body_index`` (``RollSensor``; read only where the sway gains are not both
         zero, and taken as 0 with a pitch map: the planar base, where it is 0), its
         heading that body's (``HeadingSensor``; read only where the heading gain is not
-        zero, 0 with a pitch map). Declared
-        only without a ``pitch_map``;
+        zero, 0 with a pitch map). Declared only without a ``pitch_map``;
         with one (``incline_sensor.planar_pitch_map``) the incline is read from
         plant_state, as ``InclineSensor`` does with the same map.
       extra_feedback (14 ``num_extra_feedback``): the feedback terms (1) of the parts

@@ -4,6 +4,16 @@ import pytest
 from nmcpg_drake.systems.incline_feedback import InclineFeedback, InclineFeedbackParams
 
 
+def _feedback(params, **inputs):
+    """The feedback output of an InclineFeedback with ``params``, each named input port
+    fixed at its value and every other left unconnected."""
+    dut = InclineFeedback(params=params)
+    context = dut.CreateDefaultContext()
+    for name, value in inputs.items():
+        dut.GetInputPort(name).FixValue(context, [value])
+    return dut.get_feedback_output_port().Eval(context)
+
+
 @pytest.mark.parametrize("signal", [-1, 0, 1])
 def test_eqs_9_10_from_the_reading_and_the_reflex_from_the_incline(signal):
     dut = InclineFeedback(params=InclineFeedbackParams(signal=signal, w_e=3.0, w_f=5.0,
@@ -42,27 +52,16 @@ def test_the_heading_feeds_the_hips_as_the_sway_does():
     alone. Without its gain the heading port is not read (left unconnected)."""
     params = InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, roll_hip_gain=4.0,
                                    roll_torso_gain=-1.5, heading_hip_gain=-0.7)
-    dut = InclineFeedback(params=params)
-    context = dut.CreateDefaultContext()
-    for port, value in ((dut.get_incline_input_port(), 0.0),
-                        (dut.get_incline_reading_input_port(), 0.0),
-                        (dut.get_roll_input_port(), 0.05), (dut.get_heading_input_port(), 0.2)):
-        port.FixValue(context, [value])
     hip = 4.0 * 0.05 - 0.7 * 0.2
     expected = np.zeros(14)
     expected[2], expected[3] = -hip, hip  # the left hip: ext -, flex +
     expected[4], expected[5] = hip, -hip  # the right hip: ext +, flex -
     expected[0], expected[1] = -1.5 * 0.05, 1.5 * 0.05
-    np.testing.assert_allclose(dut.get_feedback_output_port().Eval(context), expected,
-                               rtol=1e-14)
-    unread = InclineFeedback(params=InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0,
-                                                          roll_hip_gain=4.0))
-    context = unread.CreateDefaultContext()
-    for port, value in ((unread.get_incline_input_port(), 0.0),
-                        (unread.get_incline_reading_input_port(), 0.0),
-                        (unread.get_roll_input_port(), 0.05)):
-        port.FixValue(context, [value])
-    np.testing.assert_allclose(unread.get_feedback_output_port().Eval(context)[2:6],
+    np.testing.assert_allclose(_feedback(params, incline=0.0, incline_reading=0.0, roll=0.05,
+                                         heading=0.2), expected, rtol=1e-14)
+    unread = InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, roll_hip_gain=4.0)
+    np.testing.assert_allclose(_feedback(unread, incline=0.0, incline_reading=0.0,
+                                         roll=0.05)[2:6],
                                [-0.2, 0.2, 0.2, -0.2], rtol=1e-14)
 
 
@@ -129,14 +128,9 @@ def test_the_excess_speed_adds_to_the_lean_of_the_posture_and_ankle_reflexes():
 
 
 def test_the_speed_is_not_read_without_its_gain():
-    dut = InclineFeedback(params=InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0,
-                                                       posture_gain=2.0, speed_set=0.3))
-    context = dut.CreateDefaultContext()
-    for port, value in ((dut.get_incline_input_port(), 0.1),
-                        (dut.get_incline_reading_input_port(), 0.0),
-                        (dut.get_roll_input_port(), 0.0)):
-        port.FixValue(context, [value])
-    feedback = dut.get_feedback_output_port().Eval(context)  # forward_speed unconnected
+    params = InclineFeedbackParams(signal=0, w_e=0.0, w_f=0.0, posture_gain=2.0,
+                                   speed_set=0.3)
+    feedback = _feedback(params, incline=0.1, incline_reading=0.0, roll=0.0)  # no speed
     np.testing.assert_allclose(feedback[:2], [0.2, -0.2], rtol=1e-14)
 
 
